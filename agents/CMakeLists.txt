@@ -1,0 +1,10 @@
+# sacher::agents: LibTorch networks, SAC / DDPG / TD3, checkpoints, TorchScript export.
+file(GLOB SACHER_AGENTS_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+if(NOT SACHER_AGENTS_SOURCES)
+  return()
+endif()
+add_library(sacher_agents STATIC ${SACHER_AGENTS_SOURCES})
+add_library(sacher::agents ALIAS sacher_agents)
+target_include_directories(sacher_agents PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sacher_agents PUBLIC sacher::core ${TORCH_LIBRARIES})
+sacher_warnings(sacher_agents)

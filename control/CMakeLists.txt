@@ -1,0 +1,10 @@
+# sacher::control: torch-free multirotor model, allocation, backstepping, references, simulation.
+file(GLOB SACHER_CONTROL_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+if(NOT SACHER_CONTROL_SOURCES)
+  return()
+endif()
+add_library(sacher_control STATIC ${SACHER_CONTROL_SOURCES})
+add_library(sacher::control ALIAS sacher_control)
+target_include_directories(sacher_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sacher_control PUBLIC sacher::core Eigen3::Eigen)
+sacher_warnings(sacher_control)

@@ -1,0 +1,82 @@
+#pragma once
+// The goal-conditioned environment interface (Gymnasium-Robotics GoalEnv, in C++).
+//
+// An observation has three parts: `observation` (the state the agent sees), `achieved_goal`
+// (the goal-space point the state reaches) and `desired_goal`. Networks see
+// [observation, desired_goal]. Reward and termination are pure, const, batched functions of
+// the reached observation, its achieved goal and a goal, so HER can ask them for relabelled
+// goals: the step reward always equals compute_reward for the state the step reached.
+// Agents act in [-1, 1]^action_dim; the environment scales and clips.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/core/rng.h"
+
+namespace sacher::envs {
+
+/// Sizes and limits of an environment.
+struct EnvSpec {
+  std::string id;        ///< e.g. "uav-landing-v0"
+  int obs_dim = 0;       ///< size of `observation`
+  int goal_dim = 0;      ///< size of achieved and desired goals
+  int action_dim = 0;    ///< agent actions lie in [-1, 1]^action_dim
+  int max_steps = 0;     ///< steps before truncation (or the terminal step)
+  std::vector<float> action_scale;  ///< env action = clip(a, -1, 1) * action_scale
+};
+
+/// What the agent sees at one instant.
+struct GoalObs {
+  std::vector<float> observation;    ///< [obs_dim]
+  std::vector<float> achieved_goal;  ///< [goal_dim]
+  std::vector<float> desired_goal;   ///< [goal_dim]
+};
+
+/// Per-step facts, for metrics (not seen by the agent).
+struct StepInfo {
+  bool success = false;     ///< the goal is achieved (landing area reached)
+  bool collision = false;   ///< the reached state lies inside an obstacle
+  double distance = 0.0;    ///< goal-space distance from achieved to desired goal
+};
+
+/// The result of one step.
+struct StepResult {
+  GoalObs obs;              ///< the state reached
+  float reward = 0.0f;
+  bool terminated = false;  ///< a true terminal: no bootstrapping past it
+  bool truncated = false;   ///< a time limit: bootstrapping continues
+  StepInfo info;
+};
+
+/// A start/goal pair (env-specific numbers: the UAV uses [x0, y0, psi0, gx, gy]).
+using Task = std::vector<double>;
+
+/// A goal-conditioned environment with pure batched reward and termination.
+class GoalEnv {
+ public:
+  virtual ~GoalEnv() = default;
+  virtual const EnvSpec& spec() const = 0;
+  /// Seeds the training task stream.
+  virtual void seed(uint64_t seed) = 0;
+  /// Draws a task from `rng` (the same rules as reset()).
+  virtual Task sample_task(core::Rng& rng) const = 0;
+  /// Starts an episode with a task drawn from the env's own stream.
+  virtual const GoalObs& reset() = 0;
+  /// Starts an episode with the given task (evaluation sets, tests).
+  virtual const GoalObs& reset(const Task& task) = 0;
+  /// Applies `action` ([action_dim], agent units in [-1, 1]); the result refers to the env.
+  virtual const StepResult& step(const float* action) = 0;
+  /// reward[i] for reaching `next_obs[i]` (with `next_achieved[i]`) when the goal is `goal[i]`.
+  /// next_obs: [n, obs_dim], next_achieved, goal: [n, goal_dim], reward: [n].
+  virtual void compute_reward(const float* next_obs, const float* next_achieved, const float* goal,
+                              int n, float* reward) const = 0;
+  /// terminated[i] for the same transition (arrival at goal[i], touchdown, ...).
+  virtual void compute_terminated(const float* next_obs, const float* next_achieved,
+                                  const float* goal, int n, uint8_t* terminated) const = 0;
+  /// The random stream's state, for checkpoints.
+  virtual std::string rng_state() const = 0;
+  virtual void set_rng_state(const std::string& state) = 0;
+};
+
+}  // namespace sacher::envs
