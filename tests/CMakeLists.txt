@@ -1,1 +1,7 @@
-sacher_add_test(test_core SOURCES core/test_config.cpp LIBS sacher::core)
+# One folder of suites per module, each registered through sacher_add_test (cmake/SacherTest.cmake).
+# Torch tests are grouped into few executables: each torch translation unit costs ~30 s to parse.
+foreach(module core envs control replay agents experiments)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+sacher_add_test(test_core SOURCES test_config.cpp LIBS sacher::core)
