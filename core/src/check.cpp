@@ -9,10 +9,12 @@ namespace sacher::core::detail {
 namespace {
 const char* short_path(const char* file) {
   // Keep the path from the project's top folder on, not the build machine's prefix.
+  const char* best = nullptr;
   for (const char* top : {"/core/", "/envs/", "/agents/", "/control/", "/experiments/", "/tests/", "/bench/"}) {
-    if (const char* at = std::strstr(file, top)) return at + 1;
+    const char* at = std::strstr(file, top);
+    if (at && (!best || at < best)) best = at;
   }
-  return file;
+  return best ? best + 1 : file;
 }
 }  // namespace
 

@@ -20,13 +20,21 @@ namespace {
 
 template <class T>
 struct TypeName;
-template <> struct TypeName<bool> { static constexpr const char* value = "a boolean (true/false)"; };
-template <> struct TypeName<int> { static constexpr const char* value = "an integer"; };
-template <> struct TypeName<int64_t> { static constexpr const char* value = "an integer"; };
-template <> struct TypeName<uint64_t> { static constexpr const char* value = "a non-negative integer"; };
-template <> struct TypeName<double> { static constexpr const char* value = "a number"; };
-template <> struct TypeName<float> { static constexpr const char* value = "a number"; };
-template <> struct TypeName<std::string> { static constexpr const char* value = "a string"; };
+#define SACHER_TYPE_NAME(T, one, many)                 \
+  template <>                                          \
+  struct TypeName<T> {                                 \
+    static constexpr const char* value = one;          \
+    static constexpr const char* plural = many;        \
+  };
+SACHER_TYPE_NAME(bool, "a boolean (true/false)", "booleans")
+SACHER_TYPE_NAME(int, "an integer", "integers")
+SACHER_TYPE_NAME(int64_t, "an integer", "integers")
+SACHER_TYPE_NAME(uint64_t, "a non-negative integer", "non-negative integers")
+SACHER_TYPE_NAME(double, "a number", "numbers")
+SACHER_TYPE_NAME(float, "a number", "numbers")
+SACHER_TYPE_NAME(std::string, "a string", "strings")
+SACHER_TYPE_NAME(std::vector<double>, "a list of numbers", "lists of numbers")
+#undef SACHER_TYPE_NAME
 
 template <class T>
 struct IsVector : std::false_type {};
@@ -231,7 +239,7 @@ T Config::convert(const std::string& key, const YAML::Node& value) const {
   if constexpr (IsVector<T>::value) {
     using E = typename IsVector<T>::Element;
     if (!value.IsSequence())
-      fail(key, std::string("expected a list of ") + TypeName<E>::value + "s, got " + node_text(value));
+      fail(key, std::string("expected a list of ") + TypeName<E>::plural + ", got " + node_text(value));
     T out;
     for (size_t i = 0; i < value.size(); ++i) out.push_back(convert<E>(key + "[" + std::to_string(i) + "]", value[i]));
     return out;
@@ -338,6 +346,9 @@ SACHER_CONFIG_TYPE(double)
 SACHER_CONFIG_TYPE(float)
 SACHER_CONFIG_TYPE(std::string)
 #undef SACHER_CONFIG_TYPE
+// Lists of number lists (obstacles as [[x, y, r], ...]).
+template std::vector<std::vector<double>> Config::get<std::vector<std::vector<double>>>(
+    const std::string&, const std::vector<std::vector<double>>&);
 
 #define SACHER_CONFIG_RULE(T)                                                                \
   template T Config::get<T, T>(const std::string&, const T&, const Rule<T>&);               \

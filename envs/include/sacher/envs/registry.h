@@ -1,0 +1,24 @@
+#pragma once
+// Environments by name, from the `env` mapping of an experiment file.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/core/config.h"
+#include "sacher/envs/goal_env.h"
+
+namespace sacher::envs {
+
+/// The environment names make_env knows.
+std::vector<std::string> env_names();
+/// Builds the environment named by `name` in `node` ("uav" by default) with its keys.
+std::unique_ptr<GoalEnv> make_env(core::Config& node);
+
+/// Checks an environment against the GoalEnv contract over `episodes` random-action
+/// episodes: sizes, finite values, step reward == compute_reward and terminated ==
+/// compute_terminated for the reached state, batched == row by row, truncation only at
+/// max_steps, same seed -> same episode, step after the end refused. Returns the problems
+/// found (empty when none).
+std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes = 5);
+
+}  // namespace sacher::envs

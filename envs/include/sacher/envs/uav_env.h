@@ -1,0 +1,87 @@
+#pragma once
+// The UAV landing environment of Lee & Moon (ICT Express 2023), Sec. 3.2 and 4:
+// kinematics eq. (7), cylindrical obstacles eq. (8), reward eq. (9). Where the paper is
+// silent the choices of design/uav-env.md apply; every value is a config key.
+//
+// observation = [x, y, z, psi (wrapped to [-pi, pi)), psi_dot], achieved goal = [x, y],
+// desired goal = [gx, gy], action a in [-1, 1] -> yaw torque tau = tau_max * clip(a).
+#include <string>
+#include <vector>
+
+#include "sacher/core/config.h"
+#include "sacher/envs/goal_env.h"
+
+namespace sacher::envs {
+
+/// A cylinder (eq. 8) in the xy-plane.
+struct Obstacle {
+  double x = 0.0, y = 0.0, r = 1.0;
+};
+
+/// Every parameter of the UAV environment (defaults: paper values and uav-env.md choices).
+struct UavConfig {
+  double v1 = 2.0;           ///< forward speed [m/s]
+  double v2 = 0.5;           ///< descent speed [m/s]
+  double dt = 0.1;           ///< sampling time [s]
+  double tau_max = 0.5;      ///< yaw torque bound: tau in [-tau_max, tau_max]
+  int max_steps = 200;       ///< steps per episode
+  double z0 = 10.0;          ///< start altitude [m]: z reaches 0 exactly at step 200
+  double psi_dot0 = 0.0;     ///< start yaw rate [rad/s]
+  std::vector<Obstacle> obstacles;  ///< eq. (8): 9 unit cylinders on {5,10,15}^2
+  double k1 = 1e-3, k2 = 1e-4, c1 = 10.0, c2 = 0.2;  ///< eq. (9) weights
+  double x_min = 0.0, x_max = 20.0, y_min = 0.0, y_max = 20.0;  ///< sampling arena [m]
+  double obstacle_clearance = 0.5;  ///< starts/goals closer than r + this to a centre are redrawn
+  double min_start_goal_distance = 2.0;  ///< start-goal pairs closer than this are redrawn
+  double goal_radius = 1.0;  ///< landing area radius [m]
+  std::string success_mode = "arrival";  ///< "arrival" (reach the area, episode ends) or "touchdown"
+
+  UavConfig();
+};
+
+/// Reads an `env` mapping (name: uav) into a UavConfig; rules name the key on error.
+UavConfig load_uav_config(core::Config& node);
+
+/// The UAV landing environment.
+class UavEnv final : public GoalEnv {
+ public:
+  explicit UavEnv(UavConfig config = UavConfig());
+
+  const EnvSpec& spec() const override { return spec_; }
+  void seed(uint64_t seed) override;
+  Task sample_task(core::Rng& rng) const override;
+  const GoalObs& reset() override;
+  const GoalObs& reset(const Task& task) override;
+  const StepResult& step(const float* action) override;
+  void compute_reward(const float* next_obs, const float* next_achieved, const float* goal, int n,
+                      float* reward) const override;
+  void compute_terminated(const float* next_obs, const float* next_achieved, const float* goal,
+                          int n, uint8_t* terminated) const override;
+  std::string rng_state() const override;
+  void set_rng_state(const std::string& state) override;
+
+  const UavConfig& config() const { return config_; }
+  /// Whether the xy point lies inside any obstacle (eq. 8 set).
+  bool in_collision(double x, double y) const;
+  /// The unwrapped yaw of the current state [rad] (the observation wraps it).
+  double psi_unwrapped() const { return psi_; }
+
+ private:
+  void write_obs(GoalObs& obs) const;
+
+  UavConfig config_;
+  EnvSpec spec_;
+  core::Rng rng_;
+  bool arrival_mode_;
+  // State in double, eq. (7): [x, y, z, psi (unwrapped), psi_dot].
+  double x_ = 0, y_ = 0, z_ = 0, psi_ = 0, psi_dot_ = 0;
+  double gx_ = 0, gy_ = 0;
+  int t_ = 0;
+  bool done_ = true;
+  GoalObs obs_;
+  StepResult result_;
+};
+
+/// psi wrapped to [-pi, pi).
+double wrap_angle(double psi);
+
+}  // namespace sacher::envs

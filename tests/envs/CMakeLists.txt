@@ -1,0 +1,1 @@
+sacher_add_test(test_envs SOURCES test_uav_env.cpp test_point_env.cpp LIBS sacher::envs)

@@ -1,0 +1,337 @@
+// The UAV environment against hand computations of eq. (7)-(9) and the rules of uav-env.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sacher/core/check.h"
+#include "sacher/envs/registry.h"
+#include "sacher/envs/uav_env.h"
+
+namespace sacher::envs {
+namespace {
+
+UavConfig config_with(const std::string& yaml) {
+  auto node = core::Config::from_string(yaml, "test.yaml");
+  UavConfig c = load_uav_config(node);
+  node.finish();
+  return c;
+}
+
+float reward_at(const UavEnv& env, float x, float y, float z, float gx, float gy) {
+  const float obs[5] = {x, y, z, 0.0f, 0.0f};
+  const float achieved[2] = {x, y};
+  const float goal[2] = {gx, gy};
+  float r = 0;
+  env.compute_reward(obs, achieved, goal, 1, &r);
+  return r;
+}
+
+TEST(UavDynamics, ThreeStepsMatchEquation7ByHand) {
+  // GIVEN x=3, y=4, z=10, psi=0.3, psi_dot=0 and actions 1, -0.4, 0.6, 2 (clipped to 1)
+  UavEnv env;
+  env.reset({3.0, 4.0, 0.3, 12.0, 2.0});
+  // THEN each state is eq. (7) with every right-hand side at time t: psi uses the old
+  // psi_dot and psi_dot the new torque (values computed by hand in double precision).
+  const double expected[4][5] = {
+      {3.1910672978251213, 4.059104041332268, 9.95, 0.3, 0.05},
+      {3.3821345956502427, 4.118208082664536, 9.9, 0.305, 0.03},
+      {3.572903986163788, 4.178266717706388, 9.85, 0.308, 0.06},
+      {3.763492342580858, 4.238897389797664, 9.8, 0.314, 0.11}};
+  const float actions[4] = {1.0f, -0.4f, 0.6f, 2.0f};
+  for (int t = 0; t < 4; ++t) {
+    const StepResult& r = env.step(&actions[t]);
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(r.obs.observation[k], expected[t][k], 2e-6) << "step " << t << " k " << k;
+    EXPECT_FLOAT_EQ(r.obs.achieved_goal[0], r.obs.observation[0]);
+    EXPECT_FLOAT_EQ(r.obs.achieved_goal[1], r.obs.observation[1]);
+    EXPECT_FALSE(r.terminated);
+    EXPECT_FALSE(r.truncated);
+  }
+}
+
+TEST(UavDynamics, ObservedYawIsWrappedButDynamicsAreNot) {
+  UavEnv env;
+  env.reset({10.0, 1.0, 3.1, 10.0, 19.0});
+  const float a = 1.0f;
+  double last = 0;
+  for (int t = 0; t < 60; ++t) {
+    const auto& r = env.step(&a);
+    EXPECT_GE(r.obs.observation[3], -M_PI);
+    EXPECT_LT(r.obs.observation[3], M_PI);
+    EXPECT_NEAR(r.obs.observation[3], wrap_angle(env.psi_unwrapped()), 1e-6);
+    last = env.psi_unwrapped();
+  }
+  EXPECT_GT(last, M_PI);  // the true yaw went past pi
+  EXPECT_NEAR(wrap_angle(3 * M_PI + 0.1), -M_PI + 0.1, 1e-12);
+  EXPECT_NEAR(wrap_angle(-M_PI), -M_PI, 1e-12);
+}
+
+TEST(UavReward, FarFromObstaclesIsDistanceAndAltitudeOnly) {
+  UavEnv env;
+  // -k1 * (10^2 + 0^2) - k2 * 10^2 = -0.1 - 0.01
+  EXPECT_NEAR(reward_at(env, 2, 2, 10, 12, 2), -0.11, 1e-7);
+}
+
+TEST(UavReward, InsideAnObstacleAddsMinusC1) {
+  UavEnv env;
+  // (5, 5) is an obstacle centre; distance^2 to (12, 2) = 49 + 9 = 58; z = 0.
+  EXPECT_NEAR(reward_at(env, 5, 5, 0, 12, 2), -0.058 - 10.0, 1e-6);
+}
+
+TEST(UavReward, MarginC2PenalisesJustInsideAndNotJustOutside) {
+  UavEnv env;
+  // d^2 - r^2 = 1.09^2 - 1 = 0.1881 <= c2 = 0.2: penalised, although outside the cylinder.
+  const float inside = reward_at(env, 6.09f, 5, 0, 6.09f, 5);
+  EXPECT_NEAR(inside, -10.0, 1e-6);
+  // d^2 - r^2 = 1.1^2 - 1 = 0.21 > 0.2: no penalty.
+  const float outside = reward_at(env, 6.1f, 5, 0, 6.1f, 5);
+  EXPECT_NEAR(outside, 0.0, 1e-6);
+  // Collision (eq. 8) is the cylinder itself, not the margin.
+  EXPECT_FALSE(env.in_collision(6.09, 5));
+  EXPECT_TRUE(env.in_collision(5.99, 5));
+}
+
+TEST(UavReward, SeveralObstaclesAtOncePenaliseEach) {
+  UavEnv env(config_with("obstacles: [[0, 0, 1], [1.5, 0, 1], [10, 10, 1]]"));
+  // (0.75, 0) is inside the first two cylinders: -2 c1.
+  EXPECT_NEAR(reward_at(env, 0.75f, 0, 0, 0.75f, 0), -20.0, 1e-6);
+  EXPECT_NEAR(reward_at(env, 10.0f, 10.0f, 0, 10.0f, 10.0f), -10.0, 1e-6);
+}
+
+TEST(UavReward, AltitudeTermIsMinusK2ZSquared) {
+  UavEnv env;
+  const float high = reward_at(env, 2, 2, 4, 2, 2);
+  const float low = reward_at(env, 2, 2, 0, 2, 2);
+  EXPECT_NEAR(low, 0.0, 1e-9);
+  EXPECT_NEAR(high - low, -1e-4 * 16, 1e-8);
+}
+
+TEST(UavEpisode, ArrivalInTheLandingAreaSucceedsAndEndsTheEpisode) {
+  UavEnv env;
+  env.reset({2.0, 2.0, 0.0, 4.5, 2.0});  // straight along +x at 0.2 m per step
+  const float a = 0.0f;
+  for (int t = 1; t <= 7; ++t) {
+    const auto& r = env.step(&a);
+    EXPECT_FALSE(r.terminated) << t;
+    EXPECT_FALSE(r.info.success) << t;
+  }
+  const auto& r = env.step(&a);  // x = 3.6: 0.9 m from the goal
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_TRUE(r.info.success);
+  EXPECT_NEAR(r.info.distance, 0.9, 1e-5);
+  EXPECT_THROW(env.step(&a), core::Error);
+}
+
+TEST(UavEpisode, TouchdownModeNeedsTheAreaAtStep200) {
+  // Passing through the area does not count and does not end the episode.
+  {
+    UavEnv env(config_with("success_mode: touchdown"));
+    env.reset({2.0, 2.0, 0.0, 4.5, 2.0});
+    const float a = 0.0f;
+    for (int t = 1; t < 200; ++t) {
+      const auto& r = env.step(&a);
+      ASSERT_FALSE(r.terminated) << t;
+      ASSERT_FALSE(r.info.success) << t;
+    }
+    const auto& last = env.step(&a);
+    EXPECT_TRUE(last.terminated);
+    EXPECT_FALSE(last.truncated);
+    EXPECT_FALSE(last.info.success);
+  }
+  // A slow vehicle hovering near the goal is inside at touchdown: success at step 200.
+  {
+    UavEnv env(config_with("success_mode: touchdown\nv1: 0.01"));
+    env.reset({10.0, 1.5, 0.0, 10.0, 2.0});
+    const float a = 0.0f;
+    for (int t = 1; t < 200; ++t) ASSERT_FALSE(env.step(&a).terminated) << t;
+    const auto& last = env.step(&a);
+    EXPECT_TRUE(last.terminated);
+    EXPECT_TRUE(last.info.success);
+    EXPECT_NEAR(last.obs.observation[2], 0.0, 1e-5);
+  }
+}
+
+TEST(UavEpisode, CollisionIsPenalisedCountedAndTheFlightGoesOn) {
+  UavEnv env;
+  env.reset({2.0, 5.0, 0.0, 8.5, 5.0});  // straight through the obstacle at (5, 5)
+  const float a = 0.0f;
+  bool collided = false, succeeded = false;
+  int steps = 0;
+  for (int t = 1; t <= 200 && !succeeded; ++t, ++steps) {
+    const auto& r = env.step(&a);
+    const double x = r.obs.observation[0];
+    EXPECT_EQ(r.info.collision, std::abs(x - 5.0) <= 1.0) << "x = " << x;
+    if (r.info.collision) {
+      collided = true;
+      EXPECT_LT(r.reward, -9.0);
+      EXPECT_FALSE(r.terminated);
+    }
+    succeeded = r.info.success;
+  }
+  EXPECT_TRUE(collided);
+  EXPECT_TRUE(succeeded);  // success, but not a clean one
+  EXPECT_EQ(steps, 28);    // x = 2 + 0.2 * 28 = 7.6, 0.9 m short of 8.5
+}
+
+TEST(UavEpisode, ArrivalAndTouchdownTogetherAtStep200AreTerminal) {
+  UavEnv env;
+  env.reset({2.0, 2.0, 0.0, 42.9, 2.0});  // first within 1 m at x = 42 (step 200)
+  const float a = 0.0f;
+  for (int t = 1; t < 200; ++t) ASSERT_FALSE(env.step(&a).terminated) << t;
+  const auto& r = env.step(&a);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_TRUE(r.info.success);
+}
+
+TEST(UavEpisode, TouchdownWithoutArrivalIsTerminalNotTruncated) {
+  UavEnv env;
+  env.reset({2.0, 2.0, M_PI / 2, 18.0, 2.0});
+  const float a = 0.3f;
+  int steps = 0;
+  for (;;) {
+    const auto& r = env.step(&a);
+    ++steps;
+    if (r.terminated || r.truncated) {
+      EXPECT_TRUE(r.terminated);
+      EXPECT_FALSE(r.truncated);
+      EXPECT_FALSE(r.info.success);
+      break;
+    }
+  }
+  EXPECT_EQ(steps, 200);
+}
+
+TEST(UavEpisode, ReplacedGoalRewardAndTerminalAgreeWithStep) {
+  // Fly once with goal g and record the transitions; a goal g' visited at step 12 is then
+  // relabelled with compute_reward / compute_terminated; flying the same actions with g'
+  // must give the same rewards and flags, step by step.
+  UavEnv env;
+  const Task task{3.0, 12.0, 0.4, 17.0, 3.0};
+  env.reset(task);
+  std::vector<std::vector<float>> next_obs, achieved;
+  std::vector<float> actions;
+  core::Rng rng(7);
+  for (int t = 0; t < 30; ++t) {
+    actions.push_back(static_cast<float>(core::uniform(rng, -1, 1)));
+    const auto& r = env.step(&actions.back());
+    next_obs.push_back(r.obs.observation);
+    achieved.push_back(r.obs.achieved_goal);
+  }
+  const std::vector<float> relabelled_goal = achieved[11];
+  UavEnv replay;
+  replay.reset({task[0], task[1], task[2], relabelled_goal[0], relabelled_goal[1]});
+  for (int t = 0; t < 30; ++t) {
+    float reward = 0;
+    uint8_t terminated = 0;
+    env.compute_reward(next_obs[t].data(), achieved[t].data(), relabelled_goal.data(), 1, &reward);
+    env.compute_terminated(next_obs[t].data(), achieved[t].data(), relabelled_goal.data(), 1, &terminated);
+    const auto& r = replay.step(&actions[t]);
+    EXPECT_EQ(r.reward, reward) << t;
+    EXPECT_EQ(r.terminated, terminated != 0) << t;
+    if (r.terminated) {
+      EXPECT_LE(t, 11);  // arrival at g' no later than the step that visited it
+      break;
+    }
+  }
+}
+
+TEST(UavSampler, TenThousandDrawsObeyTheRulesAndCoverTheArena) {
+  UavEnv env;
+  const UavConfig& c = env.config();
+  core::Rng rng(123);
+  int start_cells[4][4] = {}, goal_cells[4][4] = {};
+  for (int i = 0; i < 10000; ++i) {
+    const Task t = env.sample_task(rng);
+    ASSERT_EQ(t.size(), 5u);
+    for (const auto& o : c.obstacles) {
+      ASSERT_GT(std::hypot(t[0] - o.x, t[1] - o.y), o.r + 0.5);
+      ASSERT_GT(std::hypot(t[3] - o.x, t[4] - o.y), o.r + 0.5);
+    }
+    ASSERT_GE(std::hypot(t[3] - t[0], t[4] - t[1]), 2.0);
+    ASSERT_GE(t[2], -M_PI);
+    ASSERT_LT(t[2], M_PI);
+    for (double v : {t[0], t[1], t[3], t[4]}) {
+      ASSERT_GE(v, 0.0);
+      ASSERT_LT(v, 20.0);
+    }
+    ++start_cells[static_cast<int>(t[0] / 5)][static_cast<int>(t[1] / 5)];
+    ++goal_cells[static_cast<int>(t[3] / 5)][static_cast<int>(t[4] / 5)];
+  }
+  // Every 5 m x 5 m cell holds a fair share (each has ~1 - 1.5^2 pi / 25 ~ 72 % free area
+  // or more; uniform would put ~625 draws in each).
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_GT(start_cells[i][j], 400) << i << "," << j;
+      EXPECT_GT(goal_cells[i][j], 400) << i << "," << j;
+    }
+}
+
+TEST(UavSeeding, SameSeedSameEpisodeDifferentSeedDifferent) {
+  auto first_obs = [](uint64_t seed) {
+    UavEnv env;
+    env.seed(seed);
+    env.reset();
+    return env.reset().observation;  // the second episode of the stream
+  };
+  EXPECT_EQ(first_obs(5), first_obs(5));
+  EXPECT_NE(first_obs(5), first_obs(6));
+  UavEnv env;
+  const auto problems = check_env(env, 11, 4);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+TEST(UavSeeding, RngStateRoundTrip) {
+  UavEnv env;
+  env.seed(3);
+  env.reset();
+  const std::string state = env.rng_state();
+  const auto next = env.reset().observation;
+  UavEnv other;
+  other.set_rng_state(state);
+  EXPECT_EQ(other.reset().observation, next);
+}
+
+TEST(UavConfigKeys, DefaultsAreThePapersAndErrorsNameTheKey) {
+  UavEnv env;
+  const UavConfig& c = env.config();
+  EXPECT_EQ(c.obstacles.size(), 9u);
+  EXPECT_DOUBLE_EQ(c.v1, 2.0);
+  EXPECT_DOUBLE_EQ(c.tau_max, 0.5);
+  EXPECT_EQ(env.spec().obs_dim, 5);
+  EXPECT_EQ(env.spec().max_steps, 200);
+  try {
+    config_with("goal_radius: -1");
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:1: goal_radius: expected a value > 0, got -1"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    config_with("obstacles: [[1, 2]]");
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("obstacles"), std::string::npos) << e.what();
+  }
+  try {
+    config_with("success_mode: hover");
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("success_mode: expected one of {arrival, touchdown}, got hover"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(EnvRegistry, BuildsByNameAndRefusesUnknownNames) {
+  auto node = core::Config::from_string("name: point\nreward: dense", "e.yaml");
+  auto env = make_env(node);
+  node.finish();
+  EXPECT_EQ(env->spec().id, "point-goal-v0");
+  auto bad = core::Config::from_string("name: cartpole", "e.yaml");
+  EXPECT_THROW(make_env(bad), core::Error);
+}
+
+}  // namespace
+}  // namespace sacher::envs
