@@ -1,0 +1,535 @@
+#!/usr/bin/env python3
+"""Draw the report figures of a sacher run folder from its CSV files.
+
+    python3 scripts/plot_report.py runs/<experiment> [--only success|paths] [--out-dir DIR]
+
+Reads <run_dir>/<algorithm>/seed_<k>/progress.csv (and, when present, summary.csv,
+paths.csv, obstacles.csv, arena.csv) and writes:
+  success_rate.png/.svg  evaluation success rate vs epoch: mean over seeds, min-max band
+  paths.png/.svg         rollouts of the best policy: path, start, landing area, obstacles
+Needs only Debian's python3-numpy and python3-matplotlib (Agg backend) and the csv module.
+"""
+
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+
+DEBIAN_PYTHON = "/usr/bin/python3"
+REEXEC_GUARD = "SACHER_PLOT_REPORT_REEXEC"
+
+
+def _reexec_with_debian_python(error):
+    """Restart under Debian's interpreter when this one lacks numpy/matplotlib, else exit."""
+    here = os.path.realpath(sys.executable or "")
+    if (os.environ.get(REEXEC_GUARD) is None and os.path.exists(DEBIAN_PYTHON)
+            and os.path.realpath(DEBIAN_PYTHON) != here):
+        os.environ[REEXEC_GUARD] = "1"
+        os.execv(DEBIAN_PYTHON, [DEBIAN_PYTHON] + sys.argv)
+    sys.exit(f"plot_report: error: {error} (interpreter {sys.executable}); install Debian's "
+             f"python3-numpy and python3-matplotlib and run with {DEBIAN_PYTHON}")
+
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import patches
+    from matplotlib import ticker
+    from matplotlib import pyplot as plt
+except ImportError as import_error:
+    if __name__ == "__main__":
+        _reexec_with_debian_python(import_error)
+    raise
+
+# Fixed colours so an algorithm looks the same in every figure and every run.
+KNOWN_ALGORITHMS = ("sacher", "sac", "ddpg")
+KNOWN_COLOURS = {"sacher": "#1f77b4", "sac": "#ff7f0e", "ddpg": "#2ca02c"}
+OTHER_COLOURS = ("#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
+DISPLAY_NAMES = {"sacher": "SACHER", "sac": "SAC", "ddpg": "DDPG"}
+
+PROGRESS_COLUMNS = ("epoch", "eval_success")
+PATH_COLUMNS = ("path", "step", "x", "y", "goal_x", "goal_y", "goal_radius", "success",
+                "collision")
+
+PAPER_STYLE = {
+    "font.family": "serif",
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "xtick.labelsize": 8,
+    "ytick.labelsize": 8,
+    "axes.linewidth": 0.8,
+    "lines.linewidth": 1.4,
+    "savefig.dpi": 200,
+    "svg.hashsalt": "sacher",  # stable element ids: the same CSVs give the same SVG
+    "svg.fonttype": "none",  # text stays text in the SVG, editable in a paper's figure
+}
+
+
+class ReportError(Exception):
+    """A problem with the run folder's contents, reported to the user without a traceback."""
+
+
+def warn(message):
+    print(f"plot_report: warning: {message}", file=sys.stderr)
+
+
+# ----------------------------------------------------------------------------- reading
+
+
+def read_rows(path):
+    """Rows of a CSV file as dicts (header line first); [] for an empty file."""
+    with open(path, newline="") as stream:
+        return list(csv.DictReader(stream))
+
+
+def require_columns(path, rows, columns):
+    if not rows:
+        return
+    missing = [c for c in columns if c not in rows[0]]
+    if missing:
+        raise ReportError(f"{path}: missing column(s) {', '.join(missing)}")
+
+
+def parse_float(text):
+    """A number from a CSV cell; an empty cell is NaN (no value that epoch)."""
+    if text is None:
+        raise ValueError("missing cell")
+    text = text.strip()
+    return math.nan if text == "" else float(text)
+
+
+def parse_flag(path, line, text):
+    value = (text or "").strip().lower()
+    if value in ("1", "true", "yes"):
+        return True
+    if value in ("0", "false", "no", ""):
+        return False
+    try:
+        return float(value) != 0.0
+    except ValueError:
+        raise ReportError(f"{path}:{line}: not a 0/1 flag: {text!r}") from None
+
+
+def read_curve(path, column):
+    """(epochs, values) of one progress.csv column; unreadable rows are skipped with a warning.
+
+    A trial that crashed may leave a half-written last line, so a bad row is not fatal here.
+    Rows whose value is empty or NaN are left out, as are earlier copies of a repeated epoch
+    (a resumed trial may write an epoch again: the last row wins).
+    """
+    rows = read_rows(path)
+    require_columns(path, rows, ("epoch", column))
+    by_epoch = {}
+    for line, row in enumerate(rows, start=2):
+        try:
+            epoch = parse_float(row["epoch"])
+            value = parse_float(row[column])
+        except ValueError:
+            warn(f"{path}:{line}: unreadable row skipped")
+            continue
+        if math.isnan(epoch) or math.isnan(value):
+            continue
+        by_epoch[int(epoch)] = value
+    epochs = sorted(by_epoch)
+    return epochs, [by_epoch[e] for e in epochs]
+
+
+def find_trials(run_dir):
+    """{algorithm: [(seed, progress.csv path), ...]} for every <algorithm>/seed_<k>/progress.csv."""
+    trials = {}
+    for algorithm in sorted(os.listdir(run_dir)):
+        algorithm_dir = os.path.join(run_dir, algorithm)
+        if not os.path.isdir(algorithm_dir):
+            continue
+        for name in os.listdir(algorithm_dir):
+            match = re.fullmatch(r"seed_(\d+)", name)
+            progress = os.path.join(algorithm_dir, name, "progress.csv")
+            if match and os.path.isfile(progress):
+                trials.setdefault(algorithm, []).append((int(match.group(1)), progress))
+    for seeds in trials.values():
+        seeds.sort()
+    return trials
+
+
+def summary_order(run_dir):
+    """Algorithms in the order summary.csv lists them; [] when there is no usable summary."""
+    path = os.path.join(run_dir, "summary.csv")
+    if not os.path.isfile(path):
+        return []
+    rows = read_rows(path)
+    if rows and "algorithm" not in rows[0]:
+        warn(f"{path}: no 'algorithm' column, default order used")
+        return []
+    order = []
+    for row in rows:
+        name = (row["algorithm"] or "").strip()
+        if name and name not in order:
+            order.append(name)
+    return order
+
+
+def display_order(algorithms, preferred):
+    """The preferred (summary) order first, then sacher, sac, ddpg, then the rest by name."""
+    def default_key(name):
+        lower = name.lower()
+        rank = KNOWN_ALGORITHMS.index(lower) if lower in KNOWN_ALGORITHMS else len(KNOWN_ALGORITHMS)
+        return rank, lower
+
+    listed = [a for a in preferred if a in algorithms]
+    rest = sorted((a for a in algorithms if a not in listed), key=default_key)
+    return listed + rest
+
+
+def colour_map(algorithms):
+    """A colour per algorithm: fixed ones for sacher/sac/ddpg, the others by sorted name."""
+    colours = {}
+    others = sorted((a for a in algorithms if a.lower() not in KNOWN_COLOURS), key=str.lower)
+    for algorithm in algorithms:
+        if algorithm.lower() in KNOWN_COLOURS:
+            colours[algorithm] = KNOWN_COLOURS[algorithm.lower()]
+    for index, algorithm in enumerate(others):
+        colours[algorithm] = OTHER_COLOURS[index % len(OTHER_COLOURS)]
+    return colours
+
+
+def display_name(algorithm):
+    return DISPLAY_NAMES.get(algorithm.lower(), algorithm)
+
+
+# ----------------------------------------------------------------------------- aggregation
+
+
+def aggregate(curves):
+    """Mean, min and max over trials at the epochs every trial has.
+
+    curves: list of (epochs, values) pairs, one per trial, epochs integers (any order).
+    Returns (epochs, mean, min, max) as 1-D numpy arrays of equal length, sorted by epoch;
+    all four are empty when the trials share no epoch.
+    """
+    if not curves:
+        raise ValueError("aggregate needs at least one curve")
+    tables = []
+    for epochs, values in curves:
+        if len(epochs) != len(values):
+            raise ValueError(f"curve has {len(epochs)} epochs but {len(values)} values")
+        tables.append(dict(zip((int(e) for e in epochs), (float(v) for v in values))))
+    common = sorted(set.intersection(*(set(t) for t in tables)))
+    stacked = np.array([[t[e] for e in common] for t in tables], dtype=float).reshape(
+        len(tables), len(common))
+    return (np.array(common, dtype=int), stacked.mean(axis=0), stacked.min(axis=0),
+            stacked.max(axis=0))
+
+
+def load_curves(trials, column):
+    """{algorithm: [(seed, epochs, values)]} of the trials with data; empty trials are warned of."""
+    curves = {}
+    for algorithm, seeds in trials.items():
+        for seed, path in seeds:
+            epochs, values = read_curve(path, column)
+            if not epochs:
+                warn(f"{path}: no {column} rows, trial left out")
+                continue
+            bad = [v for v in values if not 0.0 <= v <= 1.0]
+            if bad:
+                raise ReportError(f"{path}: {column} must be a fraction in [0, 1], found {bad[0]}")
+            curves.setdefault(algorithm, []).append((seed, epochs, values))
+    return curves
+
+
+# ----------------------------------------------------------------------------- Fig. 2
+
+
+def save_figure(figure, out_dir, stem):
+    written = []
+    for extension in ("png", "svg"):
+        path = os.path.join(out_dir, f"{stem}.{extension}")
+        # No creation date in the SVG, so redrawing the same CSVs gives the same file.
+        metadata = {"Date": None} if extension == "svg" else None
+        figure.savefig(path, bbox_inches="tight", metadata=metadata)
+        written.append(path)
+    plt.close(figure)
+    return written
+
+
+def smooth(values, window):
+    """Trailing moving average over the last `window` points (fewer at the start); 1 = as is."""
+    values = np.asarray(values, dtype=float)
+    if window <= 1 or len(values) == 0:
+        return values
+    sums = np.cumsum(np.concatenate(([0.0], values)))
+    ends = np.arange(1, len(values) + 1)
+    starts = np.maximum(ends - window, 0)
+    return (sums[ends] - sums[starts]) / (ends - starts)
+
+
+def smoothed_aggregate(runs, window):
+    """aggregate() of the trials' curves, each first smoothed over its own epochs."""
+    return aggregate([(epochs, smooth(values, window)) for _, epochs, values in runs])
+
+
+def plot_success(run_dir, out_dir, title, with_train, window):
+    trials = find_trials(run_dir)
+    if not trials:
+        raise ReportError(f"{run_dir}: no <algorithm>/seed_<k>/progress.csv found; "
+                          "is this a sacher run folder?")
+    curves = load_curves(trials, "eval_success")
+    if not curves:
+        raise ReportError(f"{run_dir}: every progress.csv is empty, nothing to plot")
+    order = display_order(list(curves), summary_order(run_dir))
+    colours = colour_map(order)
+
+    with plt.rc_context(PAPER_STYLE):
+        figure, axes = plt.subplots(figsize=(6.0, 3.8))
+        shown = []
+        for algorithm in order:
+            runs = curves[algorithm]
+            epochs, mean, low, high = smoothed_aggregate(runs, window)
+            if len(epochs) == 0:
+                warn(f"{algorithm}: its trials share no epoch, left out")
+                continue
+            longest = max(len(e) for _, e, _ in runs)
+            if len(epochs) < longest:
+                warn(f"{algorithm}: trials differ in length, curve shows the {len(epochs)} "
+                     f"epoch(s) all {len(runs)} trials have")
+            shown += [epochs[0], epochs[-1]]
+            colour = colours[algorithm]
+            seeds = len(runs)
+            label = f"{display_name(algorithm)} ({seeds} seed{'s' if seeds != 1 else ''})"
+            marker = "o" if len(epochs) == 1 else None
+            width = 1.0 if len(epochs) > 200 else 1.4  # long noisy curves read better thin
+            axes.fill_between(epochs, 100 * low, 100 * high, color=colour, alpha=0.22, lw=0)
+            axes.plot(epochs, 100 * mean, color=colour, lw=width, label=label, marker=marker)
+            if with_train:
+                train = load_curves({algorithm: trials[algorithm]}, "train_success")
+                if train:
+                    t_epochs, t_mean, _, _ = smoothed_aggregate(train[algorithm], window)
+                    axes.plot(t_epochs, 100 * t_mean, color=colour, lw=0.7, ls="--")
+        handles, _ = axes.get_legend_handles_labels()
+        if with_train:
+            handles.append(plt.Line2D([], [], color="0.4", lw=0.7, ls="--",
+                                      label="training episodes (mean)"))
+        first, last = min(shown), max(shown)
+        if first == last:
+            first, last = first - 1, last + 1
+        axes.set_xlim(first, last)
+        axes.xaxis.set_major_locator(ticker.MaxNLocator(integer=True))
+        axes.set_xlabel("Epoch")
+        axes.set_ylabel("Evaluation success rate (%)")
+        axes.set_ylim(0, 100)
+        axes.set_title(title if window <= 1 else f"{title} (moving average over {window} epochs)")
+        axes.grid(True, color="0.88", lw=0.5)
+        axes.set_axisbelow(True)
+        axes.legend(handles=handles, loc="best", frameon=True, framealpha=0.9, edgecolor="0.8")
+        for side in ("top", "right"):
+            axes.spines[side].set_visible(False)
+        return save_figure(figure, out_dir, "success_rate")
+
+
+# ----------------------------------------------------------------------------- Fig. 3
+
+
+def read_numbers(path, columns):
+    """Rows of a CSV file as lists of floats in the given column order; errors name the line."""
+    rows = read_rows(path)
+    require_columns(path, rows, columns)
+    numbers = []
+    for line, row in enumerate(rows, start=2):
+        try:
+            numbers.append([float(row[c]) for c in columns])
+        except (TypeError, ValueError):
+            message = f"{path}:{line}: not a number in columns {', '.join(columns)}"
+            raise ReportError(message) from None
+    return numbers
+
+
+def read_paths(path):
+    """Paths in file order: dicts with id, x and y (numpy, by step), goal, radius, steps,
+    success and collision."""
+    rows = read_rows(path)
+    require_columns(path, rows, PATH_COLUMNS)
+    paths = {}
+    for line, row in enumerate(rows, start=2):
+        key = row["path"].strip()
+        try:
+            step, x, y, gx, gy, radius = (float(row[c]) for c in
+                                          ("step", "x", "y", "goal_x", "goal_y", "goal_radius"))
+        except (TypeError, ValueError):
+            raise ReportError(f"{path}:{line}: not a number in step/x/y/goal columns") from None
+        entry = paths.setdefault(key, {"id": key, "points": [], "goal": (gx, gy),
+                                       "radius": radius, "success": False, "collision": False})
+        entry["points"].append((step, x, y))
+        # A flag set on any row counts for the whole path (per-step or per-path columns both work).
+        entry["success"] |= parse_flag(path, line, row["success"])
+        entry["collision"] |= parse_flag(path, line, row["collision"])
+    result = []
+    for entry in paths.values():
+        points = sorted(entry.pop("points"))
+        entry["x"] = np.array([p[1] for p in points])
+        entry["y"] = np.array([p[2] for p in points])
+        entry["steps"] = int(points[-1][0] - points[0][0])
+        result.append(entry)
+    return result
+
+
+def read_arena(path):
+    rows = read_numbers(path, ("x_min", "x_max", "y_min", "y_max"))
+    if len(rows) != 1:
+        raise ReportError(f"{path}: expected one row, found {len(rows)}")
+    x_min, x_max, y_min, y_max = rows[0]
+    if not (x_min < x_max and y_min < y_max):
+        raise ReportError(f"{path}: need x_min < x_max and y_min < y_max")
+    return x_min, x_max, y_min, y_max
+
+
+def common_limits(paths, obstacles, arena):
+    """Axis limits, shared by all panels, holding the arena (or the obstacles), every path and
+    every landing area."""
+    xs, ys = [], []
+    for entry in paths:
+        (gx, gy), radius = entry["goal"], entry["radius"]
+        xs += list(entry["x"]) + [gx - radius, gx + radius]
+        ys += list(entry["y"]) + [gy - radius, gy + radius]
+    if arena:
+        xs += arena[:2]
+        ys += arena[2:]
+    for x, y, r in obstacles:
+        xs += [x - r, x + r]
+        ys += [y - r, y + r]
+    margin = 0.04 * max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
+    return (min(xs) - margin, max(xs) + margin), (min(ys) - margin, max(ys) + margin)
+
+
+def panel_title(entry):
+    outcome = "success" if entry["success"] else "no success"
+    if entry["collision"]:
+        outcome += ", collision"
+    return f"Path {entry['id']}: {outcome} ({entry['steps']} steps)"
+
+
+def plot_paths(run_dir, out_dir, max_paths):
+    path_file = os.path.join(run_dir, "paths.csv")
+    paths = read_paths(path_file)
+    if not paths:
+        raise ReportError(f"{path_file}: no rows, nothing to plot")
+    if len(paths) > max_paths:
+        warn(f"{path_file}: {len(paths)} paths, drawing the first {max_paths}")
+        paths = paths[:max_paths]
+    obstacle_file = os.path.join(run_dir, "obstacles.csv")
+    obstacles = read_numbers(obstacle_file, ("x", "y", "r")) if os.path.isfile(obstacle_file) \
+        else []
+    arena_file = os.path.join(run_dir, "arena.csv")
+    arena = read_arena(arena_file) if os.path.isfile(arena_file) else None
+
+    count = len(paths)
+    columns = count if count <= 2 else 2 if count <= 4 else math.ceil(math.sqrt(count))
+    rows = math.ceil(count / columns)
+    with plt.rc_context(PAPER_STYLE):
+        figure, grid = plt.subplots(rows, columns, figsize=(3.1 * columns, 3.3 * rows + 0.3),
+                                    sharex=True, sharey=True, squeeze=False)
+        x_limits, y_limits = common_limits(paths, obstacles, arena)
+        for index, axes in enumerate(grid.flat):
+            if index >= count:
+                axes.set_visible(False)
+                continue
+            entry = paths[index]
+            if arena:
+                x_min, x_max, y_min, y_max = arena
+                axes.add_patch(patches.Rectangle((x_min, y_min), x_max - x_min, y_max - y_min,
+                                                 fill=False, ec="0.3", lw=0.8, zorder=1))
+            for x, y, r in obstacles:
+                axes.add_patch(patches.Circle((x, y), r, fc="#d62728", ec="#8b0000", lw=0.6,
+                                              zorder=2))
+            gx, gy = entry["goal"]
+            radius = entry["radius"]
+            axes.add_patch(patches.Rectangle((gx - radius, gy - radius), 2 * radius, 2 * radius,
+                                             fc="#ffd700", ec="#b8860b", lw=0.6, zorder=3))
+            axes.add_patch(patches.Circle((gx, gy), radius, fill=False, ec="#8b6508", lw=0.8,
+                                          ls="--", zorder=4))
+            axes.plot(entry["x"], entry["y"], color="#1f3fbf", lw=1.4, zorder=5)
+            axes.plot(entry["x"][0], entry["y"][0], "o", ms=7, mfc="#2ca02c", mec="#145214",
+                      zorder=6)
+            axes.set_xlim(*x_limits)
+            axes.set_ylim(*y_limits)
+            axes.set_aspect("equal", adjustable="box")
+            axes.xaxis.set_major_locator(ticker.MaxNLocator(5))
+            axes.yaxis.set_major_locator(ticker.MaxNLocator(5))
+            # Shared axes: tick labels only on the outer panels.
+            axes.tick_params(labelleft=index % columns == 0,
+                             labelbottom=index + columns >= count)
+            axes.set_title(panel_title(entry))
+            if index % columns == 0:
+                axes.set_ylabel("y (m)")
+            if index + columns >= count:  # lowest panel of its column
+                axes.set_xlabel("x (m)")
+        handles = [
+            plt.Line2D([], [], color="#1f3fbf", lw=1.4, label="path"),
+            plt.Line2D([], [], ls="", marker="o", ms=7, mfc="#2ca02c", mec="#145214",
+                       label="start"),
+            patches.Patch(fc="#ffd700", ec="#b8860b", label="landing area"),
+        ]
+        if obstacles:
+            handles.append(patches.Patch(fc="#d62728", ec="#8b0000", label="obstacle"))
+        if arena:
+            handles.append(patches.Patch(fill=False, ec="0.3", label="arena"))
+        legend_height = 0.35 / figure.get_figheight()  # about a third of an inch
+        figure.tight_layout(rect=(0, legend_height, 1, 1), h_pad=1.2)
+        figure.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False,
+                      bbox_to_anchor=(0.5, 0.0))
+        return save_figure(figure, out_dir, "paths")
+
+
+# ----------------------------------------------------------------------------- command line
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description="Draw Fig. 2 (success rate) and Fig. 3 (paths) "
+                                     "of a sacher run folder from its CSV files.")
+    parser.add_argument("run_dir", help="run folder: <run_dir>/<algorithm>/seed_<k>/progress.csv")
+    parser.add_argument("--only", choices=("success", "paths"), help="draw one figure only")
+    parser.add_argument("--out-dir", help="where the figures go (default: the run folder)")
+    parser.add_argument("--train-success", action="store_true",
+                        help="add a thin dashed mean curve of the training-episode success")
+    parser.add_argument("--smooth", type=int, default=1, metavar="EPOCHS",
+                        help="trailing moving average of each trial's curve before the mean and "
+                        "band are taken (default 1: raw values)")
+    parser.add_argument("--max-paths", type=int, default=9, help="most path panels (default 9)")
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    run_dir = os.path.abspath(args.run_dir)
+    out_dir = os.path.abspath(args.out_dir) if args.out_dir else run_dir
+    try:
+        if not os.path.isdir(run_dir):
+            raise ReportError(f"{run_dir}: no such folder")
+        if args.smooth < 1:
+            raise ReportError("--smooth must be at least 1")
+        if args.max_paths < 1:
+            raise ReportError("--max-paths must be at least 1")
+        os.makedirs(out_dir, exist_ok=True)
+        written = []
+        if args.only in (None, "success"):
+            title = os.path.basename(run_dir.rstrip(os.sep))
+            written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth)
+        if args.only == "paths" or (args.only is None
+                                    and os.path.isfile(os.path.join(run_dir, "paths.csv"))):
+            if not os.path.isfile(os.path.join(run_dir, "paths.csv")):
+                raise ReportError(f"{run_dir}: no paths.csv")
+            written += plot_paths(run_dir, out_dir, args.max_paths)
+    except (ReportError, OSError, csv.Error) as error:
+        print(f"plot_report: error: {error}", file=sys.stderr)
+        return 1
+    for path in written:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
