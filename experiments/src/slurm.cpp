@@ -158,28 +158,32 @@ std::vector<int> first_trials(int n_trials) {
 SlurmOptions load_slurm_options(core::Config& node) {
   SlurmOptions defaults;
   SlurmOptions o;
-  const auto name_rule = matches(R"([A-Za-z0-9_.,:@+-]*)",
-                                 "letters, digits and _ . , : @ + - only");
+  const auto name_rule =
+      matches(R"([A-Za-z0-9_.,:@+-]*)", "letters, digits and _ . , : @ + - only");
   o.cpus_per_task = node.get<int>("cpus_per_task", defaults.cpus_per_task, core::at_least(1));
-  o.mem = node.get<std::string>("mem", defaults.mem,
-                                matches(R"([0-9]+[KMGTkmgt]?)", "a memory size like 2G, 500M or 4096 (MB)"));
+  o.mem = node.get<std::string>(
+      "mem", defaults.mem,
+      matches(R"([0-9]+[KMGTkmgt]?)", "a memory size like 2G, 500M or 4096 (MB)"));
   o.time = node.get<std::string>(
       "time", defaults.time,
-      matches(R"([0-9]+(:[0-9]+){0,2}|[0-9]+-[0-9]+(:[0-9]+){0,2}|INFINITE|UNLIMITED)",
-              "a Slurm time limit: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS or INFINITE"));
+      matches(
+          R"([0-9]+(:[0-9]+){0,2}|[0-9]+-[0-9]+(:[0-9]+){0,2}|INFINITE|UNLIMITED)",
+          "a Slurm time limit: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS or INFINITE"));
   o.partition = node.get<std::string>("partition", defaults.partition, name_rule);
   o.account = node.get<std::string>("account", defaults.account, name_rule);
   o.extra_lines = node.get<std::vector<std::string>>(
       "extra_lines", defaults.extra_lines,
-      core::Rule<std::string>{[](const std::string& v) { return v.find_first_of("\n\r") == std::string::npos; },
-                              "one line of text per list item (no line breaks)"});
+      core::Rule<std::string>{
+          [](const std::string& v) { return v.find_first_of("\n\r") == std::string::npos; },
+          "one line of text per list item (no line breaks)"});
   o.sbatch = node.get<std::string>(
       "sbatch", defaults.sbatch,
       core::Rule<std::string>{[](const std::string& v) { return !trim(v).empty(); },
                               "an sbatch command name or path"});
   o.job_name = node.get<std::string>(
       "job_name", defaults.job_name,
-      core::Rule<std::string>{fits_directive, "a job name without quotes, backslashes or line breaks"});
+      core::Rule<std::string>{fits_directive,
+                              "a job name without quotes, backslashes or line breaks"});
   return o;
 }
 
@@ -188,9 +192,9 @@ std::string array_spec(const std::vector<int>& trials) {
   std::vector<int> sorted = trials;
   std::sort(sorted.begin(), sorted.end());
   SACHER_CHECK(sorted.front() >= 0, "trial indices must be >= 0, got " << sorted.front());
-  SACHER_CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end(),
-               "trial index " << *std::adjacent_find(sorted.begin(), sorted.end())
-                              << " is listed twice");
+  SACHER_CHECK(
+      std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end(),
+      "trial index " << *std::adjacent_find(sorted.begin(), sorted.end()) << " is listed twice");
   std::string out;
   for (size_t i = 0; i < sorted.size();) {
     size_t j = i;
@@ -216,8 +220,7 @@ std::string shell_quote(const std::string& text) {
 
 std::string make_batch_script(const SlurmOptions& options, const std::string& sacher_exe,
                               const std::string& run_dir, int n_trials, int threads_per_trial) {
-  return make_batch_script(options, sacher_exe, run_dir, first_trials(n_trials),
-                           threads_per_trial);
+  return make_batch_script(options, sacher_exe, run_dir, first_trials(n_trials), threads_per_trial);
 }
 
 std::string make_batch_script(const SlurmOptions& options, const std::string& sacher_exe,
@@ -234,8 +237,9 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
                       "line breaks (it appears in an #SBATCH line)");
   const std::string job_name =
       options.job_name.empty() ? "sacher-" + fs::path(dir).filename().string() : options.job_name;
-  SACHER_CHECK(fits_directive(job_name), "Slurm job name '" << job_name
-                                             << "' must not contain quotes, backslashes or line breaks");
+  SACHER_CHECK(
+      fits_directive(job_name),
+      "Slurm job name '" << job_name << "' must not contain quotes, backslashes or line breaks");
 
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -262,19 +266,18 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
 
 std::string submit_batch_script(const SlurmOptions& options, const std::string& script_path) {
   const std::string sbatch = find_executable(options.sbatch);
-  SACHER_CHECK(!sbatch.empty(),
-               "sbatch not found ('" << options.sbatch
-                                     << (options.sbatch.find('/') == std::string::npos
-                                             ? "' is not on PATH"
-                                             : "' is missing or not executable")
-                                     << "): install Slurm or use --launcher local");
+  SACHER_CHECK(!sbatch.empty(), "sbatch not found ('"
+                                    << options.sbatch
+                                    << (options.sbatch.find('/') == std::string::npos
+                                            ? "' is not on PATH"
+                                            : "' is missing or not executable")
+                                    << "): install Slurm or use --launcher local");
   SACHER_CHECK(core::path_exists(script_path), script_path << ": the batch script does not exist");
   const CommandResult r = run_command(sbatch, {"--parsable", script_path});
   SACHER_CHECK(r.exit_status == 0,
-               "sbatch refused the job " << script_path << " ("
-                                         << (r.signaled ? "killed by signal " : "exit status ")
-                                         << (r.signaled ? r.exit_status - 128 : r.exit_status)
-                                         << "): " << trim(r.err));
+               "sbatch refused the job "
+                   << script_path << " (" << (r.signaled ? "killed by signal " : "exit status ")
+                   << (r.signaled ? r.exit_status - 128 : r.exit_status) << "): " << trim(r.err));
   // --parsable prints "<job id>" or "<job id>;<cluster>".
   const std::string first_line = trim(r.out.substr(0, r.out.find('\n')));
   const std::string job_id = first_line.substr(0, first_line.find(';'));
@@ -294,7 +297,8 @@ std::string launch_slurm(const SlurmOptions& options, const std::string& sacher_
 std::string launch_slurm(const SlurmOptions& options, const std::string& sacher_exe,
                          const std::string& run_dir, const std::vector<int>& trials,
                          int threads_per_trial, bool dry_run, std::ostream& out) {
-  const std::string script = make_batch_script(options, sacher_exe, run_dir, trials, threads_per_trial);
+  const std::string script =
+      make_batch_script(options, sacher_exe, run_dir, trials, threads_per_trial);
   const std::string slurm_dir = absolute_path(run_dir, "the run folder") + "/slurm";
   const std::string script_path = slurm_dir + "/job.sh";
   if (dry_run) {
@@ -310,8 +314,8 @@ std::string launch_slurm(const SlurmOptions& options, const std::string& sacher_
   core::write_file_atomic(slurm_dir + "/job_id", job_id + "\n");
   out << "Submitted Slurm job array " << job_id << " (" << trials.size() << " task"
       << (trials.size() == 1 ? "" : "s") << ", script " << script_path << ")\n"
-      << "Follow it with: squeue -j " << job_id << "   task logs: " << slurm_dir << "/"
-      << job_id << "_<trial>.out\n";
+      << "Follow it with: squeue -j " << job_id << "   task logs: " << slurm_dir << "/" << job_id
+      << "_<trial>.out\n";
   return job_id;
 }
 

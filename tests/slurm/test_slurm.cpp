@@ -156,8 +156,8 @@ TEST(SlurmScriptTest, ArraySpecMergesRanges) {
 }
 
 TEST(SlurmScriptTest, LinesForDefaultOptions) {
-  const std::string s = make_batch_script(SlurmOptions{}, "/opt/sacher/bin/sacher",
-                                          "/data/runs/fig2", 12, 1);
+  const std::string s =
+      make_batch_script(SlurmOptions{}, "/opt/sacher/bin/sacher", "/data/runs/fig2", 12, 1);
   const auto lines = lines_of(s);
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "#!/bin/bash");
@@ -169,8 +169,9 @@ TEST(SlurmScriptTest, LinesForDefaultOptions) {
   EXPECT_TRUE(has_line(s, "#SBATCH --output=\"/data/runs/fig2/slurm/%A_%a.out\""));
   EXPECT_TRUE(has_line(s, "set -euo pipefail"));
   EXPECT_TRUE(has_line(s, "export OMP_NUM_THREADS=1"));
-  EXPECT_EQ(lines.back(),
-            "exec '/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\"");
+  EXPECT_EQ(
+      lines.back(),
+      "exec '/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\"");
   EXPECT_EQ(s.find("--partition"), std::string::npos);
   EXPECT_EQ(s.find("--account"), std::string::npos);
   // sbatch reads #SBATCH lines only before the first command.
@@ -214,10 +215,12 @@ TEST(SlurmScriptTest, RelativePathsBecomeAbsolute) {
 
 TEST(SlurmScriptTest, RejectsBadInput) {
   const SlurmOptions o;
-  EXPECT_NE(error_of([&] { make_batch_script(o, "/s", "/runs/x", 0, 1); }).find("at least one trial"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] { make_batch_script(o, "/s", "/runs/x", 2, 0); }).find("threads per trial"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { make_batch_script(o, "/s", "/runs/x", 0, 1); }).find("at least one trial"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of([&] { make_batch_script(o, "/s", "/runs/x", 2, 0); }).find("threads per trial"),
+      std::string::npos);
   EXPECT_NE(error_of([&] { make_batch_script(o, "/s", "/runs/100%", 2, 1); }).find("'%'"),
             std::string::npos);
   EXPECT_NE(error_of([&] { make_batch_script(o, "/s", "/runs/a\"b", 2, 1); }).find("quotes"),
@@ -230,10 +233,12 @@ TEST(SlurmScriptTest, QuotedPathsSurviveBash) {
   const std::string dir = tmp.path() + "/run dir/it's";
   fs::create_directories(dir);
   const std::string args_file = tmp.path() + "/args";
-  const std::string exe = write_program(
-      tmp.path() + "/fake sacher",
-      "for a in \"$@\"; do printf '%s\\n' \"$a\"; done > '" + args_file + "'\n"
-      "echo \"threads=$OMP_NUM_THREADS\" >> '" + args_file + "'\n");
+  const std::string exe =
+      write_program(tmp.path() + "/fake sacher",
+                    "for a in \"$@\"; do printf '%s\\n' \"$a\"; done > '" + args_file +
+                        "'\n"
+                        "echo \"threads=$OMP_NUM_THREADS\" >> '" +
+                        args_file + "'\n");
   const std::string s = make_batch_script(SlurmOptions{}, exe, dir, 4, 2);
   EXPECT_TRUE(has_line(s, "#SBATCH --output=\"" + dir + "/slurm/%A_%a.out\""));
   EXPECT_NE(s.find("run-trial '" + tmp.path() + "/run dir/it'\\''s' --trial"), std::string::npos);
@@ -255,15 +260,15 @@ TEST(SlurmSubmitTest, ReturnsTheJobId) {
   TempDir tmp;
   const std::string args_file = tmp.path() + "/args";
   SlurmOptions o;
-  o.sbatch = write_program(tmp.path() + "/sbatch",
-                           "printf '%s\\n' \"$@\" > '" + args_file + "'\n"
-                           "echo 'sbatch: warning: something harmless' >&2\n"
-                           "echo 4242\n");
+  o.sbatch =
+      write_program(tmp.path() + "/sbatch", "printf '%s\\n' \"$@\" > '" + args_file +
+                                                "'\n"
+                                                "echo 'sbatch: warning: something harmless' >&2\n"
+                                                "echo 4242\n");
   const std::string script = tmp.path() + "/job.sh";
   core::write_file_atomic(script, "#!/bin/bash\n");
   EXPECT_EQ(submit_batch_script(o, script), "4242");
-  EXPECT_EQ(lines_of(core::read_file(args_file)),
-            (std::vector<std::string>{"--parsable", script}));
+  EXPECT_EQ(lines_of(core::read_file(args_file)), (std::vector<std::string>{"--parsable", script}));
 }
 
 TEST(SlurmSubmitTest, JobIdWithClusterName) {
@@ -285,7 +290,8 @@ TEST(SlurmSubmitTest, RefusalPassesStderrOn) {
   core::write_file_atomic(script, "#!/bin/bash\n");
   const std::string e = error_of([&] { submit_batch_script(o, script); });
   EXPECT_NE(e.find("sbatch: error: Batch job submission failed: Invalid account"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("exit status 1"), std::string::npos) << e;
 }
 
@@ -327,7 +333,8 @@ TEST(SlurmLaunchTest, WritesScriptAndJobId) {
   EXPECT_EQ(core::read_file(tmp.path() + "/submitted.sh"), script);
   EXPECT_EQ(core::read_file(run_dir + "/slurm/job_id"), "31\n");
   EXPECT_EQ(read_slurm_job_id(run_dir), "31");
-  EXPECT_NE(out.str().find("Submitted Slurm job array 31 (3 tasks"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("Submitted Slurm job array 31 (3 tasks"), std::string::npos)
+      << out.str();
 }
 
 TEST(SlurmLaunchTest, DryRunPrintsAndSubmitsNothing) {
@@ -357,8 +364,9 @@ TEST(SlurmQueueTest, ParsesSqueueBesideSbatch) {
   SlurmOptions o;
   o.sbatch = tmp.path() + "/sbatch";  // squeue is looked up in the same folder
   write_program(tmp.path() + "/squeue",
-                "printf '%s\\n' \"$@\" > '" + args_file + "'\n"
-                "printf '55_0 RUNNING\\n55_1 RUNNING\\n55_2 PENDING\\n'\n");
+                "printf '%s\\n' \"$@\" > '" + args_file +
+                    "'\n"
+                    "printf '55_0 RUNNING\\n55_1 RUNNING\\n55_2 PENDING\\n'\n");
   const auto tasks = squeue_states(o, "55");
   ASSERT_TRUE(tasks.has_value());
   ASSERT_EQ(tasks->size(), 3u);
