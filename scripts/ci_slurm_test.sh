@@ -11,7 +11,8 @@
 #   scripts/ci_slurm_test.sh <build_dir>
 #
 # Environment: SACHER_CI_SLURM_TIMEOUT (seconds to wait for the array, default 1200),
-# SACHER_CI_EXPERIMENT (default experiments/smoke.yaml), SACHER_SLURMCTLD_PORT and
+# SACHER_CI_EXPERIMENT (default experiments/smoke.yaml), SACHER_CI_SET (space-separated key=value
+# overrides passed to both runs as --set), SACHER_SLURMCTLD_PORT and
 # SACHER_SLURMD_PORT (default 6827 and 6828, apart from slurm_local.sh's own defaults).
 # Must run as root (Slurm's daemons run as root). Exits non-zero on any failure or difference.
 set -euo pipefail
@@ -26,6 +27,8 @@ build_dir=$(realpath -m "$1")
 sacher=$build_dir/experiments/sacher
 experiment=${SACHER_CI_EXPERIMENT:-experiments/smoke.yaml}
 timeout_s=${SACHER_CI_SLURM_TIMEOUT:-1200}
+overrides=()
+for kv in ${SACHER_CI_SET:-}; do overrides+=(--set "$kv"); done
 export SACHER_SLURMCTLD_PORT=${SACHER_SLURMCTLD_PORT:-6827}
 export SACHER_SLURMD_PORT=${SACHER_SLURMD_PORT:-6828}
 cd "$repo"
@@ -69,8 +72,9 @@ say "preflight array job $preflight_id: 2 tasks ran"
 [[ -x $sacher ]] || fail "$sacher: the sacher command is not built (build the 'sacher' target)"
 slurm_run=$work/slurm_run
 local_run=$work/local_run
-say "sacher run $experiment --launcher slurm --out $slurm_run"
-"$sacher" run "$experiment" --launcher slurm --out "$slurm_run"
+say "sacher run $experiment ${overrides[*]} --launcher slurm --out $slurm_run"
+"$sacher" run "$experiment" "${overrides[@]}" --launcher slurm --out "$slurm_run" ||
+  fail "sacher run --launcher slurm exited with status $?"
 [[ -s $slurm_run/slurm/job_id ]] || fail "$slurm_run/slurm/job_id: no job id written"
 job_id=$(<"$slurm_run/slurm/job_id")
 say "generated batch script ($slurm_run/slurm/job.sh):"
@@ -123,8 +127,8 @@ fi
 say "all ${#trials[@]} trials done under Slurm"
 
 # --- 4. the same experiment on the local launcher ---------------------------------------------
-say "sacher run $experiment --out $local_run"
-"$sacher" run "$experiment" --out "$local_run"
+say "sacher run $experiment ${overrides[*]} --out $local_run"
+"$sacher" run "$experiment" "${overrides[@]}" --out "$local_run" || fail "sacher run (local) exited with status $?"
 
 # --- 5. compare progress.csv, wall-time columns aside ---------------------------------------
 mapfile -t local_trials < <(trial_list "$local_run")
