@@ -291,6 +291,11 @@ T Config::require(const std::string& key) {
   return get<T>(key, T{});
 }
 
+void Config::set_default(const std::string& key, const YAML::Node& value) {
+  if (has(key) && !lookup(key).IsNull()) return;
+  node_[key] = value;
+}
+
 void Config::finish() const {
   // Walk the whole file: every key must have been consumed by some reader.
   std::function<void(const YAML::Node&, const std::string&)> walk =

@@ -75,6 +75,10 @@ class Config {
   template <class T>
   T require(const std::string& key);
 
+  /// Sets `key` to `value` in this mapping unless the file (or an override) gives it: a
+  /// default chosen by another key (e.g. an algorithm preset).
+  void set_default(const std::string& key, const YAML::Node& value);
+
   /// Throws Error for the first key (anywhere in the file) that no reader consumed.
   void finish() const;
 

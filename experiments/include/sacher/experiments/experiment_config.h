@@ -1,0 +1,107 @@
+#pragma once
+// An experiment file: the environment, the algorithms (each a preset plus agent and replay
+// keys), the seeds, the training schedule, evaluation, the runner, the report and the
+// tracking stage. Trials are algorithms x seeds, numbered algorithm-major.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/agents/agent.h"
+#include "sacher/core/config.h"
+#include "sacher/core/samplers.h"
+#include "sacher/envs/goal_env.h"
+
+namespace sacher::experiments {
+
+/// How the trainer stores and samples experience.
+struct ReplayConfig {
+  std::string sampler = "uniform";  ///< "uniform" or "her"
+  core::HerConfig her;              ///< strategy (episode | future | final) and k
+  std::string her_variant = "stored";  ///< "stored" (Algorithm 1: copies at episode end) or "sampled"
+  int64_t capacity = 1000000;       ///< transitions (stored copies count)
+};
+
+/// The training schedule (paper: 1000 epochs x 50 episodes x 200 steps).
+struct TrainConfig {
+  int epochs = 1000;
+  int episodes_per_epoch = 50;
+  std::string schedule = "per_episode";  ///< "per_episode" (Algorithm 1) or "per_step"
+  int updates_per_episode = 50;   ///< gradient steps after each episode (per_episode)
+  int updates_per_step = 1;       ///< gradient steps after each env step (per_step)
+  int64_t random_steps = 1000;    ///< first env steps act uniformly at random
+  int64_t learning_starts = 1000; ///< no updates before this many env steps
+  int checkpoint_every = 10;      ///< epochs between checkpoints (and at the end)
+  int threads = 1;                ///< torch intra-op threads per trial
+};
+
+/// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol).
+struct EvalConfig {
+  int episodes = 100;
+  uint64_t seed = 20220614;       ///< draws the fixed tasks; the same for every trial
+  double final_fraction = 0.1;    ///< "final" success = mean over the last fraction of epochs
+};
+
+/// Local and cluster execution.
+struct RunnerConfig {
+  int workers = 0;                ///< parallel local trials; 0 = one per core
+  std::string launcher = "local"; ///< "local" or "slurm"
+};
+
+/// What the report draws and hands on.
+struct ReportConfig {
+  std::string best_algorithm;     ///< label whose best trial gives best_policy.pt (default: first)
+  int paths = 4;                  ///< start/goal pairs in Fig. 3
+  bool plots = true;              ///< draw the figures with scripts/plot_*.py
+};
+
+/// One algorithm of the experiment.
+struct AlgorithmSpec {
+  std::string label;              ///< folder and legend name, e.g. "sacher"
+  std::string preset;             ///< sacher | sac | ddpg | ddpg_her | td3 | td3_her
+  agents::AgentConfig agent;
+  ReplayConfig replay;
+};
+
+/// One trial: an algorithm and a seed.
+struct TrialSpec {
+  int index = 0;
+  const AlgorithmSpec* algorithm = nullptr;
+  uint64_t seed = 0;
+  std::string dir_name() const;   ///< "<label>/seed_<seed>"
+};
+
+/// A parsed, validated experiment.
+struct ExperimentConfig {
+  std::string name;
+  std::string source;             ///< the file it came from
+  std::string env_yaml;           ///< resolved `env` mapping, to rebuild the env anywhere
+  std::vector<AlgorithmSpec> algorithms;
+  std::vector<uint64_t> seeds;
+  TrainConfig train;
+  EvalConfig evaluation;
+  RunnerConfig runner;
+  ReportConfig report;
+  bool tracking_enabled = false;
+  int tracking_path = 0;          ///< which Fig. 3 path the tracking stage flies
+  std::string tracking_yaml;      ///< resolved `tracking` mapping
+  std::string slurm_yaml;         ///< resolved `runner.slurm` mapping
+  std::string resolved_yaml;      ///< the whole resolved experiment
+
+  /// A fresh environment as configured.
+  std::unique_ptr<envs::GoalEnv> make_env() const;
+  /// Every trial, algorithm-major.
+  std::vector<TrialSpec> trials() const;
+};
+
+/// The preset names the `algorithms[].preset` key accepts.
+std::vector<std::string> algorithm_presets();
+
+/// Reads and validates an experiment file with "key.path=value" overrides; throws Error
+/// naming the file, line and key for anything wrong (unknown keys included).
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Same from YAML text (`source` names it in messages).
+ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source,
+                                  const std::vector<std::string>& overrides = {});
+
+}  // namespace sacher::experiments

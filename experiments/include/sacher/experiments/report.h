@@ -1,0 +1,53 @@
+#pragma once
+// The report of a run folder (summary.csv/.md, best_policy.pt, paths.csv, Fig. 2, Fig. 3),
+// policy evaluation, and the tracking stage on a policy's path (Fig. 4).
+#include <string>
+#include <vector>
+
+#include "sacher/envs/goal_env.h"
+#include "sacher/experiments/experiment_config.h"
+#include "sacher/experiments/trainer.h"
+
+namespace sacher::experiments {
+
+/// Per-trial figures read from progress.csv.
+struct TrialSummary {
+  std::string algorithm;
+  uint64_t seed = 0;
+  std::string state;          ///< from status.yaml
+  std::string error;
+  int epochs = 0;             ///< rows in progress.csv
+  double final_success = 0;   ///< mean eval success over the last final_fraction of epochs
+  double final_collision = 0;
+  double final_clean_success = 0;
+  double wall_time_s = 0;
+  double env_steps = 0;
+  double updates = 0;
+};
+
+/// What the report should do beyond the tables.
+struct ReportOptions {
+  bool plots = true;       ///< draw the figures (when the experiment enables them)
+  bool tracking = true;    ///< run the tracking stage (when the experiment enables it)
+};
+
+/// Reads every trial of the run folder and writes summary.csv, summary.md, best_policy.pt,
+/// paths.csv (+ obstacles.csv, arena.csv for the UAV), the figures, and the tracking stage.
+/// Returns the trial summaries.
+std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options);
+
+/// The policy in a TorchScript file as a PolicyFn in agent units.
+PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec);
+
+/// Flies `path` (an env rollout) with the hexarotor of `tracking_yaml` and writes
+/// <out_prefix>.csv, .md and the figure; returns the tracking.md text.
+std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
+                         const std::string& out_prefix, bool plots);
+
+/// The Python interpreter with Debian's numpy/matplotlib/torch ($SACHER_PYTHON, else
+/// /usr/bin/python3 when present, else python3).
+std::string python_command();
+/// The folder of the plotting scripts ($SACHER_SCRIPTS_DIR, else the source tree's scripts/).
+std::string scripts_dir();
+
+}  // namespace sacher::experiments

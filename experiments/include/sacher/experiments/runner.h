@@ -1,0 +1,36 @@
+#pragma once
+// The experiment runner: prepares a run folder from an experiment file, runs its trials in
+// parallel local processes (or submits them as a Slurm job array), shows progress, and
+// writes the report. A trial is run by `sacher run-trial <run_dir> --trial <i>`.
+#include <string>
+#include <vector>
+
+namespace sacher::experiments {
+
+/// What `sacher run` was asked to do.
+struct RunOptions {
+  std::string experiment;              ///< the experiment YAML
+  std::vector<std::string> overrides;  ///< "key.path=value"
+  std::string out;                     ///< run folder; default runs/<name>
+  bool resume = false;                 ///< continue an existing run folder
+  bool force = false;                  ///< replace an existing run folder
+  int workers = -1;                    ///< parallel local trials; -1: from the file
+  std::string launcher;                ///< "local" or "slurm"; empty: from the file
+  bool dry_run = false;                ///< slurm: print the batch script, submit nothing
+  std::string sacher_exe;              ///< this program, for the trial processes
+};
+
+/// Runs an experiment; returns the process exit code (0 when every trial finished).
+int run_experiment(const RunOptions& options);
+/// Runs trial `index` of the run folder `run_dir` (resuming from its checkpoint); returns
+/// the exit code and records the outcome in the trial's status.yaml.
+int run_trial(const std::string& run_dir, int index);
+/// Prints each trial's state from the run folder (and the Slurm job's, if any); returns 0.
+int show_status(const std::string& run_dir);
+
+/// The folder of a trial inside a run folder.
+std::string trial_dir(const std::string& run_dir, const std::string& trial_dir_name);
+/// Sets torch's intra-op threads (one per trial by default).
+void set_torch_threads(int threads);
+
+}  // namespace sacher::experiments

@@ -1,0 +1,66 @@
+#pragma once
+// The trainer of one trial (paper Algorithm 1 structure): epochs x episodes x steps, the
+// replay storage and sampler, gradient steps per episode or per env step after a warm-up,
+// evaluation after every epoch on a fixed task set, progress.csv, atomic checkpoints of the
+// whole training state every N epochs, and the TorchScript policy. A trial stopped at any
+// point and run again continues from its last checkpoint and writes the same rows.
+#include <spdlog/logger.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/envs/goal_env.h"
+#include "sacher/experiments/experiment_config.h"
+
+namespace sacher::experiments {
+
+/// A policy acting on one raw input row: obs_goal [obs_dim + goal_dim] -> action
+/// [action_dim] in agent units [-1, 1].
+using PolicyFn = std::function<void(const float* obs_goal, float* action)>;
+
+/// Averages over evaluation episodes (fractions in [0, 1]).
+struct EvalStats {
+  double success = 0;        ///< episodes that reached the goal
+  double collision = 0;      ///< episodes with any collision
+  double clean_success = 0;  ///< success without any collision
+  double mean_return = 0;
+  double final_distance = 0; ///< goal distance at the episode's end
+  double length = 0;         ///< steps
+};
+
+/// One flown episode, for Fig. 3 and the tracking stage.
+struct RolloutPath {
+  envs::Task task;
+  std::vector<std::vector<double>> states;  ///< per step from the start: x, y, z, psi (unwrapped)
+  std::vector<float> goal;
+  bool success = false;
+  bool collision = false;
+};
+
+/// `n` tasks drawn from `seed` with the environment's own rules (the fixed evaluation set).
+std::vector<envs::Task> evaluation_tasks(const envs::GoalEnv& env, uint64_t seed, int n);
+
+/// Runs one episode per task with `policy`; fills `paths` (one per task) when not null.
+EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
+                   std::vector<RolloutPath>* paths = nullptr);
+
+/// The columns of progress.csv, in order.
+const std::vector<std::string>& progress_columns();
+
+/// Trains one trial in `trial_dir` (created if needed), resuming from its checkpoint.
+class Trainer {
+ public:
+  Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std::string trial_dir,
+          std::shared_ptr<spdlog::logger> logger);
+  ~Trainer();
+  /// Runs the remaining epochs; throws Error (e.g. a non-finite loss) on failure.
+  void run();
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace sacher::experiments

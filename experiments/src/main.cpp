@@ -1,0 +1,197 @@
+// The `sacher` command: run experiments, report them, evaluate and track policies.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "sacher/control/tracking.h"
+#include "sacher/core/check.h"
+#include "sacher/core/files.h"
+#include "sacher/envs/registry.h"
+#include "sacher/envs/uav_env.h"
+#include "sacher/experiments/report.h"
+#include "sacher/experiments/runner.h"
+
+namespace fs = std::filesystem;
+using namespace sacher;
+
+namespace {
+
+// The nearest config.yaml at or above the policy's folder (a trial's or a run's).
+std::string find_config_for(const std::string& policy) {
+  fs::path dir = fs::absolute(policy).parent_path();
+  for (int i = 0; i < 4 && !dir.empty(); ++i, dir = dir.parent_path()) {
+    if (fs::exists(dir / "config.yaml")) return (dir / "config.yaml").string();
+    if (dir == dir.parent_path()) break;
+  }
+  return "";
+}
+
+// The env and tracking mappings of a config file (an experiment, a run or a trial config),
+// with overrides, strictly read: {env: ..., tracking: ...}.
+core::Config env_and_tracking(const std::string& config_path, const std::vector<std::string>& overrides) {
+  YAML::Node picked(YAML::NodeType::Map);
+  if (!config_path.empty()) {
+    YAML::Node file;
+    try {
+      file = YAML::Load(core::read_file(config_path));
+    } catch (const YAML::Exception& e) {
+      SACHER_CHECK(false, config_path << ": malformed YAML: " << e.what());
+    }
+    for (const char* key : {"env", "tracking"})
+      if (file[key]) picked[key] = file[key];
+  }
+  return core::Config::from_string(core::to_yaml_text(picked), config_path.empty() ? "(defaults)" : config_path,
+                                   overrides);
+}
+
+std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) {
+    char* end = nullptr;
+    out.push_back(std::strtod(part.c_str(), &end));
+    SACHER_CHECK(end != part.c_str() && *end == '\0', flag << ": '" << part << "' is not a number");
+  }
+  SACHER_CHECK(out.size() == n, flag << ": expected " << n << " comma-separated numbers, got '" << text << "'");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sacher: goal-conditioned off-policy RL (SAC, DDPG, TD3, with or without HER) for the UAV\n"
+      "landing task of Lee & Moon (SACHER), with a tilted-hexarotor tracking stage.\n\n"
+      "  sacher run experiments/smoke.yaml              train every algorithm x seed, then report\n"
+      "  sacher run experiments/reduced.yaml --set train.epochs=5 --out runs/try\n"
+      "  sacher run ... --resume                        continue an interrupted run\n"
+      "  sacher run ... --launcher slurm [--dry-run]    the same trials as a Slurm job array\n"
+      "  sacher status runs/reduced                     follow a run (local or Slurm)\n"
+      "  sacher report runs/reduced                     tables and figures again\n"
+      "  sacher eval runs/reduced/best_policy.pt --episodes 1000\n"
+      "  sacher track runs/reduced/best_policy.pt --seed 3\n"};
+  app.require_subcommand(1);
+
+  sacher::experiments::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run an experiment file: its trials, then the report");
+  run_cmd->add_option("experiment", run.experiment, "experiment YAML (see experiments/)")->required();
+  run_cmd->add_option("--set", run.overrides, "override any key: --set env.goal_radius=0.5 (repeatable)")
+      ->allow_extra_args(false);
+  run_cmd->add_option("--out", run.out, "run folder (default runs/<name>)");
+  run_cmd->add_flag("--resume", run.resume, "continue the run folder from each trial's checkpoint");
+  run_cmd->add_flag("--force", run.force, "replace an existing run folder");
+  run_cmd->add_option("--workers", run.workers, "parallel local trials (default: runner.workers, 0 = cores)");
+  run_cmd->add_option("--launcher", run.launcher, "local or slurm (default: runner.launcher)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  run_cmd->add_flag("--dry-run", run.dry_run, "with --launcher slurm: print the batch script only");
+
+  std::string run_dir;
+  int trial = -1;
+  auto* trial_cmd = app.add_subcommand("run-trial", "Run one trial of a prepared run folder (used by run)");
+  trial_cmd->group("");
+  trial_cmd->add_option("run_dir", run_dir)->required();
+  trial_cmd->add_option("--trial", trial, "trial index")->required();
+
+  auto* status_cmd = app.add_subcommand("status", "Show the trials of a run folder (and its Slurm job)");
+  status_cmd->add_option("run_dir", run_dir, "run folder")->required();
+
+  bool no_plots = false, no_tracking = false;
+  auto* report_cmd = app.add_subcommand("report", "Write summary, best policy and figures of a run folder");
+  report_cmd->add_option("run_dir", run_dir, "run folder")->required();
+  report_cmd->add_flag("--no-plots", no_plots, "tables only");
+  report_cmd->add_flag("--no-tracking", no_tracking, "skip the tracking stage");
+
+  std::string policy, config;
+  int episodes = 1000;
+  uint64_t seed = 0;
+  std::vector<std::string> overrides;
+  auto* eval_cmd = app.add_subcommand("eval", "Evaluate a TorchScript policy on fresh tasks");
+  eval_cmd->add_option("policy", policy, "policy.pt")->required()->check(CLI::ExistingFile);
+  eval_cmd->add_option("--config", config, "config with the env (default: nearest config.yaml)");
+  eval_cmd->add_option("--episodes", episodes, "episodes (default 1000)")->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--seed", seed, "task seed (default 0)");
+  eval_cmd->add_option("--set", overrides, "override env keys: --set env.success_mode=touchdown")
+      ->allow_extra_args(false);
+
+  std::string start, goal, out;
+  bool plots = true;
+  auto* track_cmd = app.add_subcommand("track", "Fly a policy's path with the tilted hexarotor (Fig. 4)");
+  track_cmd->add_option("policy", policy, "policy.pt")->required()->check(CLI::ExistingFile);
+  track_cmd->add_option("--config", config, "config with env and tracking (default: nearest config.yaml)");
+  track_cmd->add_option("--start", start, "x,y,psi of the start (default: drawn from --seed)");
+  track_cmd->add_option("--goal", goal, "gx,gy of the goal (with --start)");
+  track_cmd->add_option("--seed", seed, "seed of the drawn start/goal (default 0)");
+  track_cmd->add_option("--out", out, "output prefix (default: <policy folder>/tracking)");
+  track_cmd->add_option("--set", overrides, "override keys: --set tracking.robust=true")
+      ->allow_extra_args(false);
+  track_cmd->add_flag("!--no-plots", plots, "tables only");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    run.sacher_exe = fs::read_symlink("/proc/self/exe").string();
+    if (*run_cmd) return sacher::experiments::run_experiment(run);
+    if (*trial_cmd) return sacher::experiments::run_trial(run_dir, trial);
+    if (*status_cmd) return sacher::experiments::show_status(run_dir);
+    if (*report_cmd) {
+      const auto trials = sacher::experiments::write_report(run_dir, {!no_plots, !no_tracking});
+      std::cout << core::read_file(run_dir + "/summary.md");
+      return 0;
+    }
+    if (*eval_cmd || *track_cmd) {
+      if (config.empty()) config = find_config_for(policy);
+      auto root = env_and_tracking(config, overrides);
+      auto env_node = root.child("env");
+      auto env = envs::make_env(env_node);
+      auto tracking_node = root.child("tracking");
+      tracking_node.get("enabled", false);
+      tracking_node.get("path", 0);
+      control::load_tracking_config(tracking_node);
+      root.finish();
+      const auto policy_fn = sacher::experiments::load_policy_fn(policy, env->spec());
+      if (*eval_cmd) {
+        const auto tasks = sacher::experiments::evaluation_tasks(*env, seed, episodes);
+        const auto s = sacher::experiments::evaluate(*env, tasks, policy_fn);
+        std::printf("%s on %d episodes (task seed %llu, env from %s)\n", policy.c_str(), episodes,
+                    static_cast<unsigned long long>(seed), config.empty() ? "defaults" : config.c_str());
+        std::printf("success %.2f %%  collision %.2f %%  clean success %.2f %%  return %.3f  final distance %.3f  "
+                    "length %.1f\n",
+                    100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return, s.final_distance,
+                    s.length);
+        return 0;
+      }
+      const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());
+      SACHER_CHECK(uav, "track: the tracking stage flies UAV paths; the environment is " << env->spec().id);
+      envs::Task task;
+      if (!start.empty() || !goal.empty()) {
+        SACHER_CHECK(!start.empty() && !goal.empty(), "track: give both --start x,y,psi and --goal gx,gy");
+        const auto s = parse_numbers(start, 3, "--start");
+        const auto g = parse_numbers(goal, 2, "--goal");
+        task = {s[0], s[1], s[2], g[0], g[1]};
+      } else {
+        task = sacher::experiments::evaluation_tasks(*env, seed, 1).front();
+      }
+      std::vector<sacher::experiments::RolloutPath> paths;
+      const auto stats = sacher::experiments::evaluate(*env, {task}, policy_fn, &paths);
+      if (out.empty()) out = (fs::absolute(policy).parent_path() / "tracking").string();
+      const std::string tracking_yaml = core::to_yaml_text(root.resolved()["tracking"]);
+      const std::string md =
+          sacher::experiments::run_tracking(paths.front(), uav->config().dt, tracking_yaml, out, plots);
+      std::printf("path: start (%.2f, %.2f) goal (%.2f, %.2f), %zu samples, %s%s\n", task[0], task[1], task[3],
+                  task[4], paths.front().states.size(), stats.success > 0 ? "reached the goal" : "missed the goal",
+                  stats.collision > 0 ? ", with a collision" : "");
+      std::cout << md;
+      std::printf("wrote %s.csv, %s.md%s\n", out.c_str(), out.c_str(), plots ? (", " + out + ".png/.svg").c_str() : "");
+      return 0;
+    }
+  } catch (const core::Error& e) {
+    std::fprintf(stderr, "sacher: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sacher: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

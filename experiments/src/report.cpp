@@ -1,0 +1,240 @@
+#include "sacher/experiments/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "sacher/agents/policy_file.h"
+#include "sacher/control/tracking.h"
+#include "sacher/core/check.h"
+#include "sacher/core/csv.h"
+#include "sacher/core/files.h"
+#include "sacher/envs/uav_env.h"
+#include "sacher/experiments/runner.h"
+#include "sacher/experiments/status.h"
+
+#ifndef SACHER_SOURCE_DIR
+#define SACHER_SOURCE_DIR "."
+#endif
+
+namespace sacher::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+TrialSummary summarize_trial(const ExperimentConfig& e, const TrialSpec& t, const std::string& dir) {
+  TrialSummary s;
+  s.algorithm = t.algorithm->label;
+  s.seed = t.seed;
+  const TrialStatus st = read_status(dir);
+  s.state = st.state;
+  s.error = st.error;
+  const std::string csv = dir + "/progress.csv";
+  if (!core::path_exists(csv)) return s;
+  const core::CsvTable table = core::read_csv(csv);
+  s.epochs = static_cast<int>(table.rows.size());
+  if (table.rows.empty()) return s;
+  // "Final" figures: the mean over the last final_fraction of the epochs run.
+  const int tail = std::max(1, static_cast<int>(std::ceil(e.evaluation.final_fraction * s.epochs)));
+  const size_t succ = table.column("eval_success"), coll = table.column("eval_collision"),
+               clean = table.column("eval_clean_success");
+  for (int i = s.epochs - tail; i < s.epochs; ++i) {
+    s.final_success += table.rows[i][succ] / tail;
+    s.final_collision += table.rows[i][coll] / tail;
+    s.final_clean_success += table.rows[i][clean] / tail;
+  }
+  const auto& last = table.rows.back();
+  s.wall_time_s = last[table.column("wall_time_s")];
+  s.env_steps = last[table.column("env_steps")];
+  s.updates = last[table.column("updates")];
+  return s;
+}
+
+std::string pct(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", 100.0 * v);
+  return buf;
+}
+
+void run_script(const std::string& script, const std::vector<std::string>& args) {
+  std::string cmd = python_command() + " '" + scripts_dir() + "/" + script + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  SACHER_CHECK(rc == 0, "figure script failed (exit " << rc << "): " << cmd);
+}
+
+void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::GoalEnv& env) {
+  double goal_radius = 0;
+  if (const auto* uav = dynamic_cast<const envs::UavEnv*>(&env)) goal_radius = uav->config().goal_radius;
+  std::ostringstream out;
+  out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
+  for (size_t p = 0; p < paths.size(); ++p)
+    for (size_t k = 0; k < paths[p].states.size(); ++k) {
+      const auto& s = paths[p].states[k];
+      out << p << "," << k;
+      for (double v : s) out << "," << core::format_number(v);
+      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f) << ","
+          << goal_radius << "," << paths[p].success << "," << paths[p].collision << "\n";
+    }
+  core::write_file_atomic(path, out.str());
+}
+
+void write_uav_layout(const std::string& run_dir, const envs::GoalEnv& env) {
+  const auto* uav = dynamic_cast<const envs::UavEnv*>(&env);
+  if (!uav) return;
+  std::ostringstream obstacles;
+  obstacles << "x,y,r\n";
+  for (const auto& o : uav->config().obstacles) obstacles << o.x << "," << o.y << "," << o.r << "\n";
+  core::write_file_atomic(run_dir + "/obstacles.csv", obstacles.str());
+  const auto& c = uav->config();
+  std::ostringstream arena;
+  arena << "x_min,x_max,y_min,y_max\n" << c.x_min << "," << c.x_max << "," << c.y_min << "," << c.y_max << "\n";
+  core::write_file_atomic(run_dir + "/arena.csv", arena.str());
+}
+
+}  // namespace
+
+std::string python_command() {
+  if (const char* p = std::getenv("SACHER_PYTHON")) return p;
+  if (core::path_exists("/usr/bin/python3")) return "/usr/bin/python3";
+  return "python3";
+}
+
+std::string scripts_dir() {
+  if (const char* p = std::getenv("SACHER_SCRIPTS_DIR")) return p;
+  return std::string(SACHER_SOURCE_DIR) + "/scripts";
+}
+
+PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec) {
+  auto policy = std::make_shared<agents::PolicyFile>(policy_path);
+  SACHER_CHECK(policy->env_id() == spec.id && policy->obs_dim() == spec.obs_dim &&
+                   policy->goal_dim() == spec.goal_dim && policy->action_dim() == spec.action_dim,
+               policy_path << ": the policy is for " << policy->env_id() << " (" << policy->obs_dim() << "+"
+                           << policy->goal_dim() << " inputs, " << policy->action_dim()
+                           << " actions), the environment is " << spec.id);
+  const std::vector<float> scale = spec.action_scale;
+  return [policy, scale](const float* in, float* out) {
+    // The file returns environment actions; the env takes agent units and scales them.
+    policy->act(in, 1, out);
+    for (size_t i = 0; i < scale.size(); ++i) out[i] /= scale[i];
+  };
+}
+
+std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
+                         const std::string& out_prefix, bool plots) {
+  auto node = core::Config::from_string(tracking_yaml, "tracking");
+  node.get("enabled", false);
+  node.get("path", 0);
+  const control::TrackingConfig cfg = control::load_tracking_config(node);
+  node.finish();
+  std::vector<control::PathSample> samples;
+  for (size_t k = 0; k < path.states.size(); ++k) {
+    const auto& s = path.states[k];
+    samples.push_back({k * dt, s[0], s[1], s[2], s[3]});
+  }
+  const control::TrackingResult result = control::track_path(samples, cfg);
+  control::write_tracking_csv(out_prefix + ".csv", result);
+  control::write_tracking_md(out_prefix + ".md", result);
+  if (plots) run_script("plot_tracking.py", {out_prefix + ".csv", out_prefix});
+  return core::read_file(out_prefix + ".md");
+}
+
+std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options) {
+  const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
+  std::vector<TrialSummary> trials;
+  for (const auto& t : e.trials()) trials.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
+
+  // summary.csv / summary.md: per algorithm over its seeds.
+  std::ostringstream csv, md;
+  csv << "algorithm,seeds,failed,epochs,final_success_mean,final_success_min,final_success_max,"
+         "collision_mean,clean_success_mean,wall_time_s_mean,env_steps_mean,updates_mean\n";
+  md << "# " << e.name << "\n\nFinal evaluation success: mean over the last "
+     << pct(e.evaluation.final_fraction) << " % of epochs of each trial, on " << e.evaluation.episodes
+     << " fixed evaluation episodes (seed " << e.evaluation.seed << ").\n\n"
+     << "| algorithm | seeds | success mean % | min % | max % | collision % | clean success % | wall time "
+        "[s] | env steps | updates |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& a : e.algorithms) {
+    std::vector<const TrialSummary*> ok;
+    int failed = 0;
+    for (const auto& t : trials)
+      if (t.algorithm == a.label) {
+        if (t.state == "failed") ++failed;
+        if (t.epochs > 0) ok.push_back(&t);
+      }
+    double mean = 0, lo = 1, hi = 0, coll = 0, clean = 0, wall = 0, steps = 0, updates = 0;
+    int epochs = 0;
+    for (const auto* t : ok) {
+      mean += t->final_success / ok.size();
+      lo = std::min(lo, t->final_success);
+      hi = std::max(hi, t->final_success);
+      coll += t->final_collision / ok.size();
+      clean += t->final_clean_success / ok.size();
+      wall += t->wall_time_s / ok.size();
+      steps += t->env_steps / ok.size();
+      updates += t->updates / ok.size();
+      epochs = std::max(epochs, t->epochs);
+    }
+    if (ok.empty()) lo = hi = mean = std::nan("");
+    csv << a.label << "," << ok.size() << "," << failed << "," << epochs << "," << core::format_number(mean)
+        << "," << core::format_number(lo) << "," << core::format_number(hi) << ","
+        << core::format_number(coll) << "," << core::format_number(clean) << "," << core::format_number(wall)
+        << "," << core::format_number(steps) << "," << core::format_number(updates) << "\n";
+    md << "| " << a.label << " | " << ok.size() << (failed ? " (" + std::to_string(failed) + " failed)" : "")
+       << " | " << pct(mean) << " | " << pct(lo) << " | " << pct(hi) << " | " << pct(coll) << " | "
+       << pct(clean) << " | " << core::format_number(std::round(wall)) << " | "
+       << core::format_number(std::round(steps)) << " | " << core::format_number(std::round(updates)) << " |\n";
+  }
+  md << "\n## Trials\n\n| trial | state | epochs | final success % | collision % | wall time [s] |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& t : trials)
+    md << "| " << t.algorithm << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
+       << pct(t.final_success) << " | " << pct(t.final_collision) << " | "
+       << core::format_number(std::round(t.wall_time_s)) << " |\n";
+  bool any_failed = false;
+  for (const auto& t : trials)
+    if (t.state == "failed") {
+      if (!any_failed) md << "\n## Failed trials\n\n";
+      any_failed = true;
+      md << "- " << t.algorithm << "/seed_" << t.seed << ": " << t.error << "\n";
+    }
+
+  // The best trial of the chosen algorithm hands its policy on.
+  const TrialSummary* best = nullptr;
+  for (const auto& t : trials) {
+    const std::string policy = run_dir + "/" + t.algorithm + "/seed_" + std::to_string(t.seed) + "/policy.pt";
+    if (t.algorithm != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy)) continue;
+    if (!best || t.final_success > best->final_success) best = &t;
+  }
+  const bool plots = options.plots && e.report.plots;
+  if (best) {
+    const std::string from = run_dir + "/" + best->algorithm + "/seed_" + std::to_string(best->seed) + "/policy.pt";
+    core::write_file_atomic(run_dir + "/best_policy.pt", core::read_file(from));
+    md << "\nBest policy: " << best->algorithm << "/seed_" << best->seed << " (final success "
+       << pct(best->final_success) << " %), copied to best_policy.pt.\n";
+    auto env = e.make_env();
+    const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, e.tracking_path + 1));
+    std::vector<RolloutPath> paths;
+    evaluate(*env, tasks, load_policy_fn(run_dir + "/best_policy.pt", env->spec()), &paths);
+    paths.resize(std::max(e.report.paths, 0));
+    write_paths_csv(run_dir + "/paths.csv", paths, *env);
+    write_uav_layout(run_dir, *env);
+    if (options.tracking && e.tracking_enabled) {
+      const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());
+      SACHER_CHECK(uav, "tracking: the tracking stage flies UAV paths; the environment is " << env->spec().id);
+      std::vector<RolloutPath> flown;
+      evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(run_dir + "/best_policy.pt", env->spec()), &flown);
+      const std::string text = run_tracking(flown.front(), uav->config().dt, e.tracking_yaml, run_dir + "/tracking", plots);
+      md << "\n## Tracking (path " << e.tracking_path << " of the best policy)\n\n" << text;
+    }
+  }
+  core::write_file_atomic(run_dir + "/summary.csv", csv.str());
+  core::write_file_atomic(run_dir + "/summary.md", md.str());
+  if (plots) run_script("plot_report.py", {run_dir});
+  return trials;
+}
+
+}  // namespace sacher::experiments

@@ -1,0 +1,280 @@
+#include "sacher/experiments/runner.h"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "sacher/core/check.h"
+#include "sacher/core/files.h"
+#include "sacher/core/logging.h"
+#include "sacher/experiments/experiment_config.h"
+#include "sacher/experiments/report.h"
+#include "sacher/experiments/slurm.h"
+#include "sacher/experiments/status.h"
+#include "sacher/experiments/trainer.h"
+
+namespace sacher::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e8) return "-";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+ExperimentConfig load_run_config(const std::string& run_dir) {
+  const std::string path = run_dir + "/config.yaml";
+  SACHER_CHECK(core::path_exists(path), run_dir << ": not a run folder (no config.yaml)");
+  return load_experiment(path);
+}
+
+// Writes the resolved experiment and each trial's own resolved part.
+void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
+  core::make_dirs(run_dir);
+  core::write_file_atomic(run_dir + "/config.yaml", e.resolved_yaml);
+  const YAML::Node resolved = YAML::Load(e.resolved_yaml);
+  for (const auto& t : e.trials()) {
+    const std::string dir = trial_dir(run_dir, t.dir_name());
+    core::make_dirs(dir);
+    YAML::Node n;
+    n["experiment"] = e.name;
+    n["trial"] = t.index;
+    n["algorithm"] = resolved["algorithms"][t.index / e.seeds.size()];
+    n["seed"] = t.seed;
+    for (const char* key : {"env", "train", "evaluation"}) n[key] = resolved[key];
+    core::write_file_atomic(dir + "/config.yaml", core::to_yaml_text(n));
+  }
+}
+
+std::string one_line(std::string s) {
+  for (auto& c : s)
+    if (c == '\n') c = ' ';
+  return s;
+}
+
+// Local trial processes, at most `workers` at a time, with a live progress view.
+int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::vector<int>& todo,
+              int workers, const std::string& exe) {
+  const auto trials = e.trials();
+  std::map<pid_t, int> running;
+  size_t next = 0;
+  int failed = 0;
+  const bool tty = isatty(STDOUT_FILENO);
+  std::map<int, std::string> last_line;
+  int drawn = 0;
+  auto draw = [&](bool force) {
+    std::vector<std::string> lines;
+    bool changed = force;
+    for (const auto& t : trials) {
+      const std::string dir = trial_dir(run_dir, t.dir_name());
+      const TrialStatus st = read_status(dir);
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %-28s %-8s epoch %4d/%-4d  eval success %5.1f %%  elapsed %-8s ETA %s",
+                    t.dir_name().c_str(), st.state.c_str(), st.epoch, st.epochs ? st.epochs : e.train.epochs,
+                    100.0 * st.eval_success, format_duration(st.wall_time_s).c_str(),
+                    st.state == "running" ? format_duration(st.eta_s).c_str() : "-");
+      std::string line = buf;
+      if (st.state == "failed") line += "  error: " + one_line(st.error).substr(0, 120);
+      if (last_line[t.index] != line) changed = true;
+      last_line[t.index] = line;
+      lines.push_back(line);
+    }
+    if (!changed) return;
+    if (tty && drawn > 0) std::printf("\033[%dA", drawn);
+    for (const auto& l : lines) std::printf(tty ? "\033[2K%s\n" : "%s\n", l.c_str());
+    if (!tty) std::printf("\n");
+    drawn = static_cast<int>(lines.size());
+    std::fflush(stdout);
+  };
+  std::printf("%s: %zu trials (%zu to run), %d workers, folder %s\n", e.name.c_str(), trials.size(),
+              todo.size(), workers, run_dir.c_str());
+  draw(true);
+  auto last_draw = std::chrono::steady_clock::now();
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < workers) {
+      const int index = todo[next++];
+      const std::string dir = trial_dir(run_dir, trials[index].dir_name());
+      const std::string console = dir + "/console.log";
+      const pid_t pid = fork();
+      SACHER_CHECK(pid >= 0, "cannot start a trial process (fork failed)");
+      if (pid == 0) {
+        // The trial dies with the runner: a killed experiment leaves no orphan writing files.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        const int fd = ::open(console.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (fd >= 0) {
+          dup2(fd, STDOUT_FILENO);
+          dup2(fd, STDERR_FILENO);
+        }
+        const std::string idx = std::to_string(index);
+        execl(exe.c_str(), exe.c_str(), "run-trial", run_dir.c_str(), "--trial", idx.c_str(),
+              static_cast<char*>(nullptr));
+        std::perror("exec");
+        _exit(127);
+      }
+      running[pid] = index;
+    }
+    int wstatus = 0;
+    const pid_t done = waitpid(-1, &wstatus, WNOHANG);
+    if (done > 0 && running.count(done)) {
+      const int index = running[done];
+      running.erase(done);
+      const std::string dir = trial_dir(run_dir, trials[index].dir_name());
+      const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+      if (!ok) {
+        ++failed;
+        TrialStatus st = read_status(dir);
+        if (st.state != "failed") {
+          st.state = "failed";
+          st.error = WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
+                                          : "exited with status " + std::to_string(WEXITSTATUS(wstatus));
+          st.error += " (see " + dir + "/console.log)";
+          write_status(dir, st);
+        }
+      }
+      draw(false);
+      continue;
+    }
+    if (std::chrono::steady_clock::now() - last_draw > std::chrono::seconds(tty ? 1 : 30)) {
+      draw(false);
+      last_draw = std::chrono::steady_clock::now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  draw(true);
+  return failed;
+}
+
+}  // namespace
+
+std::string trial_dir(const std::string& run_dir, const std::string& name) { return run_dir + "/" + name; }
+
+int run_experiment(const RunOptions& o) {
+  ExperimentConfig e = load_experiment(o.experiment, o.overrides);
+  const std::string run_dir = o.out.empty() ? "runs/" + e.name : o.out;
+  const std::string launcher = o.launcher.empty() ? e.runner.launcher : o.launcher;
+  SACHER_CHECK(launcher == "local" || launcher == "slurm",
+               "--launcher: expected local or slurm, got " << launcher);
+  const bool exists = core::path_exists(run_dir + "/config.yaml");
+  if (exists && o.resume) {
+    const std::string saved = core::read_file(run_dir + "/config.yaml");
+    SACHER_CHECK(saved == e.resolved_yaml,
+                 run_dir << "/config.yaml differs from " << o.experiment
+                         << " with these overrides: resume with the same file and --set values, or "
+                            "use --force to start again");
+  } else if (exists && !o.force) {
+    SACHER_CHECK(false, run_dir << " already holds a run: use --resume to continue it or --force to "
+                                   "replace it");
+  } else if (core::path_exists(run_dir) && o.force && !o.dry_run) {
+    fs::remove_all(run_dir);
+  }
+  if (!(launcher == "slurm" && o.dry_run)) {
+    if (core::path_exists(run_dir) && !fs::is_directory(run_dir))
+      SACHER_CHECK(false, run_dir << ": exists and is not a folder");
+    core::make_dirs(run_dir);
+    prepare_run_dir(e, run_dir);
+  }
+  std::vector<int> todo;
+  for (const auto& t : e.trials())
+    if (read_status(trial_dir(run_dir, t.dir_name())).state != "done") todo.push_back(t.index);
+
+  if (launcher == "slurm") {
+    auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
+    const SlurmOptions slurm = load_slurm_options(node);
+    node.finish();
+    if (todo.empty()) {
+      std::printf("every trial is done; nothing to submit\n");
+      return 0;
+    }
+    const std::string abs_run_dir = fs::absolute(run_dir).lexically_normal().string();
+    const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, todo, e.train.threads,
+                                         o.dry_run, std::cout);
+    if (!o.dry_run)
+      std::printf("submitted job array %s (%zu trials); follow it with: sacher status %s\n", job.c_str(),
+                  todo.size(), run_dir.c_str());
+    return 0;
+  }
+  int workers = o.workers >= 0 ? o.workers : e.runner.workers;
+  if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
+  const int failed = todo.empty() ? 0 : run_local(e, run_dir, todo, workers, o.sacher_exe);
+  write_report(run_dir, {});
+  return failed == 0 ? 0 : 1;
+}
+
+int run_trial(const std::string& run_dir, int index) {
+  const ExperimentConfig e = load_run_config(run_dir);
+  const auto trials = e.trials();
+  SACHER_CHECK(index >= 0 && index < static_cast<int>(trials.size()),
+               "--trial: expected an index in [0, " << trials.size() << "), got " << index);
+  const TrialSpec& t = trials[index];
+  const std::string dir = trial_dir(run_dir, t.dir_name());
+  core::make_dirs(dir);
+  set_torch_threads(e.train.threads);
+  auto log = core::make_logger("trial_" + std::to_string(index), dir + "/train.log", false);
+  TrialStatus st = read_status(dir);
+  st.state = "running";
+  st.epochs = e.train.epochs;
+  st.error.clear();
+  write_status(dir, st);
+  try {
+    Trainer trainer(e, t, dir, log);
+    trainer.run();
+  } catch (const std::exception& ex) {
+    log->error("trial failed: {}", ex.what());
+    st = read_status(dir);
+    st.state = "failed";
+    st.error = ex.what();
+    write_status(dir, st);
+    std::fprintf(stderr, "sacher: trial %d (%s) failed: %s\n", index, t.dir_name().c_str(), ex.what());
+    return 1;
+  }
+  st = read_status(dir);
+  st.state = "done";
+  st.eta_s = 0;
+  write_status(dir, st);
+  log->info("trial done");
+  return 0;
+}
+
+int show_status(const std::string& run_dir) {
+  const ExperimentConfig e = load_run_config(run_dir);
+  int done = 0, failed = 0;
+  for (const auto& t : e.trials()) {
+    const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));
+    done += st.state == "done";
+    failed += st.state == "failed";
+    std::printf("%-28s %-8s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n", t.dir_name().c_str(),
+                st.state.c_str(), st.epoch, e.train.epochs, 100.0 * st.eval_success,
+                st.state == "running" ? format_duration(st.eta_s).c_str() : "-",
+                st.state == "failed" ? ("  error: " + one_line(st.error)).c_str() : "");
+  }
+  std::printf("%d of %zu trials done, %d failed\n", done, e.trials().size(), failed);
+  if (core::path_exists(run_dir + "/slurm/job_id")) {
+    auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
+    const SlurmOptions slurm = load_slurm_options(node);
+    const std::string job = read_slurm_job_id(run_dir);
+    const auto states = squeue_states(slurm, job);
+    if (!states) std::printf("slurm job %s: squeue is not available here\n", job.c_str());
+    else if (states->empty()) std::printf("slurm job %s: no task pending or running\n", job.c_str());
+    else std::printf("slurm job %s: %s\n", job.c_str(), summarize_states(*states).c_str());
+  }
+  return 0;
+}
+
+}  // namespace sacher::experiments

@@ -1,0 +1,42 @@
+#include "sacher/experiments/status.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "sacher/core/check.h"
+#include "sacher/core/config.h"
+#include "sacher/core/files.h"
+
+namespace sacher::experiments {
+
+void write_status(const std::string& trial_dir, const TrialStatus& s) {
+  YAML::Node n;
+  n["state"] = s.state;
+  n["epoch"] = s.epoch;
+  n["epochs"] = s.epochs;
+  n["eval_success"] = s.eval_success;
+  n["wall_time_s"] = s.wall_time_s;
+  n["eta_s"] = s.eta_s;
+  n["error"] = s.error;
+  core::write_file_atomic(trial_dir + "/status.yaml", core::to_yaml_text(n));
+}
+
+TrialStatus read_status(const std::string& trial_dir) {
+  TrialStatus s;
+  const std::string path = trial_dir + "/status.yaml";
+  if (!core::path_exists(path)) return s;
+  try {
+    const YAML::Node n = YAML::Load(core::read_file(path));
+    s.state = n["state"].as<std::string>();
+    s.epoch = n["epoch"].as<int>();
+    s.epochs = n["epochs"].as<int>();
+    s.eval_success = n["eval_success"].as<double>();
+    s.wall_time_s = n["wall_time_s"].as<double>();
+    s.eta_s = n["eta_s"].as<double>();
+    s.error = n["error"].as<std::string>();
+  } catch (const YAML::Exception& e) {
+    SACHER_CHECK(false, path << ": malformed status file (" << e.what() << ")");
+  }
+  return s;
+}
+
+}  // namespace sacher::experiments

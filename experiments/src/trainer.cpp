@@ -1,0 +1,354 @@
+// The trial trainer: paper Algorithm 1 (collect an episode, store it with HER copies,
+// N gradient steps), or one gradient step per env step as SB3 does.
+#include "sacher/experiments/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "sacher/core/check.h"
+#include "sacher/core/csv.h"
+#include "sacher/core/files.h"
+#include "sacher/core/replay_storage.h"
+#include "sacher/core/rng.h"
+#include "sacher/core/samplers.h"
+#include "sacher/envs/uav_env.h"
+#include "sacher/experiments/status.h"
+
+namespace sacher::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void copy_obs_goal(const envs::GoalObs& o, std::vector<float>& out) {
+  out.clear();
+  out.insert(out.end(), o.observation.begin(), o.observation.end());
+  out.insert(out.end(), o.desired_goal.begin(), o.desired_goal.end());
+}
+
+std::vector<double> path_state(const envs::GoalEnv& env, const envs::GoalObs& o) {
+  if (const auto* uav = dynamic_cast<const envs::UavEnv*>(&env))
+    return {o.observation[0], o.observation[1], o.observation[2], uav->psi_unwrapped()};
+  return {o.achieved_goal[0], o.achieved_goal.size() > 1 ? o.achieved_goal[1] : 0.0f, 0.0, 0.0};
+}
+
+core::GoalFunctions goal_functions(const envs::GoalEnv& env) {
+  core::GoalFunctions f;
+  f.reward = [&env](const float* o, const float* a, const float* g, int n, float* r) {
+    env.compute_reward(o, a, g, n, r);
+  };
+  f.terminated = [&env](const float* o, const float* a, const float* g, int n, uint8_t* t) {
+    env.compute_terminated(o, a, g, n, t);
+  };
+  return f;
+}
+
+}  // namespace
+
+const std::vector<std::string>& progress_columns() {
+  static const std::vector<std::string> columns = {
+      "epoch",          "env_steps",      "updates",         "wall_time_s",
+      "train_success",  "train_collision", "train_return",   "eval_success",
+      "eval_collision", "eval_clean_success", "eval_return", "eval_final_distance",
+      "eval_length",    "critic_loss",    "actor_loss",      "alpha",
+      "entropy"};
+  return columns;
+}
+
+std::vector<envs::Task> evaluation_tasks(const envs::GoalEnv& env, uint64_t seed, int n) {
+  core::Rng rng(core::derive_seed(seed, "evaluation"));
+  std::vector<envs::Task> tasks;
+  for (int i = 0; i < n; ++i) tasks.push_back(env.sample_task(rng));
+  return tasks;
+}
+
+EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
+                   std::vector<RolloutPath>* paths) {
+  EvalStats stats;
+  const auto& spec = env.spec();
+  std::vector<float> input;
+  std::vector<float> action(spec.action_dim);
+  for (const auto& task : tasks) {
+    const envs::GoalObs& start = env.reset(task);
+    copy_obs_goal(start, input);
+    RolloutPath path;
+    if (paths) {
+      path.task = task;
+      path.goal = start.desired_goal;
+      path.states.push_back(path_state(env, start));
+    }
+    bool success = false, collision = false;
+    double ret = 0, distance = 0;
+    int length = 0;
+    for (;;) {
+      policy(input.data(), action.data());
+      const envs::StepResult& r = env.step(action.data());
+      ++length;
+      ret += r.reward;
+      success = success || r.info.success;
+      collision = collision || r.info.collision;
+      distance = r.info.distance;
+      if (paths) path.states.push_back(path_state(env, r.obs));
+      if (r.terminated || r.truncated) break;
+      copy_obs_goal(r.obs, input);
+    }
+    stats.success += success;
+    stats.collision += collision;
+    stats.clean_success += success && !collision;
+    stats.mean_return += ret;
+    stats.final_distance += distance;
+    stats.length += length;
+    if (paths) {
+      path.success = success;
+      path.collision = collision;
+      paths->push_back(std::move(path));
+    }
+  }
+  const double n = std::max<size_t>(tasks.size(), 1);
+  stats.success /= n, stats.collision /= n, stats.clean_success /= n;
+  stats.mean_return /= n, stats.final_distance /= n, stats.length /= n;
+  return stats;
+}
+
+// Everything one trial owns; the checkpoint holds the agent, the storage and this trainer's
+// counters and random streams.
+struct Trainer::State {
+  const ExperimentConfig& experiment;
+  const TrialSpec& trial;
+  const AlgorithmSpec& algo;
+  const TrainConfig& train;
+  std::string dir;
+  std::shared_ptr<spdlog::logger> log;
+
+  std::unique_ptr<envs::GoalEnv> env;       // training episodes
+  std::unique_ptr<envs::GoalEnv> eval_env;  // evaluation episodes
+  std::vector<envs::Task> eval_tasks;
+  std::unique_ptr<agents::Agent> agent;
+  std::unique_ptr<core::ReplayStorage> storage;
+  std::unique_ptr<core::Sampler> sampler;
+  std::unique_ptr<core::HerRelabeller> relabeller;
+  core::Rng sampler_rng, warmup_rng;
+  core::Batch batch;
+  core::EpisodeData episode, expanded;
+  core::ReplayDims dims;
+
+  int epoch = 0;  // epochs completed
+  int64_t env_steps = 0, episodes = 0;
+  double wall_time = 0;  // training seconds before this process started
+  std::unique_ptr<core::CsvWriter> progress;
+
+  // Per-epoch sums of update statistics.
+  double critic_loss_sum = 0, actor_loss_sum = 0, entropy_sum = 0, alpha_last = 0;
+  int64_t epoch_updates = 0;
+
+  State(const ExperimentConfig& e, const TrialSpec& t, std::string d, std::shared_ptr<spdlog::logger> l)
+      : experiment(e), trial(t), algo(*t.algorithm), train(e.train), dir(std::move(d)), log(std::move(l)),
+        sampler_rng(core::make_rng(t.seed, "sampler")), warmup_rng(core::make_rng(t.seed, "warmup")) {}
+
+  std::string checkpoint_root() const { return dir + "/checkpoint"; }
+
+  void update_once() {
+    sampler->sample(*storage, algo.agent.batch_size, sampler_rng, batch);
+    const agents::UpdateStats u = agent->update(batch);
+    SACHER_CHECK(std::isfinite(u.critic_loss) && std::isfinite(u.actor_loss),
+                 "update " << agent->update_count() << ": non-finite loss (critic " << u.critic_loss
+                           << ", actor " << u.actor_loss << "); the trial stops here");
+    critic_loss_sum += u.critic_loss;
+    actor_loss_sum += u.actor_loss;
+    entropy_sum += u.entropy;
+    alpha_last = u.alpha;
+    ++epoch_updates;
+  }
+
+  bool learning() const { return env_steps >= train.learning_starts && storage->can_sample(); }
+
+  // One training episode; returns (success, collision, return).
+  void run_episode(double& success, double& collision, double& ret) {
+    const auto& spec = env->spec();
+    std::vector<float> input, next_input, action(spec.action_dim);
+    const envs::GoalObs& start = env->reset();
+    copy_obs_goal(start, input);
+    episode.clear();
+    bool ok = false, hit = false;
+    double total = 0;
+    for (;;) {
+      if (env_steps < train.random_steps) {
+        for (auto& a : action) a = static_cast<float>(core::uniform(warmup_rng, -1.0, 1.0));
+      } else {
+        agent->act(input.data(), 1, false, action.data());
+      }
+      const envs::StepResult& r = env->step(action.data());
+      ++env_steps;
+      episode.add_step(dims, input.data(), action.data(), r.reward, r.obs.observation.data(),
+                       r.obs.achieved_goal.data(), r.obs.desired_goal.data(), r.terminated, r.truncated);
+      total += r.reward;
+      ok = ok || r.info.success;
+      hit = hit || r.info.collision;
+      const bool done = r.terminated || r.truncated;
+      if (!done) copy_obs_goal(r.obs, input);
+      if (train.schedule == "per_step" && learning())
+        for (int u = 0; u < train.updates_per_step; ++u) update_once();
+      if (done) break;
+    }
+    // The normaliser sees the inputs of the episode just flown (as the original HER code).
+    std::vector<float> rows;
+    const int obs_dim = dims.obs_dim, goal_dim = dims.goal_dim;
+    for (int t = 0; t < episode.length(); ++t) {
+      rows.insert(rows.end(), episode.obs.begin() + t * obs_dim, episode.obs.begin() + (t + 1) * obs_dim);
+      rows.insert(rows.end(), episode.desired_goal.begin() + t * goal_dim,
+                  episode.desired_goal.begin() + (t + 1) * goal_dim);
+    }
+    agent->observe(rows.data(), episode.length());
+    if (relabeller) {
+      relabeller->expand_episode(episode, sampler_rng, expanded);
+      storage->add_episode(expanded);
+    } else {
+      storage->add_episode(episode);
+    }
+    ++episodes;
+    if (train.schedule == "per_episode" && learning())
+      for (int u = 0; u < train.updates_per_episode; ++u) update_once();
+    success = ok, collision = hit, ret = total;
+  }
+
+  PolicyFn deterministic_policy() {
+    return [this](const float* in, float* out) { agent->act(in, 1, true, out); };
+  }
+
+  void save_checkpoint() {
+    char name[32];
+    std::snprintf(name, sizeof name, "epoch_%06d", epoch);
+    const std::string root = checkpoint_root();
+    const std::string final_dir = root + "/" + name;
+    const std::string tmp_dir = final_dir + ".tmp";
+    fs::remove_all(tmp_dir);
+    core::make_dirs(tmp_dir);
+    agent->save(tmp_dir + "/agent.pt");
+    storage->save(tmp_dir + "/replay.bin");
+    YAML::Node t;
+    t["epoch"] = epoch;
+    t["env_steps"] = env_steps;
+    t["episodes"] = episodes;
+    t["updates"] = agent->update_count();
+    t["wall_time_s"] = wall_time;
+    t["progress_rows"] = progress->rows();
+    t["env_rng"] = env->rng_state();
+    t["sampler_rng"] = core::rng_state(sampler_rng);
+    t["warmup_rng"] = core::rng_state(warmup_rng);
+    core::write_file_atomic(tmp_dir + "/trainer.yaml", core::to_yaml_text(t));
+    fs::remove_all(final_dir);
+    fs::rename(tmp_dir, final_dir);
+    // The pointer file is the commit point: until it is replaced the old checkpoint stands.
+    core::write_file_atomic(root + "/latest", std::string(name) + "\n");
+    for (const auto& entry : fs::directory_iterator(root))
+      if (entry.is_directory() && entry.path().filename() != name) fs::remove_all(entry.path());
+  }
+
+  bool load_checkpoint() {
+    const std::string latest = checkpoint_root() + "/latest";
+    if (!core::path_exists(latest)) return false;
+    std::string name = core::read_file(latest);
+    while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
+    const std::string cdir = checkpoint_root() + "/" + name;
+    agent->load(cdir + "/agent.pt");
+    storage->load(cdir + "/replay.bin");
+    const std::string trainer_file = cdir + "/trainer.yaml";
+    YAML::Node t;
+    try {
+      t = YAML::Load(core::read_file(trainer_file));
+      epoch = t["epoch"].as<int>();
+      env_steps = t["env_steps"].as<int64_t>();
+      episodes = t["episodes"].as<int64_t>();
+      wall_time = t["wall_time_s"].as<double>();
+      env->set_rng_state(t["env_rng"].as<std::string>());
+      core::set_rng_state(sampler_rng, t["sampler_rng"].as<std::string>());
+      core::set_rng_state(warmup_rng, t["warmup_rng"].as<std::string>());
+      progress->resume(t["progress_rows"].as<size_t>());
+    } catch (const YAML::Exception& e) {
+      SACHER_CHECK(false, trainer_file << ": malformed checkpoint (" << e.what() << ")");
+    }
+    log->info("resumed from {} (epoch {}, {} env steps, {} updates)", cdir, epoch, env_steps,
+              agent->update_count());
+    return true;
+  }
+};
+
+Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std::string trial_dir,
+                 std::shared_ptr<spdlog::logger> logger)
+    : s_(std::make_unique<State>(experiment, trial, std::move(trial_dir), std::move(logger))) {
+  State& s = *s_;
+  core::make_dirs(s.dir);
+  s.env = experiment.make_env();
+  s.env->seed(core::derive_seed(trial.seed, "env"));
+  s.eval_env = experiment.make_env();
+  s.eval_tasks = evaluation_tasks(*s.eval_env, experiment.evaluation.seed, experiment.evaluation.episodes);
+  const auto& spec = s.env->spec();
+  s.dims = {spec.obs_dim, spec.goal_dim, spec.action_dim};
+  s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed);
+  s.storage = std::make_unique<core::ReplayStorage>(s.dims, s.algo.replay.capacity);
+  const bool her = s.algo.replay.sampler == "her";
+  if (her && s.algo.replay.her_variant == "sampled") {
+    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, goal_functions(*s.env));
+  } else {
+    s.sampler = std::make_unique<core::UniformSampler>();
+    if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, goal_functions(*s.env));
+  }
+  s.progress = std::make_unique<core::CsvWriter>(s.dir + "/progress.csv", progress_columns());
+}
+
+Trainer::~Trainer() = default;
+
+void Trainer::run() {
+  State& s = *s_;
+  const auto& train = s.train;
+  if (!s.load_checkpoint()) {
+    s.log->info("trial {} ({}, seed {}): {} epochs x {} episodes, schedule {}", s.trial.index,
+                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch, train.schedule);
+  }
+  const auto started = Clock::now();
+  const double wall_before = s.wall_time;
+  const int first_epoch = s.epoch;
+  const agents::ExportInfo export_info{s.env->spec().id, s.env->spec().action_scale};
+  while (s.epoch < train.epochs) {
+    s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
+    s.epoch_updates = 0;
+    double train_success = 0, train_collision = 0, train_return = 0;
+    for (int e = 0; e < train.episodes_per_epoch; ++e) {
+      double ok, hit, ret;
+      s.run_episode(ok, hit, ret);
+      train_success += ok, train_collision += hit, train_return += ret;
+    }
+    const EvalStats ev = evaluate(*s.eval_env, s.eval_tasks, s.deterministic_policy());
+    ++s.epoch;
+    s.wall_time = wall_before + seconds_since(started);
+    const double n = train.episodes_per_epoch;
+    const double nu = std::max<int64_t>(s.epoch_updates, 1);
+    s.progress->append({static_cast<double>(s.epoch), static_cast<double>(s.env_steps),
+                        static_cast<double>(s.agent->update_count()), s.wall_time, train_success / n,
+                        train_collision / n, train_return / n, ev.success, ev.collision,
+                        ev.clean_success, ev.mean_return, ev.final_distance, ev.length,
+                        s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last,
+                        s.entropy_sum / nu});
+    const double per_epoch = (s.wall_time - wall_before) / (s.epoch - first_epoch);
+    write_status(s.dir, {"running", s.epoch, train.epochs, ev.success, s.wall_time,
+                         per_epoch * (train.epochs - s.epoch), ""});
+    s.log->info("epoch {}/{}: eval success {:.3f} collision {:.3f} | train success {:.3f} | {} env steps, "
+                "{} updates, critic {:.4g}, actor {:.4g}, alpha {:.4g}",
+                s.epoch, train.epochs, ev.success, ev.collision, train_success / n, s.env_steps,
+                s.agent->update_count(), s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last);
+    if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs) {
+      s.save_checkpoint();
+      s.agent->export_policy(s.dir + "/policy.pt", export_info);
+    }
+  }
+  if (!core::path_exists(s.dir + "/policy.pt")) s.agent->export_policy(s.dir + "/policy.pt", export_info);
+}
+
+}  // namespace sacher::experiments
