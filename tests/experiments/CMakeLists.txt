@@ -1,0 +1,10 @@
+# Experiment files, the trainer (resume, determinism) and learning on the toy env.
+sacher_add_test(test_experiments SOURCES test_experiment_config.cpp test_trainer.cpp LIBS sacher::experiments)
+sacher_add_test(test_learning SOURCES test_learning.cpp LIBS sacher::experiments TIMEOUT 600)
+# The command line on bad input, and a SIGKILLed experiment resumed to the same progress.csv.
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:sacher>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME smoke_resume_after_sigkill
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/ci_resume_test.sh $<TARGET_FILE:sacher>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bad_input smoke_resume_after_sigkill PROPERTIES TIMEOUT 900)

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The sacher command on bad input: each case a clear message naming the problem and a
+# non-zero exit; an existing run folder is never overwritten without --resume or --force;
+# a failing trial is reported as failed while the others finish.
+#   tests/experiments/test_cli.sh <sacher binary>
+set -u
+sacher=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+
+expect_error() {  # expect_error "<text the message must contain>" <args...>
+  local want=$1; shift
+  local out rc
+  out=$("$sacher" "$@" 2>&1); rc=$?
+  if [ "$rc" -eq 0 ] || ! grep -qF -- "$want" <<<"$out"; then
+    echo "FAIL: sacher $* -> exit $rc, expected an error containing: $want"; echo "$out" | tail -3
+    fails=$((fails + 1))
+  else
+    echo "ok: sacher $* -> exit $rc: $(grep -F -- "$want" <<<"$out" | head -1)"
+  fi
+}
+
+cat > "$tmp/tiny.yaml" <<'YAML'
+name: tiny
+env: {name: point, max_steps: 10}
+algorithms:
+  - name: sac
+    agent: {hidden: [16, 16], batch_size: 16}
+  - name: ddpg
+    agent: {hidden: [16, 16], batch_size: 16}
+seeds: [0]
+train: {epochs: 2, episodes_per_epoch: 2, updates_per_episode: 2, random_steps: 20, learning_starts: 20, checkpoint_every: 1}
+evaluation: {episodes: 3}
+report: {plots: false}
+YAML
+printf 'name: bad\nalgorithms: [\n' > "$tmp/malformed.yaml"
+
+expect_error "no such experiment file" run "$tmp/missing.yaml"
+expect_error "malformed YAML" run "$tmp/malformed.yaml"
+expect_error "algorithms[0].preset: expected one of" run "$tmp/tiny.yaml" --set algorithms.0.preset=sacc
+expect_error "train.epocs: unknown key" run "$tmp/tiny.yaml" --set train.epocs=3
+expect_error "train.epochs: expected an integer, got 'many'" run "$tmp/tiny.yaml" --set train.epochs=many
+expect_error "expected key.path=value" run "$tmp/tiny.yaml" --set train.epochs
+expect_error "cannot create the folder" run "$tmp/tiny.yaml" --out /proc/sacher-not-here/run
+
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" > "$tmp/first.log" 2>&1 || { echo "FAIL: tiny run"; cat "$tmp/first.log"; fails=$((fails + 1)); }
+before=$(md5sum "$tmp/run/sac/seed_0/progress.csv")
+expect_error "already holds a run: use --resume" run "$tmp/tiny.yaml" --out "$tmp/run"
+[ "$before" = "$(md5sum "$tmp/run/sac/seed_0/progress.csv")" ] || { echo "FAIL: existing run changed"; fails=$((fails + 1)); }
+expect_error "differs from" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.epochs=3
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" --force > /dev/null 2>&1 || { echo "FAIL: --force"; fails=$((fails + 1)); }
+
+# A trial whose checkpoint is corrupt fails with its error; the other one still runs.
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/broken" --set train.epochs=1 > /dev/null 2>&1
+sed -i 's/epochs: 1$/epochs: 2/' "$tmp/broken/config.yaml"
+for t in sac ddpg; do printf 'state: running\nepoch: 1\nepochs: 2\neval_success: 0\nwall_time_s: 0\neta_s: 0\nerror: ""\n' > "$tmp/broken/$t/seed_0/status.yaml"; done
+echo "garbage" > "$tmp/broken/sac/seed_0/checkpoint/latest"
+out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/broken" --resume --set train.epochs=2 2>&1); rc=$?
+if [ "$rc" -ne 0 ] && grep -q "failed" "$tmp/broken/sac/seed_0/status.yaml" && grep -q "state: done" "$tmp/broken/ddpg/seed_0/status.yaml" \
+   && grep -q "Failed trials" "$tmp/broken/summary.md"; then
+  echo "ok: a failing trial is reported ($(grep error: "$tmp/broken/sac/seed_0/status.yaml" | head -c 150)) and the other finished"
+else
+  echo "FAIL: failed-trial handling (exit $rc)"; echo "$out" | tail -5; fails=$((fails + 1))
+fi
+
+[ "$fails" -eq 0 ] && echo "all CLI checks passed" || echo "$fails CLI checks failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,92 @@
+// Experiment files: presets, strict keys, overrides and the resolved round trip.
+#include <gtest/gtest.h>
+
+#include "sacher/core/check.h"
+#include "sacher/core/files.h"
+#include "sacher/experiments/experiment_config.h"
+
+namespace sacher::experiments {
+namespace {
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_experiment(yaml, "exp.yaml", overrides);
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+
+const char* kMinimal = "name: t\nalgorithms:\n  - name: sacher\n  - name: sac\n  - name: ddpg\n";
+
+TEST(ExperimentConfig, PresetsGiveThePapersThreeAlgorithmsWithTable1Defaults) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
+  ASSERT_EQ(e.algorithms.size(), 3u);
+  EXPECT_EQ(e.algorithms[0].agent.algorithm, "sac");
+  EXPECT_EQ(e.algorithms[0].replay.sampler, "her");
+  EXPECT_EQ(e.algorithms[0].replay.her.k, 4);
+  EXPECT_EQ(e.algorithms[0].replay.her.strategy, core::HerStrategy::kEpisode);
+  EXPECT_EQ(e.algorithms[1].replay.sampler, "uniform");
+  EXPECT_EQ(e.algorithms[2].agent.algorithm, "ddpg");
+  for (const auto& a : e.algorithms) {
+    EXPECT_EQ(a.agent.hidden, (std::vector<int>{256, 256}));
+    EXPECT_EQ(a.agent.batch_size, 256);
+    EXPECT_DOUBLE_EQ(a.agent.gamma, 0.99);
+    EXPECT_DOUBLE_EQ(a.agent.tau, 0.005);
+    EXPECT_DOUBLE_EQ(a.agent.lr_actor, 3e-4);
+    EXPECT_EQ(a.replay.capacity, 1000000);
+  }
+  EXPECT_EQ(e.seeds, (std::vector<uint64_t>{0, 1, 2, 3}));
+  EXPECT_EQ(e.train.epochs, 1000);
+  EXPECT_EQ(e.train.episodes_per_epoch, 50);
+  const auto trials = e.trials();
+  ASSERT_EQ(trials.size(), 12u);
+  EXPECT_EQ(trials[5].dir_name(), "sac/seed_1");
+  EXPECT_EQ(e.make_env()->spec().id, "uav-landing-v0");
+}
+
+TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"train.epochs=3", "env.goal_radius=0.5"});
+  const ExperimentConfig again = parse_experiment(e.resolved_yaml, "config.yaml");
+  EXPECT_EQ(again.resolved_yaml, e.resolved_yaml);
+  EXPECT_EQ(again.train.epochs, 3);
+  EXPECT_CONTAINS(again.env_yaml, "goal_radius: 0.5");
+}
+
+TEST(ExperimentConfig, EveryShippedExperimentParses) {
+  for (const char* name : {"smoke", "reduced", "paper_fig2", "point_learning"}) {
+    const std::string path = std::string(SACHER_SOURCE_DIR) + "/experiments/" + name + ".yaml";
+    EXPECT_NO_THROW(load_experiment(path)) << path;
+  }
+  const ExperimentConfig paper = load_experiment(std::string(SACHER_SOURCE_DIR) + "/experiments/paper_fig2.yaml");
+  EXPECT_EQ(paper.train.epochs, 1000);
+  EXPECT_EQ(paper.train.episodes_per_epoch, 50);
+  EXPECT_EQ(paper.trials().size(), 12u);
+}
+
+TEST(ExperimentConfig, BadInputNamesTheKey) {
+  EXPECT_CONTAINS(error_of("algorithms:\n  - name: sac\n"), "exp.yaml:1: name: this key is required");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sacc\n"),
+                  "exp.yaml:3: algorithms[0].preset: expected one of {sacher, sac, ddpg, ddpg_her, td3, td3_her}, got sacc");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\n    agent: {tua: 0.1}\n"),
+                  "algorithms[0].agent.tua: unknown key");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\n  - name: sac\n"), "appears twice");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms: []\n"), "algorithms: expected a list of at least one algorithm");
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.epochs=zero"}), "(--set train.epochs): train.epochs: expected an integer");
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.epocs=3"}), "train.epocs: unknown key");
+  EXPECT_CONTAINS(error_of(kMinimal, {"env.name=cartpole"}), "env.name: expected one of {uav, point}");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\nreport: {best_algorithm: x}\n"),
+                  "no algorithm is named 'x'");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - {name: sac\n"), "malformed YAML");
+  try {
+    load_experiment("/nonexistent.yaml");
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_CONTAINS(e.what(), "/nonexistent.yaml: no such experiment file");
+  }
+}
+
+}  // namespace
+}  // namespace sacher::experiments

@@ -1,0 +1,114 @@
+// The trainer: same seed same numbers, and a trial killed after a checkpoint and run again
+// writes the same progress.csv as one that ran straight through.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "sacher/core/files.h"
+#include "sacher/core/logging.h"
+#include "sacher/experiments/runner.h"
+#include "sacher/experiments/trainer.h"
+#include "test_helpers.h"
+
+namespace sacher::experiments {
+namespace {
+
+const char* kPointExperiment =
+    "name: point\n"
+    "env: {name: point, reward: sparse, max_steps: 20}\n"
+    "algorithms:\n"
+    "  - name: sacher\n"
+    "    agent: {hidden: [32, 32], batch_size: 32}\n"
+    "  - name: ddpg\n"
+    "    agent: {hidden: [32, 32], batch_size: 32}\n"
+    "seeds: [3]\n"
+    "train: {epochs: 4, episodes_per_epoch: 5, updates_per_episode: 10, random_steps: 60,\n"
+    "        learning_starts: 60, checkpoint_every: 1}\n"
+    "evaluation: {episodes: 10}\n";
+
+// progress.csv without its wall-time column (the only one that depends on the clock).
+std::vector<std::vector<double>> progress_without_time(const std::string& dir) {
+  auto table = core::read_csv(dir + "/progress.csv");
+  const size_t wall = table.column("wall_time_s");
+  for (auto& row : table.rows) row.erase(row.begin() + wall);
+  return table.rows;
+}
+
+void train(const ExperimentConfig& e, int trial, const std::string& dir) {
+  set_torch_threads(1);
+  auto log = core::make_logger("test", dir + "/train.log", false);
+  Trainer(e, e.trials()[trial], dir, log).run();
+}
+
+TEST(Trainer, SameSeedGivesTheSameProgress) {
+  const ExperimentConfig e = parse_experiment(kPointExperiment, "point.yaml");
+  const std::string a = testing::fresh_dir("trainer_a"), b = testing::fresh_dir("trainer_b");
+  train(e, 0, a);
+  train(e, 0, b);
+  const auto rows = progress_without_time(a);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows, progress_without_time(b));
+  EXPECT_GT(rows.back()[2], 0);  // updates happened
+  EXPECT_TRUE(core::path_exists(a + "/policy.pt"));
+  EXPECT_TRUE(core::path_exists(a + "/checkpoint/latest"));
+}
+
+TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
+  const ExperimentConfig e = parse_experiment(kPointExperiment, "point.yaml");
+  for (int trial : {0, 1}) {
+    const std::string straight = testing::fresh_dir("trainer_straight");
+    train(e, trial, straight);
+    const std::string killed = testing::fresh_dir("trainer_killed");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      train(e, trial, killed);
+      _exit(0);
+    }
+    // Kill the trial as soon as its second checkpoint is committed.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string latest = killed + "/checkpoint/latest";
+      if (core::path_exists(latest) && core::read_file(latest) == "epoch_000002\n") break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    const auto partial = progress_without_time(killed);
+    ASSERT_GE(partial.size(), 2u);
+    ASSERT_LT(partial.size(), 4u) << "the trial finished before it could be killed";
+    train(e, trial, killed);
+    EXPECT_EQ(progress_without_time(killed), progress_without_time(straight)) << "trial " << trial;
+  }
+}
+
+TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {
+  const ExperimentConfig e = parse_experiment(kPointExperiment, "point.yaml");
+  auto env = e.make_env();
+  const auto first = evaluation_tasks(*env, 7, 20);
+  env->seed(123);
+  env->reset();
+  EXPECT_EQ(evaluation_tasks(*env, 7, 20), first);  // the env's own stream plays no part
+  EXPECT_NE(evaluation_tasks(*env, 8, 20), first);
+  // A policy that flies straight to the goal succeeds on every task.
+  const PolicyFn to_goal = [](const float* in, float* out) {
+    const float dx = in[2] - in[0], dy = in[3] - in[1];
+    const float n = std::max(std::abs(dx), std::abs(dy));
+    out[0] = dx / n, out[1] = dy / n;
+  };
+  std::vector<RolloutPath> paths;
+  const EvalStats s = evaluate(*env, first, to_goal, &paths);
+  EXPECT_DOUBLE_EQ(s.success, 1.0);
+  EXPECT_DOUBLE_EQ(s.collision, 0.0);
+  ASSERT_EQ(paths.size(), 20u);
+  EXPECT_TRUE(paths[0].success);
+  EXPECT_NEAR(paths[0].states.front()[0], first[0][0], 1e-6);  // starts at the task's start
+  EXPECT_NEAR(paths[0].states.front()[1], first[0][1], 1e-6);
+}
+
+}  // namespace
+}  // namespace sacher::experiments
