@@ -1,0 +1,122 @@
+#pragma once
+// The agent interface the trainer drives, its configuration and its factory (torch-free).
+//
+// Agents see network inputs [observation, desired_goal] (the goal merged into the state, paper
+// Sec. 2.3) and act in [-1, 1]^action_dim; the environment scales and clips. The trainer owns
+// the environment, the replay storage and the sampler, and hands the agent ready batches.
+//
+// Algorithms: "sac" (Haarnoja et al. 2018, paper Sec. 2.1, eqs. 2-6), "ddpg" (Lillicrap et al.
+// 2016) and "td3" (Fujimoto et al. 2018). SACHER is "sac" fed by the HER sampler.
+//
+// Random streams (core/rng.h): network initialisation and policy noise (SAC sampling, TD3
+// target smoothing) draw from a torch CPU generator seeded with derive_seed(trial_seed,
+// "torch"); DDPG/TD3 exploration noise draws from core::make_rng(trial_seed, "exploration").
+// The global torch generator is never used.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/core/config.h"
+#include "sacher/core/replay.h"
+
+namespace sacher::agents {
+
+/// Input and output sizes of an agent: networks see obs_dim + goal_dim inputs.
+struct AgentDims {
+  int obs_dim = 0;
+  int goal_dim = 0;
+  int action_dim = 0;
+};
+
+/// What one update measured (losses before the optimiser steps of that update).
+struct UpdateStats {
+  double critic_loss = 0.0;  ///< mean squared Bellman error (SAC: 1/2 sum over both critics)
+  double actor_loss = 0.0;   ///< of the latest actor step (delayed actors keep the last value)
+  double alpha = 0.0;        ///< SAC temperature used in this update; 0 for DDPG/TD3
+  double alpha_loss = 0.0;   ///< SAC temperature loss, eq. (6); 0 when not learned or DDPG/TD3
+  double entropy = 0.0;      ///< SAC estimate -E[log pi(a|s)] on the batch; 0 for DDPG/TD3
+  double q_mean = 0.0;       ///< mean of the (first) critic on the batch's (s, a)
+};
+
+/// What the exported policy needs from the environment.
+struct ExportInfo {
+  std::string env_id;               ///< e.g. "uav-landing-v0"
+  std::vector<float> action_scale;  ///< [action_dim]; env action = clip(a, -1, 1) * scale
+};
+
+/// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1).
+struct AgentConfig {
+  std::string algorithm = "sac";         ///< sac | ddpg | td3
+  std::vector<int> hidden = {256, 256};  ///< hidden layer widths of actor and critics
+  std::string activation = "relu";       ///< relu | tanh, between hidden layers
+  double lr_actor = 3e-4;                ///< Adam learning rate of the actor (lambda_pi)
+  double lr_critic = 3e-4;               ///< Adam learning rate of the critics (lambda_Q)
+  double lr_alpha = 3e-4;                ///< Adam learning rate of log alpha (lambda)
+  double gamma = 0.99;                   ///< discount factor
+  double tau = 0.005;                    ///< Polyak target smoothing coefficient (delta), in (0, 1]
+  int batch_size = 256;                  ///< minibatch size the trainer samples
+  double target_entropy = -1.0;          ///< SAC target entropy H_bar (Table 1: -1 = -action_dim)
+  double initial_alpha = 1.0;            ///< SAC temperature at the start (SB3 "auto": 1.0)
+  bool learn_alpha = true;               ///< SAC: learn log alpha with eq. (6); else alpha fixed
+  double log_std_min = -20.0;            ///< SAC log-std clamp, lower bound (SB3)
+  double log_std_max = 2.0;              ///< SAC log-std clamp, upper bound (SB3)
+  int actor_update_interval = 1;         ///< SAC/DDPG: actor (and alpha) step every n updates
+  int target_update_interval = 1;        ///< SAC/DDPG: Polyak step every n updates
+  double exploration_noise = 0.1;        ///< DDPG/TD3 Gaussian action noise std (action units)
+  double policy_noise = 0.2;             ///< TD3 target policy smoothing noise std
+  double noise_clip = 0.5;               ///< TD3 smoothing noise clip
+  int policy_delay = 2;                  ///< TD3 actor and target step every n updates
+  bool normalize_observations = false;   ///< running mean/std normaliser on network inputs
+  double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
+  double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
+  std::string device = "cpu";    ///< torch device: cpu, cuda or cuda:N
+};
+
+/// Reads every AgentConfig field from the `agent` mapping `node` (e.g. root.child("agent")),
+/// Table 1 defaults for absent keys; throws Error naming the YAML path for a bad value. The
+/// caller calls finish() on the root.
+AgentConfig load_agent_config(core::Config& node);
+
+/// Throws Error naming the field when a value is out of its range (for configs built in code).
+void check_agent_config(const AgentConfig& config);
+
+/// An off-policy actor-critic learner with its whole training state.
+class Agent {
+ public:
+  virtual ~Agent() = default;
+
+  /// Actions for `n` raw inputs. obs_goal: [n, obs_dim + goal_dim] float32 row-major;
+  /// action: [n, action_dim] in [-1, 1], written by the call. `deterministic`: the mean
+  /// (SAC) or noise-free (DDPG/TD3) action; otherwise exploration noise is added.
+  virtual void act(const float* obs_goal, int n, bool deterministic, float* action) = 0;
+  /// Feeds raw inputs obs_goal: [n, obs_dim + goal_dim] to the running normaliser (a no-op
+  /// when normalize_observations is off).
+  virtual void observe(const float* obs_goal, int n) = 0;
+  /// One gradient update on `batch` (dims must match the agent).
+  virtual UpdateStats update(const core::Batch& batch) = 0;
+
+  /// Writes the whole training state to `path` atomically; throws Error naming the path.
+  virtual void save(const std::string& path) const = 0;
+  /// Restores a state written by save() of the same algorithm, dims and network sizes;
+  /// throws Error naming the path otherwise.
+  virtual void load(const std::string& path) = 0;
+  /// Writes the deterministic policy as TorchScript to `path` (atomically): forward takes raw
+  /// inputs [B, obs_dim + goal_dim] float32 and returns env actions [B, action_dim].
+  virtual void export_policy(const std::string& path, const ExportInfo& info) const = 0;
+
+  /// Number of update() calls so far (restored by load()).
+  virtual int64_t update_count() const = 0;
+  /// "sac", "ddpg" or "td3".
+  virtual std::string algorithm() const = 0;
+  /// The sizes the agent was made with.
+  virtual AgentDims dims() const = 0;
+  /// The configuration the agent was made with.
+  virtual const AgentConfig& config() const = 0;
+};
+
+/// Makes the agent named by config.algorithm; throws Error for a bad config or dims.
+std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& dims,
+                                  uint64_t trial_seed);
+
+}  // namespace sacher::agents

@@ -1,0 +1,141 @@
+#pragma once
+// The three agents behind make_agent(), with torch-level access to their networks for tests
+// and tools. Each has one update() that reads top to bottom: critic target under no-grad,
+// critic step, actor step, temperature step (SAC), Polyak averaging.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacher/agents/agent.h"
+#include "sacher/agents/networks.h"
+#include "sacher/core/rng.h"
+
+namespace sacher::agents {
+
+/// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
+/// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
+class SacAgent final : public Agent {
+ public:
+  SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+
+  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  void observe(const float* obs_goal, int n) override;
+  /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
+  UpdateStats update(const core::Batch& batch) override;
+  void save(const std::string& path) const override;
+  void load(const std::string& path) override;
+  void export_policy(const std::string& path, const ExportInfo& info) const override;
+  int64_t update_count() const override { return updates_; }
+  std::string algorithm() const override { return "sac"; }
+  AgentDims dims() const override { return dims_; }
+  const AgentConfig& config() const override { return config_; }
+
+  SquashedGaussianActor& actor() { return actor_; }
+  Mlp& critic1() { return q1_; }
+  Mlp& critic2() { return q2_; }
+  Mlp& target_critic1() { return q1_target_; }
+  Mlp& target_critic2() { return q2_target_; }
+  /// log alpha: [1] float32, a leaf that requires grad.
+  const torch::Tensor& log_alpha() const { return log_alpha_; }
+  /// The current temperature exp(log_alpha).
+  double alpha() const;
+  at::Generator& generator() { return generator_; }
+  ObsNormalizer& normalizer() { return normalizer_; }
+
+ private:
+  AgentConfig config_;
+  AgentDims dims_;
+  torch::Device device_;
+  at::Generator generator_;
+  ObsNormalizer normalizer_;
+  SquashedGaussianActor actor_{nullptr};
+  Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
+  torch::Tensor log_alpha_;
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
+  int64_t updates_ = 0;
+  UpdateStats last_;  // actor-step figures kept across updates without an actor step
+};
+
+/// DDPG (Lillicrap et al. 2016; SB3): a deterministic tanh actor with Gaussian exploration
+/// noise, one critic, Polyak target copies of both.
+class DdpgAgent final : public Agent {
+ public:
+  DdpgAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+
+  /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
+  /// "exploration" stream (core::normal01, row-major order).
+  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  void observe(const float* obs_goal, int n) override;
+  UpdateStats update(const core::Batch& batch) override;
+  void save(const std::string& path) const override;
+  void load(const std::string& path) override;
+  void export_policy(const std::string& path, const ExportInfo& info) const override;
+  int64_t update_count() const override { return updates_; }
+  std::string algorithm() const override { return "ddpg"; }
+  AgentDims dims() const override { return dims_; }
+  const AgentConfig& config() const override { return config_; }
+
+  /// The actor MLP; the policy is tanh(actor(s)).
+  Mlp& actor() { return actor_; }
+  Mlp& target_actor() { return actor_target_; }
+  Mlp& critic() { return q_; }
+  Mlp& target_critic() { return q_target_; }
+  at::Generator& generator() { return generator_; }
+  ObsNormalizer& normalizer() { return normalizer_; }
+
+ private:
+  AgentConfig config_;
+  AgentDims dims_;
+  torch::Device device_;
+  at::Generator generator_;
+  core::Rng exploration_;
+  ObsNormalizer normalizer_;
+  Mlp actor_{nullptr}, actor_target_{nullptr}, q_{nullptr}, q_target_{nullptr};
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
+  int64_t updates_ = 0;
+  UpdateStats last_;
+};
+
+/// TD3 (Fujimoto et al. 2018; SB3): twin critics, target policy smoothing, the actor and the
+/// targets updated every policy_delay updates.
+class Td3Agent final : public Agent {
+ public:
+  Td3Agent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+
+  /// Exploration as DdpgAgent::act.
+  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  void observe(const float* obs_goal, int n) override;
+  /// Random draws: target smoothing noise [B, A] from the torch generator.
+  UpdateStats update(const core::Batch& batch) override;
+  void save(const std::string& path) const override;
+  void load(const std::string& path) override;
+  void export_policy(const std::string& path, const ExportInfo& info) const override;
+  int64_t update_count() const override { return updates_; }
+  std::string algorithm() const override { return "td3"; }
+  AgentDims dims() const override { return dims_; }
+  const AgentConfig& config() const override { return config_; }
+
+  Mlp& actor() { return actor_; }
+  Mlp& target_actor() { return actor_target_; }
+  Mlp& critic1() { return q1_; }
+  Mlp& critic2() { return q2_; }
+  Mlp& target_critic1() { return q1_target_; }
+  Mlp& target_critic2() { return q2_target_; }
+  at::Generator& generator() { return generator_; }
+  ObsNormalizer& normalizer() { return normalizer_; }
+
+ private:
+  AgentConfig config_;
+  AgentDims dims_;
+  torch::Device device_;
+  at::Generator generator_;
+  core::Rng exploration_;
+  ObsNormalizer normalizer_;
+  Mlp actor_{nullptr}, actor_target_{nullptr};
+  Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
+  int64_t updates_ = 0;
+  UpdateStats last_;
+};
+
+}  // namespace sacher::agents

@@ -1,0 +1,153 @@
+#pragma once
+// Torch building blocks shared by the agents: MLPs, the tanh-squashed Gaussian policy, Polyak
+// averaging, Adam helpers and the running observation normaliser. They are called by each
+// algorithm's update, never inherited. This header includes torch: keep it out of torch-free
+// code (use agent.h there).
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sacher::agents {
+
+/// The nonlinearity between hidden layers.
+enum class Activation { kRelu, kTanh };
+
+/// "relu" or "tanh"; throws Error otherwise.
+Activation parse_activation(const std::string& name);
+/// The TorchScript builtin name of `activation` ("relu", "tanh").
+std::string activation_name(Activation activation);
+/// Applies `activation` elementwise.
+torch::Tensor activate(const torch::Tensor& x, Activation activation);
+
+/// Fully connected layers sizes[0] -> sizes[1] -> ... -> sizes.back(), the activation after
+/// every layer except the last one (and after the last one too when `activate_last`).
+class MlpImpl : public torch::nn::Module {
+ public:
+  MlpImpl(const std::vector<int64_t>& sizes, Activation activation, bool activate_last);
+  /// x: [B, sizes[0]] -> [B, sizes.back()].
+  torch::Tensor forward(torch::Tensor x);
+  /// The linear layers in order (registered as "layer0", "layer1", ...).
+  const std::vector<torch::nn::Linear>& layers() const { return layers_; }
+  Activation activation() const { return activation_; }
+
+ private:
+  std::vector<torch::nn::Linear> layers_;
+  Activation activation_;
+  bool activate_last_;
+};
+TORCH_MODULE(Mlp);
+
+/// The SAC policy network: an MLP trunk and two linear heads, the mean and the log-std of a
+/// Gaussian over pre-tanh actions; the log-std is clamped to [log_std_min, log_std_max] (SB3).
+class SquashedGaussianActorImpl : public torch::nn::Module {
+ public:
+  SquashedGaussianActorImpl(int64_t in, const std::vector<int>& hidden, int64_t action_dim,
+                            Activation activation, double log_std_min, double log_std_max);
+  /// x: [B, in] -> (mean [B, A], log_std [B, A]).
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor x);
+  Mlp trunk() const { return trunk_; }
+  torch::nn::Linear mean_head() const { return mean_; }
+  torch::nn::Linear log_std_head() const { return log_std_; }
+
+ private:
+  Mlp trunk_{nullptr};
+  torch::nn::Linear mean_{nullptr};
+  torch::nn::Linear log_std_{nullptr};
+  double log_std_min_;
+  double log_std_max_;
+};
+TORCH_MODULE(SquashedGaussianActor);
+
+/// A reparameterised sample of the tanh-squashed Gaussian.
+struct SquashedSample {
+  torch::Tensor action;    ///< [B, A] tanh(mean + std * noise), in (-1, 1)
+  torch::Tensor log_prob;  ///< [B, 1] log pi(action | s) with the tanh change of variables
+};
+
+/// Draws noise [B, A] ~ N(0, 1) from `generator` (CPU) and returns the squashed action and
+/// its log-density: sum_i [log N(u_i; mean_i, std_i) - log(1 - tanh(u_i)^2)], the tanh term
+/// computed stably as 2 (log 2 - u - softplus(-2 u)). Gradients flow to mean and log_std.
+SquashedSample sample_squashed_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                        at::Generator& generator);
+
+/// A torch CPU generator seeded with core::derive_seed(trial_seed, "torch") (the generator
+/// keeps the low 32 bits of that seed, as torch's mt19937 does).
+at::Generator make_torch_generator(uint64_t trial_seed);
+
+/// Re-initialises every Linear of `module` from `generator` as torch's default does:
+/// weight and bias ~ U(-1/sqrt(fan_in), 1/sqrt(fan_in)), layers in registration order.
+void init_linear_layers(torch::nn::Module& module, at::Generator& generator);
+
+/// Copies `source` values into `target` (same shapes), under NoGradGuard.
+void copy_parameters(const std::vector<torch::Tensor>& target,
+                     const std::vector<torch::Tensor>& source);
+
+/// Polyak averaging under NoGradGuard: target = (1 - tau) * target + tau * source, computed
+/// as target.mul_(1 - tau).add_(source, tau).
+void polyak_update(const std::vector<torch::Tensor>& target,
+                   const std::vector<torch::Tensor>& source, double tau);
+
+/// The parameters of several modules, concatenated in order.
+std::vector<torch::Tensor> parameters_of(const std::vector<torch::nn::Module*>& modules);
+
+/// Adam with torch's defaults (betas 0.9, 0.999, eps 1e-8) and learning rate `lr`.
+std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr);
+
+/// One optimiser step on `loss`: zero_grad, backward, step.
+void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss);
+
+/// Turns requires_grad off for `params` while alive (e.g. critics while the actor loss
+/// back-propagates through them: only the action gradient is needed).
+class FrozenParameters {
+ public:
+  explicit FrozenParameters(std::vector<torch::Tensor> params);
+  ~FrozenParameters();
+  FrozenParameters(const FrozenParameters&) = delete;
+  FrozenParameters& operator=(const FrozenParameters&) = delete;
+
+ private:
+  std::vector<torch::Tensor> params_;
+};
+
+/// Running mean/std of network inputs, as OpenAI HER's Normalizer: statistics from all
+/// observed rows (sums in double), std = sqrt(max(eps^2, E[x^2] - E[x]^2)), normalised inputs
+/// clip((x - mean) / std, -clip, clip). Before any observation mean = 0, std = 1. Disabled,
+/// normalize() returns its input and update() does nothing.
+class ObsNormalizer {
+ public:
+  ObsNormalizer(int dim, bool enabled, double clip, double eps, torch::Device device);
+  /// Adds rows x: [n, dim] float32 row-major to the statistics.
+  void update(const float* x, int n);
+  /// x: [B, dim] -> normalised [B, dim] (x itself when disabled).
+  torch::Tensor normalize(const torch::Tensor& x) const;
+  bool enabled() const { return enabled_; }
+  double clip() const { return clip_; }
+  int64_t count() const { return count_; }
+  /// Current mean and std: [dim] float32 on the agent's device.
+  const torch::Tensor& mean() const { return mean_; }
+  const torch::Tensor& std() const { return std_; }
+  /// Writes or reads the statistics under keys "normalizer_*"; read checks the dim and the
+  /// enabled flag and throws Error naming `path` on a mismatch.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive, const std::string& path);
+
+ private:
+  void recompute();
+
+  int dim_;
+  bool enabled_;
+  double clip_;
+  double eps_;
+  torch::Device device_;
+  std::vector<double> sum_;
+  std::vector<double> sum_sq_;
+  int64_t count_ = 0;
+  torch::Tensor mean_;
+  torch::Tensor std_;
+};
+
+}  // namespace sacher::agents

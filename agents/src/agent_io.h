@@ -1,0 +1,107 @@
+#pragma once
+// Plumbing shared by the agent implementations (private to the library): batches and raw
+// arrays to tensors, exploration noise, checkpoint archives, TorchScript export.
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "sacher/agents/agent.h"
+#include "sacher/agents/networks.h"
+#include "sacher/core/replay.h"
+#include "sacher/core/rng.h"
+
+namespace sacher::agents::detail {
+
+/// The torch device named by config.device; throws Error when it is not available.
+torch::Device parse_device(const std::string& name);
+/// Throws Error unless every dim is positive (goal_dim may be 0).
+void check_dims(const AgentDims& dims);
+/// obs_dim + goal_dim.
+inline int64_t input_dim(const AgentDims& dims) { return dims.obs_dim + dims.goal_dim; }
+/// Runs check_agent_config and check_dims, then returns `config` (for constructor lists).
+const AgentConfig& checked(const AgentConfig& config, const AgentDims& dims);
+/// Layer sizes {in, hidden..., out}.
+std::vector<int64_t> mlp_sizes(int64_t in, const std::vector<int>& hidden, int64_t out);
+
+/// A core::Batch as tensors on the agent's device (CPU: views of the batch's arrays).
+struct BatchTensors {
+  torch::Tensor obs_goal;       ///< [B, D]
+  torch::Tensor action;         ///< [B, A]
+  torch::Tensor reward;         ///< [B, 1]
+  torch::Tensor next_obs_goal;  ///< [B, D]
+  torch::Tensor done;           ///< [B, 1]
+};
+/// Checks the batch's sizes against `dims` (Error naming the mismatch) and wraps it.
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device);
+
+/// Raw inputs obs_goal: [n, D] as a tensor on `device` (CPU: a view, not a copy).
+torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,
+                           torch::Device device);
+/// Copies action: [n, A] into out (row-major float32).
+void write_actions(const torch::Tensor& action, float* out);
+/// action[i] = clip(action[i] + std * normal01(rng), -1, 1) for i in [0, count).
+void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);
+
+/// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
+/// the agent's entries; write() stores it atomically.
+class CheckpointWriter {
+ public:
+  CheckpointWriter(const std::string& algorithm, const AgentDims& dims, const AgentConfig& config);
+  void module(const std::string& key, const torch::nn::Module& module);
+  void optimizer(const std::string& key, const torch::optim::Optimizer& optimizer);
+  void tensor(const std::string& key, const torch::Tensor& tensor);
+  void generator(const std::string& key, const at::Generator& generator);
+  void integer(const std::string& key, int64_t value);
+  void number(const std::string& key, double value);
+  void text(const std::string& key, const std::string& value);
+  void stats(const std::string& key, const UpdateStats& stats);
+  torch::serialize::OutputArchive& archive() { return archive_; }
+  /// Serialises to memory, then core::write_file_atomic(path); throws Error naming the path.
+  void write(const std::string& path);
+
+ private:
+  torch::serialize::OutputArchive archive_;
+};
+
+/// A checkpoint being read: the constructor opens `path` and checks its header against the
+/// agent (Error naming the file for an unreadable file, another algorithm, other dims or
+/// other network sizes); every read throws Error naming the file and the entry.
+class CheckpointReader {
+ public:
+  CheckpointReader(const std::string& path, const std::string& algorithm, const AgentDims& dims,
+                   const AgentConfig& config);
+  void module(const std::string& key, torch::nn::Module& module);
+  void optimizer(const std::string& key, torch::optim::Optimizer& optimizer);
+  /// Reads a tensor with the shape and dtype of `into` and copies it in (NoGradGuard).
+  void tensor(const std::string& key, const torch::Tensor& into);
+  void generator(const std::string& key, at::Generator& generator);
+  int64_t integer(const std::string& key);
+  double number(const std::string& key);
+  std::string text(const std::string& key);
+  UpdateStats stats(const std::string& key);
+  torch::serialize::InputArchive& archive() { return archive_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  c10::IValue value(const std::string& key);
+
+  std::string path_;
+  torch::serialize::InputArchive archive_;
+};
+
+/// A deterministic policy as a chain of linear layers: the activation after every layer but
+/// the last, tanh after the last (the agent's action in [-1, 1]).
+struct PolicyChain {
+  std::vector<torch::Tensor> weights;  ///< [out, in] each
+  std::vector<torch::Tensor> biases;   ///< [out] each
+  Activation activation = Activation::kRelu;
+};
+
+/// Builds the TorchScript module (normaliser, chain, tanh, clip, action_scale) and writes it
+/// atomically to `path`; throws Error naming the path or a bad ExportInfo.
+void export_tanh_policy(const std::string& path, const ExportInfo& info,
+                        const std::string& algorithm, const AgentDims& dims,
+                        const PolicyChain& chain, const ObsNormalizer& normalizer);
+
+}  // namespace sacher::agents::detail

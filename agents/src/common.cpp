@@ -1,0 +1,509 @@
+// Shared torch pieces (networks.h), the agents' plumbing (agent_io.h) and make_agent().
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+#include "agent_io.h"
+#include "sacher/agents/algorithms.h"
+#include "sacher/agents/networks.h"
+#include "sacher/core/check.h"
+#include "sacher/core/files.h"
+
+namespace sacher::agents {
+
+// ---------------------------------------------------------------------------------------------
+// Networks
+
+Activation parse_activation(const std::string& name) {
+  if (name == "relu") return Activation::kRelu;
+  if (name == "tanh") return Activation::kTanh;
+  SACHER_CHECK(false, "unknown activation '" << name << "' (expected relu or tanh)");
+}
+
+std::string activation_name(Activation activation) {
+  return activation == Activation::kRelu ? "relu" : "tanh";
+}
+
+torch::Tensor activate(const torch::Tensor& x, Activation activation) {
+  return activation == Activation::kRelu ? torch::relu(x) : torch::tanh(x);
+}
+
+MlpImpl::MlpImpl(const std::vector<int64_t>& sizes, Activation activation, bool activate_last)
+    : activation_(activation), activate_last_(activate_last) {
+  SACHER_DEMAND(sizes.size() >= 2, "an MLP needs an input and an output size");
+  for (size_t i = 0; i + 1 < sizes.size(); ++i) {
+    layers_.push_back(
+        register_module("layer" + std::to_string(i), torch::nn::Linear(sizes[i], sizes[i + 1])));
+  }
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  for (size_t i = 0; i < layers_.size(); ++i) {
+    x = layers_[i]->forward(x);
+    if (i + 1 < layers_.size() || activate_last_) x = activate(x, activation_);
+  }
+  return x;
+}
+
+SquashedGaussianActorImpl::SquashedGaussianActorImpl(int64_t in, const std::vector<int>& hidden,
+                                                     int64_t action_dim, Activation activation,
+                                                     double log_std_min, double log_std_max)
+    : log_std_min_(log_std_min), log_std_max_(log_std_max) {
+  std::vector<int64_t> sizes = {in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  trunk_ = register_module("trunk", Mlp(sizes, activation, /*activate_last=*/true));
+  mean_ = register_module("mean", torch::nn::Linear(sizes.back(), action_dim));
+  log_std_ = register_module("log_std", torch::nn::Linear(sizes.back(), action_dim));
+}
+
+std::pair<torch::Tensor, torch::Tensor> SquashedGaussianActorImpl::forward(torch::Tensor x) {
+  const torch::Tensor latent = trunk_->forward(x);
+  return {mean_->forward(latent),
+          torch::clamp(log_std_->forward(latent), log_std_min_, log_std_max_)};
+}
+
+SquashedSample sample_squashed_gaussian(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                        at::Generator& generator) {
+  const torch::Tensor noise =
+      torch::randn(mean.sizes(), generator, torch::kFloat32).to(mean.device());
+  const torch::Tensor pre_tanh = mean + log_std.exp() * noise;
+  // log N(u; mean, std) with u = mean + std * noise is -noise^2 / 2 - log_std - log(2 pi) / 2.
+  const torch::Tensor gaussian_log_prob =
+      -0.5 * noise.square() - log_std - 0.5 * std::log(2 * M_PI);
+  const torch::Tensor log_det_tanh =
+      2.0 * (std::log(2.0) - pre_tanh - torch::nn::functional::softplus(-2.0 * pre_tanh));
+  return {torch::tanh(pre_tanh), (gaussian_log_prob - log_det_tanh).sum(1, /*keepdim=*/true)};
+}
+
+at::Generator make_torch_generator(uint64_t trial_seed) {
+  return at::detail::createCPUGenerator(core::derive_seed(trial_seed, "torch"));
+}
+
+void init_linear_layers(torch::nn::Module& module, at::Generator& generator) {
+  torch::NoGradGuard no_grad;
+  for (const auto& child : module.modules(/*include_self=*/true)) {
+    auto* linear = child->as<torch::nn::Linear>();
+    if (!linear) continue;
+    const double bound = 1.0 / std::sqrt(static_cast<double>(linear->weight.size(1)));
+    linear->weight.uniform_(-bound, bound, generator);
+    linear->bias.uniform_(-bound, bound, generator);
+  }
+}
+
+void copy_parameters(const std::vector<torch::Tensor>& target,
+                     const std::vector<torch::Tensor>& source) {
+  SACHER_DEMAND(target.size() == source.size(), "parameter lists differ in length");
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < target.size(); ++i) target[i].copy_(source[i]);
+}
+
+void polyak_update(const std::vector<torch::Tensor>& target,
+                   const std::vector<torch::Tensor>& source, double tau) {
+  SACHER_DEMAND(target.size() == source.size(), "parameter lists differ in length");
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < target.size(); ++i) target[i].mul_(1.0 - tau).add_(source[i], tau);
+}
+
+std::vector<torch::Tensor> parameters_of(const std::vector<torch::nn::Module*>& modules) {
+  std::vector<torch::Tensor> out;
+  for (const auto* module : modules) {
+    const auto params = module->parameters();
+    out.insert(out.end(), params.begin(), params.end());
+  }
+  return out;
+}
+
+std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr) {
+  return std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr));
+}
+
+void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss) {
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+}
+
+FrozenParameters::FrozenParameters(std::vector<torch::Tensor> params) : params_(std::move(params)) {
+  for (auto& p : params_) p.requires_grad_(false);
+}
+
+FrozenParameters::~FrozenParameters() {
+  for (auto& p : params_) p.requires_grad_(true);
+}
+
+ObsNormalizer::ObsNormalizer(int dim, bool enabled, double clip, double eps, torch::Device device)
+    : dim_(dim),
+      enabled_(enabled),
+      clip_(clip),
+      eps_(eps),
+      device_(device),
+      sum_(dim, 0.0),
+      sum_sq_(dim, 0.0) {
+  recompute();
+}
+
+void ObsNormalizer::update(const float* x, int n) {
+  if (!enabled_) return;
+  SACHER_CHECK(n >= 0, "observe: expected n >= 0 rows, got " << n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < dim_; ++j) {
+      const double v = x[static_cast<size_t>(i) * dim_ + j];
+      sum_[j] += v;
+      sum_sq_[j] += v * v;
+    }
+  }
+  count_ += n;
+  recompute();
+}
+
+void ObsNormalizer::recompute() {
+  std::vector<float> mean(dim_, 0.0f), std(dim_, 1.0f);
+  if (count_ > 0) {
+    for (int j = 0; j < dim_; ++j) {
+      const double m = sum_[j] / static_cast<double>(count_);
+      const double var = sum_sq_[j] / static_cast<double>(count_) - m * m;
+      mean[j] = static_cast<float>(m);
+      std[j] = static_cast<float>(std::sqrt(std::max(eps_ * eps_, var)));
+    }
+  }
+  mean_ = torch::tensor(mean, torch::kFloat32).to(device_);
+  std_ = torch::tensor(std, torch::kFloat32).to(device_);
+}
+
+torch::Tensor ObsNormalizer::normalize(const torch::Tensor& x) const {
+  if (!enabled_) return x;
+  return torch::clamp((x - mean_) / std_, -clip_, clip_);
+}
+
+void ObsNormalizer::save(torch::serialize::OutputArchive& archive) const {
+  const auto f64 = torch::TensorOptions().dtype(torch::kFloat64);
+  archive.write("normalizer_enabled", c10::IValue(enabled_));
+  archive.write("normalizer_count", c10::IValue(count_));
+  archive.write("normalizer_sum", torch::tensor(sum_, f64), /*is_buffer=*/true);
+  archive.write("normalizer_sum_sq", torch::tensor(sum_sq_, f64), /*is_buffer=*/true);
+}
+
+void ObsNormalizer::load(torch::serialize::InputArchive& archive, const std::string& path) {
+  c10::IValue enabled, count;
+  torch::Tensor sum, sum_sq;
+  try {
+    archive.read("normalizer_enabled", enabled);
+    archive.read("normalizer_count", count);
+    archive.read("normalizer_sum", sum, /*is_buffer=*/true);
+    archive.read("normalizer_sum_sq", sum_sq, /*is_buffer=*/true);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path << ": checkpoint has no readable normaliser state ("
+                             << e.what_without_backtrace() << ")");
+  }
+  SACHER_CHECK(enabled.isBool() && enabled.toBool() == enabled_,
+               path << ": checkpoint normalize_observations differs from this agent's ("
+                    << (enabled_ ? "true" : "false") << ")");
+  SACHER_CHECK(count.isInt() && sum.numel() == dim_ && sum_sq.numel() == dim_ &&
+                   sum.scalar_type() == torch::kFloat64 && sum_sq.scalar_type() == torch::kFloat64,
+               path << ": checkpoint normaliser state does not fit " << dim_ << " inputs");
+  count_ = count.toInt();
+  const torch::Tensor s = sum.contiguous(), s2 = sum_sq.contiguous();
+  std::memcpy(sum_.data(), s.data_ptr<double>(), sizeof(double) * dim_);
+  std::memcpy(sum_sq_.data(), s2.data_ptr<double>(), sizeof(double) * dim_);
+  recompute();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plumbing
+
+namespace detail {
+
+torch::Device parse_device(const std::string& name) {
+  torch::Device device(torch::kCPU);
+  try {
+    device = torch::Device(name);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, "agent.device: '" << name << "' is not a torch device name");
+  }
+  SACHER_CHECK(!device.is_cuda() || torch::cuda::is_available(),
+               "agent.device: '" << name << "' requested but this LibTorch has no CUDA device");
+  return device;
+}
+
+void check_dims(const AgentDims& dims) {
+  SACHER_CHECK(dims.obs_dim >= 1 && dims.goal_dim >= 0 && dims.action_dim >= 1,
+               "agent dims: expected obs_dim >= 1, goal_dim >= 0, action_dim >= 1, got "
+                   << dims.obs_dim << ", " << dims.goal_dim << ", " << dims.action_dim);
+}
+
+const AgentConfig& checked(const AgentConfig& config, const AgentDims& dims) {
+  check_agent_config(config);
+  check_dims(dims);
+  return config;
+}
+
+std::vector<int64_t> mlp_sizes(int64_t in, const std::vector<int>& hidden, int64_t out) {
+  std::vector<int64_t> sizes = {in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(out);
+  return sizes;
+}
+
+namespace {
+torch::Tensor wrap(const float* data, std::vector<int64_t> shape, torch::Device device) {
+  // from_blob neither copies nor owns: the tensor is only read while the caller's data lives.
+  torch::Tensor view = torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32);
+  return device.is_cpu() ? view : view.to(device);
+}
+}  // namespace
+
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device) {
+  SACHER_CHECK(batch.size >= 1, "update: the batch is empty");
+  SACHER_CHECK(batch.obs_dim == dims.obs_dim && batch.goal_dim == dims.goal_dim &&
+                   batch.action_dim == dims.action_dim,
+               "update: batch dims (obs "
+                   << batch.obs_dim << ", goal " << batch.goal_dim << ", action "
+                   << batch.action_dim << ") differ from the agent's (obs " << dims.obs_dim
+                   << ", goal " << dims.goal_dim << ", action " << dims.action_dim << ")");
+  const int64_t b = batch.size, d = input_dim(dims), a = dims.action_dim;
+  SACHER_CHECK(batch.obs_goal.size() == static_cast<size_t>(b * d) &&
+                   batch.next_obs_goal.size() == static_cast<size_t>(b * d) &&
+                   batch.action.size() == static_cast<size_t>(b * a) &&
+                   batch.reward.size() == static_cast<size_t>(b) &&
+                   batch.done.size() == static_cast<size_t>(b),
+               "update: the batch arrays are not sized for " << b << " rows (call resize)");
+  return {wrap(batch.obs_goal.data(), {b, d}, device), wrap(batch.action.data(), {b, a}, device),
+          wrap(batch.reward.data(), {b, 1}, device),
+          wrap(batch.next_obs_goal.data(), {b, d}, device),
+          wrap(batch.done.data(), {b, 1}, device)};
+}
+
+torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,
+                           torch::Device device) {
+  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
+  return wrap(obs_goal, {n, input_dim(dims)}, device);
+}
+
+void write_actions(const torch::Tensor& action, float* out) {
+  const torch::Tensor cpu = action.to(torch::kCPU).to(torch::kFloat32).contiguous();
+  std::memcpy(out, cpu.data_ptr<float>(), sizeof(float) * cpu.numel());
+}
+
+void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng) {
+  for (int64_t i = 0; i < count; ++i) {
+    const float noisy = action[i] + static_cast<float>(std * core::normal01(rng));
+    action[i] = std::min(1.0f, std::max(-1.0f, noisy));
+  }
+}
+
+// Checkpoints ----------------------------------------------------------------------------------
+
+namespace {
+constexpr const char* kCheckpointFormat = "sacher-agent-checkpoint";
+constexpr int64_t kCheckpointVersion = 1;
+
+std::vector<int64_t> widths(const AgentConfig& config) {
+  return std::vector<int64_t>(config.hidden.begin(), config.hidden.end());
+}
+std::string widths_text(const std::vector<int64_t>& w) {
+  std::ostringstream out;
+  out << "[";
+  for (size_t i = 0; i < w.size(); ++i) out << (i ? ", " : "") << w[i];
+  out << "]";
+  return out.str();
+}
+}  // namespace
+
+CheckpointWriter::CheckpointWriter(const std::string& algorithm, const AgentDims& dims,
+                                   const AgentConfig& config) {
+  text("format", kCheckpointFormat);
+  integer("format_version", kCheckpointVersion);
+  text("algorithm", algorithm);
+  integer("obs_dim", dims.obs_dim);
+  integer("goal_dim", dims.goal_dim);
+  integer("action_dim", dims.action_dim);
+  archive_.write("hidden", c10::IValue(widths(config)));
+  text("activation", config.activation);
+}
+
+void CheckpointWriter::module(const std::string& key, const torch::nn::Module& module) {
+  torch::serialize::OutputArchive nested;
+  module.save(nested);
+  archive_.write(key, nested);
+}
+
+void CheckpointWriter::optimizer(const std::string& key, const torch::optim::Optimizer& optimizer) {
+  torch::serialize::OutputArchive nested;
+  optimizer.save(nested);
+  archive_.write(key, nested);
+}
+
+void CheckpointWriter::tensor(const std::string& key, const torch::Tensor& tensor) {
+  archive_.write(key, tensor.detach().to(torch::kCPU), /*is_buffer=*/true);
+}
+
+void CheckpointWriter::generator(const std::string& key, const at::Generator& generator) {
+  std::lock_guard<std::mutex> lock(generator.unsafeGetGeneratorImpl()->mutex_);
+  archive_.write(key, generator.get_state(), /*is_buffer=*/true);
+}
+
+void CheckpointWriter::integer(const std::string& key, int64_t value) {
+  archive_.write(key, c10::IValue(value));
+}
+void CheckpointWriter::number(const std::string& key, double value) {
+  archive_.write(key, c10::IValue(value));
+}
+void CheckpointWriter::text(const std::string& key, const std::string& value) {
+  archive_.write(key, c10::IValue(value));
+}
+
+void CheckpointWriter::stats(const std::string& key, const UpdateStats& s) {
+  const std::vector<double> values = {s.critic_loss, s.actor_loss, s.alpha,
+                                      s.alpha_loss,  s.entropy,    s.q_mean};
+  archive_.write(key, torch::tensor(values, torch::kFloat64), /*is_buffer=*/true);
+}
+
+void CheckpointWriter::write(const std::string& path) {
+  std::ostringstream bytes;
+  try {
+    archive_.save_to(bytes);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(
+        false, path << ": cannot serialise the checkpoint (" << e.what_without_backtrace() << ")");
+  }
+  core::write_file_atomic(path, bytes.str());
+}
+
+CheckpointReader::CheckpointReader(const std::string& path, const std::string& algorithm,
+                                   const AgentDims& dims, const AgentConfig& config)
+    : path_(path) {
+  SACHER_CHECK(core::path_exists(path), path << ": cannot read the checkpoint (no such file)");
+  try {
+    archive_.load_from(path, torch::Device(torch::kCPU));
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path << ": not a sacher agent checkpoint (unreadable as a torch archive: "
+                             << e.what_without_backtrace() << ")");
+  }
+  c10::IValue format;
+  SACHER_CHECK(archive_.try_read("format", format) && format.isString() &&
+                   format.toStringRef() == kCheckpointFormat,
+               path << ": not a sacher agent checkpoint (no '" << kCheckpointFormat << "' header)");
+  const int64_t version = integer("format_version");
+  SACHER_CHECK(version == kCheckpointVersion, path << ": checkpoint format version " << version
+                                                   << ", this build reads version "
+                                                   << kCheckpointVersion);
+  const std::string saved_algorithm = text("algorithm");
+  SACHER_CHECK(saved_algorithm == algorithm,
+               path << ": checkpoint of algorithm '" << saved_algorithm
+                    << "' cannot be loaded into a '" << algorithm << "' agent");
+  const int64_t obs = integer("obs_dim"), goal = integer("goal_dim"), act = integer("action_dim");
+  SACHER_CHECK(obs == dims.obs_dim && goal == dims.goal_dim && act == dims.action_dim,
+               path << ": checkpoint dims (obs " << obs << ", goal " << goal << ", action " << act
+                    << ") differ from the agent's (obs " << dims.obs_dim << ", goal "
+                    << dims.goal_dim << ", action " << dims.action_dim << ")");
+  const c10::IValue hidden = value("hidden");
+  SACHER_CHECK(hidden.isIntList(), path << ": checkpoint entry 'hidden' is not a list of widths");
+  const std::vector<int64_t> saved_widths = hidden.toIntVector();
+  SACHER_CHECK(saved_widths == widths(config),
+               path << ": checkpoint hidden layers " << widths_text(saved_widths)
+                    << " differ from the agent's " << widths_text(widths(config)));
+  const std::string activation = text("activation");
+  SACHER_CHECK(activation == config.activation, path << ": checkpoint activation '" << activation
+                                                     << "' differs from the agent's '"
+                                                     << config.activation << "'");
+}
+
+c10::IValue CheckpointReader::value(const std::string& key) {
+  c10::IValue out;
+  SACHER_CHECK(archive_.try_read(key, out), path_ << ": checkpoint has no entry '" << key << "'");
+  return out;
+}
+
+void CheckpointReader::module(const std::string& key, torch::nn::Module& module) {
+  try {
+    torch::serialize::InputArchive nested;
+    archive_.read(key, nested);
+    // Module::load copies into the existing parameters, so optimisers keep pointing at them;
+    // the header check above guarantees equal shapes.
+    module.load(nested);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path_ << ": cannot read network '" << key << "' ("
+                              << e.what_without_backtrace() << ")");
+  }
+}
+
+void CheckpointReader::optimizer(const std::string& key, torch::optim::Optimizer& optimizer) {
+  try {
+    torch::serialize::InputArchive nested;
+    archive_.read(key, nested);
+    optimizer.load(nested);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path_ << ": cannot read optimiser '" << key << "' ("
+                              << e.what_without_backtrace() << ")");
+  }
+}
+
+void CheckpointReader::tensor(const std::string& key, const torch::Tensor& into) {
+  torch::Tensor read;
+  try {
+    archive_.read(key, read, /*is_buffer=*/true);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path_ << ": checkpoint has no tensor '" << key << "'");
+  }
+  SACHER_CHECK(read.sizes() == into.sizes() && read.scalar_type() == into.scalar_type(),
+               path_ << ": checkpoint tensor '" << key << "' has shape " << read.sizes()
+                     << ", expected " << into.sizes());
+  torch::NoGradGuard no_grad;
+  into.copy_(read);
+}
+
+void CheckpointReader::generator(const std::string& key, at::Generator& generator) {
+  torch::Tensor state;
+  try {
+    archive_.read(key, state, /*is_buffer=*/true);
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    generator.set_state(state);
+  } catch (const c10::Error& e) {
+    SACHER_CHECK(false, path_ << ": cannot restore random generator '" << key << "' ("
+                              << e.what_without_backtrace() << ")");
+  }
+}
+
+int64_t CheckpointReader::integer(const std::string& key) {
+  const c10::IValue v = value(key);
+  SACHER_CHECK(v.isInt(), path_ << ": checkpoint entry '" << key << "' is not an integer");
+  return v.toInt();
+}
+
+double CheckpointReader::number(const std::string& key) {
+  const c10::IValue v = value(key);
+  SACHER_CHECK(v.isDouble(), path_ << ": checkpoint entry '" << key << "' is not a number");
+  return v.toDouble();
+}
+
+std::string CheckpointReader::text(const std::string& key) {
+  const c10::IValue v = value(key);
+  SACHER_CHECK(v.isString(), path_ << ": checkpoint entry '" << key << "' is not a string");
+  return v.toStringRef();
+}
+
+UpdateStats CheckpointReader::stats(const std::string& key) {
+  const torch::Tensor t = torch::zeros({6}, torch::kFloat64);
+  tensor(key, t);
+  const double* v = t.data_ptr<double>();
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+}  // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+// Factory
+
+std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& dims,
+                                  uint64_t trial_seed) {
+  check_agent_config(config);
+  detail::check_dims(dims);
+  if (config.algorithm == "sac") return std::make_unique<SacAgent>(config, dims, trial_seed);
+  if (config.algorithm == "ddpg") return std::make_unique<DdpgAgent>(config, dims, trial_seed);
+  return std::make_unique<Td3Agent>(config, dims, trial_seed);
+}
+
+}  // namespace sacher::agents

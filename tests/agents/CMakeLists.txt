@@ -1,0 +1,3 @@
+# Agent suites on fake batches (no environment). Two torch translation units: each costs ~30 s.
+sacher_add_test(test_agents SOURCES test_agents_update.cpp test_agents_export.cpp
+                LIBS sacher::agents)

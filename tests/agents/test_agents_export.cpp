@@ -1,0 +1,268 @@
+// TorchScript export (C++ and Python parity), the PolicyFile reader and checkpoint load errors.
+#include <torch/script.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "agent_test_util.h"
+#include "sacher/agents/algorithms.h"
+#include "sacher/agents/policy_file.h"
+#include "sacher/core/check.h"
+#include "sacher/core/csv.h"
+
+namespace sacher::agents {
+namespace {
+
+using testing::AgentTest;
+
+/// Export suites, one instance per algorithm.
+class ExportTest : public testing::AlgorithmTest {};
+using testing::batch_for_step;
+using testing::small_config;
+using testing::TempDir;
+using testing::uav_dims;
+
+/// Dims and action scale per algorithm: the UAV's yaw torque for SAC, two actions otherwise.
+AgentDims export_dims(const std::string& algorithm) {
+  return algorithm == "sac" ? uav_dims() : AgentDims{5, 2, 2};
+}
+ExportInfo export_info(const std::string& algorithm) {
+  ExportInfo info;
+  info.env_id = "uav-landing-v0";
+  info.action_scale =
+      algorithm == "sac" ? std::vector<float>{0.5f} : std::vector<float>{0.5f, 2.0f};
+  return info;
+}
+
+/// A trained-a-little agent whose normaliser (on for SAC and TD3) has seen data.
+std::unique_ptr<Agent> exportable_agent(const std::string& algorithm) {
+  AgentConfig config = small_config(algorithm);
+  config.normalize_observations = algorithm != "ddpg";
+  const AgentDims dims = export_dims(algorithm);
+  auto agent = make_agent(config, dims, 77);
+  for (int step = 0; step < 5; ++step) {
+    const core::Batch batch = batch_for_step(step, config.batch_size, dims);
+    agent->observe(batch.obs_goal.data(), batch.size);
+    agent->update(batch);
+  }
+  return agent;
+}
+
+/// The env actions the exported policy must give: clip(a, -1, 1) * scale of the agent's
+/// deterministic actions.
+std::vector<float> expected_env_actions(Agent& agent, const std::vector<float>& x, int n,
+                                        const ExportInfo& info) {
+  const int a_dim = agent.dims().action_dim;
+  std::vector<float> a(static_cast<size_t>(n) * a_dim);
+  agent.act(x.data(), n, true, a.data());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < a_dim; ++j) {
+      float& v = a[static_cast<size_t>(i) * a_dim + j];
+      v = std::min(1.0f, std::max(-1.0f, v)) * info.action_scale[j];
+    }
+  return a;
+}
+
+/// Raw inputs, including rows far outside the normaliser's data (clipping is exercised).
+std::vector<float> export_inputs(int n, const AgentDims& dims) {
+  core::Rng rng = core::make_rng(5, "export-inputs");
+  std::vector<float> x = testing::fake_inputs(rng, n, dims);
+  const int d = dims.obs_dim + dims.goal_dim;
+  for (int j = 0; j < d; ++j) x[j] = 500.0f;  // first row: far outside the training data
+  return x;
+}
+
+TEST_P(ExportTest, ExportedPolicyMatchesTheAgentInCpp) {
+  const std::string algorithm = GetParam();
+  auto agent = exportable_agent(algorithm);
+  const AgentDims dims = agent->dims();
+  const ExportInfo info = export_info(algorithm);
+  TempDir dir("export_cpp_" + algorithm);
+  const std::string path = dir.file("policy.pt");
+  agent->export_policy(path, info);
+
+  const int n = 50, d = dims.obs_dim + dims.goal_dim;
+  const std::vector<float> x = export_inputs(n, dims);
+  const std::vector<float> expected = expected_env_actions(*agent, x, n, info);
+
+  torch::jit::Module module = torch::jit::load(path);
+  EXPECT_FALSE(module.is_training());
+  module.train();
+  EXPECT_TRUE(module.is_training());  // the registered `training` attribute works
+  module.eval();
+  EXPECT_EQ(module.attr("obs_dim").toInt(), dims.obs_dim);
+  EXPECT_EQ(module.attr("goal_dim").toInt(), dims.goal_dim);
+  EXPECT_EQ(module.attr("action_dim").toInt(), dims.action_dim);
+  EXPECT_EQ(module.attr("env_id").toStringRef(), "uav-landing-v0");
+  EXPECT_EQ(module.attr("algorithm").toStringRef(), algorithm);
+  const std::vector<double> scale = module.attr("action_scale").toDoubleVector();
+  ASSERT_EQ(scale.size(), info.action_scale.size());
+  for (size_t j = 0; j < scale.size(); ++j) EXPECT_EQ(scale[j], info.action_scale[j]);
+  for (const auto& p : module.named_parameters())
+    EXPECT_EQ(p.name.find('.'), std::string::npos) << p.name;
+
+  const torch::Tensor input =
+      torch::from_blob(const_cast<float*>(x.data()), {n, d}, torch::kFloat32);
+  for (int call = 0; call < 3; ++call) {  // past the profiling executor's first runs
+    torch::NoGradGuard no_grad;
+    const torch::Tensor out = module.forward({input}).toTensor();
+    ASSERT_EQ(out.sizes(), (std::vector<int64_t>{n, dims.action_dim}));
+    const torch::Tensor want = torch::from_blob(const_cast<float*>(expected.data()),
+                                                {n, dims.action_dim}, torch::kFloat32);
+    EXPECT_LE((out - want).abs().max().item<double>(), 1e-6) << "call " << call;
+  }
+
+  // The same through PolicyFile.
+  const PolicyFile policy(path);
+  EXPECT_EQ(policy.obs_dim(), dims.obs_dim);
+  EXPECT_EQ(policy.goal_dim(), dims.goal_dim);
+  EXPECT_EQ(policy.action_dim(), dims.action_dim);
+  EXPECT_EQ(policy.action_scale(), info.action_scale);
+  EXPECT_EQ(policy.env_id(), "uav-landing-v0");
+  EXPECT_EQ(policy.algorithm(), algorithm);
+  std::vector<float> env_action(expected.size());
+  policy.act(x.data(), n, env_action.data());
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(env_action[i], expected[i], 1e-6) << i;
+  std::vector<float> one(dims.action_dim);
+  policy.act(x.data() + d, 1, one.data());  // a single observation
+  for (int j = 0; j < dims.action_dim; ++j)
+    EXPECT_NEAR(one[j], expected[dims.action_dim + j], 1e-6);
+}
+
+/// The first interpreter among python3 and /usr/bin/python3 that imports torch ("" if none).
+std::string python_with_torch() {
+  for (const std::string python : {"python3", "/usr/bin/python3"}) {
+    const std::string probe = python + " -c 'import torch' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return python;
+  }
+  return "";
+}
+
+void write_rows(const std::string& path, const std::vector<float>& values, int columns) {
+  std::vector<std::string> names;
+  for (int j = 0; j < columns; ++j) names.push_back("c" + std::to_string(j));
+  core::CsvWriter csv(path, names);
+  for (size_t i = 0; i < values.size(); i += columns)
+    csv.append(std::vector<double>(values.begin() + i, values.begin() + i + columns));
+}
+
+TEST_P(ExportTest, ExportedPolicyMatchesTheAgentInPython) {
+  const std::string algorithm = GetParam();
+  const std::string python = python_with_torch();
+  ASSERT_FALSE(python.empty()) << "no python3 with torch (Debian: python3-torch)";
+  auto agent = exportable_agent(algorithm);
+  const AgentDims dims = agent->dims();
+  const ExportInfo info = export_info(algorithm);
+  TempDir dir("export_py_" + algorithm);
+  agent->export_policy(dir.file("policy.pt"), info);
+
+  const int n = 40;
+  const std::vector<float> x = export_inputs(n, dims);
+  std::vector<float> expected = expected_env_actions(*agent, x, n, info);
+  write_rows(dir.file("inputs.csv"), x, dims.obs_dim + dims.goal_dim);
+  write_rows(dir.file("expected.csv"), expected, dims.action_dim);
+  const std::string script = std::string(SACHER_SOURCE_DIR) + "/scripts/check_export.py";
+  const std::string command = python + " " + script + " " + dir.file("policy.pt") + " " +
+                              dir.file("inputs.csv") + " " + dir.file("expected.csv");
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+
+  // The check can fail: one action off by 1e-4 must be reported.
+  expected[3] += 1e-4f;
+  write_rows(dir.file("wrong.csv"), expected, dims.action_dim);
+  const std::string wrong = python + " " + script + " " + dir.file("policy.pt") + " " +
+                            dir.file("inputs.csv") + " " + dir.file("wrong.csv") + " 2> /dev/null";
+  EXPECT_NE(std::system(wrong.c_str()), 0) << wrong;
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, ExportTest, ::testing::Values("sac", "ddpg", "td3"),
+                         [](const auto& info) { return info.param; });
+
+TEST_F(AgentTest, ExportRejectsAnActionScaleOfOtherSize) {
+  auto agent = make_agent(small_config("sac"), uav_dims(), 1);
+  TempDir dir("export_bad");
+  ExportInfo info;
+  info.env_id = "uav-landing-v0";
+  info.action_scale = {0.5f, 0.5f};
+  EXPECT_THROW(agent->export_policy(dir.file("policy.pt"), info), core::Error);
+  EXPECT_FALSE(core::path_exists(dir.file("policy.pt")));
+}
+
+/// The message of the core::Error thrown by `f` ("" when none).
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(AgentTest, LoadErrorsNameTheFileAndTheMismatch) {
+  TempDir dir("load_errors");
+  const std::string sac_path = dir.file("sac.ckpt");
+  make_agent(small_config("sac"), uav_dims(), 1)->save(sac_path);
+
+  // Missing and malformed files.
+  auto sac = make_agent(small_config("sac"), uav_dims(), 2);
+  const std::string missing = dir.file("missing.ckpt");
+  EXPECT_TRUE(contains(error_of([&] { sac->load(missing); }), missing));
+  const std::string garbage = dir.file("garbage.ckpt");
+  std::ofstream(garbage) << "not a checkpoint\n";
+  const std::string garbage_error = error_of([&] { sac->load(garbage); });
+  EXPECT_TRUE(contains(garbage_error, garbage)) << garbage_error;
+  EXPECT_TRUE(contains(garbage_error, "not a sacher agent checkpoint")) << garbage_error;
+
+  // Another algorithm.
+  auto ddpg = make_agent(small_config("ddpg"), uav_dims(), 2);
+  const std::string algo_error = error_of([&] { ddpg->load(sac_path); });
+  EXPECT_TRUE(contains(algo_error, sac_path)) << algo_error;
+  EXPECT_TRUE(contains(algo_error, "algorithm 'sac'")) << algo_error;
+  auto td3 = make_agent(small_config("td3"), uav_dims(), 2);
+  EXPECT_TRUE(contains(error_of([&] { td3->load(sac_path); }), sac_path));
+
+  // Other dims, other network sizes, other normaliser setting.
+  auto wide = make_agent(small_config("sac"), {6, 2, 1}, 2);
+  const std::string dims_error = error_of([&] { wide->load(sac_path); });
+  EXPECT_TRUE(contains(dims_error, sac_path) && contains(dims_error, "dims")) << dims_error;
+  AgentConfig bigger = small_config("sac");
+  bigger.hidden = {32, 16};
+  auto big = make_agent(bigger, uav_dims(), 2);
+  const std::string hidden_error = error_of([&] { big->load(sac_path); });
+  EXPECT_TRUE(contains(hidden_error, sac_path) && contains(hidden_error, "hidden")) << hidden_error;
+  AgentConfig normalised = small_config("sac");
+  normalised.normalize_observations = true;
+  auto norm = make_agent(normalised, uav_dims(), 2);
+  EXPECT_TRUE(contains(error_of([&] { norm->load(sac_path); }), sac_path));
+
+  // A policy export is not a checkpoint, and a checkpoint is not a policy file.
+  ExportInfo info{"uav-landing-v0", {0.5f}};
+  const std::string policy_path = dir.file("policy.pt");
+  sac->export_policy(policy_path, info);
+  const std::string policy_error = error_of([&] { sac->load(policy_path); });
+  EXPECT_TRUE(contains(policy_error, policy_path) && contains(policy_error, "not a sacher agent"))
+      << policy_error;
+  EXPECT_TRUE(contains(error_of([&] { PolicyFile p(sac_path); }), sac_path));
+  EXPECT_TRUE(contains(error_of([&] { PolicyFile p(garbage); }), garbage));
+  EXPECT_TRUE(contains(error_of([&] { PolicyFile p(missing); }), missing));
+
+  // The good file still loads after all that.
+  EXPECT_EQ(error_of([&] { sac->load(sac_path); }), "");
+}
+
+TEST_F(AgentTest, SaveIntoAMissingFolderNamesThePath) {
+  auto agent = make_agent(small_config("td3"), uav_dims(), 1);
+  const std::string path = "/nonexistent-sacher-folder/agent.ckpt";
+  EXPECT_TRUE(contains(error_of([&] { agent->save(path); }), path));
+  ExportInfo info{"uav-landing-v0", {0.5f}};
+  EXPECT_TRUE(contains(error_of([&] { agent->export_policy(path, info); }), path));
+}
+
+}  // namespace
+}  // namespace sacher::agents
