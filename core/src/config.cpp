@@ -1,6 +1,8 @@
 #include "sacher/core/config.h"
 
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -116,6 +118,16 @@ void apply_override(YAML::Node root, const std::string& source, const std::strin
 }
 
 }  // namespace
+
+std::string rule_number(double value) {
+  // The shortest %g form that reads back to the same double.
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  return buf;
+}
 
 Rule<std::string> one_of(std::vector<std::string> choices) {
   std::string words = "one of {";

@@ -252,21 +252,12 @@ TEST(Tracking, LogIntervalSetsTheRowCount) {
   EXPECT_EQ(r.rows.back().x_ref, r.rows[400].x_ref);  // held after the last sample
 }
 
-TEST(Tracking, TwentySecondFlightTakesMilliseconds) {
-  const std::vector<PathSample> path = testing::s_turn_path();
-  double best = 1e9;
-  for (int run = 0; run < 5; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    const TrackingResult r = track_path(path, TrackingConfig{});
-    best = std::min(
-        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    ASSERT_EQ(r.metrics.steps, 20000);
-  }
-  std::printf("[figures] 20 s flight (20000 RK4 steps at 1 kHz): best of 5 %.2f ms\n", best * 1e3);
-#ifdef NDEBUG
-  // Target 20 ms on an idle core; the bound leaves room for a shared, loaded machine.
-  EXPECT_LT(best, 0.06);
-#endif
+TEST(Tracking, TwentySecondFlightIsTwentyThousandStepsAndRecordsItsWallTime) {
+  // Speed is the benchmark's business (bench/); this pins the work a flight does.
+  const TrackingResult r = track_path(testing::s_turn_path(), TrackingConfig{});
+  EXPECT_EQ(r.metrics.steps, 20000);
+  EXPECT_GT(r.metrics.wall_time_s, 0.0);
+  std::printf("[figures] 20 s flight (20000 RK4 steps at 1 kHz): %.2f ms\n", r.metrics.wall_time_s * 1e3);
 }
 
 }  // namespace

@@ -23,24 +23,27 @@ struct Rule {
   std::string expected;  ///< e.g. "a number in [0, 1]"
 };
 
+/// A number as rule messages print it: shortest form that reads back ("0.1", "1e-06").
+std::string rule_number(double value);
+
 template <class T>
 Rule<T> in_range(T lo, T hi) {  ///< lo <= v <= hi
   return {[lo, hi](const T& v) { return lo <= v && v <= hi; },
-          "a value in [" + YAML::Node(lo).as<std::string>() + ", " + YAML::Node(hi).as<std::string>() + "]"};
+          "a value in [" + rule_number(lo) + ", " + rule_number(hi) + "]"};
 }
 template <class T>
 Rule<T> greater_than(T lo) {  ///< v > lo
-  return {[lo](const T& v) { return v > lo; }, "a value > " + YAML::Node(lo).as<std::string>()};
+  return {[lo](const T& v) { return v > lo; }, "a value > " + rule_number(lo)};
 }
 template <class T>
 Rule<T> at_least(T lo) {  ///< v >= lo
-  return {[lo](const T& v) { return v >= lo; }, "a value >= " + YAML::Node(lo).as<std::string>()};
+  return {[lo](const T& v) { return v >= lo; }, "a value >= " + rule_number(lo)};
 }
 /// v in (lo, hi]
 template <class T>
 Rule<T> in_open_closed(T lo, T hi) {
   return {[lo, hi](const T& v) { return lo < v && v <= hi; },
-          "a value in (" + YAML::Node(lo).as<std::string>() + ", " + YAML::Node(hi).as<std::string>() + "]"};
+          "a value in (" + rule_number(lo) + ", " + rule_number(hi) + "]"};
 }
 /// The string is one of `choices`.
 Rule<std::string> one_of(std::vector<std::string> choices);
