@@ -13,6 +13,7 @@
 #include "sacher/core/files.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/experiments/runner.h"
+#include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
 
 #ifndef SACHER_SOURCE_DIR
@@ -147,6 +148,23 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
   std::vector<TrialSummary> trials;
   for (const auto& t : e.trials()) trials.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
+
+  // A Slurm array task that was killed (time limit, memory, node failure) cannot write its
+  // status: once the job has left the queue, an unfinished trial is a failed one.
+  if (core::path_exists(run_dir + "/slurm/job_id")) {
+    auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
+    const SlurmOptions slurm = load_slurm_options(node);
+    const std::string job = read_slurm_job_id(run_dir);
+    const auto queued = squeue_states(slurm, job);
+    if (queued && queued->empty()) {
+      for (size_t i = 0; i < trials.size(); ++i) {
+        if (trials[i].state == "done" || trials[i].state == "failed") continue;
+        trials[i].state = "failed";
+        trials[i].error = "the Slurm array task ended before the trial finished (see " + run_dir + "/slurm/" + job +
+                          "_" + std::to_string(i) + ".out)";
+      }
+    }
+  }
 
   // summary.csv / summary.md: per algorithm over its seeds.
   std::ostringstream csv, md;

@@ -6,10 +6,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
+#include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
+#include "sacher/agents/agent.h"
+#include "sacher/envs/point_env.h"
+#include "sacher/envs/uav_env.h"
+#include "sacher/experiments/report.h"
 #include "sacher/experiments/runner.h"
 #include "sacher/experiments/trainer.h"
 #include "test_helpers.h"
@@ -108,6 +114,37 @@ TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {
   EXPECT_TRUE(paths[0].success);
   EXPECT_NEAR(paths[0].states.front()[0], first[0][0], 1e-6);  // starts at the task's start
   EXPECT_NEAR(paths[0].states.front()[1], first[0][1], 1e-6);
+}
+
+TEST(TrackingPipeline, ASmallExportedPolicyIsRolledOutAndFlown) {
+  // GIVEN a small (untrained) SAC policy exported as TorchScript for the UAV env
+  const std::string dir = testing::fresh_dir("pipeline");
+  envs::UavEnv env;
+  agents::AgentConfig config;
+  config.hidden = {16, 16};
+  auto agent = agents::make_agent(config, {5, 2, 1}, 1);
+  agent->export_policy(dir + "/policy.pt", {env.spec().id, env.spec().action_scale});
+  // WHEN its path is rolled out from the file and flown by the hexarotor
+  std::vector<RolloutPath> paths;
+  evaluate(env, evaluation_tasks(env, 0, 1), load_policy_fn(dir + "/policy.pt", env.spec()), &paths);
+  ASSERT_EQ(paths.size(), 1u);
+  ASSERT_GE(paths[0].states.size(), 2u);
+  const std::string md = run_tracking(paths[0], env.config().dt, "{}", dir + "/tracking", false);
+  // THEN tracking.csv and tracking.md exist, every error is finite, and a path the vehicle
+  // could not follow (an untrained policy may spin at full torque) is reported as such
+  const auto table = core::read_csv(dir + "/tracking.csv");
+  ASSERT_GT(table.rows.size(), 10u);
+  double worst = 0;
+  for (const auto& row : table.rows)
+    for (const char* c : {"ex", "ey", "ez", "epsi"}) {
+      ASSERT_TRUE(std::isfinite(row[table.column(c)]));
+      worst = std::max(worst, std::abs(row[table.column(c)]));
+    }
+  EXPECT_NE(md.find("RMS position error"), std::string::npos);
+  if (worst > 0.2) EXPECT_NE(md.find("INFEASIBLE"), std::string::npos) << md;
+  // A policy file for another environment is refused by name.
+  envs::PointEnv point;
+  EXPECT_THROW(load_policy_fn(dir + "/policy.pt", point.spec()), core::Error);
 }
 
 }  // namespace
