@@ -1,6 +1,6 @@
-# The toy point-goal environment with sparse rewards: SACHER (SAC + HER) learns it in a few
-# thousand updates; plain SAC and DDPG without HER rarely see a success. The learning tests
-# use these settings.
+# The toy point-goal environment with sparse rewards (-1 until the point is within 0.1 of the
+# goal): the paper's comparison in two minutes. With HER (SACHER) the task is solved in a few
+# thousand updates; plain SAC and DDPG without HER rarely see a success in the same budget.
 name: point_learning
 env:
   name: point
@@ -14,18 +14,19 @@ algorithms:
     agent: {hidden: [64, 64], batch_size: 128}
   - name: sac
     agent: {hidden: [64, 64], batch_size: 128}
-  - name: ddpg_her
+  - name: ddpg
     agent: {hidden: [64, 64], batch_size: 128}
-seeds: [0]
+seeds: [0, 1, 2, 3]
 train:
-  epochs: 10
+  epochs: 12
   episodes_per_epoch: 20
   schedule: per_episode
   updates_per_episode: 30
   random_steps: 300
   learning_starts: 300
-  checkpoint_every: 10
+  checkpoint_every: 4
 evaluation:
   episodes: 100
+  final_fraction: 0.25
 report:
   paths: 4
