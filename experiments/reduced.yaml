@@ -1,6 +1,6 @@
 # A reduced Fig. 2: the same comparison (SACHER vs SAC vs DDPG, Table 1 networks, four seeds)
-# on a budget a 2-core machine runs in under an hour: 12 trials of 50 epochs x 10 episodes
-# (100k env steps each, 1 % of the paper's), 50 updates after each episode.
+# on a budget a 2-core machine runs in under an hour: 12 trials of 30 epochs x 10 episodes
+# (60k env steps each, 0.6 % of the paper's), 50 updates after each episode.
 name: reduced
 env:
   name: uav
@@ -10,7 +10,7 @@ algorithms:
   - name: ddpg
 seeds: [0, 1, 2, 3]
 train:
-  epochs: 50
+  epochs: 30
   episodes_per_epoch: 10
   schedule: per_episode
   updates_per_episode: 50
