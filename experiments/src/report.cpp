@@ -11,6 +11,7 @@
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
+#include "sacher/envs/point_env.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/experiments/runner.h"
 #include "sacher/experiments/slurm.h"
@@ -71,6 +72,7 @@ void run_script(const std::string& script, const std::vector<std::string>& args)
 void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::GoalEnv& env) {
   double goal_radius = 0;
   if (const auto* uav = dynamic_cast<const envs::UavEnv*>(&env)) goal_radius = uav->config().goal_radius;
+  if (const auto* point = dynamic_cast<const envs::PointEnv*>(&env)) goal_radius = point->config().goal_radius;
   std::ostringstream out;
   out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
   for (size_t p = 0; p < paths.size(); ++p)

@@ -42,6 +42,8 @@ class PointEnv final : public GoalEnv {
   std::string rng_state() const override { return core::rng_state(rng_); }
   void set_rng_state(const std::string& state) override { core::set_rng_state(rng_, state); }
 
+  const PointConfig& config() const { return config_; }
+
  private:
   PointConfig config_;
   bool sparse_;
