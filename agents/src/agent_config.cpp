@@ -60,6 +60,8 @@ AgentConfig load_agent_config(core::Config& node) {
   c.device = node.get<std::string>(
       "device", c.device,
       core::Rule<std::string>{is_device_name, "a torch device name (cpu, cuda or cuda:N)"});
+  c.implementation = node.get<std::string>("implementation", c.implementation,
+                                           core::one_of({"fast", "reference"}));
   return c;
 }
 
@@ -96,6 +98,9 @@ void check_agent_config(const AgentConfig& c) {
                "agent.normalizer_eps: expected a value > 0, got " << c.normalizer_eps);
   SACHER_CHECK(is_device_name(c.device),
                "agent.device: expected cpu, cuda or cuda:N, got '" << c.device << "'");
+  SACHER_CHECK(
+      c.implementation == "fast" || c.implementation == "reference",
+      "agent.implementation: expected one of {fast, reference}, got '" << c.implementation << "'");
 }
 
 }  // namespace sacher::agents

@@ -5,6 +5,7 @@
 
 #include "agent_io.h"
 #include "sacher/agents/algorithms.h"
+#include "sacher/agents/sac_fast.h"
 
 namespace sacher::agents {
 
@@ -40,11 +41,21 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
   critic_optimizer_ = make_adam(parameters_of({q1_.get(), q2_.get()}), config_.lr_critic);
   alpha_optimizer_ = make_adam({log_alpha_}, config_.lr_alpha);
+  if (config_.implementation == "fast" && device_.is_cpu()) {
+    fast_ = std::make_unique<SacFastUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_,
+                                            q2_target_, log_alpha_);
+  }
 }
+
+SacAgent::~SacAgent() = default;
 
 double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
 
 void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
+  if (fast_) {
+    fast_->act(obs_goal, n, deterministic, action, normalizer_, generator_);
+    return;
+  }
   c10::InferenceMode inference;
   const torch::Tensor x = normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
   const auto [mean, log_std] = actor_->forward(x);
@@ -56,6 +67,11 @@ void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* acti
 void SacAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats SacAgent::update(const core::Batch& batch) {
+  if (fast_) {
+    last_ = fast_->update(batch, updates_ + 1, last_, normalizer_, generator_);
+    ++updates_;
+    return last_;
+  }
   const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
@@ -124,6 +140,7 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
 }
 
 void SacAgent::save(const std::string& path) const {
+  if (fast_) fast_->export_optimizers(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
   out.module("actor", *actor_);
   out.module("critic1", *q1_);
@@ -156,6 +173,9 @@ void SacAgent::load(const std::string& path) {
   last_ = in.stats("last_stats");
   in.generator("torch_generator", generator_);
   normalizer_.load(in.archive(), path);
+  // Module::load gave the parameters new storage: bind them to the flat buffers again.
+  if (fast_)
+    fast_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_, path);
 }
 
 void SacAgent::export_policy(const std::string& path, const ExportInfo& info) const {

@@ -12,15 +12,19 @@
 
 namespace sacher::agents {
 
+class SacFastUpdate;
+
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
 /// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
 class SacAgent final : public Agent {
  public:
   SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  ~SacAgent() override;
 
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
   void observe(const float* obs_goal, int n) override;
   /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
+  /// Runs the fast path (sac_fast.h) when config.implementation is "fast" on the CPU.
   UpdateStats update(const core::Batch& batch) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
@@ -41,6 +45,8 @@ class SacAgent final : public Agent {
   double alpha() const;
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
+  /// The fast update path, or null when the reference path runs.
+  const SacFastUpdate* fast_update() const { return fast_.get(); }
 
  private:
   AgentConfig config_;
@@ -52,6 +58,9 @@ class SacAgent final : public Agent {
   Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
+  // The fast path binds the networks above to flat buffers and keeps its own Adam states,
+  // written into the optimisers above for checkpoints.
+  std::unique_ptr<SacFastUpdate> fast_;
   int64_t updates_ = 0;
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
 };
