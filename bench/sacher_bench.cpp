@@ -632,10 +632,10 @@ int run(const Options& o) {
     std::string key, algorithm, implementation;
     double flop;
   };
-  const std::vector<Case> cases = {{"sac_fast", "sac", "fast", flop.sac},
-                                   {"sac_reference", "sac", "reference", flop.sac},
-                                   {"ddpg", "ddpg", "reference", flop.ddpg},
-                                   {"td3", "td3", "reference", flop.td3}};
+  const std::vector<Case> cases = {
+      {"sac_fast", "sac", "fast", flop.sac},    {"sac_reference", "sac", "reference", flop.sac},
+      {"ddpg_fast", "ddpg", "fast", flop.ddpg}, {"ddpg_reference", "ddpg", "reference", flop.ddpg},
+      {"td3_fast", "td3", "fast", flop.td3},    {"td3_reference", "td3", "reference", flop.td3}};
   std::map<std::string, UpdateFigures> updates;
   for (const Case& c : cases) {
     auto agent = agents::make_agent(table1(c.algorithm, c.implementation), dims, 1);
@@ -648,8 +648,10 @@ int run(const Options& o) {
         "GEMM " + std::to_string(static_cast<int>(std::lround(u.gemm))) + " GFLOP/s alongside");
   }
   const double sac_ups = updates["sac_fast"].updates_per_s;
-  res.number("updates", "sac_fast_speedup_over_reference",
-             sac_ups / updates["sac_reference"].updates_per_s, "x");
+  for (const std::string algorithm : {"sac", "ddpg", "td3"})
+    res.number("updates", algorithm + "_fast_speedup_over_reference",
+               updates[algorithm + "_fast"].fraction / updates[algorithm + "_reference"].fraction,
+               "x", "ratio of the ceiling fractions (each against its own GEMM rate)");
   if (default_openblas_threads > 1) {
     // What a process gets that leaves OpenBLAS at its default thread count.
     set_openblas_threads(default_openblas_threads);
@@ -695,7 +697,7 @@ int run(const Options& o) {
                "at 1 update per env step");
     const int n = o.quick ? 2000 : 10000;
     auto sac = agents::make_agent(sac_config, dims, 1);
-    auto ddpg = agents::make_agent(table1("ddpg", "reference"), dims, 1);
+    auto ddpg = agents::make_agent(table1("ddpg", "fast"), dims, 1);
     res.number("act", "sac_act_per_s", measure_act(*sac, batches[0], false, repeats, n), "calls/s",
                "one observation, stochastic");
     res.number("act", "sac_act_deterministic_per_s",

@@ -3,6 +3,7 @@
 // Stable-Baselines3 DDPG.
 #include "agent_io.h"
 #include "sacher/agents/algorithms.h"
+#include "sacher/agents/fast_update.h"
 
 namespace sacher::agents {
 
@@ -32,10 +33,19 @@ DdpgAgent::DdpgAgent(const AgentConfig& config, const AgentDims& dims, uint64_t 
 
   actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
   critic_optimizer_ = make_adam(q_->parameters(), config_.lr_critic);
+  if (config_.implementation == "fast" && device_.is_cpu()) {
+    fast_ = std::make_unique<DeterministicFastUpdate>(config_, dims_, /*td3=*/false, actor_,
+                                                      actor_target_, std::vector<Mlp>{q_},
+                                                      std::vector<Mlp>{q_target_});
+  }
 }
 
+DdpgAgent::~DdpgAgent() = default;
+
 void DdpgAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
-  {
+  if (fast_) {
+    fast_->act(obs_goal, n, normalizer_, action);
+  } else {
     c10::InferenceMode inference;
     const torch::Tensor x =
         normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
@@ -50,6 +60,11 @@ void DdpgAgent::act(const float* obs_goal, int n, bool deterministic, float* act
 void DdpgAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats DdpgAgent::update(const core::Batch& batch) {
+  if (fast_) {
+    last_ = fast_->update(batch, updates_ + 1, last_, normalizer_, generator_);
+    ++updates_;
+    return last_;
+  }
   const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
@@ -91,6 +106,7 @@ UpdateStats DdpgAgent::update(const core::Batch& batch) {
 }
 
 void DdpgAgent::save(const std::string& path) const {
+  if (fast_) fast_->export_optimizers(*actor_optimizer_, *critic_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
   out.module("actor", *actor_);
   out.module("critic", *q_);
@@ -119,6 +135,8 @@ void DdpgAgent::load(const std::string& path) {
   in.generator("torch_generator", generator_);
   core::set_rng_state(exploration_, in.text("exploration_rng"));
   normalizer_.load(in.archive(), path);
+  // Module::load gave the parameters new storage: bind them to the flat buffers again.
+  if (fast_) fast_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, path);
 }
 
 void DdpgAgent::export_policy(const std::string& path, const ExportInfo& info) const {

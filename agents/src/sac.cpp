@@ -5,7 +5,7 @@
 
 #include "agent_io.h"
 #include "sacher/agents/algorithms.h"
-#include "sacher/agents/sac_fast.h"
+#include "sacher/agents/fast_update.h"
 
 namespace sacher::agents {
 

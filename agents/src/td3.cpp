@@ -3,6 +3,7 @@
 // target updates. Losses and defaults as the authors' TD3.py and Stable-Baselines3 TD3.
 #include "agent_io.h"
 #include "sacher/agents/algorithms.h"
+#include "sacher/agents/fast_update.h"
 
 namespace sacher::agents {
 
@@ -37,10 +38,19 @@ Td3Agent::Td3Agent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
 
   actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
   critic_optimizer_ = make_adam(parameters_of({q1_.get(), q2_.get()}), config_.lr_critic);
+  if (config_.implementation == "fast" && device_.is_cpu()) {
+    fast_ = std::make_unique<DeterministicFastUpdate>(config_, dims_, /*td3=*/true, actor_,
+                                                      actor_target_, std::vector<Mlp>{q1_, q2_},
+                                                      std::vector<Mlp>{q1_target_, q2_target_});
+  }
 }
 
+Td3Agent::~Td3Agent() = default;
+
 void Td3Agent::act(const float* obs_goal, int n, bool deterministic, float* action) {
-  {
+  if (fast_) {
+    fast_->act(obs_goal, n, normalizer_, action);
+  } else {
     c10::InferenceMode inference;
     const torch::Tensor x =
         normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
@@ -55,6 +65,11 @@ void Td3Agent::act(const float* obs_goal, int n, bool deterministic, float* acti
 void Td3Agent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats Td3Agent::update(const core::Batch& batch) {
+  if (fast_) {
+    last_ = fast_->update(batch, updates_ + 1, last_, normalizer_, generator_);
+    ++updates_;
+    return last_;
+  }
   const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
@@ -109,6 +124,7 @@ UpdateStats Td3Agent::update(const core::Batch& batch) {
 }
 
 void Td3Agent::save(const std::string& path) const {
+  if (fast_) fast_->export_optimizers(*actor_optimizer_, *critic_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
   out.module("actor", *actor_);
   out.module("critic1", *q1_);
@@ -141,6 +157,8 @@ void Td3Agent::load(const std::string& path) {
   in.generator("torch_generator", generator_);
   core::set_rng_state(exploration_, in.text("exploration_rng"));
   normalizer_.load(in.archive(), path);
+  // Module::load gave the parameters new storage: bind them to the flat buffers again.
+  if (fast_) fast_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, path);
 }
 
 void Td3Agent::export_policy(const std::string& path, const ExportInfo& info) const {

@@ -1,13 +1,15 @@
-// The fast SAC update (sac_fast.h) against the reference update (autograd, torch::optim::Adam):
-// same losses, gradients and Adam steps from identical weights, batch and noise; flat buffers
-// aliasing the module parameters; checkpoints readable by either path; the config key.
+// The fast updates (fast_update.h) against the reference updates (autograd, torch::optim::Adam)
+// for SAC, DDPG and TD3: same losses, gradients and Adam steps from identical weights, batch and
+// noise; the same actions; flat buffers aliasing the module parameters; checkpoints readable by
+// either path; Adam on flat buffers; the config key.
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "agent_test_util.h"
 #include "sacher/agents/algorithms.h"
-#include "sacher/agents/sac_fast.h"
+#include "sacher/agents/fast_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -18,30 +20,59 @@ using testing::batch_for_step;
 using testing::snapshot;
 using testing::uav_dims;
 
+/// Fast-path suites, one instance per algorithm.
+class FastTest : public testing::AlgorithmTest {};
+
 AgentConfig with_implementation(AgentConfig config, const std::string& implementation) {
   config.implementation = implementation;
   return config;
 }
 
-/// Every trained tensor of a SAC agent in a fixed order: actor, critics, log alpha.
-std::vector<torch::Tensor> trained(SacAgent& agent) {
-  std::vector<torch::Tensor> out = agent.actor()->parameters();
-  for (Mlp* critic : {&agent.critic1(), &agent.critic2()}) {
-    const auto p = (*critic)->parameters();
-    out.insert(out.end(), p.begin(), p.end());
+std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
+  std::vector<torch::Tensor> out;
+  for (auto& l : lists) out.insert(out.end(), l.begin(), l.end());
+  return out;
+}
+
+/// Every trained tensor of an agent in a fixed order: actor, critics (SAC: log alpha last).
+std::vector<torch::Tensor> trained(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) {
+    return cat({sac->actor()->parameters(),
+                sac->critic1()->parameters(),
+                sac->critic2()->parameters(),
+                {sac->log_alpha()}});
   }
-  out.push_back(agent.log_alpha());
-  return out;
+  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent))
+    return cat({ddpg->actor()->parameters(), ddpg->critic()->parameters()});
+  auto* td3 = dynamic_cast<Td3Agent*>(&agent);
+  return cat(
+      {td3->actor()->parameters(), td3->critic1()->parameters(), td3->critic2()->parameters()});
 }
 
-std::vector<torch::Tensor> targets(SacAgent& agent) {
-  std::vector<torch::Tensor> out = agent.target_critic1()->parameters();
-  const auto p = agent.target_critic2()->parameters();
-  out.insert(out.end(), p.begin(), p.end());
-  return out;
+/// Every target tensor of an agent.
+std::vector<torch::Tensor> targets(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent))
+    return cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
+  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent))
+    return cat({ddpg->target_actor()->parameters(), ddpg->target_critic()->parameters()});
+  auto* td3 = dynamic_cast<Td3Agent*>(&agent);
+  return cat({td3->target_actor()->parameters(), td3->target_critic1()->parameters(),
+              td3->target_critic2()->parameters()});
 }
 
-std::vector<torch::Tensor> gradients(SacAgent& agent) {
+bool has_fast_path(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->fast_update() != nullptr;
+  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent)) return ddpg->fast_update() != nullptr;
+  return dynamic_cast<Td3Agent&>(agent).fast_update() != nullptr;
+}
+
+at::Generator& generator_of(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->generator();
+  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent)) return ddpg->generator();
+  return dynamic_cast<Td3Agent&>(agent).generator();
+}
+
+std::vector<torch::Tensor> gradients(Agent& agent) {
   std::vector<torch::Tensor> out;
   for (const auto& p : trained(agent))  // log alpha has none in the reference when not learned
     out.push_back(p.grad().defined() ? p.grad().detach().clone() : torch::zeros_like(p));
@@ -61,7 +92,7 @@ double max_relative_difference(const std::vector<torch::Tensor>& a,
   return worst;
 }
 
-/// Elementwise differences b - a.
+/// Elementwise differences after - before.
 std::vector<torch::Tensor> deltas(const std::vector<torch::Tensor>& before,
                                   const std::vector<torch::Tensor>& after) {
   std::vector<torch::Tensor> out;
@@ -82,112 +113,168 @@ void expect_close_stats(const UpdateStats& fast, const UpdateStats& ref, double 
   EXPECT_TRUE(near(fast.q_mean, ref.q_mean)) << fast.q_mean << " vs " << ref.q_mean;
 }
 
-/// A fast and a reference agent made alike (same seed: same weights and generator).
+/// A fast and a reference agent made alike (same seed: same weights and generators).
 struct Pair {
-  SacAgent fast, ref;
+  std::unique_ptr<Agent> fast, ref;
   Pair(const AgentConfig& config, const AgentDims& dims, uint64_t seed)
-      : fast(with_implementation(config, "fast"), dims, seed),
-        ref(with_implementation(config, "reference"), dims, seed) {}
+      : fast(make_agent(with_implementation(config, "fast"), dims, seed)),
+        ref(make_agent(with_implementation(config, "reference"), dims, seed)) {}
 };
+
+/// Table 1 settings for `algorithm`; TD3's actor and targets step in every update so that one
+/// update exercises all of it.
+AgentConfig one_step_config(AgentConfig config) {
+  config.policy_delay = 1;
+  return config;
+}
 
 /// One update of both agents on the same batch: losses, gradients, Adam steps and the Polyak
 /// step agree to float rounding.
 void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims, bool normalize) {
   Pair pair(config, dims, 31);
-  ASSERT_NE(pair.fast.fast_update(), nullptr);
-  ASSERT_EQ(pair.ref.fast_update(), nullptr);
+  ASSERT_TRUE(has_fast_path(*pair.fast));
+  ASSERT_FALSE(has_fast_path(*pair.ref));
   const core::Batch batch = batch_for_step(3, config.batch_size, dims);
   if (normalize) {
-    pair.fast.observe(batch.obs_goal.data(), batch.size);
-    pair.ref.observe(batch.obs_goal.data(), batch.size);
+    pair.fast->observe(batch.obs_goal.data(), batch.size);
+    pair.ref->observe(batch.obs_goal.data(), batch.size);
   }
-  const auto before = snapshot(trained(pair.ref));
-  ASSERT_TRUE(testing::identical(snapshot(trained(pair.fast)), before));
-  ASSERT_TRUE(testing::identical(snapshot(targets(pair.fast)), snapshot(targets(pair.ref))));
+  const auto before = snapshot(trained(*pair.ref));
+  const auto targets_before = snapshot(targets(*pair.ref));
+  ASSERT_TRUE(testing::identical(snapshot(trained(*pair.fast)), before));
+  ASSERT_TRUE(testing::identical(snapshot(targets(*pair.fast)), targets_before));
 
-  const UpdateStats fast = pair.fast.update(batch);
-  const UpdateStats ref = pair.ref.update(batch);
+  const UpdateStats fast = pair.fast->update(batch);
+  const UpdateStats ref = pair.ref->update(batch);
   expect_close_stats(fast, ref, 1e-5);
-  // Gradients of the critic loss, the actor loss (critic weights untouched) and eq. (6).
-  EXPECT_LT(max_relative_difference(gradients(pair.fast), gradients(pair.ref)), 1e-5);
+  // Gradients of the critic loss, the actor loss (critic weights untouched) and (SAC) eq. (6).
+  EXPECT_LT(max_relative_difference(gradients(*pair.fast), gradients(*pair.ref)), 1e-5);
   // One Adam step each: the parameter changes agree (they are about lr in size).
-  const auto fast_step = deltas(before, snapshot(trained(pair.fast)));
-  const auto ref_step = deltas(before, snapshot(trained(pair.ref)));
+  const auto fast_step = deltas(before, snapshot(trained(*pair.fast)));
+  const auto ref_step = deltas(before, snapshot(trained(*pair.ref)));
   EXPECT_LT(max_relative_difference(fast_step, ref_step), 2e-3);
-  EXPECT_LT(max_relative_difference(snapshot(targets(pair.fast)), snapshot(targets(pair.ref))),
+  // The Polyak step moved the targets alike.
+  EXPECT_FALSE(testing::identical(snapshot(targets(*pair.ref)), targets_before));
+  EXPECT_LT(max_relative_difference(snapshot(targets(*pair.fast)), snapshot(targets(*pair.ref))),
             1e-6);
   // Both drew the same amount of noise from their generators.
-  EXPECT_TRUE(torch::equal(torch::randn({4}, pair.fast.generator()),
-                           torch::randn({4}, pair.ref.generator())));
+  EXPECT_TRUE(torch::equal(torch::randn({4}, generator_of(*pair.fast)),
+                           torch::randn({4}, generator_of(*pair.ref))));
 }
 
-TEST_F(AgentTest, FastSacUpdateMatchesTheReferenceAtTable1Sizes) {
-  expect_one_update_matches(testing::table1_config("sac"), uav_dims(), false);
+TEST_P(FastTest, OneUpdateMatchesTheReferenceAtTable1Sizes) {
+  expect_one_update_matches(one_step_config(testing::table1_config(GetParam())), uav_dims(), false);
 }
 
-TEST_F(AgentTest, FastSacUpdateMatchesTheReferenceWithNormaliserAndTanh) {
-  AgentConfig config = testing::small_config("sac");
+TEST_P(FastTest, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
+  AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.activation = "tanh";
   config.normalize_observations = true;
   config.initial_alpha = 0.3;
   expect_one_update_matches(config, uav_dims(), true);
 }
 
-TEST_F(AgentTest, FastSacUpdateMatchesTheReferenceForOtherShapes) {
-  AgentConfig config = testing::small_config("sac");
+TEST_P(FastTest, OneUpdateMatchesTheReferenceForOtherShapes) {
+  AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.hidden = {12, 20, 8};  // three hidden layers of different widths
   config.batch_size = 17;
-  config.log_std_min = -1.0;  // clamps some log-stds: their gradient stops
+  config.log_std_min = -1.0;  // SAC: clamps some log-stds, whose gradient stops
   config.log_std_max = -0.5;
   expect_one_update_matches(config, {4, 3, 2}, false);
   config.hidden = {6};
   config.learn_alpha = false;
+  config.batch_size = 5;  // fewer rows than the narrow-product threshold
   expect_one_update_matches(config, {3, 0, 1}, false);
 }
 
-TEST_F(AgentTest, FastSacActMatchesTheReference) {
+TEST_P(FastTest, TracksTheReferenceOverUpdatesWithIntervals) {
+  AgentConfig config = testing::small_config(GetParam());
+  config.actor_update_interval = 2;
+  config.target_update_interval = 3;
+  config.policy_delay = 3;
+  Pair pair(config, uav_dims(), 8);
+  for (int step = 0; step < 12; ++step) {
+    const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());
+    const UpdateStats fast = pair.fast->update(batch);
+    const UpdateStats ref = pair.ref->update(batch);
+    expect_close_stats(fast, ref, 1e-4);
+  }
+  EXPECT_EQ(pair.fast->update_count(), 12);
+  EXPECT_LT(max_relative_difference(snapshot(trained(*pair.fast)), snapshot(trained(*pair.ref))),
+            1e-4);
+  EXPECT_LT(max_relative_difference(snapshot(targets(*pair.fast)), snapshot(targets(*pair.ref))),
+            1e-4);
+}
+
+TEST_P(FastTest, ActMatchesTheReference) {
   for (const bool normalize : {false, true}) {
-    AgentConfig config = testing::table1_config("sac");
+    AgentConfig config = testing::table1_config(GetParam());
     config.normalize_observations = normalize;
     Pair pair(config, uav_dims(), 12);
     const core::Batch batch = batch_for_step(1, 64, uav_dims());
-    for (SacAgent* agent : {&pair.fast, &pair.ref}) {
+    for (Agent* agent : {pair.fast.get(), pair.ref.get()}) {
       agent->observe(batch.obs_goal.data(), batch.size);
-      agent->update(batch);  // trained a little: the heads are not at their initial values
+      agent->update(batch);  // trained a little: the outputs are not at their initial values
     }
     for (const int n : {1, 3, 8, 9, 64}) {  // narrow products up to 8 rows, BLAS above
       for (const bool deterministic : {true, false}) {
         std::vector<float> fast(n), ref(n);
-        pair.fast.act(batch.obs_goal.data(), n, deterministic, fast.data());
-        pair.ref.act(batch.obs_goal.data(), n, deterministic, ref.data());
+        pair.fast->act(batch.obs_goal.data(), n, deterministic, fast.data());
+        pair.ref->act(batch.obs_goal.data(), n, deterministic, ref.data());
         for (int i = 0; i < n; ++i)
           EXPECT_NEAR(fast[i], ref[i], 1e-5)
-              << "n " << n << " row " << i << " det " << deterministic;
+              << "n " << n << " row " << i << " deterministic " << deterministic;
       }
     }
     // Both consumed the same noise.
-    EXPECT_TRUE(torch::equal(torch::randn({4}, pair.fast.generator()),
-                             torch::randn({4}, pair.ref.generator())));
+    EXPECT_TRUE(torch::equal(torch::randn({4}, generator_of(*pair.fast)),
+                             torch::randn({4}, generator_of(*pair.ref))));
   }
 }
 
-TEST_F(AgentTest, FastSacTracksTheReferenceOverUpdatesWithIntervals) {
-  AgentConfig config = testing::small_config("sac");
-  config.actor_update_interval = 2;
-  config.target_update_interval = 3;
-  Pair pair(config, uav_dims(), 8);
-  for (int step = 0; step < 12; ++step) {
-    const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());
-    const UpdateStats fast = pair.fast.update(batch);
-    const UpdateStats ref = pair.ref.update(batch);
-    expect_close_stats(fast, ref, 1e-4);
+/// Saves `from` after three updates, loads it into `into`, and checks that both continue alike.
+void expect_checkpoint_crosses(Agent& from, Agent& into, const std::string& name) {
+  const AgentDims dims = from.dims();
+  const int batch = from.config().batch_size;
+  for (int step = 0; step < 3; ++step) from.update(batch_for_step(step, batch, dims));
+  testing::TempDir dir(name);
+  from.save(dir.file("agent.ckpt"));
+  into.load(dir.file("agent.ckpt"));
+  EXPECT_EQ(into.update_count(), 3);
+  EXPECT_TRUE(testing::identical(snapshot(trained(into)), snapshot(trained(from))));
+  EXPECT_TRUE(testing::identical(snapshot(targets(into)), snapshot(targets(from))));
+  for (int step = 3; step < 6; ++step) {
+    const core::Batch b = batch_for_step(step, batch, dims);
+    expect_close_stats(into.update(b), from.update(b), 1e-4);
   }
-  EXPECT_EQ(pair.fast.update_count(), 12);
-  EXPECT_LT(max_relative_difference(snapshot(trained(pair.fast)), snapshot(trained(pair.ref))),
-            1e-4);
-  EXPECT_LT(max_relative_difference(snapshot(targets(pair.fast)), snapshot(targets(pair.ref))),
-            1e-4);
+  EXPECT_LT(max_relative_difference(snapshot(trained(into)), snapshot(trained(from))), 1e-4);
 }
+
+TEST_P(FastTest, CheckpointsCrossBetweenFastAndReference) {
+  AgentConfig config = testing::small_config(GetParam());
+  config.normalize_observations = true;
+  const auto make = [&](const std::string& implementation, uint64_t seed) {
+    return make_agent(with_implementation(config, implementation), uav_dims(), seed);
+  };
+  {
+    auto ref = make("reference", 3), fast = make("fast", 99);
+    expect_checkpoint_crosses(*ref, *fast, "reference_to_fast_" + GetParam());
+  }
+  {
+    auto fast = make("fast", 3), ref = make("reference", 99);
+    expect_checkpoint_crosses(*fast, *ref, "fast_to_reference_" + GetParam());
+  }
+  // A checkpoint saved before any update (no optimiser state) loads into the fast path.
+  auto fresh = make("reference", 4), fast = make("fast", 5);
+  testing::TempDir dir("fresh_to_fast_" + GetParam());
+  fresh->save(dir.file("agent.ckpt"));
+  fast->load(dir.file("agent.ckpt"));
+  const core::Batch b = batch_for_step(0, config.batch_size, uav_dims());
+  expect_close_stats(fast->update(b), fresh->update(b), 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, FastTest, ::testing::Values("sac", "ddpg", "td3"),
+                         [](const auto& info) { return info.param; });
 
 TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
   SacAgent agent(testing::small_config("sac"), uav_dims(), 2);
@@ -253,47 +340,18 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
   EXPECT_EQ(restored.steps(), 20);
   EXPECT_TRUE(torch::equal(restored.exp_avg(), adam.exp_avg()));
   EXPECT_TRUE(torch::equal(restored.exp_avg_sq(), adam.exp_avg_sq()));
-}
-
-/// Saves `from` after three updates, loads it into `into`, and checks that both continue alike.
-void expect_checkpoint_crosses(SacAgent& from, SacAgent& into, const std::string& name) {
-  const AgentDims dims = from.dims();
-  const int batch = from.config().batch_size;
-  for (int step = 0; step < 3; ++step) from.update(batch_for_step(step, batch, dims));
-  testing::TempDir dir(name);
-  from.save(dir.file("agent.ckpt"));
-  into.load(dir.file("agent.ckpt"));
-  EXPECT_EQ(into.update_count(), 3);
-  EXPECT_TRUE(testing::identical(snapshot(trained(into)), snapshot(trained(from))));
-  EXPECT_TRUE(testing::identical(snapshot(targets(into)), snapshot(targets(from))));
-  for (int step = 3; step < 6; ++step) {
-    const core::Batch b = batch_for_step(step, batch, dims);
-    expect_close_stats(into.update(b), from.update(b), 1e-4);
+  // Unequal step counts across one optimiser's parameters cannot be one flat state.
+  auto uneven = make_adam({fa, fb}, 1e-2);
+  adam.export_state(flat, *uneven);
+  static_cast<torch::optim::AdamParamState&>(
+      *uneven->state().at(c10::guts::to_string(fa.unsafeGetTensorImpl())))
+      .step(3);
+  try {
+    restored.import_state(flat, *uneven, "uneven.ckpt");
+    ADD_FAILURE() << "expected an error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("uneven.ckpt"), std::string::npos) << e.what();
   }
-  EXPECT_LT(max_relative_difference(snapshot(trained(into)), snapshot(trained(from))), 1e-4);
-}
-
-TEST_F(AgentTest, CheckpointsCrossBetweenFastAndReference) {
-  AgentConfig config = testing::small_config("sac");
-  config.normalize_observations = true;
-  {
-    SacAgent ref(with_implementation(config, "reference"), uav_dims(), 3);
-    SacAgent fast(with_implementation(config, "fast"), uav_dims(), 99);
-    expect_checkpoint_crosses(ref, fast, "reference_to_fast");
-  }
-  {
-    SacAgent fast(with_implementation(config, "fast"), uav_dims(), 3);
-    SacAgent ref(with_implementation(config, "reference"), uav_dims(), 99);
-    expect_checkpoint_crosses(fast, ref, "fast_to_reference");
-  }
-  // A checkpoint saved before any update (no optimiser state) loads into the fast path.
-  SacAgent fresh(with_implementation(config, "reference"), uav_dims(), 4);
-  SacAgent fast(with_implementation(config, "fast"), uav_dims(), 5);
-  testing::TempDir dir("fresh_to_fast");
-  fresh.save(dir.file("agent.ckpt"));
-  fast.load(dir.file("agent.ckpt"));
-  const core::Batch b = batch_for_step(0, config.batch_size, uav_dims());
-  expect_close_stats(fast.update(b), fresh.update(b), 1e-5);
 }
 
 TEST(AgentConfig, ImplementationKeySelectsThePath) {
@@ -316,10 +374,13 @@ TEST(AgentConfig, ImplementationKeySelectsThePath) {
   bad.implementation = "turbo";
   EXPECT_THROW(check_agent_config(bad), core::Error);
   at::set_num_threads(1);
-  SacAgent fast(testing::small_config("sac"), uav_dims(), 1);
-  EXPECT_NE(fast.fast_update(), nullptr);
-  SacAgent ref(with_implementation(testing::small_config("sac"), "reference"), uav_dims(), 1);
-  EXPECT_EQ(ref.fast_update(), nullptr);
+  for (const std::string algorithm : {"sac", "ddpg", "td3"}) {
+    auto fast = make_agent(testing::small_config(algorithm), uav_dims(), 1);
+    EXPECT_TRUE(has_fast_path(*fast)) << algorithm;
+    auto ref = make_agent(with_implementation(testing::small_config(algorithm), "reference"),
+                          uav_dims(), 1);
+    EXPECT_FALSE(has_fast_path(*ref)) << algorithm;
+  }
 }
 
 }  // namespace

@@ -71,10 +71,10 @@ struct AgentConfig {
   double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
   double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
   std::string device = "cpu";    ///< torch device: cpu, cuda or cuda:N
-  /// SAC update path: "fast" (explicit products on flat, stacked parameters, sac_fast.h; CPU)
-  /// or "reference" (autograd and torch::optim::Adam). Both compute the same update to float
-  /// rounding and read and write the same checkpoints; on a CUDA device SAC runs the reference
-  /// path. DDPG and TD3 have the reference path only.
+  /// Update path of every algorithm: "fast" (explicit products on flat, stacked parameters,
+  /// fast_update.h; CPU) or "reference" (autograd and torch::optim::Adam). Both compute the
+  /// same update to float rounding and read and write the same checkpoints; on a CUDA device
+  /// the reference path runs.
   std::string implementation = "fast";
 };
 

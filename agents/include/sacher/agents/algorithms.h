@@ -13,6 +13,7 @@
 namespace sacher::agents {
 
 class SacFastUpdate;
+class DeterministicFastUpdate;
 
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
 /// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
@@ -24,7 +25,7 @@ class SacAgent final : public Agent {
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
   void observe(const float* obs_goal, int n) override;
   /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
-  /// Runs the fast path (sac_fast.h) when config.implementation is "fast" on the CPU.
+  /// Runs the fast path (fast_update.h) when config.implementation is "fast" on the CPU.
   UpdateStats update(const core::Batch& batch) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
@@ -70,6 +71,7 @@ class SacAgent final : public Agent {
 class DdpgAgent final : public Agent {
  public:
   DdpgAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  ~DdpgAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
   /// "exploration" stream (core::normal01, row-major order).
@@ -91,6 +93,8 @@ class DdpgAgent final : public Agent {
   Mlp& target_critic() { return q_target_; }
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
+  /// The fast update path, or null when the reference path runs.
+  const DeterministicFastUpdate* fast_update() const { return fast_.get(); }
 
  private:
   AgentConfig config_;
@@ -101,6 +105,7 @@ class DdpgAgent final : public Agent {
   ObsNormalizer normalizer_;
   Mlp actor_{nullptr}, actor_target_{nullptr}, q_{nullptr}, q_target_{nullptr};
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
+  std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
 };
@@ -110,6 +115,7 @@ class DdpgAgent final : public Agent {
 class Td3Agent final : public Agent {
  public:
   Td3Agent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  ~Td3Agent() override;
 
   /// Exploration as DdpgAgent::act.
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
@@ -132,6 +138,8 @@ class Td3Agent final : public Agent {
   Mlp& target_critic2() { return q2_target_; }
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
+  /// The fast update path, or null when the reference path runs.
+  const DeterministicFastUpdate* fast_update() const { return fast_.get(); }
 
  private:
   AgentConfig config_;
@@ -143,6 +151,7 @@ class Td3Agent final : public Agent {
   Mlp actor_{nullptr}, actor_target_{nullptr};
   Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
+  std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
 };

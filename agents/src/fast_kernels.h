@@ -1,7 +1,7 @@
 #pragma once
-// Elementwise and narrow-product kernels of the fast SAC update (torch-free, row-major float
-// arrays). Each has an AVX2 and a baseline build chosen at load time; both give the same
-// bits (no fused multiply-add, fixed summation order).
+// Elementwise and narrow-product kernels of the fast updates (fast_update.h) (torch-free, row-major
+// float arrays). Each has an AVX2 and a baseline build chosen at load time; both give the same bits
+// (no fused multiply-add, fixed summation order).
 #include <cstdint>
 
 namespace sacher::agents::kernels {
@@ -16,14 +16,18 @@ void relu_backward(float* g, const float* h, int64_t rows, int64_t cols, float* 
 /// g[r, c] *= 1 - h[r, c]^2 (tanh backward from its output h); gb as relu_backward.
 void tanh_backward(float* g, const float* h, int64_t rows, int64_t cols, float* gb);
 
-/// A layer with few outputs: out[r * out_stride + o] = b[o] + sum_k h[r, k] w[o, k];
+/// gb[c] = sum_r g[r, c]; g: [rows, cols], gb: [cols].
+void column_sums(const float* g, int64_t rows, int64_t cols, float* gb);
+
+/// A layer with few outputs: out[r * out_stride + o] = b[o] + sum_j h[r * h_stride + j] w[o, j];
 /// h: [rows, k], w: [n_out, k], b: [n_out] (null: no bias).
-void narrow_forward(const float* h, int64_t rows, int64_t k, const float* w, const float* b,
-                    int64_t n_out, float* out, int64_t out_stride);
+void narrow_forward(const float* h, int64_t h_stride, int64_t rows, int64_t k, const float* w,
+                    const float* b, int64_t n_out, float* out, int64_t out_stride);
 /// Its weight and bias gradients: gw[o, j] = sum_r g[r, o] h[r, j], gb[o] = sum_r g[r, o];
-/// g: [rows, n_out] with row stride g_stride, h: [rows, k], gw: [n_out, k], gb: [n_out].
+/// g: [rows, n_out] with row stride g_stride, h: [rows, k] with row stride h_stride,
+/// gw: [n_out, k], gb: [n_out].
 void narrow_weight_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
-                        const float* h, int64_t k, float* gw, float* gb);
+                        const float* h, int64_t h_stride, int64_t k, float* gw, float* gb);
 /// Its input gradient: dh[r, j] = sum_o g[r, o] w[o, j]; dh: [rows, k].
 void narrow_input_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
                        const float* w, int64_t k, float* dh);

@@ -1,6 +1,6 @@
-// Kernels of the fast SAC update (sac_fast_kernels.h). Built with -fno-math-errno (see
+// Kernels of the fast updates (fast_kernels.h). Built with -fno-math-errno (see
 // agents/CMakeLists.txt) so that sqrt vectorises; results do not depend on it.
-#include "sac_fast_kernels.h"
+#include "fast_kernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -73,19 +73,27 @@ SACHER_KERNEL void tanh_backward(float* g, const float* h, int64_t rows, int64_t
   }
 }
 
-SACHER_KERNEL void narrow_forward(const float* h, int64_t rows, int64_t k, const float* w,
-                                  const float* b, int64_t n_out, float* out, int64_t out_stride) {
+SACHER_KERNEL void column_sums(const float* g, int64_t rows, int64_t cols, float* gb) {
+  std::fill(gb, gb + cols, 0.0f);
+  for (int64_t r = 0; r < rows; ++r)
+    for (int64_t c = 0; c < cols; ++c) gb[c] += g[r * cols + c];
+}
+
+SACHER_KERNEL void narrow_forward(const float* h, int64_t h_stride, int64_t rows, int64_t k,
+                                  const float* w, const float* b, int64_t n_out, float* out,
+                                  int64_t out_stride) {
   for (int64_t r = 0; r < rows; ++r)
     for (int64_t o = 0; o < n_out; ++o)
-      out[r * out_stride + o] = (b ? b[o] : 0.0f) + dot(h + r * k, w + o * k, k);
+      out[r * out_stride + o] = (b ? b[o] : 0.0f) + dot(h + r * h_stride, w + o * k, k);
 }
 
 SACHER_KERNEL void narrow_weight_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
-                                      const float* h, int64_t k, float* gw, float* gb) {
+                                      const float* h, int64_t h_stride, int64_t k, float* gw,
+                                      float* gb) {
   std::fill(gw, gw + n_out * k, 0.0f);
   std::fill(gb, gb + n_out, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
-    const float* hr = h + r * k;
+    const float* hr = h + r * h_stride;
     for (int64_t o = 0; o < n_out; ++o) {
       const float gro = g[r * g_stride + o];
       gb[o] += gro;

@@ -1,0 +1,255 @@
+#pragma once
+// The fast updates (agent.implementation: fast): the updates of SacAgent, DdpgAgent and Td3Agent
+// computed with explicit matrix products instead of autograd, on parameters kept in flat
+// buffers.
+//
+// - Each group of networks (the actor; the critics; the target critics; the target actor;
+//   log alpha) lives in one contiguous buffer of values and one of gradients. The module
+//   parameters stay the same tensors (same TensorImpl: modules, optimisers, checkpoints and
+//   tests still see them) but become views of the buffers (FlatParameters).
+// - Networks of the same sizes are stacked layer by layer, [W_l(net 1), W_l(net 2), b_l(net 1),
+//   b_l(net 2)] (StackedMlps), so each layer of both critics is one [2, out, in] block; the
+//   targets share that layout, so Polyak averaging is two operations on whole buffers.
+// - Forward and backward passes are written out: one BLAS product per layer and network (sgemm
+//   called directly: torch::mm_out adds ~7 us of dispatch per call, ~2 % of an update), layers
+//   with few outputs (Q values, actor outputs) as dot products, the activation derivative (a
+//   mask for ReLU) and the bias gradient fused in one pass; the actor loss back-propagates
+//   through the critics to the action only (no critic weight gradients).
+// - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula.
+// - The batch is copied once into preallocated inputs; nothing is allocated per update once
+//   the batch size has been seen. act() runs the actor the same way.
+// Random draws, their order and their generators are those of the reference updates.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sacher/agents/agent.h"
+#include "sacher/agents/networks.h"
+#include "sacher/core/replay.h"
+
+namespace sacher::agents {
+
+/// Parameters bound to one contiguous float32 buffer, in the given order: each parameter keeps
+/// its TensorImpl but its data (and its gradient, when kept) become views of the buffers.
+class FlatParameters {
+ public:
+  FlatParameters() = default;
+  /// Copies `params` (float32, one device) into new buffers and binds them; with
+  /// `with_grads` each parameter's grad() becomes a view of a zeroed gradient buffer.
+  FlatParameters(std::vector<torch::Tensor> params, bool with_grads);
+
+  /// values: [size] float32 (written through by the parameters).
+  const torch::Tensor& values() const { return values_; }
+  /// grads: [size] float32; undefined without gradients.
+  const torch::Tensor& grads() const { return grads_; }
+  int64_t size() const { return values_.numel(); }
+  const std::vector<torch::Tensor>& params() const { return params_; }
+  /// Element offset of parameter `index` in the buffers.
+  int64_t offset(size_t index) const { return offsets_.at(index); }
+  /// A view of the values starting at parameter `index`, shaped `shape`.
+  torch::Tensor values_at(size_t index, at::IntArrayRef shape) const;
+  /// A view of the gradients starting at parameter `index`, shaped `shape`.
+  torch::Tensor grads_at(size_t index, at::IntArrayRef shape) const;
+  /// Whether every parameter still aliases its slot (Module::load replaces storages).
+  bool bound() const;
+  /// Copies every parameter's current values into its slot and binds it again.
+  void rebind();
+
+ private:
+  void bind(size_t index);
+
+  std::vector<torch::Tensor> params_;
+  std::vector<int64_t> offsets_;
+  torch::Tensor values_, grads_;
+};
+
+/// Adam on a flat buffer, torch::optim::Adam's update (PyTorch 1.13, no weight decay):
+/// m = beta1 m + (1 - beta1) g, v = beta2 v + (1 - beta2) g^2, t = t + 1,
+/// p = p - lr / (1 - beta1^t) * m / (sqrt(v) / sqrt(1 - beta2^t) + eps).
+class FlatAdam {
+ public:
+  FlatAdam() = default;
+  /// Zero moments for `size` values on `device`; betas 0.9, 0.999 and eps 1e-8 as make_adam.
+  FlatAdam(int64_t size, double lr, torch::Device device);
+  /// One step: values -= update(grads) (both [size] float32, CPU).
+  void step(const torch::Tensor& values, const torch::Tensor& grads);
+  /// Steps taken so far.
+  int64_t steps() const { return steps_; }
+  const torch::Tensor& exp_avg() const { return m_; }
+  const torch::Tensor& exp_avg_sq() const { return v_; }
+  /// Writes the state into `optimizer` (whose parameters are `flat`'s) as per-parameter
+  /// AdamParamStates, as torch's own steps would have left them (for checkpoints).
+  void export_state(const FlatParameters& flat, torch::optim::Adam& optimizer) const;
+  /// Reads the per-parameter states of `optimizer` (e.g. just loaded from a checkpoint);
+  /// throws Error naming `source` when they do not fit (shapes, unequal step counts).
+  void import_state(const FlatParameters& flat, torch::optim::Adam& optimizer,
+                    const std::string& source);
+
+ private:
+  double lr_ = 0, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
+  int64_t steps_ = 0;
+  torch::Tensor m_, v_;
+};
+
+/// One linear layer's parameters; several modules side by side along the outputs act as one
+/// layer (the SAC actor's mean and log-std heads).
+struct LayerParameters {
+  std::vector<torch::Tensor> weights;  ///< [out_i, in] each; the layer's outputs in this order
+  std::vector<torch::Tensor> biases;   ///< [out_i] each
+};
+/// A network's layers, input to output.
+using NetworkParameters = std::vector<LayerParameters>;
+/// The layers of an Mlp.
+NetworkParameters network_parameters(const Mlp& mlp);
+
+/// `count` networks of the same layer sizes (an activation after every layer but the last) bound
+/// to one FlatParameters, stacked layer by layer: [W(net 0), ..., W(net count-1), b(net 0), ...].
+/// Forward and backward passes are written out (see the file comment). CPU only.
+class StackedMlps {
+ public:
+  /// The activations of the `count` networks for some number of rows.
+  struct Workspace {
+    int64_t rows = 0;
+    std::vector<std::vector<float>> h;   ///< per layer [count, rows, out_l]: its outputs
+    std::vector<std::vector<float>> dh;  ///< per layer: dLoss/d(those outputs)
+  };
+
+  StackedMlps() = default;
+  /// Binds `nets` (same sizes) to a new flat buffer, with gradient buffers when `with_grads`.
+  StackedMlps(const std::vector<NetworkParameters>& nets, bool with_grads, Activation activation);
+
+  FlatParameters& parameters() { return flat_; }
+  const FlatParameters& parameters() const { return flat_; }
+  int count() const { return count_; }
+  int64_t in_dim() const { return layers_.front().in; }
+  int64_t out_dim() const { return layers_.back().out; }
+  /// Width of layer `l`'s outputs.
+  int64_t width(size_t l) const { return layers_.at(l).out; }
+
+  /// Sizes `ws` for `rows` rows (no allocation when it already fits).
+  void prepare(Workspace& ws, int64_t rows) const;
+  /// Network `net` on x: [ws.rows, in_dim] with row stride x_stride; fills its ws.h.
+  void forward(int net, const float* x, int64_t x_stride, Workspace& ws) const;
+  /// The outputs of `net` after forward: [rows, out_dim].
+  float* output(int net, Workspace& ws) const;
+  /// Where the caller puts dLoss/d(outputs of `net`) before backward: [rows, out_dim].
+  float* output_grad(int net, Workspace& ws) const;
+  /// Back-propagates `net`'s output gradient (after its forward on the same x): with
+  /// `weights`, writes the net's weight and bias gradients into the gradient buffer; with
+  /// `d_input`, writes the input gradient's columns [first, first + n) into d_input [rows, n].
+  void backward(int net, const float* x, int64_t x_stride, bool weights, Workspace& ws,
+                float* d_input = nullptr, int64_t first = 0, int64_t n = 0) const;
+
+ private:
+  struct Layer {
+    int64_t in = 0, out = 0;
+    torch::Tensor w, b, gw, gb;  // [count, out, in], [count, out] views of the buffers
+  };
+  int count_ = 0;
+  Activation activation_ = Activation::kRelu;
+  FlatParameters flat_;
+  std::vector<Layer> layers_;
+  mutable std::vector<float> columns_;  // backward's gathered input columns of layer 0
+};
+
+/// The fast path of SacAgent::update and act on the agent's own networks (bound to flat buffers
+/// by the constructor). CPU only.
+class SacFastUpdate {
+ public:
+  SacFastUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
+                Mlp q1, Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha);
+
+  /// Update number `update_index` (1-based, as SacAgent counts) on `batch`; `stats` holds the
+  /// previous update's figures (kept where this update has no actor step). The same random
+  /// draws as the reference: next-action noise [B, A], then policy noise [B, A].
+  UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+                     const ObsNormalizer& normalizer, at::Generator& generator);
+
+  /// SacAgent::act on the same networks without torch dispatch: obs_goal [n, D] raw inputs,
+  /// action [n, A]; the stochastic action draws noise [n, A] from `generator` as the reference.
+  void act(const float* obs_goal, int n, bool deterministic, float* action,
+           const ObsNormalizer& normalizer, at::Generator& generator);
+
+  /// Writes the Adam states into the agent's torch optimisers (before a checkpoint is saved).
+  void export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic,
+                         torch::optim::Adam& alpha) const;
+  /// Re-binds the networks and reads the optimisers' states (after a checkpoint was loaded).
+  void import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
+                         torch::optim::Adam& alpha, const std::string& source);
+
+  const FlatParameters& actor_parameters() const { return actor_.parameters(); }
+  const FlatParameters& critic_parameters() const { return critics_.parameters(); }
+  const FlatParameters& target_parameters() const { return targets_.parameters(); }
+
+ private:
+  void ensure_bound();
+  void ensure_workspace(int64_t batch);
+  // Samples the squashed Gaussian from the actor's outputs [B, 2A] in actor_ws_.
+  void sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
+                     float* log_prob);
+
+  AgentConfig config_;
+  AgentDims dims_;
+  int64_t in_dim_, action_dim_, critic_in_;
+  StackedMlps actor_, critics_, targets_;  // actor: one net, outputs [mean, raw log std]
+  FlatParameters log_alpha_;
+  FlatAdam actor_adam_, critic_adam_, alpha_adam_;
+
+  // Workspace for batch size batch_ (see ensure_workspace).
+  int64_t batch_ = 0;
+  StackedMlps::Workspace actor_ws_, critic_ws_, target_ws_, act_ws_;
+  torch::Tensor in_, next_in_, pi_in_;               // [B, D + A]: [normalised s (or s'), a]
+  torch::Tensor noise_, pre_tanh_, std_;             // [B, A]
+  std::vector<float> log_prob_, next_log_prob_, y_;  // [B]
+  std::vector<float> d_action_;                      // [2, B, A]
+  std::vector<float> act_in_;                        // act(): [n, D]
+  torch::Tensor act_noise_;                          // act(): [n, A]
+};
+
+/// The fast path of DdpgAgent (one critic) and Td3Agent (twin critics, target smoothing, delayed
+/// actor and targets) update and act on the agent's own networks. CPU only.
+class DeterministicFastUpdate {
+ public:
+  /// `critics` and `target_critics`: one (DDPG) or two (TD3) networks; `td3` selects the rule.
+  DeterministicFastUpdate(const AgentConfig& config, const AgentDims& dims, bool td3, Mlp actor,
+                          Mlp target_actor, const std::vector<Mlp>& critics,
+                          const std::vector<Mlp>& target_critics);
+
+  /// Update number `update_index` (1-based) on `batch`; `stats` as SacFastUpdate::update. TD3
+  /// draws target smoothing noise [B, A] from `generator`, as the reference.
+  UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+                     const ObsNormalizer& normalizer, at::Generator& generator);
+  /// The deterministic action tanh(mu(s)) for raw inputs obs_goal [n, D] into action [n, A].
+  void act(const float* obs_goal, int n, const ObsNormalizer& normalizer, float* action);
+
+  /// Writes the Adam states into the agent's torch optimisers (before a checkpoint is saved).
+  void export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic) const;
+  /// Re-binds the networks and reads the optimisers' states (after a checkpoint was loaded).
+  void import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
+                         const std::string& source);
+
+  const FlatParameters& actor_parameters() const { return actor_.parameters(); }
+  const FlatParameters& critic_parameters() const { return critics_.parameters(); }
+
+ private:
+  void ensure_bound();
+  void ensure_workspace(int64_t batch);
+
+  AgentConfig config_;
+  AgentDims dims_;
+  bool td3_;
+  int64_t in_dim_, action_dim_, critic_in_;
+  StackedMlps actor_, target_actor_, critics_, target_critics_;
+  FlatAdam actor_adam_, critic_adam_;
+
+  int64_t batch_ = 0;
+  StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;
+  torch::Tensor in_, next_in_, pi_in_;  // [B, D + A]
+  torch::Tensor noise_;                 // [B, A], TD3
+  std::vector<float> y_, d_action_;     // [B], [B, A]
+  std::vector<float> act_in_;           // act(): [n, D]
+};
+
+}  // namespace sacher::agents

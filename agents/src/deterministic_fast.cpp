@@ -1,0 +1,212 @@
+// The fast DDPG and TD3 updates (fast_update.h): the reference updates of ddpg.cpp and td3.cpp
+// with the backward passes written out. Notation as sac_fast.cpp; the critics are stacked
+// networks 0 (Q or Q1) and 1 (Q2, TD3 only).
+#include <algorithm>
+#include <cmath>
+
+#include "agent_io.h"
+#include "fast_internal.h"
+#include "sacher/agents/fast_update.h"
+#include "sacher/core/check.h"
+
+namespace sacher::agents {
+
+namespace {
+
+float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
+
+std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
+  std::vector<NetworkParameters> out;
+  for (const Mlp& m : mlps) out.push_back(network_parameters(m));
+  return out;
+}
+
+}  // namespace
+
+DeterministicFastUpdate::DeterministicFastUpdate(const AgentConfig& config, const AgentDims& dims,
+                                                 bool td3, Mlp actor, Mlp target_actor,
+                                                 const std::vector<Mlp>& critics,
+                                                 const std::vector<Mlp>& target_critics)
+    : config_(config),
+      dims_(dims),
+      td3_(td3),
+      in_dim_(detail::input_dim(dims)),
+      action_dim_(dims.action_dim),
+      critic_in_(detail::input_dim(dims) + dims.action_dim) {
+  SACHER_DEMAND(critics.size() == (td3 ? 2u : 1u) && target_critics.size() == critics.size(),
+                "DDPG has one critic, TD3 two");
+  const torch::Device device = actor->layers().front()->weight.device();
+  SACHER_CHECK(device.is_cpu(), "the fast DDPG/TD3 update runs on the CPU only");
+  const Activation activation = parse_activation(config.activation);
+  actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
+  target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
+  critics_ = StackedMlps(networks(critics), /*with_grads=*/true, activation);
+  target_critics_ = StackedMlps(networks(target_critics), /*with_grads=*/false, activation);
+  actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
+  critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
+}
+
+void DeterministicFastUpdate::ensure_bound() {
+  for (FlatParameters* flat : {&actor_.parameters(), &target_actor_.parameters(),
+                               &critics_.parameters(), &target_critics_.parameters()})
+    if (!flat->bound()) flat->rebind();
+}
+
+void DeterministicFastUpdate::ensure_workspace(int64_t batch) {
+  if (batch == batch_) return;
+  batch_ = batch;
+  const auto f32 = torch::TensorOptions().dtype(torch::kFloat32);
+  in_ = torch::zeros({batch, critic_in_}, f32);
+  next_in_ = torch::zeros({batch, critic_in_}, f32);
+  pi_in_ = torch::zeros({batch, critic_in_}, f32);
+  noise_ = torch::zeros({batch, action_dim_}, f32);
+  y_.assign(batch, 0.0f);
+  d_action_.assign(batch * action_dim_, 0.0f);
+  actor_.prepare(actor_ws_, batch);
+  target_actor_.prepare(target_actor_ws_, batch);
+  critics_.prepare(critic_ws_, batch);
+  target_critics_.prepare(target_ws_, batch);
+}
+
+UpdateStats DeterministicFastUpdate::update(const core::Batch& batch, int64_t update_index,
+                                            UpdateStats stats, const ObsNormalizer& normalizer,
+                                            at::Generator& generator) {
+  torch::NoGradGuard no_grad;
+  detail::batch_tensors(batch, dims_, torch::kCPU);  // checks the batch's sizes
+  ensure_bound();
+  ensure_workspace(batch.size);
+  const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
+  const int n_critics = critics_.count();
+  detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
+
+  // Critic target. DDPG: y = r + gamma (1 - done) Q_target(s', tanh(mu_target(s'))). TD3: target
+  // policy smoothing a' = clip(tanh(mu_target(s')) + clip(policy_noise N(0, 1), -c, c), -1, 1)
+  // and clipped double Q, y = r + gamma (1 - done) min_j Q_target_j(s', a').
+  target_actor_.forward(0, ptr(next_in_), C, target_actor_ws_);
+  {
+    const float* mu = target_actor_.output(0, target_actor_ws_);
+    float* next_action = ptr(next_in_) + D;
+    if (td3_) {
+      noise_.normal_(0.0, 1.0, generator);
+      const float* noise = ptr(noise_);
+      const float scale = static_cast<float>(config_.policy_noise);
+      const float clip = static_cast<float>(config_.noise_clip);
+      for (int64_t i = 0; i < B; ++i)
+        for (int64_t j = 0; j < A; ++j) {
+          const float eps = std::min(std::max(noise[i * A + j] * scale, -clip), clip);
+          next_action[i * C + j] = std::min(std::max(std::tanh(mu[i * A + j]) + eps, -1.0f), 1.0f);
+        }
+    } else {
+      for (int64_t i = 0; i < B; ++i)
+        for (int64_t j = 0; j < A; ++j) next_action[i * C + j] = std::tanh(mu[i * A + j]);
+    }
+  }
+  for (int c = 0; c < n_critics; ++c) target_critics_.forward(c, ptr(next_in_), C, target_ws_);
+  {
+    const float gamma = static_cast<float>(config_.gamma);
+    const float* q1 = target_critics_.output(0, target_ws_);
+    const float* q2 = td3_ ? target_critics_.output(1, target_ws_) : q1;
+    for (int64_t i = 0; i < B; ++i)
+      y_[i] = batch.reward[i] + gamma * (1.0f - batch.done[i]) * std::min(q1[i], q2[i]);
+  }
+
+  // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG); dJ/dQ_j = 2 (Q_j - y)/B.
+  {
+    double sum_sq = 0.0;
+    const float two_over_b = 2.0f / static_cast<float>(B);
+    for (int c = 0; c < n_critics; ++c) {
+      critics_.forward(c, ptr(in_), C, critic_ws_);
+      const float* q = critics_.output(c, critic_ws_);
+      float* dq = critics_.output_grad(c, critic_ws_);
+      for (int64_t i = 0; i < B; ++i) {
+        const float e = q[i] - y_[i];
+        sum_sq += static_cast<double>(e) * e;
+        dq[i] = e * two_over_b;
+      }
+      critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
+    }
+    double sum_q1 = 0.0;
+    const float* q1 = critics_.output(0, critic_ws_);
+    for (int64_t i = 0; i < B; ++i) sum_q1 += q1[i];
+    stats.critic_loss = sum_sq / static_cast<double>(B);
+    stats.q_mean = sum_q1 / static_cast<double>(B);
+  }
+  critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
+
+  // Actor step (DDPG every actor_update_interval, TD3 every policy_delay updates):
+  // J_mu = -mean Q_1(s, tanh(mu(s))) through the updated first critic, to its action only.
+  const bool actor_step =
+      update_index % (td3_ ? config_.policy_delay : config_.actor_update_interval) == 0;
+  if (actor_step) {
+    const float* obs = ptr(in_);
+    pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
+    actor_.forward(0, obs, C, actor_ws_);
+    const float* mu = actor_.output(0, actor_ws_);
+    float* action = ptr(pi_in_) + D;
+    for (int64_t i = 0; i < B; ++i)
+      for (int64_t j = 0; j < A; ++j) action[i * C + j] = std::tanh(mu[i * A + j]);
+    critics_.forward(0, ptr(pi_in_), C, critic_ws_);
+    const float* q = critics_.output(0, critic_ws_);
+    float* dq = critics_.output_grad(0, critic_ws_);
+    const float inv_b = 1.0f / static_cast<float>(B);
+    double q_sum = 0.0;
+    for (int64_t i = 0; i < B; ++i) {
+      q_sum += q[i];
+      dq[i] = -inv_b;
+    }
+    critics_.backward(0, ptr(pi_in_), C, /*weights=*/false, critic_ws_, d_action_.data(), D, A);
+    float* d_mu = actor_.output_grad(0, actor_ws_);
+    for (int64_t i = 0; i < B; ++i)
+      for (int64_t j = 0; j < A; ++j) {
+        const float a = action[i * C + j];
+        d_mu[i * A + j] = d_action_[i * A + j] * (1.0f - a * a);  // through tanh
+      }
+    actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
+    actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
+    stats.actor_loss = -q_sum / static_cast<double>(B);
+  }
+
+  // Targets: theta_target <- (1 - tau) theta_target + tau theta, for the critics and the actor
+  // (TD3: with the delayed actor step).
+  const bool target_step = td3_ ? actor_step : update_index % config_.target_update_interval == 0;
+  if (target_step) {
+    target_critics_.parameters()
+        .values()
+        .mul_(1.0 - config_.tau)
+        .add_(critics_.parameters().values(), config_.tau);
+    target_actor_.parameters()
+        .values()
+        .mul_(1.0 - config_.tau)
+        .add_(actor_.parameters().values(), config_.tau);
+  }
+  return stats;
+}
+
+void DeterministicFastUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
+                                  float* action) {
+  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
+  ensure_bound();
+  const int64_t D = in_dim_, A = action_dim_;
+  act_in_.resize(static_cast<size_t>(n) * D);
+  detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);
+  actor_.prepare(act_ws_, n);
+  actor_.forward(0, act_in_.data(), D, act_ws_);
+  const float* mu = actor_.output(0, act_ws_);
+  for (int64_t i = 0; i < n * A; ++i) action[i] = std::tanh(mu[i]);
+}
+
+void DeterministicFastUpdate::export_optimizers(torch::optim::Adam& actor,
+                                                torch::optim::Adam& critic) const {
+  actor_adam_.export_state(actor_.parameters(), actor);
+  critic_adam_.export_state(critics_.parameters(), critic);
+}
+
+void DeterministicFastUpdate::import_checkpoint(torch::optim::Adam& actor,
+                                                torch::optim::Adam& critic,
+                                                const std::string& source) {
+  ensure_bound();
+  actor_adam_.import_state(actor_.parameters(), actor, source);
+  critic_adam_.import_state(critics_.parameters(), critic, source);
+}
+
+}  // namespace sacher::agents

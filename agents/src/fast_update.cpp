@@ -1,0 +1,378 @@
+// Shared pieces of the fast updates (fast_update.h): flat parameter buffers, Adam on them,
+// stacked networks with written-out passes, and the BLAS product they use.
+#include "sacher/agents/fast_update.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "fast_internal.h"
+#include "fast_kernels.h"
+#include "sacher/core/check.h"
+
+namespace sacher::agents {
+
+namespace {
+
+float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
+
+std::string adam_key(const torch::Tensor& p) {
+  return c10::guts::to_string(p.unsafeGetTensorImpl());
+}
+
+// Layers with at most this many outputs, or passes over at most this many rows, run as dot
+// products (kernels::narrow_*): a BLAS call costs more than such a product.
+constexpr int64_t kNarrow = 8;
+
+// The Fortran BLAS product LibTorch itself calls (column-major).
+using SgemmFn = void (*)(const char* trans_a, const char* trans_b, const int* m, const int* n,
+                         const int* k, const float* alpha, const float* a, const int* lda,
+                         const float* b, const int* ldb, const float* beta, float* c,
+                         const int* ldc);
+
+// sgemm_ as loaded with LibTorch, or null when the process has none to find (then at::mm_out).
+SgemmFn find_sgemm() {
+  static const SgemmFn sgemm = reinterpret_cast<SgemmFn>(dlsym(RTLD_DEFAULT, "sgemm_"));
+  return sgemm;
+}
+
+// Row-major c[m, n] = op(a)[m, k] op(b)[k, n], op a transpose where asked; lda, ldb, ldc are the
+// row strides. BLAS directly: a torch::mm_out call costs ~7 us of dispatch here, and an update
+// makes about twenty of them.
+void gemm(bool trans_a, bool trans_b, int64_t m, int64_t n, int64_t k, const float* a, int64_t lda,
+          const float* b, int64_t ldb, float* c, int64_t ldc) {
+  if (const SgemmFn sgemm = find_sgemm()) {
+    // Row-major C = op(A) op(B) is column-major C^T = op(B)^T op(A)^T.
+    const int mi = static_cast<int>(n), ni = static_cast<int>(m), ki = static_cast<int>(k);
+    const int lda_i = static_cast<int>(ldb), ldb_i = static_cast<int>(lda);
+    const int ldc_i = static_cast<int>(ldc);
+    const float one = 1.0f, zero = 0.0f;
+    sgemm(trans_b ? "T" : "N", trans_a ? "T" : "N", &mi, &ni, &ki, &one, b, &lda_i, a, &ldb_i,
+          &zero, c, &ldc_i);
+    return;
+  }
+  const auto matrix = [](const float* p, int64_t rows, int64_t cols, int64_t ld, bool trans) {
+    const torch::Tensor t =
+        torch::from_blob(const_cast<float*>(p), {trans ? cols : rows, trans ? rows : cols}, {ld, 1},
+                         torch::kFloat32);
+    return trans ? t.t() : t;
+  };
+  torch::Tensor out = torch::from_blob(c, {m, n}, {ldc, 1}, torch::kFloat32);
+  at::mm_out(out, matrix(a, m, k, lda, trans_a), matrix(b, k, n, ldb, trans_b));
+}
+
+// The hidden layer activation after a product without bias: z = act(z + b); z: [rows, cols].
+void finish_hidden(float* z, const float* b, int64_t rows, int64_t cols, Activation activation) {
+  if (activation == Activation::kRelu) {
+    kernels::bias_relu(z, b, rows, cols);
+  } else {
+    kernels::add_bias(z, b, rows, cols);
+    torch::from_blob(z, {rows * cols}, torch::kFloat32).tanh_();  // torch's vectorised tanh
+  }
+}
+
+// g <- g * act'(h) from the activation output h, and gb = column sums of the result (if given).
+void activation_backward(float* g, const float* h, int64_t rows, int64_t cols, float* gb,
+                         Activation activation) {
+  if (activation == Activation::kRelu) {
+    kernels::relu_backward(g, h, rows, cols, gb);
+  } else {
+    kernels::tanh_backward(g, h, rows, cols, gb);
+  }
+}
+
+}  // namespace
+
+namespace detail {
+
+void normalized_rows(const float* x, int64_t rows, int64_t dim, const ObsNormalizer& normalizer,
+                     float* out, int64_t out_stride) {
+  if (!normalizer.enabled()) {
+    for (int64_t i = 0; i < rows; ++i)
+      std::copy(x + i * dim, x + (i + 1) * dim, out + i * out_stride);
+    return;
+  }
+  // ObsNormalizer::normalize's formula: clamp((x - mean) / std, -clip, clip), in float.
+  const float* mean = normalizer.mean().data_ptr<float>();
+  const float* sd = normalizer.std().data_ptr<float>();
+  const float clip = static_cast<float>(normalizer.clip());
+  for (int64_t i = 0; i < rows; ++i)
+    for (int64_t k = 0; k < dim; ++k)
+      out[i * out_stride + k] = std::min(std::max((x[i * dim + k] - mean[k]) / sd[k], -clip), clip);
+}
+
+void critic_inputs(const core::Batch& batch, const ObsNormalizer& normalizer, float* in,
+                   float* next_in) {
+  const int64_t b = batch.size, d = batch.obs_dim + batch.goal_dim, a = batch.action_dim;
+  normalized_rows(batch.obs_goal.data(), b, d, normalizer, in, d + a);
+  normalized_rows(batch.next_obs_goal.data(), b, d, normalizer, next_in, d + a);
+  for (int64_t i = 0; i < b; ++i)
+    std::copy(batch.action.data() + i * a, batch.action.data() + (i + 1) * a, in + i * (d + a) + d);
+}
+
+}  // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+// FlatParameters
+
+FlatParameters::FlatParameters(std::vector<torch::Tensor> params, bool with_grads)
+    : params_(std::move(params)) {
+  SACHER_DEMAND(!params_.empty(), "FlatParameters needs at least one parameter");
+  int64_t total = 0;
+  for (const auto& p : params_) {
+    SACHER_CHECK(p.scalar_type() == torch::kFloat32 && p.device() == params_[0].device(),
+                 "FlatParameters: expected float32 parameters on one device");
+    offsets_.push_back(total);
+    total += p.numel();
+  }
+  const auto options = torch::TensorOptions().dtype(torch::kFloat32).device(params_[0].device());
+  values_ = torch::empty({total}, options);
+  if (with_grads) grads_ = torch::zeros({total}, options);
+  for (size_t i = 0; i < params_.size(); ++i) bind(i);
+}
+
+torch::Tensor FlatParameters::values_at(size_t index, at::IntArrayRef shape) const {
+  const int64_t n = c10::multiply_integers(shape);
+  return values_.narrow(0, offsets_.at(index), n).view(shape);
+}
+
+torch::Tensor FlatParameters::grads_at(size_t index, at::IntArrayRef shape) const {
+  const int64_t n = c10::multiply_integers(shape);
+  return grads_.narrow(0, offsets_.at(index), n).view(shape);
+}
+
+void FlatParameters::bind(size_t index) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor& p = params_[index];
+  const torch::Tensor slot = values_at(index, p.sizes());
+  if (p.data_ptr() != slot.data_ptr()) slot.copy_(p);
+  // set_data keeps the parameter's TensorImpl (optimiser keys, module registration) and
+  // points it at the slot.
+  p.set_data(slot);
+  if (grads_.defined()) p.mutable_grad() = grads_at(index, p.sizes());
+}
+
+bool FlatParameters::bound() const {
+  for (size_t i = 0; i < params_.size(); ++i) {
+    const torch::Tensor& p = params_[i];
+    if (p.data_ptr() != static_cast<void*>(ptr(values_) + offsets_[i]) || !p.is_contiguous())
+      return false;
+    if (grads_.defined() && (!p.grad().defined() ||
+                             p.grad().data_ptr() != static_cast<void*>(ptr(grads_) + offsets_[i])))
+      return false;
+  }
+  return true;
+}
+
+void FlatParameters::rebind() {
+  for (size_t i = 0; i < params_.size(); ++i) bind(i);
+}
+
+// ---------------------------------------------------------------------------------------------
+// FlatAdam
+
+FlatAdam::FlatAdam(int64_t size, double lr, torch::Device device) : lr_(lr) {
+  const auto options = torch::TensorOptions().dtype(torch::kFloat32).device(device);
+  m_ = torch::zeros({size}, options);
+  v_ = torch::zeros({size}, options);
+}
+
+void FlatAdam::step(const torch::Tensor& values, const torch::Tensor& grads) {
+  SACHER_DEMAND(values.numel() == m_.numel() && grads.numel() == m_.numel(),
+                "FlatAdam: buffer sizes differ");
+  ++steps_;
+  // The scalars as torch::optim::Adam (1.13) forms them: double arithmetic, used as float.
+  const double bias_correction1 = 1.0 - std::pow(beta1_, static_cast<double>(steps_));
+  const double bias_correction2 = 1.0 - std::pow(beta2_, static_cast<double>(steps_));
+  kernels::AdamStep step;
+  step.beta1 = static_cast<float>(beta1_);
+  step.beta2 = static_cast<float>(beta2_);
+  step.one_minus_beta1 = static_cast<float>(1.0 - beta1_);
+  step.one_minus_beta2 = static_cast<float>(1.0 - beta2_);
+  step.sqrt_bias_correction2 = static_cast<float>(std::sqrt(bias_correction2));
+  step.eps = static_cast<float>(eps_);
+  step.neg_step_size = static_cast<float>(-(lr_ / bias_correction1));
+  kernels::adam(ptr(values), ptr(grads), ptr(m_), ptr(v_), m_.numel(), step);
+}
+
+void FlatAdam::export_state(const FlatParameters& flat, torch::optim::Adam& optimizer) const {
+  auto& state = optimizer.state();
+  for (size_t i = 0; i < flat.params().size(); ++i) {
+    const torch::Tensor& p = flat.params()[i];
+    if (steps_ == 0) {  // torch creates a parameter's state at its first step
+      state.erase(adam_key(p));
+      continue;
+    }
+    const int64_t n = p.numel(), at = flat.offset(i);
+    auto s = std::make_unique<torch::optim::AdamParamState>();
+    s->step(steps_);
+    s->exp_avg(m_.narrow(0, at, n).view(p.sizes()).clone());
+    s->exp_avg_sq(v_.narrow(0, at, n).view(p.sizes()).clone());
+    state[adam_key(p)] = std::move(s);
+  }
+}
+
+void FlatAdam::import_state(const FlatParameters& flat, torch::optim::Adam& optimizer,
+                            const std::string& source) {
+  auto& state = optimizer.state();
+  int64_t steps = -1;
+  torch::NoGradGuard no_grad;
+  m_.zero_();
+  v_.zero_();
+  for (size_t i = 0; i < flat.params().size(); ++i) {
+    const torch::Tensor& p = flat.params()[i];
+    const auto found = state.find(adam_key(p));
+    const int64_t step =
+        found == state.end()
+            ? 0
+            : static_cast<const torch::optim::AdamParamState&>(*found->second).step();
+    SACHER_CHECK(steps < 0 || step == steps,
+                 source << ": optimiser state: parameters have different step counts (" << steps
+                        << " and " << step << ")");
+    steps = step;
+    if (found == state.end()) continue;
+    const auto& s = static_cast<const torch::optim::AdamParamState&>(*found->second);
+    SACHER_CHECK(s.exp_avg().sizes() == p.sizes() && s.exp_avg_sq().sizes() == p.sizes(),
+                 source << ": optimiser state of a parameter of shape " << p.sizes()
+                        << " has shape " << s.exp_avg().sizes());
+    const int64_t n = p.numel(), at = flat.offset(i);
+    m_.narrow(0, at, n).copy_(s.exp_avg().reshape({n}));
+    v_.narrow(0, at, n).copy_(s.exp_avg_sq().reshape({n}));
+  }
+  steps_ = std::max<int64_t>(steps, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// StackedMlps
+
+NetworkParameters network_parameters(const Mlp& mlp) {
+  NetworkParameters out;
+  for (const auto& layer : mlp->layers()) out.push_back({{layer->weight}, {layer->bias}});
+  return out;
+}
+
+StackedMlps::StackedMlps(const std::vector<NetworkParameters>& nets, bool with_grads,
+                         Activation activation)
+    : count_(static_cast<int>(nets.size())), activation_(activation) {
+  SACHER_DEMAND(!nets.empty() && !nets.front().empty(), "StackedMlps needs layers");
+  const size_t n_layers = nets.front().size();
+  std::vector<torch::Tensor> params;
+  std::vector<size_t> weights_at(n_layers), biases_at(n_layers);
+  for (size_t l = 0; l < n_layers; ++l) {
+    Layer layer;
+    layer.in = nets.front()[l].weights.front().size(1);
+    for (const auto& w : nets.front()[l].weights) layer.out += w.size(0);
+    weights_at[l] = params.size();
+    for (const auto& net : nets) {
+      SACHER_DEMAND(net.size() == n_layers, "stacked networks differ in depth");
+      int64_t out = 0;
+      for (const auto& w : net[l].weights) {
+        SACHER_DEMAND(w.size(1) == layer.in, "stacked networks differ in layer sizes");
+        out += w.size(0);
+        params.push_back(w);
+      }
+      SACHER_DEMAND(out == layer.out, "stacked networks differ in layer sizes");
+    }
+    biases_at[l] = params.size();
+    for (const auto& net : nets)
+      for (const auto& b : net[l].biases) params.push_back(b);
+    layers_.push_back(layer);
+  }
+  flat_ = FlatParameters(params, with_grads);
+  for (size_t l = 0; l < n_layers; ++l) {
+    Layer& layer = layers_[l];
+    layer.w = flat_.values_at(weights_at[l], {count_, layer.out, layer.in});
+    layer.b = flat_.values_at(biases_at[l], {count_, layer.out});
+    if (with_grads) {
+      layer.gw = flat_.grads_at(weights_at[l], {count_, layer.out, layer.in});
+      layer.gb = flat_.grads_at(biases_at[l], {count_, layer.out});
+    }
+  }
+}
+
+void StackedMlps::prepare(Workspace& ws, int64_t rows) const {
+  ws.rows = rows;
+  ws.h.resize(layers_.size());
+  ws.dh.resize(layers_.size());
+  for (size_t l = 0; l < layers_.size(); ++l) {
+    ws.h[l].resize(static_cast<size_t>(count_ * rows * layers_[l].out));
+    ws.dh[l].resize(static_cast<size_t>(count_ * rows * layers_[l].out));
+  }
+}
+
+float* StackedMlps::output(int net, Workspace& ws) const {
+  return ws.h.back().data() + net * ws.rows * layers_.back().out;
+}
+
+float* StackedMlps::output_grad(int net, Workspace& ws) const {
+  return ws.dh.back().data() + net * ws.rows * layers_.back().out;
+}
+
+void StackedMlps::forward(int net, const float* x, int64_t x_stride, Workspace& ws) const {
+  const int64_t rows = ws.rows;
+  const float* in = x;
+  int64_t in_stride = x_stride;
+  for (size_t l = 0; l < layers_.size(); ++l) {
+    const Layer& layer = layers_[l];
+    const bool last = l + 1 == layers_.size();
+    const float* w = ptr(layer.w) + net * layer.out * layer.in;
+    const float* b = ptr(layer.b) + net * layer.out;
+    float* out = ws.h[l].data() + net * rows * layer.out;
+    if (layer.out <= kNarrow || rows <= kNarrow) {
+      kernels::narrow_forward(in, in_stride, rows, layer.in, w, last ? b : nullptr, layer.out, out,
+                              layer.out);
+    } else {
+      gemm(false, true, rows, layer.out, layer.in, in, in_stride, w, layer.in, out, layer.out);
+      if (last) kernels::add_bias(out, b, rows, layer.out);
+    }
+    if (!last) finish_hidden(out, b, rows, layer.out, activation_);
+    in = out;
+    in_stride = layer.out;
+  }
+}
+
+void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weights, Workspace& ws,
+                           float* d_input, int64_t first, int64_t n) const {
+  const int64_t rows = ws.rows;
+  const size_t last = layers_.size() - 1;
+  for (size_t l = last + 1; l-- > 0;) {
+    const Layer& layer = layers_[l];
+    float* g = ws.dh[l].data() + net * rows * layer.out;
+    float* gb = weights ? ptr(layer.gb) + net * layer.out : nullptr;
+    if (l < last)
+      activation_backward(g, ws.h[l].data() + net * rows * layer.out, rows, layer.out, gb,
+                          activation_);
+    const float* in = l > 0 ? ws.h[l - 1].data() + net * rows * layer.in : x;
+    const int64_t in_stride = l > 0 ? layer.in : x_stride;
+    const float* w = ptr(layer.w) + net * layer.out * layer.in;
+    if (weights) {
+      float* gw = ptr(layer.gw) + net * layer.out * layer.in;
+      if (layer.out <= kNarrow) {
+        kernels::narrow_weight_grad(g, layer.out, rows, layer.out, in, in_stride, layer.in, gw, gb);
+      } else {
+        gemm(true, false, layer.out, layer.in, rows, g, layer.out, in, in_stride, gw, layer.in);
+        if (l == last) kernels::column_sums(g, rows, layer.out, gb);
+      }
+    }
+    if (l > 0) {
+      float* d_prev = ws.dh[l - 1].data() + net * rows * layer.in;
+      if (layer.out <= kNarrow) {
+        kernels::narrow_input_grad(g, layer.out, rows, layer.out, w, layer.in, d_prev);
+      } else {
+        gemm(false, false, rows, layer.in, layer.out, g, layer.out, w, layer.in, d_prev, layer.in);
+      }
+    } else if (d_input) {
+      // Only columns [first, first + n) of the input gradient g W: W's columns gathered.
+      columns_.resize(static_cast<size_t>(n * layer.out));
+      for (int64_t j = 0; j < n; ++j)
+        for (int64_t r = 0; r < layer.out; ++r)
+          columns_[j * layer.out + r] = w[r * layer.in + first + j];
+      kernels::narrow_forward(g, layer.out, rows, layer.out, columns_.data(), nullptr, n, d_input,
+                              n);
+    }
+  }
+}
+
+}  // namespace sacher::agents
