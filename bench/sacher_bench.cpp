@@ -85,11 +85,20 @@ class Results {
     SACHER_DEMAND(false, "no figure " << section << "." << key);
   }
   void write_json(const std::string& path) const {
+    // Sections in the order they first appear, each with all its figures.
+    std::vector<std::string> sections;
+    for (const Figure& f : figures_)
+      if (std::find(sections.begin(), sections.end(), f.section) == sections.end())
+        sections.push_back(f.section);
+    std::vector<const Figure*> ordered;
+    for (const std::string& section : sections)
+      for (const Figure& f : figures_)
+        if (f.section == section) ordered.push_back(&f);
     std::ostringstream out;
     out << "{\n";
     std::string section;
-    for (size_t i = 0; i < figures_.size(); ++i) {
-      const Figure& f = figures_[i];
+    for (const Figure* figure : ordered) {
+      const Figure& f = *figure;
       if (f.section != section) {
         if (!section.empty()) out << "\n  },\n";
         section = f.section;
@@ -98,12 +107,14 @@ class Results {
         out << ",\n";
       }
       out << "    " << quote(f.key) << ": ";
-      if (!f.text.empty() || f.unit.empty()) {
-        if (f.text.empty()) {
-          out << number_text(f.value);
-        } else {
+      if (!f.text.empty()) {
+        if (f.note.empty()) {
           out << quote(f.text);
+        } else {
+          out << "{\"value\": " << quote(f.text) << ", \"note\": " << quote(f.note) << "}";
         }
+      } else if (f.unit.empty() && f.note.empty()) {
+        out << number_text(f.value);
       } else {
         out << "{\"value\": " << number_text(f.value) << ", \"unit\": " << quote(f.unit);
         if (!f.note.empty()) out << ", \"note\": " << quote(f.note);
@@ -806,8 +817,9 @@ int run(const Options& o) {
   const double flight_ms = res.get("tracking", "flight_20s_wall");
   std::snprintf(buf, sizeof buf, "%.1f ms (target < 20 ms)", flight_ms);
   verdict("tracking_flight_under_20ms", flight_ms < 20.0, buf);
-  std::snprintf(buf, sizeof buf, "2 trials take %.2f x the time of 1 (target <= 1.15 x)",
-                parallel_ratio);
+  std::snprintf(buf, sizeof buf,
+                "2 trials take %.2f x the wall time of 1 (target <= 1.15 x), %.2f x its CPU time",
+                parallel_ratio, res.get("parallel", "two_over_one_cpu_time"));
   verdict("two_trials_scale", parallel_ratio <= 1.15, buf);
 
   res.write_json(o.json);
