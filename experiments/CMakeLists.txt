@@ -4,7 +4,7 @@ list(REMOVE_ITEM SACHER_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main
 add_library(sacher_experiments STATIC ${SACHER_EXPERIMENTS_SOURCES})
 add_library(sacher::experiments ALIAS sacher_experiments)
 target_include_directories(sacher_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sacher_experiments PUBLIC sacher::agents sacher::envs sacher::control sacher::core)
+target_link_libraries(sacher_experiments PUBLIC sacher::agents sacher::envs sacher::control sacher::core ${CMAKE_DL_LIBS})
 # The report finds scripts/ in the source tree unless SACHER_SCRIPTS_DIR says otherwise.
 target_compile_definitions(sacher_experiments PRIVATE SACHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sacher_warnings(sacher_experiments)

@@ -1,5 +1,6 @@
 // The only torch include of the runner: thread settings.
 #include <ATen/Parallel.h>
+#include <dlfcn.h>
 
 #include "sacher/experiments/runner.h"
 
@@ -13,6 +14,11 @@ void set_torch_threads(int threads) {
     return true;
   }();
   (void)interop_set;
+  // OpenBLAS keeps its own pool (2 threads here by default): one trial per core must not
+  // oversubscribe the cores. Looked up at run time: the BLAS behind libblas.so.3 may differ.
+  using SetThreads = void (*)(int);
+  if (auto set_blas = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set_blas(threads);
 }
 
 }  // namespace sacher::experiments
