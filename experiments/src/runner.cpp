@@ -70,7 +70,7 @@ std::string one_line(std::string s) {
 }
 
 // Local trial processes, at most `workers` at a time, with a live progress view.
-int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::vector<int>& todo,
+int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::vector<int>& pending_trials,
               int workers, const std::string& exe) {
   const auto trials = e.trials();
   std::map<pid_t, int> running;
@@ -104,12 +104,12 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
     std::fflush(stdout);
   };
   std::printf("%s: %zu trials (%zu to run), %d workers, folder %s\n", e.name.c_str(), trials.size(),
-              todo.size(), workers, run_dir.c_str());
+              pending_trials.size(), workers, run_dir.c_str());
   draw(true);
   auto last_draw = std::chrono::steady_clock::now();
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < workers) {
-      const int index = todo[next++];
+  while (next < pending_trials.size() || !running.empty()) {
+    while (next < pending_trials.size() && static_cast<int>(running.size()) < workers) {
+      const int index = pending_trials[next++];
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const std::string console = dir + "/console.log";
       const pid_t pid = fork();
@@ -190,29 +190,29 @@ int run_experiment(const RunOptions& o) {
     core::make_dirs(run_dir);
     prepare_run_dir(e, run_dir);
   }
-  std::vector<int> todo;
+  std::vector<int> pending_trials;
   for (const auto& t : e.trials())
-    if (read_status(trial_dir(run_dir, t.dir_name())).state != "done") todo.push_back(t.index);
+    if (read_status(trial_dir(run_dir, t.dir_name())).state != "done") pending_trials.push_back(t.index);
 
   if (launcher == "slurm") {
     auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
     const SlurmOptions slurm = load_slurm_options(node);
     node.finish();
-    if (todo.empty()) {
+    if (pending_trials.empty()) {
       std::printf("every trial is done; nothing to submit\n");
       return 0;
     }
     const std::string abs_run_dir = fs::absolute(run_dir).lexically_normal().string();
-    const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, todo, e.train.threads,
+    const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, pending_trials, e.train.threads,
                                          o.dry_run, std::cout);
     if (!o.dry_run)
       std::printf("submitted job array %s (%zu trials); follow it with: sacher status %s\n", job.c_str(),
-                  todo.size(), run_dir.c_str());
+                  pending_trials.size(), run_dir.c_str());
     return 0;
   }
   int workers = o.workers >= 0 ? o.workers : e.runner.workers;
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
-  const int failed = todo.empty() ? 0 : run_local(e, run_dir, todo, workers, o.sacher_exe);
+  const int failed = pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
   write_report(run_dir, {});
   return failed == 0 ? 0 : 1;
 }
