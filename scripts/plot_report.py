@@ -17,20 +17,7 @@ import os
 import re
 import sys
 
-DEBIAN_PYTHON = "/usr/bin/python3"
-REEXEC_GUARD = "SACHER_PLOT_REPORT_REEXEC"
-
-
-def _reexec_with_debian_python(error):
-    """Restart under Debian's interpreter when this one lacks numpy/matplotlib, else exit."""
-    here = os.path.realpath(sys.executable or "")
-    if (os.environ.get(REEXEC_GUARD) is None and os.path.exists(DEBIAN_PYTHON)
-            and os.path.realpath(DEBIAN_PYTHON) != here):
-        os.environ[REEXEC_GUARD] = "1"
-        os.execv(DEBIAN_PYTHON, [DEBIAN_PYTHON] + sys.argv)
-    sys.exit(f"plot_report: error: {error} (interpreter {sys.executable}); install Debian's "
-             f"python3-numpy and python3-matplotlib and run with {DEBIAN_PYTHON}")
-
+from debian_python import reexec_or_exit
 
 try:
     import numpy as np
@@ -42,7 +29,7 @@ try:
     from matplotlib import pyplot as plt
 except ImportError as import_error:
     if __name__ == "__main__":
-        _reexec_with_debian_python(import_error)
+        reexec_or_exit("plot_report", import_error)
     raise
 
 # Fixed colours so an algorithm looks the same in every figure and every run.

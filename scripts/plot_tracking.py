@@ -15,20 +15,7 @@ import math
 import os
 import sys
 
-DEBIAN_PYTHON = "/usr/bin/python3"
-REEXEC_GUARD = "SACHER_PLOT_TRACKING_REEXEC"
-
-
-def _reexec_with_debian_python(error):
-    """Restart under Debian's interpreter when this one lacks numpy/matplotlib, else exit."""
-    here = os.path.realpath(sys.executable or "")
-    if (os.environ.get(REEXEC_GUARD) is None and os.path.exists(DEBIAN_PYTHON)
-            and os.path.realpath(DEBIAN_PYTHON) != here):
-        os.environ[REEXEC_GUARD] = "1"
-        os.execv(DEBIAN_PYTHON, [DEBIAN_PYTHON] + sys.argv)
-    sys.exit(f"plot_tracking: error: {error} (interpreter {sys.executable}); install Debian's "
-             f"python3-numpy and python3-matplotlib and run with {DEBIAN_PYTHON}")
-
+from debian_python import reexec_or_exit
 
 try:
     import numpy as np
@@ -37,7 +24,7 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 except ImportError as exc:  # pragma: no cover - depends on the interpreter
-    _reexec_with_debian_python(exc)
+    reexec_or_exit("plot_tracking", exc)
 
 REQUIRED = ["t", "x_ref", "y_ref", "z_ref", "psi_ref", "x", "y", "z", "psi",
             "ex", "ey", "ez", "epsi"]
