@@ -28,6 +28,9 @@ AgentConfig load_agent_config(core::Config& node) {
   AgentConfig c;
   c.algorithm =
       node.get<std::string>("algorithm", c.algorithm, core::one_of({"sac", "ddpg", "td3"}));
+  c.input_features = node.get<std::string>(
+      "input_features", c.input_features,
+      core::Rule<std::string>{[](const std::string& v) { return !v.empty(); }, "a feature set name"});
   c.hidden = node.get<std::vector<int>>("hidden", c.hidden, at_least(1));
   if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
   c.activation = node.get<std::string>("activation", c.activation, core::one_of({"relu", "tanh"}));
@@ -68,6 +71,7 @@ AgentConfig load_agent_config(core::Config& node) {
 void check_agent_config(const AgentConfig& c) {
   SACHER_CHECK(c.algorithm == "sac" || c.algorithm == "ddpg" || c.algorithm == "td3",
                "agent.algorithm: expected one of {sac, ddpg, td3}, got '" << c.algorithm << "'");
+  SACHER_CHECK(!c.input_features.empty(), "agent.input_features: expected a feature set name");
   SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
   for (int width : c.hidden)
     SACHER_CHECK(width >= 1, "agent.hidden: expected widths >= 1, got " << width);

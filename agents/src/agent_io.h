@@ -31,9 +31,15 @@ struct BatchTensors {
   torch::Tensor reward;         ///< [B, 1]
   torch::Tensor next_obs_goal;  ///< [B, D]
   torch::Tensor done;           ///< [B, 1]
+  torch::Tensor discount;       ///< [B, 1]: batch.discount, or gamma in every row when empty
 };
 /// Checks the batch's sizes against `dims` (Error naming the mismatch) and wraps it.
-BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device);
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device,
+                           double gamma);
+/// The bootstrap discount of each row: batch.discount[i], or gamma when the batch has none.
+inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
+  return batch.discount.empty() ? gamma : batch.discount[i];
+}
 
 /// Raw inputs obs_goal: [n, D] as a tensor on `device` (CPU: a view, not a copy).
 torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,

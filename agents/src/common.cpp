@@ -255,7 +255,8 @@ torch::Tensor wrap(const float* data, std::vector<int64_t> shape, torch::Device 
 }
 }  // namespace
 
-BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device) {
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device,
+                           double gamma) {
   SACHER_CHECK(batch.size >= 1, "update: the batch is empty");
   SACHER_CHECK(batch.obs_dim == dims.obs_dim && batch.goal_dim == dims.goal_dim &&
                    batch.action_dim == dims.action_dim,
@@ -270,10 +271,17 @@ BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torc
                    batch.reward.size() == static_cast<size_t>(b) &&
                    batch.done.size() == static_cast<size_t>(b),
                "update: the batch arrays are not sized for " << b << " rows (call resize)");
+  SACHER_CHECK(batch.discount.empty() || batch.discount.size() == static_cast<size_t>(b),
+               "update: batch.discount has " << batch.discount.size() << " values for " << b
+                                             << " rows (expected none or one per row)");
+  const torch::Tensor discount =
+      batch.discount.empty()
+          ? torch::full({b, 1}, static_cast<float>(gamma), torch::TensorOptions().device(device))
+          : wrap(batch.discount.data(), {b, 1}, device);
   return {wrap(batch.obs_goal.data(), {b, d}, device), wrap(batch.action.data(), {b, a}, device),
           wrap(batch.reward.data(), {b, 1}, device),
           wrap(batch.next_obs_goal.data(), {b, d}, device),
-          wrap(batch.done.data(), {b, 1}, device)};
+          wrap(batch.done.data(), {b, 1}, device), discount};
 }
 
 torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,

@@ -65,19 +65,19 @@ UpdateStats DdpgAgent::update(const core::Batch& batch) {
     ++updates_;
     return last_;
   }
-  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
+  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_, config_.gamma);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
   ++updates_;
   UpdateStats stats = last_;
 
-  // Critic target: y = r + gamma (1 - done) Q_target(s', mu_target(s')).
+  // Critic target: y = r + gamma_i (1 - done) Q_target(s', mu_target(s')).
   torch::Tensor target_q;
   {
     torch::NoGradGuard no_grad;
     const torch::Tensor next_action = torch::tanh(actor_target_->forward(next_obs));
     const torch::Tensor next_q = q_target_->forward(torch::cat({next_obs, next_action}, 1));
-    target_q = b.reward + config_.gamma * (1.0 - b.done) * next_q;
+    target_q = b.reward + b.discount * (1.0 - b.done) * next_q;
   }
 
   // Critic step: J_Q = E[(Q(s, a) - y)^2].

@@ -33,10 +33,20 @@ void export_tanh_policy(const std::string& path, const ExportInfo& info,
   SACHER_DEMAND(!chain.weights.empty() && chain.weights.size() == chain.biases.size(),
                 "a policy chain needs matching weights and biases");
 
+  // With input features the file still takes the raw input; features() computes what the
+  // networks saw (its source comes from the environment, core/input_features.h).
+  const bool featured = !info.features.identity();
+  SACHER_CHECK(!featured || (info.features.output_dim == dims.obs_dim && dims.goal_dim == 0),
+               path << ": export: feature set '" << info.features.name << "' gives "
+                    << info.features.output_dim << " inputs, the networks take "
+                    << dims.obs_dim + dims.goal_dim);
+  const int64_t raw_obs = featured ? info.features.obs_dim : dims.obs_dim;
+  const int64_t raw_goal = featured ? info.features.goal_dim : dims.goal_dim;
   torch::jit::Module module("SacherPolicy");
   module.register_attribute("training", c10::BoolType::get(), false);
-  module.register_attribute("obs_dim", c10::IntType::get(), static_cast<int64_t>(dims.obs_dim));
-  module.register_attribute("goal_dim", c10::IntType::get(), static_cast<int64_t>(dims.goal_dim));
+  module.register_attribute("obs_dim", c10::IntType::get(), raw_obs);
+  module.register_attribute("goal_dim", c10::IntType::get(), raw_goal);
+  module.register_attribute("input_features", c10::StringType::get(), info.features.name);
   module.register_attribute("action_dim", c10::IntType::get(),
                             static_cast<int64_t>(dims.action_dim));
   c10::List<double> scale_list;
@@ -51,8 +61,9 @@ void export_tanh_policy(const std::string& path, const ExportInfo& info,
   module.register_buffer("scale", torch::tensor(info.action_scale, torch::kFloat32));
 
   std::ostringstream src;
+  if (featured) src << info.features.torchscript << "\n";
   src << "def forward(self, obs_goal):\n"
-      << "    x = obs_goal\n";
+      << (featured ? "    x = self.features(obs_goal)\n" : "    x = obs_goal\n");
   // The same operations, in the same order, as ObsNormalizer::normalize and the agent's actor.
   if (normalizer.enabled())
     src << "    x = torch.clamp((x - self.norm_mean) / self.norm_std, -self.norm_clip, "

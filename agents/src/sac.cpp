@@ -72,7 +72,7 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
     ++updates_;
     return last_;
   }
-  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
+  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_, config_.gamma);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
   ++updates_;
@@ -80,7 +80,7 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
   const torch::Tensor alpha = log_alpha_.detach().exp();
   stats.alpha = alpha.item<double>();
 
-  // Critic target, eqs. (2) and (4): y = r + gamma (1 - done) V_target(s'), with the soft value
+  // Critic target, eqs. (2) and (4): y = r + gamma_i (1 - done) V_target(s'), with the soft value
   // V_target(s') = min_j Q_target_j(s', a') - alpha log pi(a' | s'), a' ~ pi(. | s').
   torch::Tensor target_q;
   {
@@ -90,7 +90,7 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
     const torch::Tensor next_in = torch::cat({next_obs, next.action}, 1);
     const torch::Tensor min_next_q =
         torch::min(q1_target_->forward(next_in), q2_target_->forward(next_in));
-    target_q = b.reward + config_.gamma * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
+    target_q = b.reward + b.discount * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
   }
 
   // Critic step, eq. (4): J_Q = 1/2 E[(Q_j(s, a) - y)^2] for both critics (one optimiser).

@@ -112,7 +112,7 @@ void SacFastUpdate::sample_policy(at::Generator& generator, float* action_out,
 UpdateStats SacFastUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                                   const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
-  detail::batch_tensors(batch, dims_, torch::kCPU);  // checks the batch's sizes
+  detail::batch_tensors(batch, dims_, torch::kCPU, config_.gamma);  // checks the batch's sizes
   ensure_bound();
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
@@ -132,7 +132,7 @@ UpdateStats SacFastUpdate::update(const core::Batch& batch, int64_t update_index
     for (int64_t i = 0; i < B; ++i) {
       const float min_q = std::min(q1[i], q2[i]);
       y_[i] =
-          batch.reward[i] + gamma * (1.0f - batch.done[i]) * (min_q - alpha * next_log_prob_[i]);
+          batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * (min_q - alpha * next_log_prob_[i]);
     }
   }
 

@@ -70,7 +70,7 @@ UpdateStats Td3Agent::update(const core::Batch& batch) {
     ++updates_;
     return last_;
   }
-  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_);
+  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_, config_.gamma);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
   ++updates_;
@@ -78,7 +78,7 @@ UpdateStats Td3Agent::update(const core::Batch& batch) {
 
   // Critic target with target policy smoothing and clipped double Q:
   // a' = clip(mu_target(s') + clip(N(0, policy_noise), -c, c), -1, 1),
-  // y = r + gamma (1 - done) min_j Q_target_j(s', a').
+  // y = r + gamma_i (1 - done) min_j Q_target_j(s', a').
   torch::Tensor target_q;
   {
     torch::NoGradGuard no_grad;
@@ -92,7 +92,7 @@ UpdateStats Td3Agent::update(const core::Batch& batch) {
     const torch::Tensor next_in = torch::cat({next_obs, next_action}, 1);
     const torch::Tensor min_next_q =
         torch::min(q1_target_->forward(next_in), q2_target_->forward(next_in));
-    target_q = b.reward + config_.gamma * (1.0 - b.done) * min_next_q;
+    target_q = b.reward + b.discount * (1.0 - b.done) * min_next_q;
   }
 
   // Critic step: J_Q = E[(Q_1(s, a) - y)^2] + E[(Q_2(s, a) - y)^2] (one optimiser).

@@ -89,6 +89,90 @@ std::string her_strategy_name(HerStrategy strategy) {
   return {};
 }
 
+void check_n_step(const NStepConfig& config) {
+  SACHER_CHECK(config.n >= 1, "replay.n_step: expected a value >= 1, got " << config.n);
+  SACHER_CHECK(0 <= config.gamma && config.gamma <= 1,
+               "n-step returns: gamma must lie in [0, 1], got " << config.gamma);
+}
+
+void Sampler::write_n_step(const ReplayStorage& storage, const std::vector<uint8_t>& relabelled,
+                           const GoalFunctions* functions, Batch& batch) {
+  if (n_step_.n == 1) return;
+  SACHER_CHECK(storage.rows_per_step() == 1,
+               "replay.n_step = " << n_step_.n << ": n-step returns need plain episodes, but the "
+                                  << "storage holds HER-expanded ones (her_variant: stored); use "
+                                     "her_variant: sampled");
+  const ReplayDims& d = storage.dims();
+  const int rows = batch.size;
+  const size_t row_width = static_cast<size_t>(d.obs_dim + d.goal_dim);
+  // The steps each row spans: m_max = min(n, T - t) from its own step on.
+  first_step_.resize(rows + 1);
+  step_slots_.clear();
+  first_step_[0] = 0;
+  for (int i = 0; i < rows; ++i) {
+    const int64_t slot = slots_[i];
+    const int t = storage.step_index(slot);
+    const int m_max = std::min(n_step_.n, storage.episode_length(slot) - t);
+    const int64_t start = storage.episode_start(slot);
+    for (int j = 0; j < m_max; ++j) step_slots_.push_back(storage.slot_at(start, t + j));
+    first_step_[i + 1] = static_cast<int>(step_slots_.size());
+  }
+  // Rewards and terminal flags of relabelled rows' steps for their goal, in one batched call.
+  const size_t steps = step_slots_.size();
+  step_reward_.resize(steps);
+  step_terminated_.resize(steps);
+  step_next_obs_.resize(steps * d.obs_dim);
+  step_achieved_.resize(steps * d.goal_dim);
+  step_goal_.resize(steps * d.goal_dim);
+  int n_her = 0;
+  std::vector<int>& her_index = her_index_;
+  her_index.assign(steps, -1);
+  for (int i = 0; i < rows; ++i) {
+    if (!relabelled[i]) continue;
+    const float* goal = batch.obs_goal.data() + i * row_width + d.obs_dim;
+    for (int k = first_step_[i]; k < first_step_[i + 1]; ++k) {
+      copy_floats(storage.next_obs(step_slots_[k]), d.obs_dim,
+                  step_next_obs_.data() + static_cast<size_t>(n_her) * d.obs_dim);
+      copy_floats(storage.next_achieved_goal(step_slots_[k]), d.goal_dim,
+                  step_achieved_.data() + static_cast<size_t>(n_her) * d.goal_dim);
+      copy_floats(goal, d.goal_dim, step_goal_.data() + static_cast<size_t>(n_her) * d.goal_dim);
+      her_index[k] = n_her++;
+    }
+  }
+  if (n_her > 0) {
+    SACHER_DEMAND(functions != nullptr, "relabelled n-step rows need goal functions");
+    functions->reward(step_next_obs_.data(), step_achieved_.data(), step_goal_.data(), n_her,
+                      step_reward_.data());
+    functions->terminated(step_next_obs_.data(), step_achieved_.data(), step_goal_.data(), n_her,
+                          step_terminated_.data());
+  }
+  batch.discount.resize(rows);
+  for (int i = 0; i < rows; ++i) {
+    double ret = 0.0, discount = 1.0;
+    bool done = false;
+    int64_t last = slots_[i];
+    for (int k = first_step_[i]; k < first_step_[i + 1]; ++k) {
+      const int64_t slot = step_slots_[k];
+      const bool her = her_index[k] >= 0;
+      const float r = her ? step_reward_[her_index[k]] : storage.reward(slot);
+      done = her ? step_terminated_[her_index[k]] != 0 : storage.terminated(slot);
+      ret += discount * r;
+      discount *= n_step_.gamma;
+      last = slot;
+      if (done) break;
+    }
+    batch.reward[i] = static_cast<float>(ret);
+    batch.done[i] = done ? 1.0f : 0.0f;
+    batch.discount[i] = static_cast<float>(discount);
+    copy_floats(storage.next_obs(last), d.obs_dim, batch.next_obs_goal.data() + i * row_width);
+  }
+}
+
+UniformSampler::UniformSampler(NStepConfig n_step) {
+  check_n_step(n_step);
+  n_step_ = n_step;
+}
+
 void UniformSampler::sample(const ReplayStorage& storage, int batch_size, Rng& rng, Batch& batch) {
   prepare_batch(storage, batch_size, batch, "uniform sampler");
   const ReplayDims& d = storage.dims();
@@ -106,11 +190,17 @@ void UniformSampler::sample(const ReplayStorage& storage, int batch_size, Rng& r
     batch.reward[i] = storage.reward(slot);
     batch.done[i] = storage.terminated(slot) ? 1.0f : 0.0f;
   }
+  if (n_step_.n > 1) {
+    relabelled_.assign(batch_size, 0);
+    write_n_step(storage, relabelled_, nullptr, batch);
+  }
 }
 
-HerSampler::HerSampler(HerConfig config, GoalFunctions functions)
+HerSampler::HerSampler(HerConfig config, GoalFunctions functions, NStepConfig n_step)
     : config_(config), functions_(std::move(functions)) {
   check_her_setup(config_, functions_, "HER sampler");
+  check_n_step(n_step);
+  n_step_ = n_step;
 }
 
 void HerSampler::sample(const ReplayStorage& storage, int batch_size, Rng& rng, Batch& batch) {
@@ -172,6 +262,12 @@ void HerSampler::sample(const ReplayStorage& storage, int batch_size, Rng& rng, 
       batch.reward[i] = storage.reward(slot);
       batch.done[i] = storage.terminated(slot) ? 1.0f : 0.0f;
     }
+  }
+  if (n_step_.n > 1) {
+    relabelled_.resize(rows);
+    for (int i = 0; i < batch_size; ++i) relabelled_[i] = goal_steps_[i] >= 0;
+    write_n_step(storage, relabelled_, &functions_, batch);
+    return;
   }
   if (n_her == 0) return;
   functions_.reward(scratch_next_obs_.data(), scratch_achieved_.data(), scratch_goal_.data(), n_her,

@@ -1,5 +1,6 @@
 #include "sacher/experiments/experiment_config.h"
 
+#include <algorithm>
 #include <set>
 #include <thread>
 
@@ -32,6 +33,7 @@ ReplayConfig load_replay(core::Config& node) {
   r.her.k = node.get("her_k", r.her.k, core::at_least(0));
   r.her_variant = node.get<std::string>("her_variant", r.her_variant, core::one_of({"stored", "sampled"}));
   r.capacity = node.get<int64_t>("capacity", r.capacity, core::at_least<int64_t>(1));
+  r.n_step = node.get("n_step", r.n_step, core::at_least(1));
   return r;
 }
 
@@ -112,9 +114,24 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     auto agent_node = node.child("agent");
     agent_node.set_default("algorithm", YAML::Node(preset->algorithm));
     a.agent = agents::load_agent_config(agent_node);
+    const auto offered = env->input_feature_sets();
+    if (std::find(offered.begin(), offered.end(), a.agent.input_features) == offered.end()) {
+      std::string names;
+      for (const auto& n : offered) names += (names.empty() ? "" : ", ") + n;
+      agent_node.fail("input_features", "env " + env->spec().id + " offers {" + names + "}, got '" +
+                                            a.agent.input_features + "'");
+    }
     auto replay_node = node.child("replay");
     replay_node.set_default("sampler", YAML::Node(preset->sampler));
     a.replay = load_replay(replay_node);
+    if (a.replay.n_step > env->spec().max_steps)
+      replay_node.fail("n_step", "expected at most the episode length " +
+                                     std::to_string(env->spec().max_steps) + ", got " +
+                                     std::to_string(a.replay.n_step));
+    if (a.replay.n_step > 1 && a.replay.sampler == "her" && a.replay.her_variant == "stored")
+      replay_node.fail("n_step", "n-step returns need her_variant: sampled (stored HER copies "
+                                 "are single steps), got n_step " + std::to_string(a.replay.n_step) +
+                                 " with her_variant stored");
     e.algorithms.push_back(std::move(a));
   }
   e.seeds = root.get("seeds", std::vector<uint64_t>{0, 1, 2, 3});

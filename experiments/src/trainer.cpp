@@ -130,6 +130,7 @@ struct Trainer::State {
   std::unique_ptr<envs::GoalEnv> env;       // training episodes
   std::unique_ptr<envs::GoalEnv> eval_env;  // evaluation episodes
   std::vector<envs::Task> eval_tasks;
+  core::InputFeatures features;  // what the agent's networks see (the agent applies them)
   std::unique_ptr<agents::Agent> agent;
   std::unique_ptr<core::ReplayStorage> storage;
   std::unique_ptr<core::Sampler> sampler;
@@ -291,13 +292,16 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
   s.eval_tasks = evaluation_tasks(*s.eval_env, experiment.evaluation.seed, experiment.evaluation.episodes);
   const auto& spec = s.env->spec();
   s.dims = {spec.obs_dim, spec.goal_dim, spec.action_dim};
-  s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed);
+  s.features = s.env->input_features(s.algo.agent.input_features);
+  s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed,
+                               s.features);
   s.storage = std::make_unique<core::ReplayStorage>(s.dims, s.algo.replay.capacity);
   const bool her = s.algo.replay.sampler == "her";
+  const core::NStepConfig n_step{s.algo.replay.n_step, s.algo.agent.gamma};
   if (her && s.algo.replay.her_variant == "sampled") {
-    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, goal_functions(*s.env));
+    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, goal_functions(*s.env), n_step);
   } else {
-    s.sampler = std::make_unique<core::UniformSampler>();
+    s.sampler = std::make_unique<core::UniformSampler>(n_step);
     if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, goal_functions(*s.env));
   }
   s.progress = std::make_unique<core::CsvWriter>(s.dir + "/progress.csv", progress_columns());
@@ -315,7 +319,9 @@ void Trainer::run() {
   const auto started = Clock::now();
   const double wall_before = s.wall_time;
   const int first_epoch = s.epoch;
-  const agents::ExportInfo export_info{s.env->spec().id, s.env->spec().action_scale};
+  agents::ExportInfo export_info;
+  export_info.env_id = s.env->spec().id;
+  export_info.action_scale = s.env->spec().action_scale;
   while (s.epoch < train.epochs) {
     s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
     s.epoch_updates = 0;

@@ -11,6 +11,7 @@
 #include "sacher/agents/policy_file.h"
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
+#include "sacher/envs/uav_env.h"
 
 namespace sacher::agents {
 namespace {
@@ -263,6 +264,116 @@ TEST_F(AgentTest, SaveIntoAMissingFolderNamesThePath) {
   ExportInfo info{"uav-landing-v0", {0.5f}};
   EXPECT_TRUE(contains(error_of([&] { agent->export_policy(path, info); }), path));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Input features: the agent computes them in C++, the exported policy in TorchScript from the
+// raw input. Both must agree (the policy file still takes [B, 7] raw UAV rows).
+
+/// Featured export suites, one instance per algorithm, with the UAV's richest feature set.
+class FeaturedExportTest : public testing::AlgorithmTest {};
+
+constexpr const char* kFeatureSet = "goal_obstacles2";
+
+std::unique_ptr<Agent> featured_agent(const std::string& algorithm) {
+  const core::InputFeatures features = envs::UavEnv().input_features(kFeatureSet);
+  AgentConfig config = small_config(algorithm);
+  config.input_features = kFeatureSet;
+  config.normalize_observations = algorithm != "ddpg";
+  auto agent = make_agent(config, uav_dims(), 78, features);
+  for (int step = 0; step < 5; ++step) {
+    const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());
+    agent->observe(batch.obs_goal.data(), batch.size);
+    agent->update(batch);
+  }
+  return agent;
+}
+
+TEST(InputFeatures, TorchScriptTwinMatchesTheCppFeatures) {
+  for (const std::string name : {"goal_relative", "goal_obstacle", "goal_obstacles2"}) {
+    const core::InputFeatures f = envs::UavEnv().input_features(name);
+    torch::jit::Module module("Features");
+    module.define(f.torchscript);
+    const int n = 500;
+    core::Rng rng = core::make_rng(9, "features");
+    std::vector<float> x = testing::fake_inputs(rng, n, uav_dims());
+    std::vector<float> want(static_cast<size_t>(n) * f.output_dim);
+    f.compute(x.data(), n, want.data());
+    const torch::Tensor input = torch::from_blob(x.data(), {n, 7}, torch::kFloat32);
+    const torch::Tensor got = module.run_method("features", input).toTensor();
+    ASSERT_EQ(got.sizes(), (std::vector<int64_t>{n, f.output_dim})) << name;
+    const torch::Tensor ref = torch::from_blob(want.data(), {n, f.output_dim}, torch::kFloat32);
+    EXPECT_LE((got - ref).abs().max().item<double>(), 1e-5) << name;
+  }
+}
+
+TEST(InputFeatures, MismatchedFeatureSetsAreRefused) {
+  const core::InputFeatures features = envs::UavEnv().input_features("goal_relative");
+  AgentConfig config = small_config("sac");
+  EXPECT_THROW(make_agent(config, uav_dims(), 1, features), core::Error);  // config says raw
+  config.input_features = "goal_relative";
+  EXPECT_THROW(make_agent(config, AgentDims{4, 2, 1}, 1, features), core::Error);  // sizes
+  auto agent = make_agent(config, uav_dims(), 1, features);
+  EXPECT_EQ(agent->dims().obs_dim, 5);
+  EXPECT_EQ(agent->dims().goal_dim, 2);
+}
+
+TEST_P(FeaturedExportTest, ExportedPolicyComputesTheFeaturesInside) {
+  const std::string algorithm = GetParam();
+  auto agent = featured_agent(algorithm);
+  ExportInfo info;
+  info.env_id = "uav-landing-v0";
+  info.action_scale = {0.5f};
+  TempDir dir("export_features_" + algorithm);
+  const std::string path = dir.file("policy.pt");
+  agent->export_policy(path, info);
+
+  const int n = 60;
+  const std::vector<float> x = export_inputs(n, uav_dims());
+  const std::vector<float> expected = expected_env_actions(*agent, x, n, info);
+  const PolicyFile policy(path);
+  EXPECT_EQ(policy.obs_dim(), 5);  // the raw input, not the 13 features
+  EXPECT_EQ(policy.goal_dim(), 2);
+  torch::jit::Module module = torch::jit::load(path);
+  EXPECT_EQ(module.attr("input_features").toStringRef(), kFeatureSet);
+  std::vector<float> env_action(expected.size());
+  policy.act(x.data(), n, env_action.data());
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(env_action[i], expected[i], 1e-5) << i;
+
+  // And in Python, through the same check script as the plain policies.
+  const std::string python = python_with_torch();
+  ASSERT_FALSE(python.empty()) << "no python3 with torch (Debian: python3-torch)";
+  write_rows(dir.file("inputs.csv"), x, 7);
+  write_rows(dir.file("expected.csv"), expected, 1);
+  const std::string command = python + " " + std::string(SACHER_SOURCE_DIR) +
+                              "/scripts/check_export.py " + path + " " + dir.file("inputs.csv") +
+                              " " + dir.file("expected.csv") + " --tol 1e-5";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+TEST_P(FeaturedExportTest, CheckpointRoundTripContinuesBitForBit) {
+  const std::string algorithm = GetParam();
+  auto agent = featured_agent(algorithm);
+  TempDir dir("features_ckpt_" + algorithm);
+  agent->save(dir.file("agent.pt"));
+  auto restored = make_agent(agent->config(), uav_dims(), 999,
+                             envs::UavEnv().input_features(kFeatureSet));
+  restored->load(dir.file("agent.pt"));
+  const int batch_size = agent->config().batch_size;
+  for (int step = 5; step < 8; ++step) {
+    const core::Batch batch = batch_for_step(step, batch_size, uav_dims());
+    const UpdateStats a = agent->update(batch), b = restored->update(batch);
+    EXPECT_EQ(a.critic_loss, b.critic_loss) << "step " << step;
+    EXPECT_EQ(a.actor_loss, b.actor_loss) << "step " << step;
+  }
+  const std::vector<float> x = export_inputs(10, uav_dims());
+  std::vector<float> ya(10), yb(10);
+  agent->act(x.data(), 10, true, ya.data());
+  restored->act(x.data(), 10, true, yb.data());
+  EXPECT_EQ(ya, yb);
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, FeaturedExportTest, ::testing::Values("sac", "ddpg", "td3"),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace sacher::agents

@@ -1,1 +1,2 @@
-sacher_add_test(test_envs SOURCES test_uav_env.cpp test_point_env.cpp LIBS sacher::envs)
+sacher_add_test(test_envs SOURCES test_uav_env.cpp test_uav_features.cpp test_point_env.cpp
+  LIBS sacher::envs)

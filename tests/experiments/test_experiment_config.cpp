@@ -88,5 +88,35 @@ TEST(ExperimentConfig, BadInputNamesTheKey) {
   }
 }
 
+TEST(ExperimentConfig, LearningLeversAreKeysWithThePapersDefaults) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
+  for (const auto& a : e.algorithms) {
+    EXPECT_EQ(a.agent.input_features, "raw");
+    EXPECT_EQ(a.replay.n_step, 1);
+  }
+  const ExperimentConfig levers = parse_experiment(
+      "name: t\nalgorithms:\n  - name: sacher\n    agent: {input_features: goal_obstacle}\n"
+      "    replay: {her_variant: sampled, n_step: 5}\n",
+      "exp.yaml");
+  EXPECT_EQ(levers.algorithms[0].agent.input_features, "goal_obstacle");
+  EXPECT_EQ(levers.algorithms[0].replay.n_step, 5);
+}
+
+TEST(ExperimentConfig, BadLeversAreNamed) {
+  const std::string head = "name: t\nalgorithms:\n  - name: sacher\n";
+  EXPECT_CONTAINS(error_of(head + "    agent: {input_features: polar}\n"),
+                  "exp.yaml:4: algorithms[0].agent.input_features: env uav-landing-v0 offers {raw, "
+                  "goal_relative, goal_obstacle, goal_obstacles2}, got 'polar'");
+  EXPECT_CONTAINS(error_of("name: t\nenv: {name: point}\nalgorithms:\n  - name: sac\n"
+                           "    agent: {input_features: goal_relative}\n"),
+                  "agent.input_features: env point-goal-v0 offers {raw}, got 'goal_relative'");
+  EXPECT_CONTAINS(error_of(head + "    replay: {her_variant: sampled, n_step: 0}\n"),
+                  "algorithms[0].replay.n_step: expected a value >= 1, got 0");
+  EXPECT_CONTAINS(error_of(head + "    replay: {her_variant: sampled, n_step: 201}\n"),
+                  "algorithms[0].replay.n_step: expected at most the episode length 200, got 201");
+  EXPECT_CONTAINS(error_of(head + "    replay: {n_step: 3}\n"),
+                  "algorithms[0].replay.n_step: n-step returns need her_variant: sampled");
+}
+
 }  // namespace
 }  // namespace sacher::experiments

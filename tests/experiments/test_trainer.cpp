@@ -63,8 +63,24 @@ TEST(Trainer, SameSeedGivesTheSameProgress) {
   EXPECT_TRUE(core::path_exists(a + "/checkpoint/latest"));
 }
 
-TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
-  const ExperimentConfig e = parse_experiment(kPointExperiment, "point.yaml");
+// The UAV task with input features and n-step returns (relabelled when sampled) for SACHER,
+// and features with n-step uniform sampling for DDPG.
+const char* kUavLeversExperiment =
+    "name: levers\n"
+    "env: {name: uav}\n"
+    "algorithms:\n"
+    "  - name: sacher\n"
+    "    agent: {hidden: [32, 32], batch_size: 32, input_features: goal_obstacle}\n"
+    "    replay: {her_strategy: future, her_variant: sampled, n_step: 3}\n"
+    "  - name: ddpg\n"
+    "    agent: {hidden: [32, 32], batch_size: 32, input_features: goal_relative}\n"
+    "    replay: {n_step: 4}\n"
+    "seeds: [5]\n"
+    "train: {epochs: 4, episodes_per_epoch: 2, updates_per_episode: 10, random_steps: 200,\n"
+    "        learning_starts: 200, checkpoint_every: 1}\n"
+    "evaluation: {episodes: 5}\n";
+
+void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e) {
   for (int trial : {0, 1}) {
     const std::string straight = testing::fresh_dir("trainer_straight");
     train(e, trial, straight);
@@ -90,6 +106,14 @@ TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
     train(e, trial, killed);
     EXPECT_EQ(progress_without_time(killed), progress_without_time(straight)) << "trial " << trial;
   }
+}
+
+TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
+  expect_killed_and_resumed_matches_straight(parse_experiment(kPointExperiment, "point.yaml"));
+}
+
+TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
+  expect_killed_and_resumed_matches_straight(parse_experiment(kUavLeversExperiment, "levers.yaml"));
 }
 
 TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {
@@ -123,7 +147,10 @@ TEST(TrackingPipeline, ASmallExportedPolicyIsRolledOutAndFlown) {
   agents::AgentConfig config;
   config.hidden = {16, 16};
   auto agent = agents::make_agent(config, {5, 2, 1}, 1);
-  agent->export_policy(dir + "/policy.pt", {env.spec().id, env.spec().action_scale});
+  agents::ExportInfo info;
+  info.env_id = env.spec().id;
+  info.action_scale = env.spec().action_scale;
+  agent->export_policy(dir + "/policy.pt", info);
   // WHEN its path is rolled out from the file and flown by the hexarotor
   std::vector<RolloutPath> paths;
   evaluate(env, evaluation_tasks(env, 0, 1), load_policy_fn(dir + "/policy.pt", env.spec()), &paths);

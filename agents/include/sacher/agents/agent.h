@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sacher/core/config.h"
+#include "sacher/core/input_features.h"
 #include "sacher/core/replay.h"
 
 namespace sacher::agents {
@@ -43,11 +44,16 @@ struct UpdateStats {
 struct ExportInfo {
   std::string env_id;               ///< e.g. "uav-landing-v0"
   std::vector<float> action_scale;  ///< [action_dim]; env action = clip(a, -1, 1) * scale
+  /// Input features computed inside the policy before the networks (default: raw input).
+  core::InputFeatures features;
 };
 
 /// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1).
 struct AgentConfig {
   std::string algorithm = "sac";         ///< sac | ddpg | td3
+  /// Feature set the networks see, one the environment offers (core/input_features.h);
+  /// "raw" = [observation, desired_goal] as the environment gives them (the paper).
+  std::string input_features = "raw";
   std::vector<int> hidden = {256, 256};  ///< hidden layer widths of actor and critics
   std::string activation = "relu";       ///< relu | tanh, between hidden layers
   double lr_actor = 3e-4;                ///< Adam learning rate of the actor (lambda_pi)
@@ -123,5 +129,13 @@ class Agent {
 /// Makes the agent named by config.algorithm; throws Error for a bad config or dims.
 std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& dims,
                                   uint64_t trial_seed);
+
+/// The same agent seeing `features` of its raw inputs: it still takes raw inputs and raw
+/// batches (HER-relabelled goals included) and computes the features before every network
+/// call; its networks are made for features.output_dim inputs, and its exported policy
+/// computes the features inside. `features.name` must equal config.input_features and its
+/// sizes `dims`. Raw features give the plain agent.
+std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& dims,
+                                  uint64_t trial_seed, const core::InputFeatures& features);
 
 }  // namespace sacher::agents

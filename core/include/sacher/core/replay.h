@@ -16,6 +16,9 @@ struct Batch {
   std::vector<float> reward;         ///< [size]
   std::vector<float> next_obs_goal;  ///< [size, obs_dim + goal_dim], same goal as obs_goal
   std::vector<float> done;           ///< [size], 1 when terminated (never for truncation)
+  /// [size] per-row discount of the bootstrap term (gamma^m for an m-step row, samplers.h),
+  /// or empty: the agent's gamma for every row (one-step returns). resize() empties it.
+  std::vector<float> discount;
 
   /// Sizes every array for `batch_size` rows.
   void resize(int batch_size, int obs, int goal, int act) {
@@ -28,6 +31,7 @@ struct Batch {
     action.resize(static_cast<size_t>(size) * act);
     reward.resize(size);
     done.resize(size);
+    discount.clear();
   }
 };
 

@@ -57,6 +57,22 @@ struct HerConfig {
   int k = 4;  ///< additional goals per transition (the paper's m); relabelled fraction k/(k+1)
 };
 
+/// n-step returns (Sutton & Barto 7.1; Rainbow, D4PG). For a row at step t of its episode
+/// with goal g (stored or relabelled) the sampler writes
+///   reward   = sum_{j < m} gamma^j r(t + j, g),  done = terminated(t + m - 1, g),
+///   discount = gamma^m,  next observation = that of step t + m - 1,
+/// where m <= n stops early at the episode's end and at the first step that is terminal for g.
+/// Rewards and terminal flags for relabelled goals come from GoalFunctions (the env's own
+/// batched functions), for stored goals from the storage. n = 1 leaves the one-step batch
+/// (Batch::discount empty). No off-policy correction is applied, as in Rainbow and D4PG.
+struct NStepConfig {
+  int n = 1;
+  double gamma = 0.99;  ///< must equal the agent's gamma
+};
+
+/// Throws Error unless n >= 1 and gamma in [0, 1].
+void check_n_step(const NStepConfig& config);
+
 /// Fills a Batch from a ReplayStorage.
 class Sampler {
  public:
@@ -68,13 +84,31 @@ class Sampler {
   const std::vector<int64_t>& last_slots() const { return slots_; }
 
  protected:
+  /// For n > 1: rewrites reward, done, discount and the next observation of every row of
+  /// `batch` as n-step rows (NStepConfig); relabelled[i] says whether row i's goal differs
+  /// from its stored one (then `functions` gives its rewards).
+  void write_n_step(const ReplayStorage& storage, const std::vector<uint8_t>& relabelled,
+                    const GoalFunctions* functions, Batch& batch);
+
   std::vector<int64_t> slots_;
+  NStepConfig n_step_;
+  std::vector<uint8_t> relabelled_;  // [batch], 1 for rows with a relabelled goal
+
+ private:
+  // Steps of relabelled rows gathered for one batched call of the goal functions.
+  std::vector<int64_t> step_slots_;
+  std::vector<float> step_next_obs_, step_achieved_, step_goal_, step_reward_;
+  std::vector<uint8_t> step_terminated_;
+  std::vector<int> first_step_;  // [batch + 1], row i's steps start at first_step_[i]
+  std::vector<int> her_index_;   // [steps], index into the batched call, or -1 (stored goal)
 };
 
 /// Rows drawn uniformly (with replacement) from the live transitions, as stored; one 64-bit
 /// draw of `rng` per row.
 class UniformSampler : public Sampler {
  public:
+  /// n-step rows need plain episodes (rows_per_step 1): sample() refuses expanded storages.
+  explicit UniformSampler(NStepConfig n_step = {});
   void sample(const ReplayStorage& storage, int batch_size, Rng& rng, Batch& batch) override;
 };
 
@@ -83,8 +117,8 @@ class UniformSampler : public Sampler {
 /// Refuses storages of expanded episodes (they are relabelled already).
 class HerSampler : public Sampler {
  public:
-  /// Throws Error when k < 0 or a function is missing.
-  HerSampler(HerConfig config, GoalFunctions functions);
+  /// Throws Error when k < 0, a function is missing or n_step is out of range.
+  HerSampler(HerConfig config, GoalFunctions functions, NStepConfig n_step = {});
   void sample(const ReplayStorage& storage, int batch_size, Rng& rng, Batch& batch) override;
   /// For each row of the last batch, the episode step whose next achieved goal became the
   /// goal, or -1 when the row kept its stored goal: [batch_size].

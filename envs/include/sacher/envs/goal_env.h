@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sacher/core/input_features.h"
 #include "sacher/core/rng.h"
 
 namespace sacher::envs {
@@ -74,6 +75,10 @@ class GoalEnv {
   /// terminated[i] for the same transition (arrival at goal[i], touchdown, ...).
   virtual void compute_terminated(const float* next_obs, const float* next_achieved,
                                   const float* goal, int n, uint8_t* terminated) const = 0;
+  /// Names of the input feature sets this env offers (core/input_features.h), "raw" first.
+  virtual std::vector<std::string> input_feature_sets() const { return {"raw"}; }
+  /// The feature set `name`; throws Error naming the sets on offer for any other name.
+  virtual core::InputFeatures input_features(const std::string& name) const;
   /// The random stream's state, for checkpoints.
   virtual std::string rng_state() const = 0;
   virtual void set_rng_state(const std::string& state) = 0;

@@ -56,6 +56,13 @@ class UavEnv final : public GoalEnv {
                       float* reward) const override;
   void compute_terminated(const float* next_obs, const float* next_achieved, const float* goal,
                           int n, uint8_t* terminated) const override;
+  /// "raw"; "goal_relative": cos e, sin e (e = bearing to the goal minus heading), distance,
+  /// altitude, yaw rate, position scaled to [-1, 1], cos psi, sin psi; "goal_obstacle" and
+  /// "goal_obstacles2": the same plus the centre of the nearest (two nearest) obstacles in the
+  /// body frame (forward, left). Distances are divided by the arena's half size L (10 m by
+  /// default), obstacle offsets by L / 2, the altitude by z0.
+  std::vector<std::string> input_feature_sets() const override;
+  core::InputFeatures input_features(const std::string& name) const override;
   std::string rng_state() const override;
   void set_rng_state(const std::string& state) override;
 

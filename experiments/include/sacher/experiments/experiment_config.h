@@ -20,6 +20,7 @@ struct ReplayConfig {
   core::HerConfig her;              ///< strategy (episode | future | final) and k
   std::string her_variant = "stored";  ///< "stored" (Algorithm 1: copies at episode end) or "sampled"
   int64_t capacity = 1000000;       ///< transitions (stored copies count)
+  int n_step = 1;                   ///< n-step returns (samplers.h), 1 = one-step (the paper)
 };
 
 /// The training schedule (paper: 1000 epochs x 50 episodes x 200 steps).
