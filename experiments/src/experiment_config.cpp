@@ -48,6 +48,7 @@ TrainConfig load_train(core::Config& node) {
   t.learning_starts = node.get<int64_t>("learning_starts", t.learning_starts, core::at_least<int64_t>(0));
   t.checkpoint_every = node.get("checkpoint_every", t.checkpoint_every, core::at_least(1));
   t.threads = node.get("threads", t.threads, core::at_least(1));
+  t.tensorboard = node.get("tensorboard", t.tensorboard);
   return t;
 }
 

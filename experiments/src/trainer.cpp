@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
@@ -12,6 +13,7 @@
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/rng.h"
 #include "sacher/core/samplers.h"
+#include "sacher/core/tensorboard.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/experiments/status.h"
 
@@ -145,6 +147,8 @@ struct Trainer::State {
   double wall_time = 0;  // training seconds before this process started
   std::unique_ptr<core::CsvWriter> progress;
 
+  std::unique_ptr<core::EventWriter> events;  // TensorBoard log (train.tensorboard)
+
   // Per-epoch sums of update statistics.
   double critic_loss_sum = 0, actor_loss_sum = 0, entropy_sum = 0, alpha_last = 0;
   int64_t epoch_updates = 0;
@@ -252,6 +256,27 @@ struct Trainer::State {
       if (entry.is_directory() && entry.path().filename() != name) fs::remove_all(entry.path());
   }
 
+  // A new event file in <trial>/tb. Resumed: earlier files are cut back to the checkpoint's
+  // env step first, so the log continues without duplicates. Fresh: earlier files (of a run
+  // killed before its first checkpoint) are removed, and the trial's configuration is logged.
+  void open_events(bool resumed) {
+    const std::string tb = dir + "/tb";
+    if (resumed) {
+      core::trim_events(tb, env_steps);
+    } else {
+      fs::remove_all(tb);
+    }
+    events = std::make_unique<core::EventWriter>(tb);
+    if (!resumed && core::path_exists(dir + "/config.yaml")) {
+      // Indented by four spaces: a code block in TensorBoard's markdown text view.
+      std::string text, line;
+      std::istringstream in(core::read_file(dir + "/config.yaml"));
+      while (std::getline(in, line)) text += "    " + line + "\n";
+      events->text(0, "config", text);
+    }
+    events->flush();
+  }
+
   bool load_checkpoint() {
     const std::string latest = checkpoint_root() + "/latest";
     if (!core::path_exists(latest)) return false;
@@ -319,10 +344,13 @@ void Trainer::run() {
   const auto started = Clock::now();
   const double wall_before = s.wall_time;
   const int first_epoch = s.epoch;
+  if (train.tensorboard) s.open_events(first_epoch > 0);
   agents::ExportInfo export_info;
   export_info.env_id = s.env->spec().id;
   export_info.action_scale = s.env->spec().action_scale;
   while (s.epoch < train.epochs) {
+    const double epoch_wall_before = s.wall_time;
+    const int64_t epoch_steps_before = s.env_steps;
     s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
     s.epoch_updates = 0;
     double train_success = 0, train_collision = 0, train_return = 0;
@@ -342,6 +370,29 @@ void Trainer::run() {
                         ev.clean_success, ev.mean_return, ev.final_distance, ev.length,
                         s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last,
                         s.entropy_sum / nu});
+    if (s.events) {
+      const double epoch_seconds = s.wall_time - epoch_wall_before;
+      s.events->scalars(
+          s.env_steps,
+          {{"eval/success_rate", ev.success},
+           {"eval/clean_success_rate", ev.clean_success},
+           {"eval/collision_rate", ev.collision},
+           {"eval/mean_return", ev.mean_return},
+           {"eval/final_distance", ev.final_distance},
+           {"eval/mean_ep_length", ev.length},
+           {"train/success_rate", train_success / n},
+           {"train/collision_rate", train_collision / n},
+           {"train/episode_return", train_return / n},
+           {"losses/critic_loss", s.critic_loss_sum / nu},
+           {"losses/actor_loss", s.actor_loss_sum / nu},
+           {"losses/alpha", s.alpha_last},
+           {"losses/entropy", s.entropy_sum / nu},
+           {"time/env_steps_per_second",
+            epoch_seconds > 0 ? (s.env_steps - epoch_steps_before) / epoch_seconds : 0.0},
+           {"time/updates", static_cast<double>(s.agent->update_count())},
+           {"time/epoch", static_cast<double>(s.epoch)}});
+      s.events->flush();
+    }
     const double per_epoch = (s.wall_time - wall_before) / (s.epoch - first_epoch);
     write_status(s.dir, {"running", s.epoch, train.epochs, ev.success, s.wall_time,
                          per_epoch * (train.epochs - s.epoch), ""});

@@ -1,1 +1,2 @@
-sacher_add_test(test_core SOURCES test_config.cpp test_core_util.cpp LIBS sacher::core)
+sacher_add_test(test_core SOURCES test_config.cpp test_core_util.cpp test_tensorboard.cpp
+  LIBS sacher::core)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
+#include "sacher/core/tensorboard.h"
 #include "sacher/agents/agent.h"
 #include "sacher/envs/point_env.h"
 #include "sacher/envs/uav_env.h"
@@ -42,6 +44,32 @@ std::vector<std::vector<double>> progress_without_time(const std::string& dir) {
   const size_t wall = table.column("wall_time_s");
   for (auto& row : table.rows) row.erase(row.begin() + wall);
   return table.rows;
+}
+
+// The env steps of the epoch events in <trial>/tb, over every event file, in file order.
+std::vector<int64_t> logged_steps(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir + "/tb"))
+    files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<int64_t> steps;
+  for (const auto& file : files)
+    for (const std::string& record : core::read_event_records(file))
+      if (record.find("eval/success_rate") != std::string::npos)
+        steps.push_back(core::event_step(record));
+  return steps;
+}
+std::vector<int64_t> progress_steps(const std::string& dir) {
+  const auto table = core::read_csv(dir + "/progress.csv");
+  std::vector<int64_t> steps;
+  for (const auto& row : table.rows)
+    steps.push_back(static_cast<int64_t>(row[table.column("env_steps")]));
+  return steps;
+}
+int event_files(const std::string& dir) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir + "/tb")) ++n;
+  return n;
 }
 
 void train(const ExperimentConfig& e, int trial, const std::string& dir) {
@@ -105,6 +133,10 @@ void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e) {
     ASSERT_LT(partial.size(), 4u) << "the trial finished before it could be killed";
     train(e, trial, killed);
     EXPECT_EQ(progress_without_time(killed), progress_without_time(straight)) << "trial " << trial;
+    // The TensorBoard log: one more event file, every epoch's step exactly once.
+    EXPECT_EQ(logged_steps(killed), progress_steps(killed)) << "trial " << trial;
+    EXPECT_EQ(logged_steps(straight), progress_steps(straight)) << "trial " << trial;
+    EXPECT_EQ(event_files(killed), 2) << "trial " << trial;
   }
 }
 

@@ -34,6 +34,7 @@ struct TrainConfig {
   int64_t learning_starts = 1000; ///< no updates before this many env steps
   int checkpoint_every = 10;      ///< epochs between checkpoints (and at the end)
   int threads = 1;                ///< torch intra-op threads per trial
+  bool tensorboard = true;        ///< TensorBoard event files in <trial>/tb, written every epoch
 };
 
 /// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol).

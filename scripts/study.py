@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Learning-study curves and milestone table from trial folders (docs/learning.md).
+
+    python3 scripts/study.py --out docs/figures/study_x \\
+        "paper preset=runs/study/paper/sacher/seed_0" \\
+        "recipe=runs/study/tuned/sacher/seed_0,runs/study/tuned/sacher/seed_1"
+
+Each positional argument is LABEL=TRIAL_DIR[,TRIAL_DIR...]: the trials (seeds) of one
+configuration, each a folder with a progress.csv. Writes OUT.png (evaluation success and
+clean success vs env steps: mean over the label's seeds with a min-max band) and OUT.md, and
+prints the table: per label the env steps at which each seed's evaluation success first
+reached 25 / 50 / 66 / 90 %, the final success, clean success and collision rate (mean of the
+last FINAL_FRACTION of each seed's evaluations, then mean, min and max over seeds), the env
+steps and the wall time per trial. Rows are aligned by epoch (seeds differ in env steps per
+epoch because arrivals end episodes early); the x axis is the mean env steps of that epoch.
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+from debian_python import reexec_or_exit
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+except ImportError as import_error:
+    if __name__ == "__main__":
+        reexec_or_exit("study", import_error)
+    raise
+
+THRESHOLDS = (0.25, 0.50, 0.66, 0.90)
+COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2")
+
+
+def read_progress(trial_dir):
+    path = os.path.join(trial_dir, "progress.csv")
+    if not os.path.exists(path):
+        sys.exit(f"study: error: {path}: no such file")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"study: error: {path}: no evaluation rows yet")
+    return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
+
+
+def first_reaching(progress, threshold):
+    hits = np.nonzero(progress["eval_success"] >= threshold - 1e-9)[0]
+    return progress["env_steps"][hits[0]] if hits.size else math.nan
+
+
+def final_mean(values, fraction):
+    n = max(1, int(math.ceil(fraction * len(values))))
+    return float(np.mean(values[-n:]))
+
+
+def steps_text(values):
+    finite = [v for v in values if not math.isnan(v)]
+    if not finite:
+        return "never"
+    text = f"{np.mean(finite) / 1000:.0f}k"
+    if len(values) > 1:
+        text += f" ({min(finite) / 1000:.0f}-{max(finite) / 1000:.0f}k)"
+    if len(finite) < len(values):
+        text += f", {len(values) - len(finite)} of {len(values)} never"
+    return text
+
+
+def stat_text(values):
+    values = 100.0 * np.asarray(values)
+    if values.size == 1:
+        return f"{values[0]:.1f}"
+    return f"{values.mean():.1f} ({values.min():.1f}-{values.max():.1f})"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("configs", nargs="+", help="LABEL=TRIAL_DIR[,TRIAL_DIR...]")
+    parser.add_argument("--out", required=True, help="output path without extension")
+    parser.add_argument("--final-fraction", type=float, default=0.1)
+    parser.add_argument("--title", default="UAV task, 100 fixed evaluation tasks")
+    args = parser.parse_args()
+
+    configs = []
+    for item in args.configs:
+        if "=" not in item:
+            sys.exit(f"study: error: '{item}': expected LABEL=TRIAL_DIR[,TRIAL_DIR...]")
+        label, dirs = item.split("=", 1)
+        configs.append((label, [read_progress(d) for d in dirs.split(",") if d]))
+
+    header = ("| configuration | seeds | env steps to 25 % | 50 % | 66 % | 90 % | final success % | "
+              "clean success % | collision % | env steps per trial | wall time per trial [min] |")
+    lines = [header, "|" + "---|" * 11]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), sharey=True)
+    for index, (label, trials) in enumerate(configs):
+        colour = COLOURS[index % len(COLOURS)]
+        epochs = min(len(t["epoch"]) for t in trials)
+        x = np.mean([t["env_steps"][:epochs] for t in trials], axis=0)
+        for ax, key in zip(axes, ("eval_success", "eval_clean_success")):
+            y = np.array([t[key][:epochs] for t in trials]) * 100.0
+            ax.plot(x, y.mean(axis=0), color=colour, label=f"{label} ({len(trials)} seed"
+                    f"{'s' if len(trials) > 1 else ''})")
+            if len(trials) > 1:
+                ax.fill_between(x, y.min(axis=0), y.max(axis=0), color=colour, alpha=0.2)
+        cells = [label, str(len(trials))]
+        for threshold in THRESHOLDS:
+            cells.append(steps_text([first_reaching(t, threshold) for t in trials]))
+        f = args.final_fraction
+        cells.append(stat_text([final_mean(t["eval_success"], f) for t in trials]))
+        cells.append(stat_text([final_mean(t["eval_clean_success"], f) for t in trials]))
+        cells.append(stat_text([final_mean(t["eval_collision"], f) for t in trials]))
+        cells.append(f"{np.mean([t['env_steps'][-1] for t in trials]) / 1000:.0f}k")
+        cells.append(f"{np.mean([t['wall_time_s'][-1] for t in trials]) / 60:.1f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    for ax, name in zip(axes, ("success", "clean success (no collision)")):
+        ax.axhline(66.08, color="grey", linestyle="--", linewidth=0.8)
+        ax.text(ax.get_xlim()[0], 67.5, "paper SACHER 66.08 % (10M steps)", color="grey",
+                fontsize=7)
+        ax.set_xlabel("env steps")
+        ax.set_title(f"evaluation {name}")
+        ax.set_ylim(0, 100)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("% of the 100 fixed tasks")
+    axes[0].legend(fontsize=8, loc="upper left")
+    fig.suptitle(args.title, fontsize=10)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    fig.savefig(args.out + ".png", dpi=110)
+    table = "\n".join(lines) + "\n"
+    with open(args.out + ".md", "w") as f:
+        f.write(table)
+    print(table, end="")
+
+
+if __name__ == "__main__":
+    main()
