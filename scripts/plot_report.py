@@ -260,7 +260,7 @@ def smoothed_aggregate(runs, window):
     return aggregate([(epochs, smooth(values, window)) for _, epochs, values in runs])
 
 
-def plot_success(run_dir, out_dir, title, with_train, window):
+def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
     trials = find_trials(run_dir)
     if not trials:
         raise ReportError(f"{run_dir}: no <algorithm>/seed_<k>/progress.csv found; "
@@ -268,7 +268,7 @@ def plot_success(run_dir, out_dir, title, with_train, window):
     curves = load_curves(trials, "eval_success")
     if not curves:
         raise ReportError(f"{run_dir}: every progress.csv is empty, nothing to plot")
-    order = display_order(list(curves), summary_order(run_dir))
+    order = display_order(list(curves), summary_order(tables or run_dir))
     colours = colour_map(order)
 
     with plt.rc_context(PAPER_STYLE):
@@ -501,15 +501,19 @@ def main(argv=None):
         if args.max_paths < 1:
             raise ReportError("--max-paths must be at least 1")
         os.makedirs(out_dir, exist_ok=True)
+        # The report's tables sit beside its figures (`sacher report --out DIR`), else in the
+        # run folder.
+        tables = out_dir if os.path.isfile(os.path.join(out_dir, "summary.csv")) else run_dir
         written = []
         if args.only in (None, "success"):
             title = os.path.basename(run_dir.rstrip(os.sep))
-            written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth)
+            written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth,
+                                    tables)
         if args.only == "paths" or (args.only is None
-                                    and os.path.isfile(os.path.join(run_dir, "paths.csv"))):
-            if not os.path.isfile(os.path.join(run_dir, "paths.csv")):
-                raise ReportError(f"{run_dir}: no paths.csv")
-            written += plot_paths(run_dir, out_dir, args.max_paths)
+                                    and os.path.isfile(os.path.join(tables, "paths.csv"))):
+            if not os.path.isfile(os.path.join(tables, "paths.csv")):
+                raise ReportError(f"{tables}: no paths.csv")
+            written += plot_paths(tables, out_dir, args.max_paths)
     except (ReportError, OSError, csv.Error) as error:
         print(f"plot_report: error: {error}", file=sys.stderr)
         return 1

@@ -6,7 +6,8 @@
         "recipe=runs/study/tuned/sacher/seed_0,runs/study/tuned/sacher/seed_1"
 
 Each positional argument is LABEL=TRIAL_DIR[,TRIAL_DIR...]: the trials (seeds) of one
-configuration, each a folder with a progress.csv. Writes OUT.png (evaluation success and
+configuration, each a folder with a progress.csv (`sacher compare` calls it with one label per
+run and algorithm). Writes OUT.png (and OUT.svg with --svg) (evaluation success and
 clean success vs env steps: mean over the label's seeds with a min-max band) and OUT.md, and
 prints the table: per label the env steps at which each seed's evaluation success first
 reached 25 / 50 / 66 / 90 %, the final success, clean success and collision rate (mean of the
@@ -84,6 +85,8 @@ def main():
     parser.add_argument("--out", required=True, help="output path without extension")
     parser.add_argument("--final-fraction", type=float, default=0.1)
     parser.add_argument("--title", default="UAV task, 100 fixed evaluation tasks")
+    parser.add_argument("--table", help="where the table goes (default: OUT.md)")
+    parser.add_argument("--svg", action="store_true", help="also write OUT.svg")
     args = parser.parse_args()
 
     configs = []
@@ -131,8 +134,10 @@ def main():
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     fig.savefig(args.out + ".png", dpi=110)
+    if args.svg:
+        fig.savefig(args.out + ".svg")
     table = "\n".join(lines) + "\n"
-    with open(args.out + ".md", "w") as f:
+    with open(args.table or args.out + ".md", "w") as f:
         f.write(table)
     print(table, end="")
 

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
       "  sacher run ... --launcher slurm [--dry-run]    the same trials as a Slurm job array\n"
       "  sacher status runs/reduced                     follow a run (local or Slurm)\n"
       "  sacher report runs/reduced                     tables and figures again\n"
+      "  sacher compare runs/paper runs/tuned --out runs/cmp   runs side by side\n"
       "  sacher eval runs/reduced/best_policy.pt --episodes 1000\n"
       "  sacher track runs/reduced/best_policy.pt --seed 3\n"};
   app.require_subcommand(1);
@@ -79,7 +80,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("experiment", run.experiment, "experiment YAML (see experiments/)")->required();
   run_cmd->add_option("--set", run.overrides, "override any key: --set env.goal_radius=0.5 (repeatable)")
       ->allow_extra_args(false);
-  run_cmd->add_option("--out", run.out, "run folder (default runs/<name>)");
+  run_cmd->add_option("--out", run.out,
+                      "run folder: config.yaml, one folder per trial, then the report's tables and "
+                      "figures (default runs/<name>)");
   run_cmd->add_flag("--resume", run.resume, "continue the run folder from each trial's checkpoint");
   run_cmd->add_flag("--force", run.force, "replace an existing run folder");
   run_cmd->add_option("--workers", run.workers, "parallel local trials (default: runner.workers, 0 = cores)");
@@ -102,6 +105,20 @@ int main(int argc, char** argv) {
   report_cmd->add_option("run_dir", run_dir, "run folder")->required();
   report_cmd->add_flag("--no-plots", no_plots, "tables only");
   report_cmd->add_flag("--no-tracking", no_tracking, "skip the tracking stage");
+  std::string report_out;
+  report_cmd->add_option("--out", report_out,
+                         "folder for summary.csv/.md, best_policy.pt, paths.csv, the figures and "
+                         "tracking.* (default: the run folder)");
+
+  std::vector<std::string> compare_dirs;
+  std::string compare_out;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "Compare run folders: one Fig. 2-style figure and one table over all of them");
+  compare_cmd->add_option("run_dirs", compare_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
+  compare_cmd->add_option("--out", compare_out,
+                          "folder for comparison.csv/.md, milestones.md and success_rate.png/.svg")
+      ->required();
+  compare_cmd->add_flag("--no-plots", no_plots, "tables only");
 
   std::string policy, config;
   int episodes = 1000;
@@ -123,7 +140,9 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--start", start, "x,y,psi of the start (default: drawn from --seed)");
   track_cmd->add_option("--goal", goal, "gx,gy of the goal (with --start)");
   track_cmd->add_option("--seed", seed, "seed of the drawn start/goal (default 0)");
-  track_cmd->add_option("--out", out, "output prefix (default: <policy folder>/tracking)");
+  track_cmd->add_option("--out", out,
+                        "folder for tracking.csv, tracking.md and tracking.png/.svg (default: the "
+                        "policy's folder)");
   track_cmd->add_option("--set", overrides, "override keys: --set tracking.robust=true")
       ->allow_extra_args(false);
   track_cmd->add_flag("!--no-plots", plots, "tables only");
@@ -136,8 +155,16 @@ int main(int argc, char** argv) {
     if (*trial_cmd) return sacher::experiments::run_trial(run_dir, trial);
     if (*status_cmd) return sacher::experiments::show_status(run_dir);
     if (*report_cmd) {
-      const auto trials = sacher::experiments::write_report(run_dir, {!no_plots, !no_tracking});
-      std::cout << core::read_file(run_dir + "/summary.md");
+      const auto trials = sacher::experiments::write_report(run_dir, {!no_plots, !no_tracking, report_out});
+      std::cout << core::read_file((report_out.empty() ? run_dir : report_out) + "/summary.md");
+      return 0;
+    }
+    if (*compare_cmd) {
+      sacher::experiments::compare_runs(compare_dirs, compare_out, !no_plots);
+      std::cout << core::read_file(compare_out + "/comparison.md");
+      if (!no_plots) std::cout << "\n" << core::read_file(compare_out + "/milestones.md");
+      std::printf("wrote %s/comparison.csv, comparison.md%s\n", compare_out.c_str(),
+                  no_plots ? "" : ", milestones.md, success_rate.png/.svg");
       return 0;
     }
     if (*eval_cmd || *track_cmd) {
@@ -175,7 +202,9 @@ int main(int argc, char** argv) {
       }
       std::vector<sacher::experiments::RolloutPath> paths;
       const auto stats = sacher::experiments::evaluate(*env, {task}, policy_fn, &paths);
-      if (out.empty()) out = (fs::absolute(policy).parent_path() / "tracking").string();
+      if (out.empty()) out = fs::absolute(policy).parent_path().string();
+      core::make_dirs(out);
+      out += "/tracking";
       const std::string tracking_yaml = core::to_yaml_text(root.resolved()["tracking"]);
       const std::string md =
           sacher::experiments::run_tracking(paths.front(), uav->config().dt, tracking_yaml, out, plots);

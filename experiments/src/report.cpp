@@ -148,6 +148,8 @@ std::string run_tracking(const RolloutPath& path, double dt, const std::string& 
 
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options) {
   const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
+  const std::string out = options.out_dir.empty() ? run_dir : options.out_dir;
+  core::make_dirs(out);
   std::vector<TrialSummary> trials;
   for (const auto& t : e.trials()) trials.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
 
@@ -232,29 +234,96 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const bool plots = options.plots && e.report.plots;
   if (best) {
     const std::string from = run_dir + "/" + best->algorithm + "/seed_" + std::to_string(best->seed) + "/policy.pt";
-    core::write_file_atomic(run_dir + "/best_policy.pt", core::read_file(from));
+    core::write_file_atomic(out + "/best_policy.pt", core::read_file(from));
     md << "\nBest policy: " << best->algorithm << "/seed_" << best->seed << " (final success "
        << pct(best->final_success) << " %), copied to best_policy.pt.\n";
     auto env = e.make_env();
     const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, e.tracking_path + 1));
     std::vector<RolloutPath> paths;
-    evaluate(*env, tasks, load_policy_fn(run_dir + "/best_policy.pt", env->spec()), &paths);
+    evaluate(*env, tasks, load_policy_fn(out + "/best_policy.pt", env->spec()), &paths);
     paths.resize(std::max(e.report.paths, 0));
-    write_paths_csv(run_dir + "/paths.csv", paths, *env);
-    write_uav_layout(run_dir, *env);
+    write_paths_csv(out + "/paths.csv", paths, *env);
+    write_uav_layout(out, *env);
     if (options.tracking && e.tracking_enabled) {
       const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());
       SACHER_CHECK(uav, "tracking: the tracking stage flies UAV paths; the environment is " << env->spec().id);
       std::vector<RolloutPath> flown;
-      evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(run_dir + "/best_policy.pt", env->spec()), &flown);
-      const std::string text = run_tracking(flown.front(), uav->config().dt, e.tracking_yaml, run_dir + "/tracking", plots);
+      evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(out + "/best_policy.pt", env->spec()), &flown);
+      const std::string text = run_tracking(flown.front(), uav->config().dt, e.tracking_yaml, out + "/tracking", plots);
       md << "\n## Tracking (path " << e.tracking_path << " of the best policy)\n\n" << text;
     }
   }
-  core::write_file_atomic(run_dir + "/summary.csv", csv.str());
-  core::write_file_atomic(run_dir + "/summary.md", md.str());
-  if (plots) run_script("plot_report.py", {run_dir});
+  core::write_file_atomic(out + "/summary.csv", csv.str());
+  core::write_file_atomic(out + "/summary.md", md.str());
+  if (plots) run_script("plot_report.py", {run_dir, "--out-dir", out});
   return trials;
+}
+
+void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots) {
+  SACHER_CHECK(!run_dirs.empty(), "compare: give at least one run folder");
+  core::make_dirs(out_dir);
+  std::ostringstream csv, md;
+  csv << "run,algorithm,seeds,epochs,final_success_mean,final_success_min,final_success_max,"
+         "collision_mean,clean_success_mean,wall_time_s_mean,env_steps_mean\n";
+  md << "# Comparison\n\nFinal evaluation success: per run, the mean over the last final_fraction "
+        "of each trial's epochs, then over its seeds.\n\n"
+        "| run | algorithm | seeds | success mean % | min % | max % | collision % | clean success % "
+        "| wall time per trial [s] | env steps per trial |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> curves;  // LABEL=TRIAL_DIR,... for scripts/study.py
+  for (const std::string& run_dir : run_dirs) {
+    SACHER_CHECK(core::path_exists(run_dir + "/config.yaml"),
+                 run_dir << ": not a run folder (no config.yaml)");
+    const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
+    // Runs are named by their folder as given (two machines' runs may share a name).
+    fs::path normal = fs::path(run_dir).lexically_normal();
+    if (normal.filename().empty()) normal = normal.parent_path();
+    const std::string run = normal.string();
+    for (const auto& a : e.algorithms) {
+      std::vector<TrialSummary> done;
+      std::string dirs;
+      for (const auto& t : e.trials()) {
+        if (t.algorithm != &a) continue;
+        const std::string dir = trial_dir(run_dir, t.dir_name());
+        const TrialSummary s = summarize_trial(e, t, dir);
+        if (s.epochs == 0) continue;
+        done.push_back(s);
+        dirs += (dirs.empty() ? "" : ",") + dir;
+      }
+      if (done.empty()) continue;
+      double mean = 0, lo = 1, hi = 0, coll = 0, clean = 0, wall = 0, steps = 0;
+      int epochs = 0;
+      for (const auto& t : done) {
+        const double n = static_cast<double>(done.size());
+        mean += t.final_success / n;
+        lo = std::min(lo, t.final_success);
+        hi = std::max(hi, t.final_success);
+        coll += t.final_collision / n;
+        clean += t.final_clean_success / n;
+        wall += t.wall_time_s / n;
+        steps += t.env_steps / n;
+        epochs = std::max(epochs, t.epochs);
+      }
+      csv << run << "," << a.label << "," << done.size() << "," << epochs << ","
+          << core::format_number(mean) << "," << core::format_number(lo) << ","
+          << core::format_number(hi) << "," << core::format_number(coll) << ","
+          << core::format_number(clean) << "," << core::format_number(wall) << ","
+          << core::format_number(steps) << "\n";
+      md << "| " << run << " | " << a.label << " | " << done.size() << " | " << pct(mean) << " | "
+         << pct(lo) << " | " << pct(hi) << " | " << pct(coll) << " | " << pct(clean) << " | "
+         << core::format_number(std::round(wall)) << " | " << core::format_number(std::round(steps))
+         << " |\n";
+      curves.push_back(run + "/" + a.label + "=" + dirs);
+    }
+  }
+  SACHER_CHECK(!curves.empty(), "compare: no trial of these run folders has an evaluation yet");
+  core::write_file_atomic(out_dir + "/comparison.csv", csv.str());
+  core::write_file_atomic(out_dir + "/comparison.md", md.str());
+  if (plots) {
+    std::vector<std::string> args = {"--out", out_dir + "/success_rate", "--table",
+                                     out_dir + "/milestones.md", "--svg"};
+    args.insert(args.end(), curves.begin(), curves.end());
+    run_script("study.py", args);
+  }
 }
 
 }  // namespace sacher::experiments

@@ -7,22 +7,23 @@ env:
   name: uav
   success_mode: arrival
 algorithms:
-  # goal-relative features + nearest obstacle, `future` goals, alpha0 0.1, relabel when
-  # sampled (capacity = 1M env steps), 5-step returns
+  # round 1: goal-relative features + nearest obstacle, `future` goals, alpha0 0.1, relabel
+  # when sampled (capacity = 1M env steps), 5-step returns
   - name: obstacle_nstep5
     preset: sacher
     agent: {input_features: goal_obstacle, initial_alpha: 0.1}
     replay: {her_strategy: future, her_variant: sampled, n_step: 5}
-  # the same with the two nearest obstacles
-  - name: obstacles2_nstep5
-    preset: sacher
-    agent: {input_features: goal_obstacles2, initial_alpha: 0.1}
-    replay: {her_strategy: future, her_variant: sampled, n_step: 5}
-  # the same as the first with one-step returns (isolates n-step)
-  - name: obstacle_nstep1
+  # round 2: the same features with the paper's stored HER copies (Algorithm 1, capacity 1M
+  # rows = the last 200k env steps) and one-step returns
+  - name: obstacle_stored
     preset: sacher
     agent: {input_features: goal_obstacle, initial_alpha: 0.1}
-    replay: {her_strategy: future, her_variant: sampled, n_step: 1}
+    replay: {her_strategy: future}
+  # round 2: the two nearest obstacles
+  - name: obstacles2_stored
+    preset: sacher
+    agent: {input_features: goal_obstacles2, initial_alpha: 0.1}
+    replay: {her_strategy: future}
 seeds: [0]
 train:
   epochs: 75

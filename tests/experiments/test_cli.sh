@@ -64,5 +64,38 @@ else
   echo "FAIL: failed-trial handling (exit $rc)"; echo "$out" | tail -5; fails=$((fails + 1))
 fi
 
+# --out is a folder for every command that writes files: report, track and compare.
+expect_folder() {  # expect_folder <what> <folder> <files...>
+  local what=$1 dir=$2; shift 2
+  for f in "$@"; do
+    if [ ! -f "$dir/$f" ]; then echo "FAIL: $what: no $dir/$f"; fails=$((fails + 1)); return; fi
+  done
+  echo "ok: $what writes $* into its --out folder"
+}
+"$sacher" report "$tmp/run" --out "$tmp/report_out" --no-plots > /dev/null 2>&1
+expect_folder "report --out" "$tmp/report_out" summary.csv summary.md best_policy.pt
+"$sacher" compare "$tmp/run" "$tmp/broken" --out "$tmp/compare_out" --no-plots > "$tmp/compare.log" 2>&1
+expect_folder "compare --out" "$tmp/compare_out" comparison.csv comparison.md
+if [ "$(grep -c '^' "$tmp/compare_out/comparison.csv")" -eq 5 ] && grep -q "broken,ddpg,1," "$tmp/compare_out/comparison.csv"; then
+  echo "ok: compare lists both runs' algorithms"
+else
+  echo "FAIL: compare table"; cat "$tmp/compare_out/comparison.csv"; fails=$((fails + 1))
+fi
+expect_error "not a run folder" compare "$tmp/run" "$tmp" --out "$tmp/compare_bad"
+cat > "$tmp/uav.yaml" <<'YAML'
+name: uav
+env: {name: uav}
+algorithms:
+  - name: sacher
+    agent: {hidden: [16, 16], batch_size: 16}
+seeds: [0]
+train: {epochs: 1, episodes_per_epoch: 1, updates_per_episode: 2, random_steps: 100, learning_starts: 100}
+evaluation: {episodes: 2}
+report: {plots: false}
+YAML
+"$sacher" run "$tmp/uav.yaml" --out "$tmp/uav" > /dev/null 2>&1
+"$sacher" track "$tmp/uav/best_policy.pt" --out "$tmp/track_out" --no-plots > /dev/null 2>&1
+expect_folder "track --out" "$tmp/track_out" tracking.csv tracking.md
+
 [ "$fails" -eq 0 ] && echo "all CLI checks passed" || echo "$fails CLI checks failed"
 [ "$fails" -eq 0 ]

@@ -29,6 +29,7 @@ struct TrialSummary {
 struct ReportOptions {
   bool plots = true;       ///< draw the figures (when the experiment enables them)
   bool tracking = true;    ///< run the tracking stage (when the experiment enables it)
+  std::string out_dir;     ///< folder of everything the report writes (default: the run folder)
 };
 
 /// Reads every trial of the run folder and writes summary.csv, summary.md, best_policy.pt,
@@ -36,11 +37,19 @@ struct ReportOptions {
 /// Returns the trial summaries.
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options);
 
+/// Several run folders side by side (e.g. the paper preset and a tuned recipe, or two
+/// machines): writes into `out_dir` comparison.csv and comparison.md (per run and algorithm:
+/// final success mean / min / max over seeds, collision, clean success, wall time, env steps)
+/// and, with `plots`, success_rate.png/.svg and milestones.md (scripts/study.py: evaluation
+/// success and clean success vs env steps, mean and min-max band per run and algorithm).
+/// Throws Error naming a folder that is not a run folder.
+void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots);
+
 /// The policy in a TorchScript file as a PolicyFn in agent units.
 PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec);
 
 /// Flies `path` (an env rollout) with the hexarotor of `tracking_yaml` and writes
-/// <out_prefix>.csv, .md and the figure; returns the tracking.md text.
+/// <out_prefix>.csv, .md and the figure (.png/.svg); returns the tracking.md text.
 std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
                          const std::string& out_prefix, bool plots);
 
