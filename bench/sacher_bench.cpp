@@ -36,6 +36,7 @@
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/rng.h"
 #include "sacher/core/samplers.h"
+#include "sacher/core/tensorboard.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/experiments/experiment_config.h"
 #include "sacher/experiments/trainer.h"
@@ -763,6 +764,40 @@ int run(const Options& o) {
     fs::remove_all(dir);
     res.number("training", "sacher_per_step_vs_peer", sacher_per_step / 65.0, "x",
                "SB3 SAC+HER: 65 env steps/s at 1 update per step");
+  }
+
+  // TensorBoard: what the trainer writes after each epoch (16 scalars, then a flush), against
+  // an epoch of the reduced experiment (10 episodes of 200 steps at the per_episode rate).
+  {
+    const fs::path dir = fs::temp_directory_path() / ("sacher_bench_tb_" + std::to_string(::getpid()));
+    std::vector<std::pair<std::string, double>> scalars;
+    for (const char* tag : {"eval/success_rate", "eval/clean_success_rate", "eval/collision_rate",
+                            "eval/mean_return", "eval/final_distance", "eval/mean_ep_length",
+                            "train/success_rate", "train/collision_rate", "train/episode_return",
+                            "losses/critic_loss", "losses/actor_loss", "losses/alpha",
+                            "losses/entropy", "time/env_steps_per_second", "time/updates",
+                            "time/epoch"})
+      scalars.push_back({tag, 0.5});
+    std::vector<double> times;
+    const int epochs = o.quick ? 200 : 1000;
+    for (int r = 0; r < repeats; ++r) {
+      core::EventWriter writer(dir.string());
+      const auto t0 = Clock::now();
+      for (int e = 0; e < epochs; ++e) {
+        writer.scalars(2000 * (e + 1), scalars);
+        writer.flush();
+      }
+      times.push_back(seconds_since(t0) / epochs);
+    }
+    fs::remove_all(dir);
+    const double per_epoch = median(times);
+    res.number("tensorboard", "epoch_events", per_epoch * 1e6, "us",
+               "16 scalars written and flushed, per epoch");
+    if (!o.skip_training) {
+      const double epoch_seconds = 2000.0 / res.get("training", "sacher_per_episode_env_steps_per_s");
+      res.number("tensorboard", "share_of_an_epoch", 100.0 * per_epoch / epoch_seconds, "%",
+                 "of a reduced-experiment epoch (2000 env steps, 500 updates; target < 1 %)");
+    }
   }
 
   // Parallel trials.
