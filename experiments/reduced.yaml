@@ -1,22 +1,30 @@
-# A reduced Fig. 2: the same comparison (SACHER vs SAC vs DDPG, Table 1 networks, four seeds)
-# on a budget a 2-core machine runs in under an hour: 12 trials of 30 epochs x 10 episodes
-# (60k env steps each, 0.6 % of the paper's), 50 updates after each episode.
+# A reduced Fig. 2 that shows learning on a 2-core machine in under an hour: the tuned recipe
+# of tuned.yaml (docs/learning.md) for SACHER, SAC and DDPG with the same levers (HER the only
+# difference between SACHER and SAC), four seeds, 60 epochs x 20 episodes = 240k env steps per
+# trial (2.4 % of the paper's 10M), 50 updates after each episode (Algorithm 1), Table 1
+# networks. Levers that depart from the paper's preset: goal-relative input features with the
+# nearest obstacle, initial_alpha 0.1, `future` HER goals. The paper's preset at its own
+# budget is paper_fig2.yaml; at 1M steps it is measured in docs/learning.md.
 name: reduced
 env:
   name: uav
 algorithms:
   - name: sacher
+    agent: {input_features: goal_obstacle, initial_alpha: 0.1}
+    replay: {her_strategy: future}
   - name: sac
+    agent: {input_features: goal_obstacle, initial_alpha: 0.1}
   - name: ddpg
+    agent: {input_features: goal_obstacle}
 seeds: [0, 1, 2, 3]
 train:
-  epochs: 30
-  episodes_per_epoch: 10
+  epochs: 60
+  episodes_per_epoch: 20
   schedule: per_episode
   updates_per_episode: 50
-  random_steps: 2000
-  learning_starts: 2000
-  checkpoint_every: 10
+  random_steps: 5000
+  learning_starts: 5000
+  checkpoint_every: 5
 evaluation:
   episodes: 100
   final_fraction: 0.1

@@ -56,7 +56,8 @@ TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
 }
 
 TEST(ExperimentConfig, EveryShippedExperimentParses) {
-  for (const char* name : {"smoke", "reduced", "paper_fig2", "point_learning"}) {
+  for (const char* name : {"smoke", "reduced", "tuned", "paper_fig2", "point_learning",
+                           "study/paper_preset_1m", "study/candidates", "study/recipe_1m"}) {
     const std::string path = std::string(SACHER_SOURCE_DIR) + "/experiments/" + name + ".yaml";
     EXPECT_NO_THROW(load_experiment(path)) << path;
   }
@@ -64,6 +65,29 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
   EXPECT_EQ(paper.trials().size(), 12u);
+  for (const auto& a : paper.algorithms) {  // the paper's preset: raw inputs, one-step returns
+    EXPECT_EQ(a.agent.input_features, "raw");
+    EXPECT_EQ(a.replay.n_step, 1);
+    EXPECT_EQ(a.agent.initial_alpha, 1.0);
+  }
+  // The tuned recipe changes SACHER, SAC and DDPG alike: HER is the only difference between
+  // SACHER and SAC.
+  for (const char* name : {"tuned", "reduced"}) {
+    const ExperimentConfig e =
+        load_experiment(std::string(SACHER_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+    ASSERT_EQ(e.algorithms.size(), 3u) << name;
+    const auto& sacher = e.algorithms[0];
+    const auto& sac = e.algorithms[1];
+    EXPECT_EQ(sacher.replay.sampler, "her") << name;
+    EXPECT_EQ(sac.replay.sampler, "uniform") << name;
+    agents::AgentConfig a = sacher.agent, b = sac.agent;
+    EXPECT_EQ(a.input_features, "goal_obstacle") << name;
+    EXPECT_EQ(a.input_features, b.input_features) << name;
+    EXPECT_EQ(a.initial_alpha, b.initial_alpha) << name;
+    EXPECT_EQ(e.algorithms[2].agent.input_features, a.input_features) << name;
+    EXPECT_EQ(sacher.replay.n_step, sac.replay.n_step) << name;
+    EXPECT_EQ(sacher.replay.capacity, sac.replay.capacity) << name;
+  }
 }
 
 TEST(ExperimentConfig, BadInputNamesTheKey) {
