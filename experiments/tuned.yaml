@@ -1,7 +1,8 @@
 # The tuned recipe of docs/learning.md for the paper's comparison: SACHER, SAC and DDPG with
 # the same levers, so that HER stays the only difference between SACHER and SAC. Four seeds,
-# 250 epochs x 20 episodes (1M env steps per trial), evaluation after every epoch on the 100
-# fixed tasks. Levers that depart from the paper's preset (paper_fig2.yaml):
+# 400 epochs x 20 episodes (about 1M env steps per trial: once a policy arrives, episodes end
+# after ~120 steps), evaluation after every epoch on the 100 fixed tasks. Levers that depart
+# from the paper's preset (paper_fig2.yaml):
 #   - input_features: goal_obstacle - the bearing to the goal as cos / sin, distance, altitude,
 #     yaw rate, scaled position, heading as cos / sin and the nearest obstacle's centre in the
 #     body frame, computed from the same raw [x, y, z, psi, psi_dot, gx, gy] (policy.pt still
@@ -9,7 +10,7 @@
 #   - initial_alpha: 0.1 (SAC and SACHER; the paper gives no initial temperature);
 #   - her_strategy: future (SACHER; Sec. 2.2 uses `episode`).
 # Everything else is Table 1 and Algorithm 1 (k = 4 stored HER copies, 50 updates after each
-# 200-step episode, 256x256 networks). Cost here: ~25 minutes per trial on one core.
+# 200-step episode, 256x256 networks). Cost here: about 40 minutes per SACHER trial on one core.
 name: tuned
 env:
   name: uav
@@ -24,7 +25,7 @@ algorithms:
     agent: {input_features: goal_obstacle}
 seeds: [0, 1, 2, 3]
 train:
-  epochs: 250
+  epochs: 400
   episodes_per_epoch: 20
   schedule: per_episode
   updates_per_episode: 50

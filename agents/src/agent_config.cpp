@@ -28,9 +28,10 @@ AgentConfig load_agent_config(core::Config& node) {
   AgentConfig c;
   c.algorithm =
       node.get<std::string>("algorithm", c.algorithm, core::one_of({"sac", "ddpg", "td3"}));
-  c.input_features = node.get<std::string>(
-      "input_features", c.input_features,
-      core::Rule<std::string>{[](const std::string& v) { return !v.empty(); }, "a feature set name"});
+  c.input_features =
+      node.get<std::string>("input_features", c.input_features,
+                            core::Rule<std::string>{[](const std::string& v) { return !v.empty(); },
+                                                    "a feature set name"});
   c.hidden = node.get<std::vector<int>>("hidden", c.hidden, at_least(1));
   if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
   c.activation = node.get<std::string>("activation", c.activation, core::one_of({"relu", "tanh"}));

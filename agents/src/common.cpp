@@ -278,10 +278,10 @@ BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torc
       batch.discount.empty()
           ? torch::full({b, 1}, static_cast<float>(gamma), torch::TensorOptions().device(device))
           : wrap(batch.discount.data(), {b, 1}, device);
-  return {wrap(batch.obs_goal.data(), {b, d}, device), wrap(batch.action.data(), {b, a}, device),
-          wrap(batch.reward.data(), {b, 1}, device),
-          wrap(batch.next_obs_goal.data(), {b, d}, device),
-          wrap(batch.done.data(), {b, 1}, device), discount};
+  return {
+      wrap(batch.obs_goal.data(), {b, d}, device), wrap(batch.action.data(), {b, a}, device),
+      wrap(batch.reward.data(), {b, 1}, device),   wrap(batch.next_obs_goal.data(), {b, d}, device),
+      wrap(batch.done.data(), {b, 1}, device),     discount};
 }
 
 torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,

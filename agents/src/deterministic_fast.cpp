@@ -107,7 +107,8 @@ UpdateStats DeterministicFastUpdate::update(const core::Batch& batch, int64_t up
     const float* q1 = target_critics_.output(0, target_ws_);
     const float* q2 = td3_ ? target_critics_.output(1, target_ws_) : q1;
     for (int64_t i = 0; i < B; ++i)
-      y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * std::min(q1[i], q2[i]);
+      y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) *
+                                    std::min(q1[i], q2[i]);
   }
 
   // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG); dJ/dQ_j = 2 (Q_j - y)/B.

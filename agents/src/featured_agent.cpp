@@ -27,11 +27,11 @@ class FeaturedAgent final : public Agent {
   UpdateStats update(const core::Batch& batch) override {
     SACHER_CHECK(batch.obs_dim == raw_dims_.obs_dim && batch.goal_dim == raw_dims_.goal_dim &&
                      batch.action_dim == raw_dims_.action_dim,
-                 "update: batch dims (obs " << batch.obs_dim << ", goal " << batch.goal_dim
-                                            << ", action " << batch.action_dim
-                                            << ") differ from the agent's raw inputs (obs "
-                                            << raw_dims_.obs_dim << ", goal " << raw_dims_.goal_dim
-                                            << ", action " << raw_dims_.action_dim << ")");
+                 "update: batch dims (obs "
+                     << batch.obs_dim << ", goal " << batch.goal_dim << ", action "
+                     << batch.action_dim << ") differ from the agent's raw inputs (obs "
+                     << raw_dims_.obs_dim << ", goal " << raw_dims_.goal_dim << ", action "
+                     << raw_dims_.action_dim << ")");
     const size_t rows = static_cast<size_t>(batch.size);
     SACHER_CHECK(batch.obs_goal.size() == rows * features_.input_dim() &&
                      batch.next_obs_goal.size() == rows * features_.input_dim(),
@@ -78,8 +78,8 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& di
                                   uint64_t trial_seed, const core::InputFeatures& features) {
   SACHER_CHECK(features.name == config.input_features,
                "agent.input_features: the agent is configured for '"
-                   << config.input_features << "' but was given the feature set '"
-                   << features.name << "'");
+                   << config.input_features << "' but was given the feature set '" << features.name
+                   << "'");
   SACHER_CHECK(features.obs_dim == dims.obs_dim && features.goal_dim == dims.goal_dim,
                "agent.input_features: '" << features.name << "' reads rows of obs "
                                          << features.obs_dim << " + goal " << features.goal_dim

@@ -131,8 +131,8 @@ UpdateStats SacFastUpdate::update(const core::Batch& batch, int64_t update_index
     const float *q1 = targets_.output(0, target_ws_), *q2 = targets_.output(1, target_ws_);
     for (int64_t i = 0; i < B; ++i) {
       const float min_q = std::min(q1[i], q2[i]);
-      y_[i] =
-          batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * (min_q - alpha * next_log_prob_[i]);
+      y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) *
+                                    (min_q - alpha * next_log_prob_[i]);
     }
   }
 

@@ -55,8 +55,7 @@ void put_fixed(std::string& out, uint32_t field, Wire wire, T value) {
 }
 
 double unix_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 // An Event with wall time, step and one payload field already encoded.
@@ -78,15 +77,15 @@ std::string scalar_value(const std::string& tag, double value) {
 
 std::string text_value(const std::string& tag, const std::string& text) {
   std::string plugin, metadata, tensor, v;
-  put_bytes(plugin, 1, "text");         // PluginData.plugin_name
-  put_bytes(metadata, 1, plugin);       // SummaryMetadata.plugin_data
-  put_key(tensor, 1, kVarint);          // TensorProto.dtype = DT_STRING
+  put_bytes(plugin, 1, "text");    // PluginData.plugin_name
+  put_bytes(metadata, 1, plugin);  // SummaryMetadata.plugin_data
+  put_key(tensor, 1, kVarint);     // TensorProto.dtype = DT_STRING
   put_varint(tensor, 7);
   put_bytes(tensor, 2, std::string());  // tensor_shape: a scalar
   put_bytes(tensor, 8, text);           // string_val
   put_bytes(v, 1, tag);
-  put_bytes(v, 8, tensor);              // Summary.Value.tensor
-  put_bytes(v, 9, metadata);            // Summary.Value.metadata
+  put_bytes(v, 8, tensor);    // Summary.Value.tensor
+  put_bytes(v, 9, metadata);  // Summary.Value.metadata
   return v;
 }
 
@@ -214,10 +213,17 @@ int64_t event_step(const std::string& record) {
         if (field == 2) return static_cast<int64_t>(v);
         break;
       }
-      case kFixed64: at += 8; break;
-      case kFixed32: at += 4; break;
-      case kBytes: at += read_varint(record, at); break;
-      default: SACHER_CHECK(false, "event record: unknown wire type " << (key & 7));
+      case kFixed64:
+        at += 8;
+        break;
+      case kFixed32:
+        at += 4;
+        break;
+      case kBytes:
+        at += read_varint(record, at);
+        break;
+      default:
+        SACHER_CHECK(false, "event record: unknown wire type " << (key & 7));
     }
   }
   return 0;

@@ -20,7 +20,7 @@ struct UavFeatureScales {
   float length;          // L = the larger half extent: distance scale
   float z_scale;         // altitude scale (z0, or 1 when z0 = 0)
   std::vector<Obstacle> obstacles;
-  int nearest;           // obstacles described per row
+  int nearest;  // obstacles described per row
 };
 
 UavFeatureScales scales_of(const UavConfig& c, int nearest) {
@@ -107,15 +107,14 @@ std::string torchscript_of(const UavFeatureScales& s) {
     }
     src << "    rx = torch.tensor([[" << ox.str() << "]]) - px\n"
         << "    ry = torch.tensor([[" << oy.str() << "]]) - py\n"
-        << "    surface = torch.sqrt(rx * rx + ry * ry) - torch.tensor([[" << orad.str()
-        << "]])\n"
+        << "    surface = torch.sqrt(rx * rx + ry * ry) - torch.tensor([[" << orad.str() << "]])\n"
         << "    nearest = torch.topk(surface, " << s.nearest
         << ", dim=1, largest=False, sorted=True)[1]\n"
         << "    nx = torch.gather(rx, 1, nearest)\n    ny = torch.gather(ry, 1, nearest)\n"
         << "    ahead = (nx * c + ny * sn) / " << literal(0.5f * s.length) << "\n"
         << "    left = (ny * c - nx * sn) / " << literal(0.5f * s.length) << "\n"
-        << "    parts.append(torch.stack([ahead, left], 2).reshape(x.size(0), "
-        << 2 * s.nearest << "))\n";
+        << "    parts.append(torch.stack([ahead, left], 2).reshape(x.size(0), " << 2 * s.nearest
+        << "))\n";
   }
   src << "    return torch.cat(parts, 1)\n";
   return src.str();

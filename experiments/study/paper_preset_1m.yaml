@@ -1,6 +1,7 @@
 # Learning study (docs/learning.md): the paper's SACHER preset exactly as shipped (Table 1,
 # `episode` goals, k = 4 stored copies, raw inputs, initial alpha 1, 50 updates per 200-step
-# episode) to 1M env steps: 100 epochs x 50 episodes, as the paper's epochs (evaluation every
+# episode) past 1M env steps: 120 epochs x 50 episodes (arrivals end episodes early, so 100
+# epochs are only ~0.9M steps), as the paper's epochs (evaluation every
 # 10k env steps on the 100 fixed tasks).
 name: study_paper_preset_1m
 env:
@@ -10,7 +11,7 @@ algorithms:
   - name: sacher
 seeds: [0]
 train:
-  epochs: 100
+  epochs: 120
   episodes_per_epoch: 50
   schedule: per_episode
   updates_per_episode: 50

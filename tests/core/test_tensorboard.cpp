@@ -114,13 +114,13 @@ TEST(TensorBoard, EventsDecodeWithProtocAndRoundTrip) {
   const std::string text = decode_raw(records[1], dir);
   EXPECT_CONTAINS(text, "2: 0\n");
   EXPECT_CONTAINS(text, "1: \"config\"");
-  EXPECT_CONTAINS(text, "1: 7\n");                  // dtype DT_STRING
-  EXPECT_CONTAINS(text, "8: \"    seed: 3\\n\"");   // string_val
-  EXPECT_CONTAINS(text, "1: \"text\"");             // plugin_name
+  EXPECT_CONTAINS(text, "1: 7\n");                 // dtype DT_STRING
+  EXPECT_CONTAINS(text, "8: \"    seed: 3\\n\"");  // string_val
+  EXPECT_CONTAINS(text, "1: \"text\"");            // plugin_name
   const std::string scalars = decode_raw(records[2], dir);
   EXPECT_CONTAINS(scalars, "2: 1200\n");
   EXPECT_CONTAINS(scalars, "1: \"eval/success_rate\"\n    2: 0x3e800000");  // 0.25f
-  EXPECT_CONTAINS(scalars, "1: \"losses/alpha\"\n    2: 0xbfc00000");      // -1.5f
+  EXPECT_CONTAINS(scalars, "1: \"losses/alpha\"\n    2: 0xbfc00000");       // -1.5f
   EXPECT_EQ(event_step(records[2]), 1200);
   EXPECT_EQ(event_step(records[3]), 2400);
 

@@ -23,8 +23,7 @@ TEST(UavFeatures, OffersRawGoalRelativeAndObstacleSets) {
             (std::vector<std::string>{"raw", "goal_relative", "goal_obstacle", "goal_obstacles2"}));
   UavConfig empty;
   empty.obstacles.clear();
-  EXPECT_EQ(UavEnv(empty).input_feature_sets(),
-            (std::vector<std::string>{"raw", "goal_relative"}));
+  EXPECT_EQ(UavEnv(empty).input_feature_sets(), (std::vector<std::string>{"raw", "goal_relative"}));
   EXPECT_EQ(PointEnv().input_feature_sets(), (std::vector<std::string>{"raw"}));
 }
 
@@ -47,7 +46,7 @@ TEST(UavFeatures, GoalRelativeMatchesTheBearingByAtan2) {
   EXPECT_NEAR(out[0], std::cos(e), 1e-6);
   EXPECT_NEAR(out[1], std::sin(e), 1e-6);
   EXPECT_NEAR(out[2], std::hypot(15.0, 13.0) / 10.0, 1e-6);  // L = 10 m
-  EXPECT_NEAR(out[3], 8.0 / 10.0, 1e-7);                      // z / z0
+  EXPECT_NEAR(out[3], 8.0 / 10.0, 1e-7);                     // z / z0
   EXPECT_NEAR(out[4], 0.1, 1e-7);
   EXPECT_NEAR(out[5], (2.0 - 10.0) / 10.0, 1e-7);
   EXPECT_NEAR(out[6], (3.0 - 10.0) / 10.0, 1e-7);

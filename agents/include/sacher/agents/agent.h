@@ -50,7 +50,7 @@ struct ExportInfo {
 
 /// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1).
 struct AgentConfig {
-  std::string algorithm = "sac";         ///< sac | ddpg | td3
+  std::string algorithm = "sac";  ///< sac | ddpg | td3
   /// Feature set the networks see, one the environment offers (core/input_features.h);
   /// "raw" = [observation, desired_goal] as the environment gives them (the paper).
   std::string input_features = "raw";
