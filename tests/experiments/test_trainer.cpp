@@ -140,6 +140,20 @@ void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e) {
   }
 }
 
+TEST(Trainer, TensorBoardLogIsOnByDefaultAndOneKeyTurnsItOff) {
+  const ExperimentConfig on = parse_experiment(kPointExperiment, "point.yaml");
+  const std::string a = testing::fresh_dir("trainer_tb_on");
+  train(on, 0, a);
+  EXPECT_EQ(event_files(a), 1);
+  EXPECT_EQ(logged_steps(a), progress_steps(a));
+  const ExperimentConfig off =
+      parse_experiment(kPointExperiment, "point.yaml", {"train.tensorboard=false"});
+  const std::string b = testing::fresh_dir("trainer_tb_off");
+  train(off, 0, b);
+  EXPECT_FALSE(std::filesystem::exists(b + "/tb"));
+  EXPECT_EQ(progress_without_time(a), progress_without_time(b));  // logging changes no number
+}
+
 TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
   expect_killed_and_resumed_matches_straight(parse_experiment(kPointExperiment, "point.yaml"));
 }
