@@ -13,7 +13,8 @@ prints the table: per label the env steps at which each seed's evaluation succes
 reached 25 / 50 / 66 / 90 %, the final success, clean success and collision rate (mean of the
 last FINAL_FRACTION of each seed's evaluations, then mean, min and max over seeds), the env
 steps and the wall time per trial. Rows are aligned by epoch (seeds differ in env steps per
-epoch because arrivals end episodes early); the x axis is the mean env steps of that epoch.
+epoch because arrivals end episodes early); the x axis is the mean env steps of that epoch
+over the seeds that reached it (seeds may have run different numbers of epochs).
 """
 
 import argparse
@@ -102,14 +103,23 @@ def main():
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), sharey=True)
     for index, (label, trials) in enumerate(configs):
         colour = COLOURS[index % len(COLOURS)]
-        epochs = min(len(t["epoch"]) for t in trials)
-        x = np.mean([t["env_steps"][:epochs] for t in trials], axis=0)
-        for ax, key in zip(axes, ("eval_success", "eval_clean_success")):
-            y = np.array([t[key][:epochs] for t in trials]) * 100.0
-            ax.plot(x, y.mean(axis=0), color=colour, label=f"{label} ({len(trials)} seed"
+        # Seeds may have run different numbers of epochs: each epoch averages the seeds that
+        # reached it; the band shows where at least two did.
+        epochs = max(len(t["epoch"]) for t in trials)
+        x, mean, low, high, count = [], [], [], [], []
+        for key in ("eval_success", "eval_clean_success"):
+            rows = [[t[key][i] * 100.0 for t in trials if i < len(t[key])] for i in range(epochs)]
+            mean.append([np.mean(r) for r in rows])
+            low.append([min(r) for r in rows])
+            high.append([max(r) for r in rows])
+        x = [np.mean([t["env_steps"][i] for t in trials if i < len(t["env_steps"])])
+             for i in range(epochs)]
+        count = np.array([sum(i < len(t["epoch"]) for t in trials) for i in range(epochs)])
+        for k, ax in enumerate(axes):
+            ax.plot(x, mean[k], color=colour, label=f"{label} ({len(trials)} seed"
                     f"{'s' if len(trials) > 1 else ''})")
             if len(trials) > 1:
-                ax.fill_between(x, y.min(axis=0), y.max(axis=0), color=colour, alpha=0.2)
+                ax.fill_between(x, low[k], high[k], where=count > 1, color=colour, alpha=0.2)
         cells = [label, str(len(trials))]
         for threshold in THRESHOLDS:
             cells.append(steps_text([first_reaching(t, threshold) for t in trials]))
@@ -117,13 +127,15 @@ def main():
         cells.append(stat_text([final_mean(t["eval_success"], f) for t in trials]))
         cells.append(stat_text([final_mean(t["eval_clean_success"], f) for t in trials]))
         cells.append(stat_text([final_mean(t["eval_collision"], f) for t in trials]))
-        cells.append(f"{np.mean([t['env_steps'][-1] for t in trials]) / 1000:.0f}k")
+        steps = [t["env_steps"][-1] / 1000 for t in trials]
+        cells.append(f"{np.mean(steps):.0f}k" if max(steps) - min(steps) < 20 else
+                     f"{np.mean(steps):.0f}k ({min(steps):.0f}-{max(steps):.0f}k)")
         cells.append(f"{np.mean([t['wall_time_s'][-1] for t in trials]) / 60:.1f}")
         lines.append("| " + " | ".join(cells) + " |")
     for ax, name in zip(axes, ("success", "clean success (no collision)")):
         ax.axhline(66.08, color="grey", linestyle="--", linewidth=0.8)
-        ax.text(ax.get_xlim()[0], 67.5, "paper SACHER 66.08 % (10M steps)", color="grey",
-                fontsize=7)
+        ax.text(0.99, 0.635, "paper SACHER 66.08 % (10M steps)", color="grey", fontsize=7,
+                ha="right", transform=ax.transAxes)
         ax.set_xlabel("env steps")
         ax.set_title(f"evaluation {name}")
         ax.set_ylim(0, 100)
