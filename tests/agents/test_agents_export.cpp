@@ -243,7 +243,9 @@ TEST_F(AgentTest, LoadErrorsNameTheFileAndTheMismatch) {
   EXPECT_TRUE(contains(error_of([&] { norm->load(sac_path); }), sac_path));
 
   // A policy export is not a checkpoint, and a checkpoint is not a policy file.
-  ExportInfo info{"uav-landing-v0", {0.5f}};
+  ExportInfo info;
+  info.env_id = "uav-landing-v0";
+  info.action_scale = {0.5f};
   const std::string policy_path = dir.file("policy.pt");
   sac->export_policy(policy_path, info);
   const std::string policy_error = error_of([&] { sac->load(policy_path); });
@@ -261,7 +263,9 @@ TEST_F(AgentTest, SaveIntoAMissingFolderNamesThePath) {
   auto agent = make_agent(small_config("td3"), uav_dims(), 1);
   const std::string path = "/nonexistent-sacher-folder/agent.ckpt";
   EXPECT_TRUE(contains(error_of([&] { agent->save(path); }), path));
-  ExportInfo info{"uav-landing-v0", {0.5f}};
+  ExportInfo info;
+  info.env_id = "uav-landing-v0";
+  info.action_scale = {0.5f};
   EXPECT_TRUE(contains(error_of([&] { agent->export_policy(path, info); }), path));
 }
 
