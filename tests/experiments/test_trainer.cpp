@@ -108,11 +108,12 @@ const char* kUavLeversExperiment =
     "        learning_starts: 200, checkpoint_every: 1}\n"
     "evaluation: {episodes: 5}\n";
 
-void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e) {
+// `name` keeps each test's folders apart (ctest runs the suites in parallel).
+void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e, const std::string& name) {
   for (int trial : {0, 1}) {
-    const std::string straight = testing::fresh_dir("trainer_straight");
+    const std::string straight = testing::fresh_dir(name + "_straight");
     train(e, trial, straight);
-    const std::string killed = testing::fresh_dir("trainer_killed");
+    const std::string killed = testing::fresh_dir(name + "_killed");
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
@@ -155,11 +156,13 @@ TEST(Trainer, TensorBoardLogIsOnByDefaultAndOneKeyTurnsItOff) {
 }
 
 TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
-  expect_killed_and_resumed_matches_straight(parse_experiment(kPointExperiment, "point.yaml"));
+  expect_killed_and_resumed_matches_straight(parse_experiment(kPointExperiment, "point.yaml"),
+                                             "trainer_point");
 }
 
 TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
-  expect_killed_and_resumed_matches_straight(parse_experiment(kUavLeversExperiment, "levers.yaml"));
+  expect_killed_and_resumed_matches_straight(parse_experiment(kUavLeversExperiment, "levers.yaml"),
+                                             "trainer_levers");
 }
 
 TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {
@@ -214,7 +217,9 @@ TEST(TrackingPipeline, ASmallExportedPolicyIsRolledOutAndFlown) {
       worst = std::max(worst, std::abs(row[table.column(c)]));
     }
   EXPECT_NE(md.find("RMS position error"), std::string::npos);
-  if (worst > 0.2) EXPECT_NE(md.find("INFEASIBLE"), std::string::npos) << md;
+  if (worst > 0.2) {
+    EXPECT_NE(md.find("INFEASIBLE"), std::string::npos) << md;
+  }
   // A policy file for another environment is refused by name.
   envs::PointEnv point;
   EXPECT_THROW(load_policy_fn(dir + "/policy.pt", point.spec()), core::Error);
