@@ -19,10 +19,10 @@ class FeaturedAgent final : public Agent {
       : inner_(std::move(inner)), raw_dims_(raw_dims), features_(std::move(features)) {}
 
   void act(const float* obs_goal, int n, bool deterministic, float* action) override {
-    inner_->act(transform(obs_goal, n, scratch_), n, deterministic, action);
+    inner_->act(transform(obs_goal, n), n, deterministic, action);
   }
   void observe(const float* obs_goal, int n) override {
-    inner_->observe(transform(obs_goal, n, scratch_), n);
+    inner_->observe(transform(obs_goal, n), n);
   }
   UpdateStats update(const core::Batch& batch) override {
     SACHER_CHECK(batch.obs_dim == raw_dims_.obs_dim && batch.goal_dim == raw_dims_.goal_dim &&
@@ -58,18 +58,19 @@ class FeaturedAgent final : public Agent {
   const AgentConfig& config() const override { return inner_->config(); }
 
  private:
-  const float* transform(const float* raw, int n, std::vector<float>& out) const {
+  // The features of `n` raw rows, in scratch_ (valid until the next call).
+  const float* transform(const float* raw, int n) {
     SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
-    out.resize(static_cast<size_t>(n) * features_.output_dim);
-    features_.compute(raw, n, out.data());
-    return out.data();
+    scratch_.resize(static_cast<size_t>(n) * features_.output_dim);
+    features_.compute(raw, n, scratch_.data());
+    return scratch_.data();
   }
 
   std::unique_ptr<Agent> inner_;
   AgentDims raw_dims_;
   core::InputFeatures features_;
-  mutable std::vector<float> scratch_;  // featured rows of act() and observe()
-  core::Batch featured_;                // the batch as the inner agent sees it
+  std::vector<float> scratch_;  // featured rows of act() and observe()
+  core::Batch featured_;        // the batch as the inner agent sees it
 };
 
 }  // namespace

@@ -125,8 +125,7 @@ void Sampler::write_n_step(const ReplayStorage& storage, const std::vector<uint8
   step_achieved_.resize(steps * d.goal_dim);
   step_goal_.resize(steps * d.goal_dim);
   int n_her = 0;
-  std::vector<int>& her_index = her_index_;
-  her_index.assign(steps, -1);
+  her_index_.assign(steps, -1);
   for (int i = 0; i < rows; ++i) {
     if (!relabelled[i]) continue;
     const float* goal = batch.obs_goal.data() + i * row_width + d.obs_dim;
@@ -136,7 +135,7 @@ void Sampler::write_n_step(const ReplayStorage& storage, const std::vector<uint8
       copy_floats(storage.next_achieved_goal(step_slots_[k]), d.goal_dim,
                   step_achieved_.data() + static_cast<size_t>(n_her) * d.goal_dim);
       copy_floats(goal, d.goal_dim, step_goal_.data() + static_cast<size_t>(n_her) * d.goal_dim);
-      her_index[k] = n_her++;
+      her_index_[k] = n_her++;
     }
   }
   if (n_her > 0) {
@@ -153,9 +152,9 @@ void Sampler::write_n_step(const ReplayStorage& storage, const std::vector<uint8
     int64_t last = slots_[i];
     for (int k = first_step_[i]; k < first_step_[i + 1]; ++k) {
       const int64_t slot = step_slots_[k];
-      const bool her = her_index[k] >= 0;
-      const float r = her ? step_reward_[her_index[k]] : storage.reward(slot);
-      done = her ? step_terminated_[her_index[k]] != 0 : storage.terminated(slot);
+      const bool her = her_index_[k] >= 0;
+      const float r = her ? step_reward_[her_index_[k]] : storage.reward(slot);
+      done = her ? step_terminated_[her_index_[k]] != 0 : storage.terminated(slot);
       ret += discount * r;
       discount *= n_step_.gamma;
       last = slot;
@@ -251,6 +250,7 @@ void HerSampler::sample(const ReplayStorage& storage, int batch_size, Rng& rng, 
     if (goal_steps_[i] >= 0) {
       const float* goal = storage.next_achieved_goal(goal_slots_[i]);
       copy_goal(goal, d.obs_dim, d.goal_dim, i, batch);
+      if (n_step_.n > 1) continue;  // write_n_step computes every relabelled row's rewards
       copy_floats(storage.next_obs(slot), d.obs_dim,
                   scratch_next_obs_.data() + static_cast<size_t>(n_her) * d.obs_dim);
       copy_floats(storage.next_achieved_goal(slot), d.goal_dim,

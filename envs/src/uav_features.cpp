@@ -2,6 +2,7 @@
 // twice, in C++ for the agent and as TorchScript for the exported policy; tests check that
 // both agree. Raw input row: [x, y, z, psi, psi_dot, gx, gy].
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -13,6 +14,7 @@ namespace {
 
 constexpr int kRawDim = 7;
 constexpr int kGoalFeatures = 9;
+constexpr int kMaxNearest = 2;  // the most obstacles a feature set describes
 
 // The scales and the obstacle list one feature set needs, fixed when it is made.
 struct UavFeatureScales {
@@ -39,7 +41,6 @@ UavFeatureScales scales_of(const UavConfig& c, int nearest) {
 void compute_features(const UavFeatureScales& s, const float* raw, int n, float* out) {
   const int width = kGoalFeatures + 2 * s.nearest;
   const float obstacle_scale = 0.5f * s.length;
-  std::vector<std::pair<float, int>> order(s.obstacles.size());
   for (int i = 0; i < n; ++i) {
     const float* r = raw + static_cast<size_t>(i) * kRawDim;
     float* f = out + static_cast<size_t>(i) * width;
@@ -58,16 +59,28 @@ void compute_features(const UavFeatureScales& s, const float* raw, int n, float*
     f[7] = c;
     f[8] = sn;
     if (s.nearest == 0) continue;
-    // Nearest obstacles by distance to their surface; ties keep the lower index first.
-    for (size_t k = 0; k < s.obstacles.size(); ++k) {
+    // The nearest obstacles by distance to their surface, nearest first (insertion into a
+    // list of s.nearest entries; ties keep the lower index first).
+    std::array<float, kMaxNearest> best_distance;
+    std::array<int, kMaxNearest> best;
+    int found = 0;
+    for (int k = 0; k < static_cast<int>(s.obstacles.size()); ++k) {
       const float ox = static_cast<float>(s.obstacles[k].x) - x;
       const float oy = static_cast<float>(s.obstacles[k].y) - y;
-      order[k] = {std::sqrt(ox * ox + oy * oy) - static_cast<float>(s.obstacles[k].r),
-                  static_cast<int>(k)};
+      const float distance = std::sqrt(ox * ox + oy * oy) - static_cast<float>(s.obstacles[k].r);
+      int at = found;
+      while (at > 0 && distance < best_distance[at - 1]) --at;
+      if (at >= s.nearest) continue;
+      for (int j = std::min(found, s.nearest - 1); j > at; --j) {
+        best_distance[j] = best_distance[j - 1];
+        best[j] = best[j - 1];
+      }
+      best_distance[at] = distance;
+      best[at] = k;
+      found = std::min(found + 1, s.nearest);
     }
-    std::partial_sort(order.begin(), order.begin() + s.nearest, order.end());
     for (int j = 0; j < s.nearest; ++j) {
-      const Obstacle& o = s.obstacles[order[j].second];
+      const Obstacle& o = s.obstacles[best[j]];
       const float ox = static_cast<float>(o.x) - x, oy = static_cast<float>(o.y) - y;
       f[kGoalFeatures + 2 * j] = (ox * c + oy * sn) / obstacle_scale;      // forward
       f[kGoalFeatures + 2 * j + 1] = (oy * c - ox * sn) / obstacle_scale;  // left

@@ -55,6 +55,32 @@ TrialSummary summarize_trial(const ExperimentConfig& e, const TrialSpec& t, cons
   return s;
 }
 
+// Per-algorithm figures over its seeds (the trials that have evaluations); NaN success when none.
+struct SeedAggregate {
+  size_t seeds = 0;
+  int epochs = 0;
+  double mean = 0, lo = 1, hi = 0, collision = 0, clean = 0, wall = 0, steps = 0, updates = 0;
+};
+
+SeedAggregate aggregate(const std::vector<const TrialSummary*>& trials) {
+  SeedAggregate g;
+  g.seeds = trials.size();
+  for (const auto* t : trials) {
+    const double n = static_cast<double>(trials.size());
+    g.mean += t->final_success / n;
+    g.lo = std::min(g.lo, t->final_success);
+    g.hi = std::max(g.hi, t->final_success);
+    g.collision += t->final_collision / n;
+    g.clean += t->final_clean_success / n;
+    g.wall += t->wall_time_s / n;
+    g.steps += t->env_steps / n;
+    g.updates += t->updates / n;
+    g.epochs = std::max(g.epochs, t->epochs);
+  }
+  if (trials.empty()) g.lo = g.hi = g.mean = std::nan("");
+  return g;
+}
+
 std::string pct(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", 100.0 * v);
@@ -187,28 +213,17 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
         if (t.state == "failed") ++failed;
         if (t.epochs > 0) ok.push_back(&t);
       }
-    double mean = 0, lo = 1, hi = 0, coll = 0, clean = 0, wall = 0, steps = 0, updates = 0;
-    int epochs = 0;
-    for (const auto* t : ok) {
-      mean += t->final_success / ok.size();
-      lo = std::min(lo, t->final_success);
-      hi = std::max(hi, t->final_success);
-      coll += t->final_collision / ok.size();
-      clean += t->final_clean_success / ok.size();
-      wall += t->wall_time_s / ok.size();
-      steps += t->env_steps / ok.size();
-      updates += t->updates / ok.size();
-      epochs = std::max(epochs, t->epochs);
-    }
-    if (ok.empty()) lo = hi = mean = std::nan("");
-    csv << a.label << "," << ok.size() << "," << failed << "," << epochs << "," << core::format_number(mean)
-        << "," << core::format_number(lo) << "," << core::format_number(hi) << ","
-        << core::format_number(coll) << "," << core::format_number(clean) << "," << core::format_number(wall)
-        << "," << core::format_number(steps) << "," << core::format_number(updates) << "\n";
+    const SeedAggregate g = aggregate(ok);
+    csv << a.label << "," << ok.size() << "," << failed << "," << g.epochs << ","
+        << core::format_number(g.mean) << "," << core::format_number(g.lo) << ","
+        << core::format_number(g.hi) << "," << core::format_number(g.collision) << ","
+        << core::format_number(g.clean) << "," << core::format_number(g.wall) << ","
+        << core::format_number(g.steps) << "," << core::format_number(g.updates) << "\n";
     md << "| " << a.label << " | " << ok.size() << (failed ? " (" + std::to_string(failed) + " failed)" : "")
-       << " | " << pct(mean) << " | " << pct(lo) << " | " << pct(hi) << " | " << pct(coll) << " | "
-       << pct(clean) << " | " << core::format_number(std::round(wall)) << " | "
-       << core::format_number(std::round(steps)) << " | " << core::format_number(std::round(updates)) << " |\n";
+       << " | " << pct(g.mean) << " | " << pct(g.lo) << " | " << pct(g.hi) << " | " << pct(g.collision)
+       << " | " << pct(g.clean) << " | " << core::format_number(std::round(g.wall)) << " | "
+       << core::format_number(std::round(g.steps)) << " | " << core::format_number(std::round(g.updates))
+       << " |\n";
   }
   md << "\n## Trials\n\n| trial | state | epochs | final success % | collision % | wall time [s] |\n"
         "|---|---|---|---|---|---|\n";
@@ -278,40 +293,28 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     fs::path normal = fs::path(run_dir).lexically_normal();
     if (normal.filename().empty()) normal = normal.parent_path();
     const std::string run = normal.string();
+    std::vector<TrialSummary> summaries;
+    for (const auto& t : e.trials()) summaries.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
     for (const auto& a : e.algorithms) {
-      std::vector<TrialSummary> done;
+      std::vector<const TrialSummary*> done;
       std::string dirs;
       for (const auto& t : e.trials()) {
-        if (t.algorithm != &a) continue;
-        const std::string dir = trial_dir(run_dir, t.dir_name());
-        const TrialSummary s = summarize_trial(e, t, dir);
-        if (s.epochs == 0) continue;
-        done.push_back(s);
-        dirs += (dirs.empty() ? "" : ",") + dir;
+        const TrialSummary& s = summaries[t.index];
+        if (t.algorithm != &a || s.epochs == 0) continue;
+        done.push_back(&s);
+        dirs += (dirs.empty() ? "" : ",") + trial_dir(run_dir, t.dir_name());
       }
       if (done.empty()) continue;
-      double mean = 0, lo = 1, hi = 0, coll = 0, clean = 0, wall = 0, steps = 0;
-      int epochs = 0;
-      for (const auto& t : done) {
-        const double n = static_cast<double>(done.size());
-        mean += t.final_success / n;
-        lo = std::min(lo, t.final_success);
-        hi = std::max(hi, t.final_success);
-        coll += t.final_collision / n;
-        clean += t.final_clean_success / n;
-        wall += t.wall_time_s / n;
-        steps += t.env_steps / n;
-        epochs = std::max(epochs, t.epochs);
-      }
-      csv << run << "," << a.label << "," << done.size() << "," << epochs << ","
-          << core::format_number(mean) << "," << core::format_number(lo) << ","
-          << core::format_number(hi) << "," << core::format_number(coll) << ","
-          << core::format_number(clean) << "," << core::format_number(wall) << ","
-          << core::format_number(steps) << "\n";
-      md << "| " << run << " | " << a.label << " | " << done.size() << " | " << pct(mean) << " | "
-         << pct(lo) << " | " << pct(hi) << " | " << pct(coll) << " | " << pct(clean) << " | "
-         << core::format_number(std::round(wall)) << " | " << core::format_number(std::round(steps))
-         << " |\n";
+      const SeedAggregate g = aggregate(done);
+      csv << run << "," << a.label << "," << g.seeds << "," << g.epochs << ","
+          << core::format_number(g.mean) << "," << core::format_number(g.lo) << ","
+          << core::format_number(g.hi) << "," << core::format_number(g.collision) << ","
+          << core::format_number(g.clean) << "," << core::format_number(g.wall) << ","
+          << core::format_number(g.steps) << "\n";
+      md << "| " << run << " | " << a.label << " | " << g.seeds << " | " << pct(g.mean) << " | "
+         << pct(g.lo) << " | " << pct(g.hi) << " | " << pct(g.collision) << " | " << pct(g.clean)
+         << " | " << core::format_number(std::round(g.wall)) << " | "
+         << core::format_number(std::round(g.steps)) << " |\n";
       curves.push_back(run + "/" + a.label + "=" + dirs);
     }
   }

@@ -132,7 +132,6 @@ struct Trainer::State {
   std::unique_ptr<envs::GoalEnv> env;       // training episodes
   std::unique_ptr<envs::GoalEnv> eval_env;  // evaluation episodes
   std::vector<envs::Task> eval_tasks;
-  core::InputFeatures features;  // what the agent's networks see (the agent applies them)
   std::unique_ptr<agents::Agent> agent;
   std::unique_ptr<core::ReplayStorage> storage;
   std::unique_ptr<core::Sampler> sampler;
@@ -317,9 +316,9 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
   s.eval_tasks = evaluation_tasks(*s.eval_env, experiment.evaluation.seed, experiment.evaluation.episodes);
   const auto& spec = s.env->spec();
   s.dims = {spec.obs_dim, spec.goal_dim, spec.action_dim};
-  s.features = s.env->input_features(s.algo.agent.input_features);
+  // The agent computes the features its networks see from the raw inputs it is given.
   s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed,
-                               s.features);
+                               s.env->input_features(s.algo.agent.input_features));
   s.storage = std::make_unique<core::ReplayStorage>(s.dims, s.algo.replay.capacity);
   const bool her = s.algo.replay.sampler == "her";
   const core::NStepConfig n_step{s.algo.replay.n_step, s.algo.agent.gamma};
