@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
+#include "sacher/core/csv.h"
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
 #include "sacher/envs/uav_env.h"
@@ -56,6 +58,52 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
   }
   SACHER_CHECK(out.size() == n, flag << ": expected " << n << " comma-separated numbers, got '" << text << "'");
   return out;
+}
+
+// Where the env can tell which tasks force a collision (GoalEnv::collision_forced), how many
+// do and what the policy made of the others: the forced share bounds the clean success.
+void print_forced_collisions(const envs::GoalEnv& env, const std::vector<sacher::experiments::RolloutPath>& flown) {
+  int forced = 0, others = 0, others_success = 0, others_clean = 0, others_collision = 0;
+  for (const auto& path : flown) {
+    const auto f = env.collision_forced(path.task);
+    if (!f) return;
+    if (*f) {
+      ++forced;
+      continue;
+    }
+    ++others;
+    others_success += path.success;
+    others_collision += path.collision;
+    others_clean += path.success && !path.collision;
+  }
+  if (flown.empty()) return;
+  const double n = static_cast<double>(flown.size());
+  std::printf("collision forced from the start in %.2f %% of the tasks (clean success can reach at most %.2f %%)\n",
+              100 * forced / n, 100 * (n - forced) / n);
+  if (others > 0) {
+    std::printf("on the other %d tasks: success %.2f %%  collision %.2f %%  clean success %.2f %%\n", others,
+                100.0 * others_success / others, 100.0 * others_collision / others, 100.0 * others_clean / others);
+  }
+}
+
+// One row per flown episode: the task's numbers, the outcome and whether a collision was forced
+// (empty where the env cannot tell).
+void write_episodes_csv(const std::string& file, const envs::GoalEnv& env,
+                        const std::vector<sacher::experiments::RolloutPath>& flown) {
+  const size_t task_size = flown.empty() ? 0 : flown.front().task.size();
+  std::ostringstream out;
+  out << "episode";
+  for (size_t i = 0; i < task_size; ++i) out << ",task_" << i;
+  out << ",success,collision,collision_forced,length,return\n";
+  for (size_t e = 0; e < flown.size(); ++e) {
+    const auto& path = flown[e];
+    out << e;
+    for (double v : path.task) out << "," << core::format_number(v);
+    const auto forced = env.collision_forced(path.task);
+    out << "," << path.success << "," << path.collision << "," << (forced ? std::to_string(*forced) : "") << ","
+        << path.length << "," << core::format_number(path.episode_return) << "\n";
+  }
+  core::write_file_atomic(file, out.str());
 }
 
 }  // namespace
@@ -131,6 +179,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--seed", seed, "task seed (default 0)");
   eval_cmd->add_option("--set", overrides, "override env keys: --set env.success_mode=touchdown")
       ->allow_extra_args(false);
+  std::string episodes_csv;
+  eval_cmd->add_option("--episodes-csv", episodes_csv,
+                       "write one row per episode: task, success, collision, collision_forced, length, return");
 
   std::string start, goal, out;
   bool plots = true;
@@ -180,13 +231,19 @@ int main(int argc, char** argv) {
       const auto policy_fn = sacher::experiments::load_policy_fn(policy, env->spec());
       if (*eval_cmd) {
         const auto tasks = sacher::experiments::evaluation_tasks(*env, seed, episodes);
-        const auto s = sacher::experiments::evaluate(*env, tasks, policy_fn);
+        std::vector<sacher::experiments::RolloutPath> flown;
+        const auto s = sacher::experiments::evaluate(*env, tasks, policy_fn, &flown);
         std::printf("%s on %d episodes (task seed %llu, env from %s)\n", policy.c_str(), episodes,
                     static_cast<unsigned long long>(seed), config.empty() ? "defaults" : config.c_str());
         std::printf("success %.2f %%  collision %.2f %%  clean success %.2f %%  return %.3f  final distance %.3f  "
                     "length %.1f\n",
                     100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return, s.final_distance,
                     s.length);
+        print_forced_collisions(*env, flown);
+        if (!episodes_csv.empty()) {
+          write_episodes_csv(episodes_csv, *env, flown);
+          std::printf("wrote %s\n", episodes_csv.c_str());
+        }
         return 0;
       }
       const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());

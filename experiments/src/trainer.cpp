@@ -110,6 +110,8 @@ EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, con
     if (paths) {
       path.success = success;
       path.collision = collision;
+      path.length = length;
+      path.episode_return = ret;
       paths->push_back(std::move(path));
     }
   }

@@ -97,5 +97,22 @@ YAML
 "$sacher" track "$tmp/uav/best_policy.pt" --out "$tmp/track_out" --no-plots > /dev/null 2>&1
 expect_folder "track --out" "$tmp/track_out" tracking.csv tracking.md
 
+# eval: one row per episode, and on the UAV env the forced-collision line whose share matches
+# the csv's collision_forced column.
+out=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 50 --episodes-csv "$tmp/episodes.csv" 2>&1)
+forced_rows=$(awk -F, 'NR > 1 && $9 == 1' "$tmp/episodes.csv" | wc -l)
+if [ "$(grep -c '^' "$tmp/episodes.csv")" -eq 51 ] && head -1 "$tmp/episodes.csv" | grep -q "^episode,task_0,task_1,task_2,task_3,task_4,success,collision,collision_forced,length,return$" \
+   && grep -q "collision forced from the start in $(awk -v n="$forced_rows" 'BEGIN { printf "%.2f", 2 * n }') % of the tasks" <<<"$out"; then
+  echo "ok: eval --episodes-csv writes 50 episodes, $forced_rows with a forced collision, as eval prints"
+else
+  echo "FAIL: eval --episodes-csv ($forced_rows forced rows)"; echo "$out" | tail -4; head -3 "$tmp/episodes.csv"; fails=$((fails + 1))
+fi
+out=$("$sacher" eval "$tmp/run/sac/seed_0/policy.pt" --episodes 5 2>&1)
+if grep -q "success" <<<"$out" && ! grep -q "collision forced" <<<"$out"; then
+  echo "ok: eval on an env that cannot tell prints no forced-collision line"
+else
+  echo "FAIL: eval on the point env"; echo "$out" | tail -3; fails=$((fails + 1))
+fi
+
 [ "$fails" -eq 0 ] && echo "all CLI checks passed" || echo "$fails CLI checks failed"
 [ "$fails" -eq 0 ]

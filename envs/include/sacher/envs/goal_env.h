@@ -9,6 +9,7 @@
 // Agents act in [-1, 1]^action_dim; the environment scales and clips.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,10 @@ class GoalEnv {
   virtual std::vector<std::string> input_feature_sets() const { return {"raw"}; }
   /// The feature set `name`; throws Error naming the sets on offer for any other name.
   virtual core::InputFeatures input_features(const std::string& name) const;
+  /// Whether every policy collides from this task's start (it begins too close to an obstacle,
+  /// heading for it, to turn away); nullopt where the env cannot tell. The share of forced
+  /// tasks bounds the clean success (arrival without a collision) a task set allows.
+  virtual std::optional<bool> collision_forced(const Task& /*task*/) const { return std::nullopt; }
   /// The random stream's state, for checkpoints.
   virtual std::string rng_state() const = 0;
   virtual void set_rng_state(const std::string& state) = 0;

@@ -5,6 +5,7 @@
 //
 // observation = [x, y, z, psi (wrapped to [-pi, pi)), psi_dot], achieved goal = [x, y],
 // desired goal = [gx, gy], action a in [-1, 1] -> yaw torque tau = tau_max * clip(a).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ class UavEnv final : public GoalEnv {
   /// default), obstacle offsets by L / 2, the altitude by z0.
   std::vector<std::string> input_feature_sets() const override;
   core::InputFeatures input_features(const std::string& name) const override;
+  /// True where uav_clear_start finds no clear path (a collision within 4 s is forced).
+  std::optional<bool> collision_forced(const Task& task) const override;
   std::string rng_state() const override;
   void set_rng_state(const std::string& state) override;
 
@@ -87,6 +90,16 @@ class UavEnv final : public GoalEnv {
   GoalObs obs_;
   StepResult result_;
 };
+
+/// A yaw-torque sequence (agent units, one per step) that keeps the UAV out of every obstacle
+/// for `horizon_steps` from the task's start, or nullopt if none exists: the yaw rate starts
+/// at `psi_dot0` and changes by at most tau_max * dt per step, so a UAV that starts close to
+/// an obstacle and heads for it cannot turn away in time. Searched depth first over actions
+/// +1, -1, 0 held for `hold_steps` steps each (an extreme turn is what a dodge needs; one-step
+/// holds find clear paths in the same tasks, tests/envs). 40 steps = 4 s, after which the yaw
+/// rate can be anything up to 2 rad/s.
+std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
+                                                   int horizon_steps = 40, int hold_steps = 2);
 
 /// psi wrapped to [-pi, pi).
 double wrap_angle(double psi);

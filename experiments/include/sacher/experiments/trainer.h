@@ -37,6 +37,8 @@ struct RolloutPath {
   std::vector<float> goal;
   bool success = false;
   bool collision = false;
+  int length = 0;              ///< steps flown
+  double episode_return = 0;   ///< sum of the env's rewards
 };
 
 /// `n` tasks drawn from `seed` with the environment's own rules (the fixed evaluation set).

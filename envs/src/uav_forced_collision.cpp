@@ -1,0 +1,75 @@
+// Whether a collision is forced from a task's start: a depth-first search over yaw-torque
+// sequences for one that keeps the UAV out of every obstacle for a horizon (see uav_env.h).
+#include <algorithm>
+#include <cmath>
+
+#include "sacher/core/check.h"
+#include "sacher/envs/uav_env.h"
+
+namespace sacher::envs {
+namespace {
+
+struct Kinematics {
+  double x, y, psi, psi_dot;
+};
+
+// Eq. (7) in the xy-plane, the same explicit Euler step as UavEnv::step (z plays no part in
+// a collision).
+Kinematics advance(const UavConfig& c, Kinematics k, double a) {
+  k.x += c.v1 * std::cos(k.psi) * c.dt;
+  k.y += c.v1 * std::sin(k.psi) * c.dt;
+  k.psi += k.psi_dot * c.dt;
+  k.psi_dot += c.tau_max * a * c.dt;
+  return k;
+}
+
+bool inside_obstacle(const UavConfig& c, double x, double y) {
+  for (const auto& o : c.obstacles) {
+    const double dx = x - o.x, dy = y - o.y;
+    if (dx * dx + dy * dy - o.r * o.r <= 0.0) return true;
+  }
+  return false;
+}
+
+// Appends to `actions` a sequence of `hold`-step constant actions in {+1, -1, 0} that stays
+// clear of every obstacle for `steps_left` more steps; false (actions unchanged) if none does.
+bool find_clear_path(const UavConfig& c, const Kinematics& k, int steps_left, int hold,
+                     std::vector<double>& actions) {
+  if (steps_left <= 0) return true;
+  const int n = std::min(hold, steps_left);
+  for (double a : {1.0, -1.0, 0.0}) {
+    Kinematics next = k;
+    bool hit = false;
+    for (int i = 0; i < n && !hit; ++i) {
+      next = advance(c, next, a);
+      hit = inside_obstacle(c, next.x, next.y);
+    }
+    if (hit) continue;
+    actions.insert(actions.end(), n, a);
+    if (find_clear_path(c, next, steps_left - n, hold, actions)) return true;
+    actions.resize(actions.size() - n);
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
+                                                   int horizon_steps, int hold_steps) {
+  SACHER_CHECK(task.size() == 5, "uav_clear_start: a task is [x0, y0, psi0, gx, gy], got "
+                                     << task.size() << " numbers");
+  SACHER_CHECK(horizon_steps >= 1 && hold_steps >= 1,
+               "uav_clear_start: horizon and hold must be >= 1 step, got " << horizon_steps << " and "
+                                                                           << hold_steps);
+  const Kinematics start{task[0], task[1], task[2], config.psi_dot0};
+  std::vector<double> actions;
+  actions.reserve(horizon_steps);
+  if (!find_clear_path(config, start, horizon_steps, hold_steps, actions)) return std::nullopt;
+  return actions;
+}
+
+std::optional<bool> UavEnv::collision_forced(const Task& task) const {
+  return !uav_clear_start(config_, task).has_value();
+}
+
+}  // namespace sacher::envs
