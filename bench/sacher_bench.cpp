@@ -274,17 +274,6 @@ FlopCounts flop_counts(const agents::AgentDims& dims, const agents::AgentConfig&
 // ---------------------------------------------------------------------------------------------
 // Replay data from the UAV environment
 
-core::GoalFunctions goal_functions(const envs::GoalEnv& env) {
-  core::GoalFunctions f;
-  f.reward = [&env](const float* o, const float* g0, const float* g, int n, float* r) {
-    env.compute_reward(o, g0, g, n, r);
-  };
-  f.terminated = [&env](const float* o, const float* g0, const float* g, int n, uint8_t* t) {
-    env.compute_terminated(o, g0, g, n, t);
-  };
-  return f;
-}
-
 /// One random-action episode of `env` into `episode`.
 void random_episode(envs::GoalEnv& env, core::Rng& rng, core::EpisodeData& episode) {
   const envs::EnvSpec& spec = env.spec();
@@ -320,7 +309,7 @@ struct ReplayData {
     dims = {spec.obs_dim, spec.goal_dim, spec.action_dim};
     plain = std::make_unique<core::ReplayStorage>(dims, capacity);
     expanded = std::make_unique<core::ReplayStorage>(dims, capacity);
-    relabeller = std::make_unique<core::HerRelabeller>(dims, her, goal_functions(env));
+    relabeller = std::make_unique<core::HerRelabeller>(dims, her, envs::goal_functions(env));
     core::EpisodeData episode, copies;
     while (plain->transitions_added() < capacity || expanded->transitions_added() < capacity) {
       random_episode(env, rng, episode);
@@ -433,18 +422,14 @@ double measure_act(agents::Agent& agent, const core::Batch& batch, bool determin
 
 /// The S-turn planner path (eq. 7 with tau = 0.3 cos(2 pi t / 8), 200 steps of 0.1 s).
 std::vector<control::PathSample> s_turn_path() {
-  const double v1 = 2.0, v2 = 0.5, dt = 0.1, pi = 3.14159265358979323846;
+  const double pi = 3.14159265358979323846;
+  const envs::UavConfig config;
   std::vector<control::PathSample> path;
-  double x = 0, y = 0, z = 10, psi = 0, psi_dot = 0;
+  envs::UavState s{0.0, 0.0, 10.0, 0.0, 0.0};
   for (int k = 0; k <= 200; ++k) {
-    const double t = k * dt;
-    path.push_back({t, x, y, z, psi});
-    const double tau = 0.3 * std::cos(2.0 * pi * t / 8.0);
-    x += v1 * std::cos(psi) * dt;
-    y += v1 * std::sin(psi) * dt;
-    z -= v2 * dt;
-    psi += psi_dot * dt;
-    psi_dot += tau * dt;
+    const double t = k * config.dt;
+    path.push_back({t, s.x, s.y, s.z, s.psi});
+    s = envs::uav_kinematics_step(config, s, 0.3 * std::cos(2.0 * pi * t / 8.0));
   }
   return path;
 }
@@ -680,7 +665,7 @@ int run(const Options& o) {
   {
     const int n = o.quick ? 500 : 2000;
     core::UniformSampler uniform;
-    core::HerSampler her(data.her, goal_functions(data.env));
+    core::HerSampler her(data.her, envs::goal_functions(data.env));
     const double uniform_rate = measure_sampling(uniform, *data.plain, 256, repeats, n);
     const double her_rate = measure_sampling(her, *data.plain, 256, repeats, n);
     const double stored_rate = measure_sampling(uniform, *data.expanded, 256, repeats, n);

@@ -13,4 +13,15 @@ core::InputFeatures GoalEnv::input_features(const std::string& name) const {
   return core::raw_features(spec().obs_dim, spec().goal_dim);
 }
 
+core::GoalFunctions goal_functions(const GoalEnv& env) {
+  core::GoalFunctions f;
+  f.reward = [&env](const float* o, const float* a, const float* g, int n, float* r) {
+    env.compute_reward(o, a, g, n, r);
+  };
+  f.terminated = [&env](const float* o, const float* a, const float* g, int n, uint8_t* t) {
+    env.compute_terminated(o, a, g, n, t);
+  };
+  return f;
+}
+
 }  // namespace sacher::envs

@@ -102,4 +102,15 @@ void PointEnv::compute_terminated(const float* /*next_obs*/, const float* next_a
   }
 }
 
+PathState PointEnv::path_state() const {
+  const std::vector<float>& o = t_ == 0 ? obs_.observation : result_.obs.observation;
+  return {o[0], o[1], 0.0, 0.0};
+}
+
+EnvLayout PointEnv::layout() const {
+  EnvLayout layout;
+  layout.goal_radius = config_.goal_radius;
+  return layout;
+}
+
 }  // namespace sacher::envs

@@ -78,6 +78,31 @@ UavEnv::UavEnv(UavConfig config)
 
 void UavEnv::seed(uint64_t seed) { rng_.seed(seed); }
 
+UavState uav_kinematics_step(const UavConfig& c, UavState s, double tau) {
+  const double cos_psi = std::cos(s.psi), sin_psi = std::sin(s.psi);
+  s.x += c.v1 * cos_psi * c.dt;
+  s.y += c.v1 * sin_psi * c.dt;
+  s.z -= c.v2 * c.dt;
+  s.psi += s.psi_dot * c.dt;
+  s.psi_dot += tau * c.dt;
+  return s;
+}
+
+EnvLayout UavEnv::layout() const {
+  EnvLayout layout;
+  layout.goal_radius = config_.goal_radius;
+  layout.arena = std::array<double, 4>{config_.x_min, config_.x_max, config_.y_min, config_.y_max};
+  for (const auto& o : config_.obstacles) layout.obstacles.push_back({o.x, o.y, o.r});
+  layout.flight_dt = config_.dt;
+  return layout;
+}
+
+PathState UavEnv::path_state() const {
+  // Position and altitude as the agent observed them (float); the yaw unwrapped, in double.
+  const std::vector<float>& o = current_->observation;
+  return {o[0], o[1], o[2], state_.psi};
+}
+
 bool UavEnv::in_collision(double x, double y) const {
   for (const auto& o : config_.obstacles) {
     const double dx = x - o.x, dy = y - o.y;
@@ -108,11 +133,11 @@ Task UavEnv::sample_task(core::Rng& rng) const {
 }
 
 void UavEnv::write_obs(GoalObs& obs) const {
-  obs.observation[0] = static_cast<float>(x_);
-  obs.observation[1] = static_cast<float>(y_);
-  obs.observation[2] = static_cast<float>(z_);
-  obs.observation[3] = static_cast<float>(wrap_angle(psi_));
-  obs.observation[4] = static_cast<float>(psi_dot_);
+  obs.observation[0] = static_cast<float>(state_.x);
+  obs.observation[1] = static_cast<float>(state_.y);
+  obs.observation[2] = static_cast<float>(state_.z);
+  obs.observation[3] = static_cast<float>(wrap_angle(state_.psi));
+  obs.observation[4] = static_cast<float>(state_.psi_dot);
   obs.achieved_goal[0] = obs.observation[0];
   obs.achieved_goal[1] = obs.observation[1];
   obs.desired_goal[0] = static_cast<float>(gx_);
@@ -123,16 +148,13 @@ const GoalObs& UavEnv::reset() { return reset(sample_task(rng_)); }
 
 const GoalObs& UavEnv::reset(const Task& task) {
   SACHER_CHECK(task.size() == 5, "uav env: a task is [x0, y0, psi0, gx, gy], got " << task.size() << " numbers");
-  x_ = task[0];
-  y_ = task[1];
-  z_ = config_.z0;
-  psi_ = task[2];
-  psi_dot_ = config_.psi_dot0;
+  state_ = {task[0], task[1], config_.z0, task[2], config_.psi_dot0};
   gx_ = task[3];
   gy_ = task[4];
   t_ = 0;
   done_ = false;
   write_obs(obs_);
+  current_ = &obs_;
   return obs_;
 }
 
@@ -141,17 +163,12 @@ const StepResult& UavEnv::step(const float* action) {
   SACHER_CHECK(std::isfinite(action[0]), "uav env: the action is not finite (" << action[0] << ")");
   const double a = std::clamp(static_cast<double>(action[0]), -1.0, 1.0);
   const double tau = config_.tau_max * a;
-  // Eq. (7), explicit Euler: every right-hand side is taken at time t.
-  const double c = std::cos(psi_), s = std::sin(psi_);
-  x_ += config_.v1 * c * config_.dt;
-  y_ += config_.v1 * s * config_.dt;
-  z_ -= config_.v2 * config_.dt;
-  psi_ += psi_dot_ * config_.dt;
-  psi_dot_ += tau * config_.dt;
+  state_ = uav_kinematics_step(config_, state_, tau);
   ++t_;
 
   StepResult& r = result_;
   write_obs(r.obs);
+  current_ = &r.obs;
   // Reward and termination of the reached state come from the same pure functions HER uses.
   const float* next_obs = r.obs.observation.data();
   const float* achieved = r.obs.achieved_goal.data();

@@ -9,20 +9,6 @@
 namespace sacher::envs {
 namespace {
 
-struct Kinematics {
-  double x, y, psi, psi_dot;
-};
-
-// Eq. (7) in the xy-plane, the same explicit Euler step as UavEnv::step (z plays no part in
-// a collision).
-Kinematics advance(const UavConfig& c, Kinematics k, double a) {
-  k.x += c.v1 * std::cos(k.psi) * c.dt;
-  k.y += c.v1 * std::sin(k.psi) * c.dt;
-  k.psi += k.psi_dot * c.dt;
-  k.psi_dot += c.tau_max * a * c.dt;
-  return k;
-}
-
 bool inside_obstacle(const UavConfig& c, double x, double y) {
   for (const auto& o : c.obstacles) {
     const double dx = x - o.x, dy = y - o.y;
@@ -33,15 +19,15 @@ bool inside_obstacle(const UavConfig& c, double x, double y) {
 
 // Appends to `actions` a sequence of `hold`-step constant actions in {+1, -1, 0} that stays
 // clear of every obstacle for `steps_left` more steps; false (actions unchanged) if none does.
-bool find_clear_path(const UavConfig& c, const Kinematics& k, int steps_left, int hold,
+bool find_clear_path(const UavConfig& c, const UavState& k, int steps_left, int hold,
                      std::vector<double>& actions) {
   if (steps_left <= 0) return true;
   const int n = std::min(hold, steps_left);
   for (double a : {1.0, -1.0, 0.0}) {
-    Kinematics next = k;
+    UavState next = k;
     bool hit = false;
     for (int i = 0; i < n && !hit; ++i) {
-      next = advance(c, next, a);
+      next = uav_kinematics_step(c, next, c.tau_max * a);
       hit = inside_obstacle(c, next.x, next.y);
     }
     if (hit) continue;
@@ -61,7 +47,7 @@ std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, cons
   SACHER_CHECK(horizon_steps >= 1 && hold_steps >= 1,
                "uav_clear_start: horizon and hold must be >= 1 step, got " << horizon_steps << " and "
                                                                            << hold_steps);
-  const Kinematics start{task[0], task[1], task[2], config.psi_dot0};
+  const UavState start{task[0], task[1], config.z0, task[2], config.psi_dot0};
   std::vector<double> actions;
   actions.reserve(horizon_steps);
   if (!find_clear_path(config, start, horizon_steps, hold_steps, actions)) return std::nullopt;

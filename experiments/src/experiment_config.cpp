@@ -9,6 +9,7 @@
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
 #include "sacher/experiments/slurm.h"
+#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 
@@ -54,7 +55,7 @@ TrainConfig load_train(core::Config& node) {
 
 }  // namespace
 
-std::string TrialSpec::dir_name() const { return algorithm->label + "/seed_" + std::to_string(seed); }
+std::string TrialSpec::dir_name() const { return run_folder::trial_name(algorithm->label, seed); }
 
 std::vector<std::string> algorithm_presets() {
   std::vector<std::string> names;

@@ -11,8 +11,8 @@
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
-#include "sacher/envs/uav_env.h"
 #include "sacher/experiments/report.h"
+#include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/runner.h"
 
 namespace fs = std::filesystem;
@@ -202,12 +202,21 @@ int main(int argc, char** argv) {
 
   try {
     run.sacher_exe = fs::read_symlink("/proc/self/exe").string();
-    if (*run_cmd) return sacher::experiments::run_experiment(run);
+    if (*run_cmd) {
+      // The stages in turn: trials, report, tracking (the last two on a local run only).
+      const auto outcome = sacher::experiments::run_experiment(run);
+      if (outcome.trials_ran) {
+        sacher::experiments::write_report(outcome.run_dir, {});
+        sacher::experiments::track_best_policy(outcome.run_dir, "", true);
+      }
+      return outcome.exit_code;
+    }
     if (*trial_cmd) return sacher::experiments::run_trial(run_dir, trial);
     if (*status_cmd) return sacher::experiments::show_status(run_dir);
     if (*report_cmd) {
-      const auto trials = sacher::experiments::write_report(run_dir, {!no_plots, !no_tracking, report_out});
-      std::cout << core::read_file((report_out.empty() ? run_dir : report_out) + "/summary.md");
+      sacher::experiments::write_report(run_dir, {!no_plots, report_out});
+      if (!no_tracking) sacher::experiments::track_best_policy(run_dir, report_out, !no_plots);
+      std::cout << core::read_file(sacher::experiments::run_folder::summary_md(report_out.empty() ? run_dir : report_out));
       return 0;
     }
     if (*compare_cmd) {
@@ -246,8 +255,9 @@ int main(int argc, char** argv) {
         }
         return 0;
       }
-      const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());
-      SACHER_CHECK(uav, "track: the tracking stage flies UAV paths; the environment is " << env->spec().id);
+      const envs::EnvLayout layout = env->layout();
+      SACHER_CHECK(layout.flight_dt, "track: the tracking stage flies vehicle paths; the paths of environment "
+                                         << env->spec().id << " are not flights");
       envs::Task task;
       if (!start.empty() || !goal.empty()) {
         SACHER_CHECK(!start.empty() && !goal.empty(), "track: give both --start x,y,psi and --goal gx,gy");
@@ -261,10 +271,10 @@ int main(int argc, char** argv) {
       const auto stats = sacher::experiments::evaluate(*env, {task}, policy_fn, &paths);
       if (out.empty()) out = fs::absolute(policy).parent_path().string();
       core::make_dirs(out);
-      out += "/tracking";
+      out = sacher::experiments::run_folder::tracking_prefix(out);
       const std::string tracking_yaml = core::to_yaml_text(root.resolved()["tracking"]);
       const std::string md =
-          sacher::experiments::run_tracking(paths.front(), uav->config().dt, tracking_yaml, out, plots);
+          sacher::experiments::run_tracking(paths.front(), *layout.flight_dt, tracking_yaml, out, plots);
       std::printf("path: start (%.2f, %.2f) goal (%.2f, %.2f), %zu samples, %s%s\n", task[0], task[1], task[3],
                   task[4], paths.front().states.size(), stats.success > 0 ? "reached the goal" : "missed the goal",
                   stats.collision > 0 ? ", with a collision" : "");

@@ -11,11 +11,10 @@
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
-#include "sacher/envs/point_env.h"
-#include "sacher/envs/uav_env.h"
 #include "sacher/experiments/runner.h"
 #include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
+#include "sacher/experiments/run_folder.h"
 
 #ifndef SACHER_SOURCE_DIR
 #define SACHER_SOURCE_DIR "."
@@ -34,7 +33,7 @@ TrialSummary summarize_trial(const ExperimentConfig& e, const TrialSpec& t, cons
   const TrialStatus st = read_status(dir);
   s.state = st.state;
   s.error = st.error;
-  const std::string csv = dir + "/progress.csv";
+  const std::string csv = run_folder::progress(dir);
   if (!core::path_exists(csv)) return s;
   const core::CsvTable table = core::read_csv(csv);
   s.epochs = static_cast<int>(table.rows.size());
@@ -95,10 +94,7 @@ void run_script(const std::string& script, const std::vector<std::string>& args)
   SACHER_CHECK(rc == 0, "figure script failed (exit " << rc << "): " << cmd);
 }
 
-void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::GoalEnv& env) {
-  double goal_radius = 0;
-  if (const auto* uav = dynamic_cast<const envs::UavEnv*>(&env)) goal_radius = uav->config().goal_radius;
-  if (const auto* point = dynamic_cast<const envs::PointEnv*>(&env)) goal_radius = point->config().goal_radius;
+void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::EnvLayout& layout) {
   std::ostringstream out;
   out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
   for (size_t p = 0; p < paths.size(); ++p)
@@ -107,22 +103,22 @@ void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& pa
       out << p << "," << k;
       for (double v : s) out << "," << core::format_number(v);
       out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f) << ","
-          << goal_radius << "," << paths[p].success << "," << paths[p].collision << "\n";
+          << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision << "\n";
     }
   core::write_file_atomic(path, out.str());
 }
 
-void write_uav_layout(const std::string& run_dir, const envs::GoalEnv& env) {
-  const auto* uav = dynamic_cast<const envs::UavEnv*>(&env);
-  if (!uav) return;
+// obstacles.csv and arena.csv for Fig. 3, where the env has an arena.
+void write_layout(const std::string& out_dir, const envs::EnvLayout& layout) {
+  if (!layout.arena) return;
   std::ostringstream obstacles;
   obstacles << "x,y,r\n";
-  for (const auto& o : uav->config().obstacles) obstacles << o.x << "," << o.y << "," << o.r << "\n";
-  core::write_file_atomic(run_dir + "/obstacles.csv", obstacles.str());
-  const auto& c = uav->config();
+  for (const auto& o : layout.obstacles) obstacles << o.x << "," << o.y << "," << o.r << "\n";
+  core::write_file_atomic(run_folder::obstacles_csv(out_dir), obstacles.str());
+  const auto& a = *layout.arena;
   std::ostringstream arena;
-  arena << "x_min,x_max,y_min,y_max\n" << c.x_min << "," << c.x_max << "," << c.y_min << "," << c.y_max << "\n";
-  core::write_file_atomic(run_dir + "/arena.csv", arena.str());
+  arena << "x_min,x_max,y_min,y_max\n" << a[0] << "," << a[1] << "," << a[2] << "," << a[3] << "\n";
+  core::write_file_atomic(run_folder::arena_csv(out_dir), arena.str());
 }
 
 }  // namespace
@@ -173,7 +169,7 @@ std::string run_tracking(const RolloutPath& path, double dt, const std::string& 
 }
 
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options) {
-  const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
+  const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
   const std::string out = options.out_dir.empty() ? run_dir : options.out_dir;
   core::make_dirs(out);
   std::vector<TrialSummary> trials;
@@ -181,7 +177,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
 
   // A Slurm array task that was killed (time limit, memory, node failure) cannot write its
   // status: once the job has left the queue, an unfinished trial is a failed one.
-  if (core::path_exists(run_dir + "/slurm/job_id")) {
+  if (core::path_exists(run_folder::slurm_job_id(run_dir))) {
     auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
     const SlurmOptions slurm = load_slurm_options(node);
     const std::string job = read_slurm_job_id(run_dir);
@@ -190,7 +186,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
       for (size_t i = 0; i < trials.size(); ++i) {
         if (trials[i].state == "done" || trials[i].state == "failed") continue;
         trials[i].state = "failed";
-        trials[i].error = "the Slurm array task ended before the trial finished (see " + run_dir + "/slurm/" + job +
+        trials[i].error = "the Slurm array task ended before the trial finished (see " + run_folder::slurm_dir(run_dir) + "/" + job +
                           "_" + std::to_string(i) + ".out)";
       }
     }
@@ -242,36 +238,48 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   // The best trial of the chosen algorithm hands its policy on.
   const TrialSummary* best = nullptr;
   for (const auto& t : trials) {
-    const std::string policy = run_dir + "/" + t.algorithm + "/seed_" + std::to_string(t.seed) + "/policy.pt";
+    const std::string policy = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(t.algorithm, t.seed)));
     if (t.algorithm != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy)) continue;
     if (!best || t.final_success > best->final_success) best = &t;
   }
   const bool plots = options.plots && e.report.plots;
   if (best) {
-    const std::string from = run_dir + "/" + best->algorithm + "/seed_" + std::to_string(best->seed) + "/policy.pt";
-    core::write_file_atomic(out + "/best_policy.pt", core::read_file(from));
+    const std::string from = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(best->algorithm, best->seed)));
+    core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
     md << "\nBest policy: " << best->algorithm << "/seed_" << best->seed << " (final success "
        << pct(best->final_success) << " %), copied to best_policy.pt.\n";
     auto env = e.make_env();
-    const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, e.tracking_path + 1));
+    const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, 0));
     std::vector<RolloutPath> paths;
-    evaluate(*env, tasks, load_policy_fn(out + "/best_policy.pt", env->spec()), &paths);
-    paths.resize(std::max(e.report.paths, 0));
-    write_paths_csv(out + "/paths.csv", paths, *env);
-    write_uav_layout(out, *env);
-    if (options.tracking && e.tracking_enabled) {
-      const auto* uav = dynamic_cast<const envs::UavEnv*>(env.get());
-      SACHER_CHECK(uav, "tracking: the tracking stage flies UAV paths; the environment is " << env->spec().id);
-      std::vector<RolloutPath> flown;
-      evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(out + "/best_policy.pt", env->spec()), &flown);
-      const std::string text = run_tracking(flown.front(), uav->config().dt, e.tracking_yaml, out + "/tracking", plots);
-      md << "\n## Tracking (path " << e.tracking_path << " of the best policy)\n\n" << text;
-    }
+    evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
+    write_paths_csv(run_folder::paths_csv(out), paths, env->layout());
+    write_layout(out, env->layout());
   }
-  core::write_file_atomic(out + "/summary.csv", csv.str());
-  core::write_file_atomic(out + "/summary.md", md.str());
+  core::write_file_atomic(run_folder::summary_csv(out), csv.str());
+  core::write_file_atomic(run_folder::summary_md(out), md.str());
   if (plots) run_script("plot_report.py", {run_dir, "--out-dir", out});
   return trials;
+}
+
+std::string track_best_policy(const std::string& run_dir, const std::string& out_dir, bool plots) {
+  const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
+  const std::string out = out_dir.empty() ? run_dir : out_dir;
+  const std::string policy = run_folder::best_policy(out);
+  if (!e.tracking_enabled || !core::path_exists(policy)) return "";
+  auto env = e.make_env();
+  const envs::EnvLayout layout = env->layout();
+  SACHER_CHECK(layout.flight_dt, "tracking: the tracking stage flies vehicle paths; the paths of environment "
+                                     << env->spec().id << " are not flights (set tracking.enabled: false)");
+  // Path p is the p-th of the fixed evaluation tasks, as in paths.csv.
+  const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.tracking_path + 1);
+  std::vector<RolloutPath> flown;
+  evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(policy, env->spec()), &flown);
+  const std::string text = run_tracking(flown.front(), *layout.flight_dt, e.tracking_yaml,
+                                        run_folder::tracking_prefix(out), plots && e.report.plots);
+  const std::string section = "\n## Tracking (path " + std::to_string(e.tracking_path) + " of the best policy)\n\n" + text;
+  const std::string summary = run_folder::summary_md(out);
+  if (core::path_exists(summary)) core::write_file_atomic(summary, core::read_file(summary) + section);
+  return section;
 }
 
 void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots) {
@@ -286,9 +294,9 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
         "| wall time per trial [s] | env steps per trial |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> curves;  // LABEL=TRIAL_DIR,... for scripts/study.py
   for (const std::string& run_dir : run_dirs) {
-    SACHER_CHECK(core::path_exists(run_dir + "/config.yaml"),
+    SACHER_CHECK(core::path_exists(run_folder::config(run_dir)),
                  run_dir << ": not a run folder (no config.yaml)");
-    const ExperimentConfig e = load_experiment(run_dir + "/config.yaml");
+    const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
     // Runs are named by their folder as given (two machines' runs may share a name).
     fs::path normal = fs::path(run_dir).lexically_normal();
     if (normal.filename().empty()) normal = normal.parent_path();

@@ -18,10 +18,10 @@
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
 #include "sacher/experiments/experiment_config.h"
-#include "sacher/experiments/report.h"
 #include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/trainer.h"
+#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 
@@ -40,7 +40,7 @@ std::string format_duration(double seconds) {
 }
 
 ExperimentConfig load_run_config(const std::string& run_dir) {
-  const std::string path = run_dir + "/config.yaml";
+  const std::string path = run_folder::config(run_dir);
   SACHER_CHECK(core::path_exists(path), run_dir << ": not a run folder (no config.yaml)");
   return load_experiment(path);
 }
@@ -48,7 +48,7 @@ ExperimentConfig load_run_config(const std::string& run_dir) {
 // Writes the resolved experiment and each trial's own resolved part.
 void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
   core::make_dirs(run_dir);
-  core::write_file_atomic(run_dir + "/config.yaml", e.resolved_yaml);
+  core::write_file_atomic(run_folder::config(run_dir), e.resolved_yaml);
   const YAML::Node resolved = YAML::Load(e.resolved_yaml);
   for (const auto& t : e.trials()) {
     const std::string dir = trial_dir(run_dir, t.dir_name());
@@ -59,7 +59,7 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
     n["algorithm"] = resolved["algorithms"][t.index / e.seeds.size()];
     n["seed"] = t.seed;
     for (const char* key : {"env", "train", "evaluation"}) n[key] = resolved[key];
-    core::write_file_atomic(dir + "/config.yaml", core::to_yaml_text(n));
+    core::write_file_atomic(run_folder::trial_config(dir), core::to_yaml_text(n));
   }
 }
 
@@ -111,7 +111,7 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
     while (next < pending_trials.size() && static_cast<int>(running.size()) < workers) {
       const int index = pending_trials[next++];
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
-      const std::string console = dir + "/console.log";
+      const std::string console = run_folder::console_log(dir);
       const pid_t pid = fork();
       SACHER_CHECK(pid >= 0, "cannot start a trial process (fork failed)");
       if (pid == 0) {
@@ -163,17 +163,17 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
 
 }  // namespace
 
-std::string trial_dir(const std::string& run_dir, const std::string& name) { return run_dir + "/" + name; }
+std::string trial_dir(const std::string& run_dir, const std::string& name) { return run_folder::trial(run_dir, name); }
 
-int run_experiment(const RunOptions& o) {
+RunOutcome run_experiment(const RunOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment, o.overrides);
   const std::string run_dir = o.out.empty() ? "runs/" + e.name : o.out;
   const std::string launcher = o.launcher.empty() ? e.runner.launcher : o.launcher;
   SACHER_CHECK(launcher == "local" || launcher == "slurm",
                "--launcher: expected local or slurm, got " << launcher);
-  const bool exists = core::path_exists(run_dir + "/config.yaml");
+  const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
-    const std::string saved = core::read_file(run_dir + "/config.yaml");
+    const std::string saved = core::read_file(run_folder::config(run_dir));
     SACHER_CHECK(saved == e.resolved_yaml,
                  run_dir << "/config.yaml differs from " << o.experiment
                          << " with these overrides: resume with the same file and --set values, or "
@@ -200,7 +200,7 @@ int run_experiment(const RunOptions& o) {
     node.finish();
     if (pending_trials.empty()) {
       std::printf("every trial is done; nothing to submit\n");
-      return 0;
+      return {0, run_dir, false};
     }
     const std::string abs_run_dir = fs::absolute(run_dir).lexically_normal().string();
     const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, pending_trials, e.train.threads,
@@ -208,13 +208,12 @@ int run_experiment(const RunOptions& o) {
     if (!o.dry_run)
       std::printf("submitted job array %s (%zu trials); follow it with: sacher status %s\n", job.c_str(),
                   pending_trials.size(), run_dir.c_str());
-    return 0;
+    return {0, run_dir, false};
   }
   int workers = o.workers >= 0 ? o.workers : e.runner.workers;
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
   const int failed = pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
-  write_report(run_dir, {});
-  return failed == 0 ? 0 : 1;
+  return {failed == 0 ? 0 : 1, run_dir, true};
 }
 
 int run_trial(const std::string& run_dir, int index) {
@@ -226,7 +225,7 @@ int run_trial(const std::string& run_dir, int index) {
   const std::string dir = trial_dir(run_dir, t.dir_name());
   core::make_dirs(dir);
   set_torch_threads(e.train.threads);
-  auto log = core::make_logger("trial_" + std::to_string(index), dir + "/train.log", false);
+  auto log = core::make_logger("trial_" + std::to_string(index), run_folder::train_log(dir), false);
   TrialStatus st = read_status(dir);
   st.state = "running";
   st.epochs = e.train.epochs;
@@ -265,7 +264,7 @@ int show_status(const std::string& run_dir) {
                 st.state == "failed" ? ("  error: " + one_line(st.error)).c_str() : "");
   }
   std::printf("%d of %zu trials done, %d failed\n", done, e.trials().size(), failed);
-  if (core::path_exists(run_dir + "/slurm/job_id")) {
+  if (core::path_exists(run_folder::slurm_job_id(run_dir))) {
     auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
     const SlurmOptions slurm = load_slurm_options(node);
     const std::string job = read_slurm_job_id(run_dir);

@@ -18,6 +18,7 @@
 
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
+#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 namespace {
@@ -251,7 +252,7 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
     << "#SBATCH --time=" << options.time << "\n";
   if (!options.partition.empty()) s << "#SBATCH --partition=" << options.partition << "\n";
   if (!options.account.empty()) s << "#SBATCH --account=" << options.account << "\n";
-  s << "#SBATCH --output=\"" << dir << "/slurm/%A_%a.out\"\n";
+  s << "#SBATCH --output=\"" << run_folder::slurm_dir(dir) << "/%A_%a.out\"\n";
   for (const auto& line : options.extra_lines) {
     SACHER_CHECK(line.find_first_of("\n\r") == std::string::npos,
                  "Slurm extra line '" << line << "' contains a line break");
@@ -299,7 +300,7 @@ std::string launch_slurm(const SlurmOptions& options, const std::string& sacher_
                          int threads_per_trial, bool dry_run, std::ostream& out) {
   const std::string script =
       make_batch_script(options, sacher_exe, run_dir, trials, threads_per_trial);
-  const std::string slurm_dir = absolute_path(run_dir, "the run folder") + "/slurm";
+  const std::string slurm_dir = run_folder::slurm_dir(absolute_path(run_dir, "the run folder"));
   const std::string script_path = slurm_dir + "/job.sh";
   if (dry_run) {
     out << "# dry run: would write " << script_path << " and submit it with '" << options.sbatch
@@ -320,7 +321,7 @@ std::string launch_slurm(const SlurmOptions& options, const std::string& sacher_
 }
 
 std::string read_slurm_job_id(const std::string& run_dir) {
-  const std::string path = run_dir + "/slurm/job_id";
+  const std::string path = run_folder::slurm_job_id(run_dir);
   SACHER_CHECK(core::path_exists(path),
                path << ": no Slurm job id (the run was not submitted with --launcher slurm)");
   const std::string job_id = trim(core::read_file(path));

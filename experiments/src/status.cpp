@@ -5,6 +5,7 @@
 #include "sacher/core/check.h"
 #include "sacher/core/config.h"
 #include "sacher/core/files.h"
+#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 
@@ -17,12 +18,12 @@ void write_status(const std::string& trial_dir, const TrialStatus& s) {
   n["wall_time_s"] = s.wall_time_s;
   n["eta_s"] = s.eta_s;
   n["error"] = s.error;
-  core::write_file_atomic(trial_dir + "/status.yaml", core::to_yaml_text(n));
+  core::write_file_atomic(run_folder::status(trial_dir), core::to_yaml_text(n));
 }
 
 TrialStatus read_status(const std::string& trial_dir) {
   TrialStatus s;
-  const std::string path = trial_dir + "/status.yaml";
+  const std::string path = run_folder::status(trial_dir);
   if (!core::path_exists(path)) return s;
   try {
     const YAML::Node n = YAML::Load(core::read_file(path));

@@ -14,8 +14,8 @@
 #include "sacher/core/rng.h"
 #include "sacher/core/samplers.h"
 #include "sacher/core/tensorboard.h"
-#include "sacher/envs/uav_env.h"
 #include "sacher/experiments/status.h"
+#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 
@@ -29,27 +29,12 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+std::vector<double> as_vector(const envs::PathState& state) { return {state.begin(), state.end()}; }
+
 void copy_obs_goal(const envs::GoalObs& o, std::vector<float>& out) {
   out.clear();
   out.insert(out.end(), o.observation.begin(), o.observation.end());
   out.insert(out.end(), o.desired_goal.begin(), o.desired_goal.end());
-}
-
-std::vector<double> path_state(const envs::GoalEnv& env, const envs::GoalObs& o) {
-  if (const auto* uav = dynamic_cast<const envs::UavEnv*>(&env))
-    return {o.observation[0], o.observation[1], o.observation[2], uav->psi_unwrapped()};
-  return {o.achieved_goal[0], o.achieved_goal.size() > 1 ? o.achieved_goal[1] : 0.0f, 0.0, 0.0};
-}
-
-core::GoalFunctions goal_functions(const envs::GoalEnv& env) {
-  core::GoalFunctions f;
-  f.reward = [&env](const float* o, const float* a, const float* g, int n, float* r) {
-    env.compute_reward(o, a, g, n, r);
-  };
-  f.terminated = [&env](const float* o, const float* a, const float* g, int n, uint8_t* t) {
-    env.compute_terminated(o, a, g, n, t);
-  };
-  return f;
 }
 
 }  // namespace
@@ -84,7 +69,7 @@ EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, con
     if (paths) {
       path.task = task;
       path.goal = start.desired_goal;
-      path.states.push_back(path_state(env, start));
+      path.states.push_back(as_vector(env.path_state()));
     }
     bool success = false, collision = false;
     double ret = 0, distance = 0;
@@ -97,7 +82,7 @@ EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, con
       success = success || r.info.success;
       collision = collision || r.info.collision;
       distance = r.info.distance;
-      if (paths) path.states.push_back(path_state(env, r.obs));
+      if (paths) path.states.push_back(as_vector(env.path_state()));
       if (r.terminated || r.truncated) break;
       copy_obs_goal(r.obs, input);
     }
@@ -158,7 +143,7 @@ struct Trainer::State {
       : experiment(e), trial(t), algo(*t.algorithm), train(e.train), dir(std::move(d)), log(std::move(l)),
         sampler_rng(core::make_rng(t.seed, "sampler")), warmup_rng(core::make_rng(t.seed, "warmup")) {}
 
-  std::string checkpoint_root() const { return dir + "/checkpoint"; }
+  std::string checkpoint_root() const { return run_folder::checkpoints(dir); }
 
   void update_once() {
     sampler->sample(*storage, algo.agent.batch_size, sampler_rng, batch);
@@ -261,17 +246,17 @@ struct Trainer::State {
   // env step first, so the log continues without duplicates. Fresh: earlier files (of a run
   // killed before its first checkpoint) are removed, and the trial's configuration is logged.
   void open_events(bool resumed) {
-    const std::string tb = dir + "/tb";
+    const std::string tb = run_folder::tensorboard(dir);
     if (resumed) {
       core::trim_events(tb, env_steps);
     } else {
       fs::remove_all(tb);
     }
     events = std::make_unique<core::EventWriter>(tb);
-    if (!resumed && core::path_exists(dir + "/config.yaml")) {
+    if (!resumed && core::path_exists(run_folder::trial_config(dir))) {
       // Indented by four spaces: a code block in TensorBoard's markdown text view.
       std::string text, line;
-      std::istringstream in(core::read_file(dir + "/config.yaml"));
+      std::istringstream in(core::read_file(run_folder::trial_config(dir)));
       while (std::getline(in, line)) text += "    " + line + "\n";
       events->text(0, "config", text);
     }
@@ -325,12 +310,12 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
   const bool her = s.algo.replay.sampler == "her";
   const core::NStepConfig n_step{s.algo.replay.n_step, s.algo.agent.gamma};
   if (her && s.algo.replay.her_variant == "sampled") {
-    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, goal_functions(*s.env), n_step);
+    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, envs::goal_functions(*s.env), n_step);
   } else {
     s.sampler = std::make_unique<core::UniformSampler>(n_step);
-    if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, goal_functions(*s.env));
+    if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, envs::goal_functions(*s.env));
   }
-  s.progress = std::make_unique<core::CsvWriter>(s.dir + "/progress.csv", progress_columns());
+  s.progress = std::make_unique<core::CsvWriter>(run_folder::progress(s.dir), progress_columns());
 }
 
 Trainer::~Trainer() = default;
@@ -403,10 +388,10 @@ void Trainer::run() {
                 s.agent->update_count(), s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last);
     if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs) {
       s.save_checkpoint();
-      s.agent->export_policy(s.dir + "/policy.pt", export_info);
+      s.agent->export_policy(run_folder::policy(s.dir), export_info);
     }
   }
-  if (!core::path_exists(s.dir + "/policy.pt")) s.agent->export_policy(s.dir + "/policy.pt", export_info);
+  if (!core::path_exists(run_folder::policy(s.dir))) s.agent->export_policy(run_folder::policy(s.dir), export_info);
 }
 
 }  // namespace sacher::experiments

@@ -1,13 +1,13 @@
 #pragma once
-// Planner paths for the tracking tests, made with the UAV kinematics of the paper's eq. (7):
-//   x' = x + v1 cos(psi) dt, y' = y + v1 sin(psi) dt, z' = z - v2 dt,
-//   psi' = psi + psi_dot dt, psi_dot' = psi_dot + tau dt.
+// Planner paths for the tracking tests, made with the UAV kinematics of the paper's eq. (7)
+// (envs::uav_kinematics_step, the env's own step).
 #include <cmath>
 #include <functional>
 #include <vector>
 
 #include "sacher/control/reference.h"
 #include "sacher/core/rng.h"
+#include "sacher/envs/uav_env.h"
 
 namespace sacher::control::testing {
 
@@ -18,19 +18,14 @@ constexpr double kPi = 3.14159265358979323846;
 inline std::vector<PathSample> uav_path(const std::function<double(int, double)>& tau,
                                         int steps = 200, double psi0 = 0.0, double x0 = 0.0,
                                         double y0 = 0.0, double z0 = 10.0) {
-  const double v1 = 2.0, v2 = 0.5, dt = 0.1;
+  const envs::UavConfig config;  // v1 = 2, v2 = 0.5, dt = 0.1
   std::vector<PathSample> path;
-  double x = x0, y = y0, z = z0, psi = psi0, psi_dot = 0.0;
+  envs::UavState s{x0, y0, z0, psi0, 0.0};
   for (int k = 0; k <= steps; ++k) {
-    const double t = k * dt;
-    path.push_back({t, x, y, z, psi});
+    const double t = k * config.dt;
+    path.push_back({t, s.x, s.y, s.z, s.psi});
     if (k == steps) break;
-    const double torque = tau(k, t);
-    x += v1 * std::cos(psi) * dt;
-    y += v1 * std::sin(psi) * dt;
-    z -= v2 * dt;
-    psi += psi_dot * dt;
-    psi_dot += torque * dt;
+    s = envs::uav_kinematics_step(config, s, tau(k, t));
   }
   return path;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sacher/core/check.h"
+#include "sacher/envs/point_env.h"
 #include "sacher/envs/registry.h"
 #include "sacher/envs/uav_env.h"
 
@@ -331,6 +332,68 @@ TEST(EnvRegistry, BuildsByNameAndRefusesUnknownNames) {
   EXPECT_EQ(env->spec().id, "point-goal-v0");
   auto bad = core::Config::from_string("name: cartpole", "e.yaml");
   EXPECT_THROW(make_env(bad), core::Error);
+}
+
+TEST(EnvLayout, UavTellsArenaObstaclesGoalRadiusAndStepTimePointOnlyItsRadius) {
+  const UavEnv uav(config_with("{arena: [-1, 21, 0, 20], goal_radius: 0.5, dt: 0.05}"));
+  const EnvLayout layout = uav.layout();
+  EXPECT_EQ(layout.goal_radius, 0.5);
+  ASSERT_TRUE(layout.arena.has_value());
+  EXPECT_EQ(*layout.arena, (std::array<double, 4>{-1.0, 21.0, 0.0, 20.0}));
+  ASSERT_EQ(layout.obstacles.size(), 9u);
+  EXPECT_EQ(layout.obstacles[4].x, 10.0);
+  EXPECT_EQ(layout.obstacles[4].y, 10.0);
+  EXPECT_EQ(layout.obstacles[4].r, 1.0);
+  EXPECT_EQ(layout.flight_dt, std::optional<double>(0.05));
+  const EnvLayout point = PointEnv().layout();
+  EXPECT_EQ(point.goal_radius, PointConfig().goal_radius);
+  EXPECT_FALSE(point.arena.has_value());
+  EXPECT_TRUE(point.obstacles.empty());
+  EXPECT_FALSE(point.flight_dt.has_value());
+}
+
+TEST(EnvLayout, PathStateIsTheObservedPositionAndTheUnwrappedYaw) {
+  UavEnv env;
+  env.reset({3.0, 4.0, 3.1, 12.0, 2.0});
+  const float action = 1.0f;
+  for (int k = 0; k < 30; ++k) {
+    const StepResult& r = env.step(&action);
+    const PathState s = env.path_state();
+    EXPECT_EQ(s[0], r.obs.observation[0]);
+    EXPECT_EQ(s[1], r.obs.observation[1]);
+    EXPECT_EQ(s[2], r.obs.observation[2]);
+    EXPECT_EQ(s[3], env.psi_unwrapped());
+  }
+  EXPECT_GT(env.path_state()[3], M_PI);  // turned past pi: unwrapped
+  PointEnv point;
+  point.reset({0.25, -0.5, 0.5, 0.5});
+  EXPECT_EQ(point.path_state(), (PathState{0.25, -0.5, 0.0, 0.0}));
+}
+
+TEST(EnvLayout, KinematicsStepIsEquation7AndGoalFunctionsAreTheEnvs) {
+  // One step from psi = 0.3, psi_dot = 0.2 with tau = -0.4, by hand.
+  const UavState s = uav_kinematics_step(UavConfig(), {1.0, 2.0, 10.0, 0.3, 0.2}, -0.4);
+  EXPECT_DOUBLE_EQ(s.x, 1.0 + 0.2 * std::cos(0.3));
+  EXPECT_DOUBLE_EQ(s.y, 2.0 + 0.2 * std::sin(0.3));
+  EXPECT_DOUBLE_EQ(s.z, 9.95);
+  EXPECT_DOUBLE_EQ(s.psi, 0.32);
+  EXPECT_DOUBLE_EQ(s.psi_dot, 0.16);
+  const UavEnv env;
+  const core::GoalFunctions f = goal_functions(env);
+  const float obs[10] = {4.5f, 5.0f, 3.0f, 0.0f, 0.0f, 12.0f, 2.0f, 1.0f, 0.0f, 0.0f};
+  const float achieved[4] = {4.5f, 5.0f, 12.0f, 2.0f};
+  const float goal[4] = {12.0f, 2.0f, 12.0f, 2.5f};
+  float via_f[2], direct[2];
+  uint8_t t_f[2], t_direct[2];
+  f.reward(obs, achieved, goal, 2, via_f);
+  env.compute_reward(obs, achieved, goal, 2, direct);
+  f.terminated(obs, achieved, goal, 2, t_f);
+  env.compute_terminated(obs, achieved, goal, 2, t_direct);
+  EXPECT_EQ(via_f[0], direct[0]);
+  EXPECT_EQ(via_f[1], direct[1]);
+  EXPECT_EQ(t_f[0], t_direct[0]);
+  EXPECT_EQ(t_f[1], t_direct[1]);
+  EXPECT_EQ(t_f[1], 1);  // 0.5 m from its goal: arrived
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Sampling rates on a full storage of UAV-sized transitions (obs 5, goal 2, action 1) with
-// the UAV reward of eq. (9), printed for the record. The bound only catches a sampler that
+// the UAV env's own reward (eq. 9), printed for the record. The bound only catches a sampler that
 // is slower than the Python peer (about 560-810 HER batches/s).
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/samplers.h"
+#include "sacher/envs/uav_env.h"
 
 namespace sacher::replay_test {
 namespace {
@@ -23,54 +24,18 @@ using core::Rng;
 constexpr ReplayDims kUav{5, 2, 1};
 constexpr int kSteps = 200;
 
-// Eq. (9): -k1 |p - g|^2 - k2 z^2 - c1 per obstacle whose inflated disc holds p.
-void uav_reward(const float* next_obs, const float* achieved, const float* goal, int n,
-                float* reward) {
-  for (int i = 0; i < n; ++i) {
-    const float* p = achieved + 2 * i;
-    const float dx = p[0] - goal[2 * i], dy = p[1] - goal[2 * i + 1];
-    const float z = next_obs[5 * i + 2];
-    float r = -1e-3f * (dx * dx + dy * dy) - 1e-4f * z * z;
-    for (float ox : {5.0f, 10.0f, 15.0f}) {
-      for (float oy : {5.0f, 10.0f, 15.0f}) {
-        const float ex = p[0] - ox, ey = p[1] - oy;
-        if (ex * ex + ey * ey - 1.0f <= 0.2f) r -= 10.0f;
-      }
-    }
-    reward[i] = r;
-  }
-}
-void uav_terminated(const float* next_obs, const float* achieved, const float* goal, int n,
-                    uint8_t* terminated) {
-  for (int i = 0; i < n; ++i) {
-    const float dx = achieved[2 * i] - goal[2 * i], dy = achieved[2 * i + 1] - goal[2 * i + 1];
-    terminated[i] = dx * dx + dy * dy <= 1.0f || next_obs[5 * i + 2] <= 0.0f;
-  }
-}
-
-EpisodeData uav_like_episode(Rng& rng) {
+// One random-action episode of the UAV env (rewards and terminals its own).
+EpisodeData uav_episode(envs::UavEnv& env, Rng& rng) {
   EpisodeData e;
-  float x = static_cast<float>(core::uniform(rng, 0, 20)),
-        y = static_cast<float>(core::uniform(rng, 0, 20));
-  float psi = static_cast<float>(core::uniform(rng, -M_PI, M_PI)), rate = 0.0f;
-  const float goal[2] = {static_cast<float>(core::uniform(rng, 0, 20)),
-                         static_cast<float>(core::uniform(rng, 0, 20))};
-  for (int t = 0; t < kSteps; ++t) {
-    const float obs[5] = {x, y, 10.0f - 0.05f * t, psi, rate};
+  envs::GoalObs obs = env.reset(env.sample_task(rng));
+  for (;;) {
     const float action[1] = {static_cast<float>(core::uniform(rng, -1, 1))};
-    x += 0.2f * std::cos(psi);
-    y += 0.2f * std::sin(psi);
-    psi += 0.1f * rate;
-    rate += 0.05f * action[0];
-    const float next_obs[5] = {x, y, 10.0f - 0.05f * (t + 1), psi, rate};
-    const float achieved[2] = {x, y};
-    float reward;
-    uint8_t terminated;
-    uav_reward(next_obs, achieved, goal, 1, &reward);
-    uav_terminated(next_obs, achieved, goal, 1, &terminated);
-    e.add_step(kUav, obs, action, reward, next_obs, achieved, goal, terminated, false);
+    const envs::StepResult& r = env.step(action);
+    e.add_step(kUav, obs.observation.data(), action, r.reward, r.obs.observation.data(),
+               r.obs.achieved_goal.data(), r.obs.desired_goal.data(), r.terminated, r.truncated);
+    if (r.terminated || r.truncated) return e;
+    obs = r.obs;
   }
-  return e;
 }
 
 double thread_cpu_seconds() {
@@ -105,7 +70,8 @@ Rate rate(double seconds, F&& fn) {
 TEST(ReplaySpeed, SamplingRatesOnAFullStorage) {
   Rng rng(50);
   ReplayStorage storage(kUav, ReplayStorage::kDefaultCapacity);
-  const EpisodeData episode = uav_like_episode(rng);
+  envs::UavEnv env;
+  const EpisodeData episode = uav_episode(env, rng);
   const auto fill_start = std::chrono::steady_clock::now();
   while (storage.transitions_added() < storage.capacity()) storage.add_episode(episode);
   const double fill_s =
@@ -113,7 +79,7 @@ TEST(ReplaySpeed, SamplingRatesOnAFullStorage) {
   // Distinct data in every slot would only cost fill time; the access pattern is the same.
   ASSERT_EQ(storage.size(), storage.capacity());
 
-  const core::GoalFunctions functions{uav_reward, uav_terminated};
+  const core::GoalFunctions functions = envs::goal_functions(env);
   Batch batch;
   core::HerSampler her_episode({core::HerStrategy::kEpisode, 4}, functions);
   core::HerSampler her_future({core::HerStrategy::kFuture, 4}, functions);

@@ -7,6 +7,7 @@
 // the reached observation, its achieved goal and a goal, so HER can ask them for relabelled
 // goals: the step reward always equals compute_reward for the state the step reached.
 // Agents act in [-1, 1]^action_dim; the environment scales and clips.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "sacher/core/input_features.h"
 #include "sacher/core/rng.h"
+#include "sacher/core/samplers.h"
 
 namespace sacher::envs {
 
@@ -54,6 +56,24 @@ struct StepResult {
 /// A start/goal pair (env-specific numbers: the UAV uses [x0, y0, psi0, gx, gy]).
 using Task = std::vector<double>;
 
+/// A circle in the goal plane (an obstacle to draw).
+struct Circle {
+  double x = 0.0, y = 0.0, r = 0.0;
+};
+
+/// What the report draws and the tracking stage needs (Fig. 3 and 4), told by the env.
+struct EnvLayout {
+  double goal_radius = 0.0;                    ///< success distance in the goal space
+  std::optional<std::array<double, 4>> arena;  ///< x_min, x_max, y_min, y_max where tasks are drawn
+  std::vector<Circle> obstacles;               ///< obstacles in the goal plane
+  /// Seconds per step where path states (GoalEnv::path_state) are a vehicle's flown positions
+  /// and yaw that the tracking stage can follow; nullopt where they are not.
+  std::optional<double> flight_dt;
+};
+
+/// The state of a flown path at one step: x, y, z and yaw (unwrapped) [m, rad].
+using PathState = std::array<double, 4>;
+
 /// A goal-conditioned environment with pure batched reward and termination.
 class GoalEnv {
  public:
@@ -84,9 +104,18 @@ class GoalEnv {
   /// heading for it, to turn away); nullopt where the env cannot tell. The share of forced
   /// tasks bounds the clean success (arrival without a collision) a task set allows.
   virtual std::optional<bool> collision_forced(const Task& /*task*/) const { return std::nullopt; }
+  /// The arena, obstacles, goal radius and step time, for the report's figures and tracking.
+  virtual EnvLayout layout() const = 0;
+  /// The current state (after reset() or step()) as a path records it; zeros where the env has
+  /// no such coordinate.
+  virtual PathState path_state() const = 0;
   /// The random stream's state, for checkpoints.
   virtual std::string rng_state() const = 0;
   virtual void set_rng_state(const std::string& state) = 0;
 };
+
+/// The env's batched reward and termination as the replay samplers take them (HER relabelling);
+/// the env must outlive the result.
+core::GoalFunctions goal_functions(const GoalEnv& env);
 
 }  // namespace sacher::envs

@@ -39,6 +39,10 @@ class PointEnv final : public GoalEnv {
                       float* reward) const override;
   void compute_terminated(const float* next_obs, const float* next_achieved, const float* goal,
                           int n, uint8_t* terminated) const override;
+  /// The goal radius only: no arena file, no obstacles, nothing to fly.
+  EnvLayout layout() const override;
+  /// [x, y, 0, 0], x and y as observed (float).
+  PathState path_state() const override;
   std::string rng_state() const override { return core::rng_state(rng_); }
   void set_rng_state(const std::string& state) override { core::set_rng_state(rng_, state); }
 

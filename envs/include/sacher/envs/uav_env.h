@@ -39,6 +39,17 @@ struct UavConfig {
   UavConfig();
 };
 
+/// The UAV's state in eq. (7): position, altitude, yaw (unwrapped) and yaw rate.
+struct UavState {
+  double x = 0.0, y = 0.0, z = 0.0, psi = 0.0, psi_dot = 0.0;
+};
+
+/// One step of eq. (7), explicit Euler with every right-hand side at time t, for the yaw
+/// torque `tau` [rad/s^2] (not clipped): x += v1 cos(psi) dt, y += v1 sin(psi) dt,
+/// z -= v2 dt, psi += psi_dot dt, psi_dot += tau dt. The one copy of the kinematics: the
+/// env, the forced-collision search, the benchmark and the tracking tests all step with it.
+UavState uav_kinematics_step(const UavConfig& config, UavState state, double tau);
+
 /// Reads an `env` mapping (name: uav) into a UavConfig; rules name the key on error.
 UavConfig load_uav_config(core::Config& node);
 
@@ -66,6 +77,10 @@ class UavEnv final : public GoalEnv {
   core::InputFeatures input_features(const std::string& name) const override;
   /// True where uav_clear_start finds no clear path (a collision within 4 s is forced).
   std::optional<bool> collision_forced(const Task& task) const override;
+  /// Arena, obstacles, goal radius; the paths are flights with dt seconds per step.
+  EnvLayout layout() const override;
+  /// [x, y, z] as observed (float) and the unwrapped yaw.
+  PathState path_state() const override;
   std::string rng_state() const override;
   void set_rng_state(const std::string& state) override;
 
@@ -73,7 +88,7 @@ class UavEnv final : public GoalEnv {
   /// Whether the xy point lies inside any obstacle (eq. 8 set).
   bool in_collision(double x, double y) const;
   /// The unwrapped yaw of the current state [rad] (the observation wraps it).
-  double psi_unwrapped() const { return psi_; }
+  double psi_unwrapped() const { return state_.psi; }
 
  private:
   void write_obs(GoalObs& obs) const;
@@ -82,13 +97,13 @@ class UavEnv final : public GoalEnv {
   EnvSpec spec_;
   core::Rng rng_;
   bool arrival_mode_;
-  // State in double, eq. (7): [x, y, z, psi (unwrapped), psi_dot].
-  double x_ = 0, y_ = 0, z_ = 0, psi_ = 0, psi_dot_ = 0;
+  UavState state_;  // in double, eq. (7)
   double gx_ = 0, gy_ = 0;
   int t_ = 0;
   bool done_ = true;
   GoalObs obs_;
   StepResult result_;
+  const GoalObs* current_ = &obs_;  // the observation of the current state (obs_ or result_.obs)
 };
 
 /// A yaw-torque sequence (agent units, one per step) that keeps the UAV out of every obstacle

@@ -1,6 +1,8 @@
 #pragma once
-// The report of a run folder (summary.csv/.md, best_policy.pt, paths.csv, Fig. 2, Fig. 3),
-// policy evaluation, and the tracking stage on a policy's path (Fig. 4).
+// The stages after the trials, each on a run folder (run_folder.h): the report (summary.csv/.md,
+// best_policy.pt, paths.csv, Fig. 2, Fig. 3), the tracking stage on the best policy's path
+// (Fig. 4), and the comparison of several run folders. `sacher run` calls run, report and
+// tracking in turn; `sacher report` the last two. They know the env only as a GoalEnv.
 #include <string>
 #include <vector>
 
@@ -28,14 +30,20 @@ struct TrialSummary {
 /// What the report should do beyond the tables.
 struct ReportOptions {
   bool plots = true;       ///< draw the figures (when the experiment enables them)
-  bool tracking = true;    ///< run the tracking stage (when the experiment enables it)
   std::string out_dir;     ///< folder of everything the report writes (default: the run folder)
 };
 
 /// Reads every trial of the run folder and writes summary.csv, summary.md, best_policy.pt,
-/// paths.csv (+ obstacles.csv, arena.csv for the UAV), the figures, and the tracking stage.
+/// paths.csv (+ obstacles.csv, arena.csv where the env has an arena) and the figures.
 /// Returns the trial summaries.
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options);
+
+/// The tracking stage (when the experiment enables it and the report wrote best_policy.pt):
+/// flies path `tracking.path` of the best policy with the hexarotor, writes tracking.csv/.md
+/// (+ figure with `plots`) into `out_dir` (default: the run folder) and appends the section to
+/// its summary.md. Returns the section ("" when the stage is off). Throws Error where the env's
+/// paths are not flights (EnvLayout::flight_dt).
+std::string track_best_policy(const std::string& run_dir, const std::string& out_dir, bool plots);
 
 /// Several run folders side by side (e.g. the paper preset and a tuned recipe, or two
 /// machines): writes into `out_dir` comparison.csv and comparison.md (per run and algorithm:

@@ -1,7 +1,8 @@
 #pragma once
 // The experiment runner: prepares a run folder from an experiment file, runs its trials in
-// parallel local processes (or submits them as a Slurm job array), shows progress, and
-// writes the report. A trial is run by `sacher run-trial <run_dir> --trial <i>`.
+// parallel local processes (or submits them as a Slurm job array) and shows progress. A trial
+// is run by `sacher run-trial <run_dir> --trial <i>`. The report and tracking stages that
+// follow a local run are report.h's, called by `sacher run`.
 #include <string>
 #include <vector>
 
@@ -20,8 +21,15 @@ struct RunOptions {
   std::string sacher_exe;              ///< this program, for the trial processes
 };
 
-/// Runs an experiment; returns the process exit code (0 when every trial finished).
-int run_experiment(const RunOptions& options);
+/// What run_experiment did.
+struct RunOutcome {
+  int exit_code = 0;        ///< 0 when every trial finished (or the job array was submitted)
+  std::string run_dir;      ///< the run folder
+  bool trials_ran = false;  ///< the trials ran here (not submitted, not a dry run): report next
+};
+
+/// Runs an experiment's trials.
+RunOutcome run_experiment(const RunOptions& options);
 /// Runs trial `index` of the run folder `run_dir` (resuming from its checkpoint); returns
 /// the exit code and records the outcome in the trial's status.yaml.
 int run_trial(const std::string& run_dir, int index);
