@@ -1,7 +1,12 @@
 // Agent hyperparameters from the `agent` YAML mapping (torch-free). Defaults: paper Table 1;
 // where the paper is silent, Stable-Baselines3 (SAC log-std bounds, initial alpha) and the TD3
 // paper (policy noise 0.2, clip 0.5, delay 2).
+//
+// Every key is declared once below, with its rule: the YAML loader reads it through the rule
+// and check_agent_config (configs built in code) checks the same rule, in the same words.
 #include <cctype>
+#include <functional>
+#include <sstream>
 
 #include "sacher/agents/agent.h"
 #include "sacher/core/check.h"
@@ -18,94 +23,116 @@ bool is_device_name(const std::string& name) {
   return true;
 }
 
-}  // namespace
+template <class T>
+std::string shown(const T& value) {
+  std::ostringstream s;
+  if constexpr (std::is_same_v<T, std::string>) s << "'" << value << "'";
+  else if constexpr (std::is_same_v<T, bool>) s << (value ? "true" : "false");
+  else if constexpr (std::is_arithmetic_v<T>) s << core::rule_number(static_cast<double>(value));
+  else s << value;
+  return s.str();
+}
 
-AgentConfig load_agent_config(core::Config& node) {
+// One key of the `agent` mapping: how it is read and how a value built in code is checked.
+struct Field {
+  std::function<void(core::Config&, AgentConfig&)> load;
+  std::function<void(const AgentConfig&)> check;
+};
+
+template <class T>
+Field field(const std::string& key, T AgentConfig::*member, core::Rule<T> rule) {
+  return {[=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member, rule); },
+          [=](const AgentConfig& c) {
+            SACHER_CHECK(rule.ok(c.*member), "agent." << key << ": expected " << rule.expected << ", got "
+                                                      << shown(c.*member));
+          }};
+}
+
+template <class T>
+Field field(const std::string& key, T AgentConfig::*member) {  // any value of its type
+  return {[=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
+          [](const AgentConfig&) {}};
+}
+
+// The widths: at least one, each >= 1.
+Field hidden_field() {
+  const core::Rule<int> width = core::at_least(1);
+  return {[=](core::Config& node, AgentConfig& c) {
+            c.hidden = node.get<std::vector<int>>("hidden", c.hidden, width);
+            if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
+          },
+          [=](const AgentConfig& c) {
+            SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
+            for (int w : c.hidden)
+              SACHER_CHECK(width.ok(w), "agent.hidden: expected " << width.expected << ", got " << w);
+          }};
+}
+
+// log_std_max > log_std_min (read after both).
+Field log_std_order_field() {
+  return {[](core::Config& node, AgentConfig& c) {
+            if (!(c.log_std_min < c.log_std_max))
+              node.fail("log_std_max", "expected a value > log_std_min (" + core::rule_number(c.log_std_min) +
+                                           "), got " + core::rule_number(c.log_std_max));
+          },
+          [](const AgentConfig& c) {
+            SACHER_CHECK(c.log_std_min < c.log_std_max, "agent.log_std_max: expected a value > log_std_min ("
+                                                            << core::rule_number(c.log_std_min) << "), got "
+                                                            << core::rule_number(c.log_std_max));
+          }};
+}
+
+// Every key, in the order the resolved config.yaml lists them (resume compares that text).
+const std::vector<Field>& fields() {
   using core::at_least;
   using core::greater_than;
   using core::in_open_closed;
   using core::in_range;
+  using C = AgentConfig;
+  static const std::vector<Field> table = {
+      field("algorithm", &C::algorithm, core::one_of(algorithm_names())),
+      field("input_features", &C::input_features,
+            core::Rule<std::string>{[](const std::string& v) { return !v.empty(); }, "a feature set name"}),
+      hidden_field(),
+      field("activation", &C::activation, core::one_of({"relu", "tanh"})),
+      field("lr_actor", &C::lr_actor, greater_than(0.0)),
+      field("lr_critic", &C::lr_critic, greater_than(0.0)),
+      field("lr_alpha", &C::lr_alpha, greater_than(0.0)),
+      field("gamma", &C::gamma, in_range(0.0, 1.0)),
+      field("tau", &C::tau, in_open_closed(0.0, 1.0)),
+      field("batch_size", &C::batch_size, at_least(1)),
+      field("target_entropy", &C::target_entropy),
+      field("initial_alpha", &C::initial_alpha, greater_than(0.0)),
+      field("learn_alpha", &C::learn_alpha),
+      field("log_std_min", &C::log_std_min),
+      field("log_std_max", &C::log_std_max),
+      log_std_order_field(),
+      field("actor_update_interval", &C::actor_update_interval, at_least(1)),
+      field("target_update_interval", &C::target_update_interval, at_least(1)),
+      field("exploration_noise", &C::exploration_noise, at_least(0.0)),
+      field("policy_noise", &C::policy_noise, at_least(0.0)),
+      field("noise_clip", &C::noise_clip, at_least(0.0)),
+      field("policy_delay", &C::policy_delay, at_least(1)),
+      field("normalize_observations", &C::normalize_observations),
+      field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
+      field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),
+      field("device", &C::device,
+            core::Rule<std::string>{is_device_name, "a torch device name (cpu, cuda or cuda:N)"}),
+      field("implementation", &C::implementation, core::one_of({"fast", "reference"})),
+  };
+  return table;
+}
+
+}  // namespace
+
+AgentConfig load_agent_config(core::Config& node) {
   AgentConfig c;
-  c.algorithm =
-      node.get<std::string>("algorithm", c.algorithm, core::one_of({"sac", "ddpg", "td3"}));
-  c.input_features =
-      node.get<std::string>("input_features", c.input_features,
-                            core::Rule<std::string>{[](const std::string& v) { return !v.empty(); },
-                                                    "a feature set name"});
-  c.hidden = node.get<std::vector<int>>("hidden", c.hidden, at_least(1));
-  if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
-  c.activation = node.get<std::string>("activation", c.activation, core::one_of({"relu", "tanh"}));
-  c.lr_actor = node.get<double>("lr_actor", c.lr_actor, greater_than(0.0));
-  c.lr_critic = node.get<double>("lr_critic", c.lr_critic, greater_than(0.0));
-  c.lr_alpha = node.get<double>("lr_alpha", c.lr_alpha, greater_than(0.0));
-  c.gamma = node.get<double>("gamma", c.gamma, in_range(0.0, 1.0));
-  c.tau = node.get<double>("tau", c.tau, in_open_closed(0.0, 1.0));
-  c.batch_size = node.get<int>("batch_size", c.batch_size, at_least(1));
-  c.target_entropy = node.get<double>("target_entropy", c.target_entropy);
-  c.initial_alpha = node.get<double>("initial_alpha", c.initial_alpha, greater_than(0.0));
-  c.learn_alpha = node.get<bool>("learn_alpha", c.learn_alpha);
-  c.log_std_min = node.get<double>("log_std_min", c.log_std_min);
-  c.log_std_max = node.get<double>("log_std_max", c.log_std_max);
-  if (!(c.log_std_min < c.log_std_max)) {
-    node.fail("log_std_max", "expected a value > log_std_min (" + std::to_string(c.log_std_min) +
-                                 "), got " + std::to_string(c.log_std_max));
-  }
-  c.actor_update_interval =
-      node.get<int>("actor_update_interval", c.actor_update_interval, at_least(1));
-  c.target_update_interval =
-      node.get<int>("target_update_interval", c.target_update_interval, at_least(1));
-  c.exploration_noise = node.get<double>("exploration_noise", c.exploration_noise, at_least(0.0));
-  c.policy_noise = node.get<double>("policy_noise", c.policy_noise, at_least(0.0));
-  c.noise_clip = node.get<double>("noise_clip", c.noise_clip, at_least(0.0));
-  c.policy_delay = node.get<int>("policy_delay", c.policy_delay, at_least(1));
-  c.normalize_observations = node.get<bool>("normalize_observations", c.normalize_observations);
-  c.normalizer_clip = node.get<double>("normalizer_clip", c.normalizer_clip, greater_than(0.0));
-  c.normalizer_eps = node.get<double>("normalizer_eps", c.normalizer_eps, greater_than(0.0));
-  c.device = node.get<std::string>(
-      "device", c.device,
-      core::Rule<std::string>{is_device_name, "a torch device name (cpu, cuda or cuda:N)"});
-  c.implementation = node.get<std::string>("implementation", c.implementation,
-                                           core::one_of({"fast", "reference"}));
+  for (const Field& f : fields()) f.load(node, c);
   return c;
 }
 
 void check_agent_config(const AgentConfig& c) {
-  SACHER_CHECK(c.algorithm == "sac" || c.algorithm == "ddpg" || c.algorithm == "td3",
-               "agent.algorithm: expected one of {sac, ddpg, td3}, got '" << c.algorithm << "'");
-  SACHER_CHECK(!c.input_features.empty(), "agent.input_features: expected a feature set name");
-  SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
-  for (int width : c.hidden)
-    SACHER_CHECK(width >= 1, "agent.hidden: expected widths >= 1, got " << width);
-  SACHER_CHECK(c.activation == "relu" || c.activation == "tanh",
-               "agent.activation: expected one of {relu, tanh}, got '" << c.activation << "'");
-  SACHER_CHECK(c.lr_actor > 0, "agent.lr_actor: expected a value > 0, got " << c.lr_actor);
-  SACHER_CHECK(c.lr_critic > 0, "agent.lr_critic: expected a value > 0, got " << c.lr_critic);
-  SACHER_CHECK(c.lr_alpha > 0, "agent.lr_alpha: expected a value > 0, got " << c.lr_alpha);
-  SACHER_CHECK(0 <= c.gamma && c.gamma <= 1, "agent.gamma: expected [0, 1], got " << c.gamma);
-  SACHER_CHECK(0 < c.tau && c.tau <= 1, "agent.tau: expected (0, 1], got " << c.tau);
-  SACHER_CHECK(c.batch_size >= 1, "agent.batch_size: expected >= 1, got " << c.batch_size);
-  SACHER_CHECK(c.initial_alpha > 0,
-               "agent.initial_alpha: expected a value > 0, got " << c.initial_alpha);
-  SACHER_CHECK(c.log_std_min < c.log_std_max, "agent.log_std_max: expected > log_std_min ("
-                                                  << c.log_std_min << "), got " << c.log_std_max);
-  SACHER_CHECK(c.actor_update_interval >= 1,
-               "agent.actor_update_interval: expected >= 1, got " << c.actor_update_interval);
-  SACHER_CHECK(c.target_update_interval >= 1,
-               "agent.target_update_interval: expected >= 1, got " << c.target_update_interval);
-  SACHER_CHECK(c.exploration_noise >= 0,
-               "agent.exploration_noise: expected >= 0, got " << c.exploration_noise);
-  SACHER_CHECK(c.policy_noise >= 0, "agent.policy_noise: expected >= 0, got " << c.policy_noise);
-  SACHER_CHECK(c.noise_clip >= 0, "agent.noise_clip: expected >= 0, got " << c.noise_clip);
-  SACHER_CHECK(c.policy_delay >= 1, "agent.policy_delay: expected >= 1, got " << c.policy_delay);
-  SACHER_CHECK(c.normalizer_clip > 0,
-               "agent.normalizer_clip: expected a value > 0, got " << c.normalizer_clip);
-  SACHER_CHECK(c.normalizer_eps > 0,
-               "agent.normalizer_eps: expected a value > 0, got " << c.normalizer_eps);
-  SACHER_CHECK(is_device_name(c.device),
-               "agent.device: expected cpu, cuda or cuda:N, got '" << c.device << "'");
-  SACHER_CHECK(
-      c.implementation == "fast" || c.implementation == "reference",
-      "agent.implementation: expected one of {fast, reference}, got '" << c.implementation << "'");
+  for (const Field& f : fields()) f.check(c);
 }
 
 }  // namespace sacher::agents

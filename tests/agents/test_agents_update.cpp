@@ -170,6 +170,61 @@ TEST(AgentConfig, RejectsBadValuesNamingTheKey) {
   EXPECT_EQ(config_error("agent:\n  tau: 1\n"), "");
 }
 
+// A value given in YAML and the same value set in code fail with the same words (one rule each).
+TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
+  struct Case {
+    std::string yaml;
+    std::function<void(AgentConfig&)> set;
+  };
+  const std::vector<Case> cases = {
+      {"tau: 1.5", [](AgentConfig& c) { c.tau = 1.5; }},
+      {"gamma: -0.1", [](AgentConfig& c) { c.gamma = -0.1; }},
+      {"lr_actor: 0", [](AgentConfig& c) { c.lr_actor = 0; }},
+      {"batch_size: 0", [](AgentConfig& c) { c.batch_size = 0; }},
+      {"policy_delay: 0", [](AgentConfig& c) { c.policy_delay = 0; }},
+      {"noise_clip: -1", [](AgentConfig& c) { c.noise_clip = -1; }},
+      {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
+      {"activation: gelu", [](AgentConfig& c) { c.activation = "gelu"; }},
+      {"device: gpu", [](AgentConfig& c) { c.device = "gpu"; }},
+      {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},
+      {"log_std_min: 2", [](AgentConfig& c) { c.log_std_min = 2; }},
+  };
+  for (const Case& k : cases) {
+    const std::string from_yaml = config_error("agent:\n  " + k.yaml + "\n");
+    ASSERT_FALSE(from_yaml.empty()) << k.yaml;
+    AgentConfig c;
+    k.set(c);
+    std::string from_code;
+    try {
+      check_agent_config(c);
+    } catch (const core::Error& e) {
+      from_code = e.what();
+    }
+    ASSERT_FALSE(from_code.empty()) << k.yaml;
+    // "test.yaml:2: agent.tau: expected ..., got 1.5" and "agent.tau: expected ..., got 1.5 [at ...]"
+    const std::string words = from_code.substr(0, from_code.find(" [at "));
+    EXPECT_NE(from_yaml.find(words.substr(0, words.find(", got"))), std::string::npos)
+        << k.yaml << "\n  yaml: " << from_yaml << "\n  code: " << from_code;
+  }
+  check_agent_config(AgentConfig());  // the defaults pass
+}
+
+TEST(MakeAgent, EveryRegisteredAlgorithmIsBuiltByNameAndOthersAreRefused) {
+  at::set_num_threads(1);
+  std::vector<std::string> names;
+  for (const AlgorithmEntry& entry : algorithm_registry()) {
+    names.push_back(entry.name);
+    EXPECT_FALSE(entry.description.empty()) << entry.name;
+    auto agent = make_agent(small_config(entry.name), {5, 2, 1}, 3);
+    EXPECT_EQ(agent->algorithm(), entry.name);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"sac", "ddpg", "td3"}));
+  EXPECT_EQ(algorithm_names(), names);
+  AgentConfig other = small_config("sac");
+  other.algorithm = "ppo";
+  EXPECT_THROW(make_agent(other, {5, 2, 1}, 3), core::Error);
+}
+
 TEST(MakeAgent, RejectsBadDimsAndConfig) {
   AgentConfig c = small_config("sac");
   EXPECT_THROW(make_agent(c, {0, 2, 1}, 1), core::Error);

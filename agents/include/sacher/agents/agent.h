@@ -13,6 +13,7 @@
 // "torch"); DDPG/TD3 exploration noise draws from core::make_rng(trial_seed, "exploration").
 // The global torch generator is never used.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -125,6 +126,19 @@ class Agent {
   /// The configuration the agent was made with.
   virtual const AgentConfig& config() const = 0;
 };
+
+/// One algorithm make_agent can build.
+struct AlgorithmEntry {
+  std::string name;         ///< the value of agent.algorithm
+  std::string description;  ///< one line: what it is, where it comes from
+  std::function<std::unique_ptr<Agent>(const AgentConfig&, const AgentDims&, uint64_t trial_seed)> make;
+};
+
+/// The registration table: every algorithm declared once, in one place (agents/src/common.cpp).
+/// The config loader's list of names and make_agent both read it.
+const std::vector<AlgorithmEntry>& algorithm_registry();
+/// The names in the registration table, in its order.
+std::vector<std::string> algorithm_names();
 
 /// Makes the agent named by config.algorithm; throws Error for a bad config or dims.
 std::unique_ptr<Agent> make_agent(const AgentConfig& config, const AgentDims& dims,
