@@ -50,7 +50,8 @@ void write_actions(const torch::Tensor& action, float* out);
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);
 
 /// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
-/// the agent's entries; write() stores it atomically.
+/// the agent's entries; write() stores it atomically. Each agent lists its parts once, in a
+/// checkpoint_parts(archive) template that save() runs on a writer and load() on a reader.
 class CheckpointWriter {
  public:
   CheckpointWriter(const std::string& algorithm, const AgentDims& dims, const AgentConfig& config);
@@ -62,6 +63,8 @@ class CheckpointWriter {
   void number(const std::string& key, double value);
   void text(const std::string& key, const std::string& value);
   void stats(const std::string& key, const UpdateStats& stats);
+  void rng(const std::string& key, const core::Rng& rng) { text(key, core::rng_state(rng)); }
+  void normalizer(const ObsNormalizer& normalizer) { normalizer.save(archive_); }
   torch::serialize::OutputArchive& archive() { return archive_; }
   /// Serialises to memory, then core::write_file_atomic(path); throws Error naming the path.
   void write(const std::string& path);
@@ -86,6 +89,11 @@ class CheckpointReader {
   double number(const std::string& key);
   std::string text(const std::string& key);
   UpdateStats stats(const std::string& key);
+  // The same reads as the writer's calls, so one list of parts serves save and load.
+  void integer(const std::string& key, int64_t& into) { into = integer(key); }
+  void stats(const std::string& key, UpdateStats& into) { into = stats(key); }
+  void rng(const std::string& key, core::Rng& into) { core::set_rng_state(into, text(key)); }
+  void normalizer(ObsNormalizer& normalizer) { normalizer.load(archive_, path_); }
   torch::serialize::InputArchive& archive() { return archive_; }
   const std::string& path() const { return path_; }
 

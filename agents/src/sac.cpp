@@ -139,40 +139,35 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
   return stats;
 }
 
+// The checkpoint's parts, in order: save() and load() both walk this one list.
+template <class Archive>
+void SacAgent::checkpoint_parts(Archive& archive) {
+  archive.module("actor", *actor_);
+  archive.module("critic1", *q1_);
+  archive.module("critic2", *q2_);
+  archive.module("target_critic1", *q1_target_);
+  archive.module("target_critic2", *q2_target_);
+  archive.tensor("log_alpha", log_alpha_);
+  archive.optimizer("actor_optimizer", *actor_optimizer_);
+  archive.optimizer("critic_optimizer", *critic_optimizer_);
+  archive.optimizer("alpha_optimizer", *alpha_optimizer_);
+  archive.integer("updates", updates_);
+  archive.stats("last_stats", last_);
+  archive.generator("torch_generator", generator_);
+  archive.normalizer(normalizer_);
+}
+
 void SacAgent::save(const std::string& path) const {
   if (fast_) fast_->export_optimizers(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
-  out.module("actor", *actor_);
-  out.module("critic1", *q1_);
-  out.module("critic2", *q2_);
-  out.module("target_critic1", *q1_target_);
-  out.module("target_critic2", *q2_target_);
-  out.tensor("log_alpha", log_alpha_);
-  out.optimizer("actor_optimizer", *actor_optimizer_);
-  out.optimizer("critic_optimizer", *critic_optimizer_);
-  out.optimizer("alpha_optimizer", *alpha_optimizer_);
-  out.integer("updates", updates_);
-  out.stats("last_stats", last_);
-  out.generator("torch_generator", generator_);
-  normalizer_.save(out.archive());
+  // A writer only reads the parts; the walk is shared with load(), which writes them.
+  const_cast<SacAgent*>(this)->checkpoint_parts(out);
   out.write(path);
 }
 
 void SacAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  in.module("actor", *actor_);
-  in.module("critic1", *q1_);
-  in.module("critic2", *q2_);
-  in.module("target_critic1", *q1_target_);
-  in.module("target_critic2", *q2_target_);
-  in.tensor("log_alpha", log_alpha_);
-  in.optimizer("actor_optimizer", *actor_optimizer_);
-  in.optimizer("critic_optimizer", *critic_optimizer_);
-  in.optimizer("alpha_optimizer", *alpha_optimizer_);
-  updates_ = in.integer("updates");
-  last_ = in.stats("last_stats");
-  in.generator("torch_generator", generator_);
-  normalizer_.load(in.archive(), path);
+  checkpoint_parts(in);
   // Module::load gave the parameters new storage: bind them to the flat buffers again.
   if (fast_)
     fast_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_, path);

@@ -123,40 +123,35 @@ UpdateStats Td3Agent::update(const core::Batch& batch) {
   return stats;
 }
 
+// The checkpoint's parts, in order: save() and load() both walk this one list.
+template <class Archive>
+void Td3Agent::checkpoint_parts(Archive& archive) {
+  archive.module("actor", *actor_);
+  archive.module("critic1", *q1_);
+  archive.module("critic2", *q2_);
+  archive.module("target_actor", *actor_target_);
+  archive.module("target_critic1", *q1_target_);
+  archive.module("target_critic2", *q2_target_);
+  archive.optimizer("actor_optimizer", *actor_optimizer_);
+  archive.optimizer("critic_optimizer", *critic_optimizer_);
+  archive.integer("updates", updates_);
+  archive.stats("last_stats", last_);
+  archive.generator("torch_generator", generator_);
+  archive.rng("exploration_rng", exploration_);
+  archive.normalizer(normalizer_);
+}
+
 void Td3Agent::save(const std::string& path) const {
   if (fast_) fast_->export_optimizers(*actor_optimizer_, *critic_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
-  out.module("actor", *actor_);
-  out.module("critic1", *q1_);
-  out.module("critic2", *q2_);
-  out.module("target_actor", *actor_target_);
-  out.module("target_critic1", *q1_target_);
-  out.module("target_critic2", *q2_target_);
-  out.optimizer("actor_optimizer", *actor_optimizer_);
-  out.optimizer("critic_optimizer", *critic_optimizer_);
-  out.integer("updates", updates_);
-  out.stats("last_stats", last_);
-  out.generator("torch_generator", generator_);
-  out.text("exploration_rng", core::rng_state(exploration_));
-  normalizer_.save(out.archive());
+  // A writer only reads the parts; the walk is shared with load(), which writes them.
+  const_cast<Td3Agent*>(this)->checkpoint_parts(out);
   out.write(path);
 }
 
 void Td3Agent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  in.module("actor", *actor_);
-  in.module("critic1", *q1_);
-  in.module("critic2", *q2_);
-  in.module("target_actor", *actor_target_);
-  in.module("target_critic1", *q1_target_);
-  in.module("target_critic2", *q2_target_);
-  in.optimizer("actor_optimizer", *actor_optimizer_);
-  in.optimizer("critic_optimizer", *critic_optimizer_);
-  updates_ = in.integer("updates");
-  last_ = in.stats("last_stats");
-  in.generator("torch_generator", generator_);
-  core::set_rng_state(exploration_, in.text("exploration_rng"));
-  normalizer_.load(in.archive(), path);
+  checkpoint_parts(in);
   // Module::load gave the parameters new storage: bind them to the flat buffers again.
   if (fast_) fast_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, path);
 }

@@ -64,6 +64,10 @@ class SacAgent final : public Agent {
   std::unique_ptr<SacFastUpdate> fast_;
   int64_t updates_ = 0;
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
+
+  // The checkpoint's parts in order, walked by save() (a writer) and load() (a reader).
+  template <class Archive>
+  void checkpoint_parts(Archive& archive);
 };
 
 /// DDPG (Lillicrap et al. 2016; SB3): a deterministic tanh actor with Gaussian exploration
@@ -108,6 +112,9 @@ class DdpgAgent final : public Agent {
   std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
+
+  template <class Archive>
+  void checkpoint_parts(Archive& archive);  // as SacAgent's
 };
 
 /// TD3 (Fujimoto et al. 2018; SB3): twin critics, target policy smoothing, the actor and the
@@ -154,6 +161,9 @@ class Td3Agent final : public Agent {
   std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
+
+  template <class Archive>
+  void checkpoint_parts(Archive& archive);  // as SacAgent's
 };
 
 }  // namespace sacher::agents
