@@ -63,6 +63,18 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
   }
 }
 
+// The saved epochs when `now` is `saved` with only train.epochs raised (a run extended on
+// --resume), else -1. Both texts are read and written again, so only their content counts.
+int extended_epochs(const std::string& saved, const std::string& now) {
+  YAML::Node before = YAML::Load(saved), after = YAML::Load(now);
+  if (!before["train"] || !before["train"]["epochs"] || !after["train"] || !after["train"]["epochs"]) return -1;
+  const int old_epochs = before["train"]["epochs"].as<int>();
+  const int new_epochs = after["train"]["epochs"].as<int>();
+  if (new_epochs < old_epochs) return -1;
+  before["train"]["epochs"] = new_epochs;
+  return core::to_yaml_text(before) == core::to_yaml_text(after) ? old_epochs : -1;
+}
+
 std::string one_line(std::string s) {
   for (auto& c : s)
     if (c == '\n') c = ' ';
@@ -174,10 +186,15 @@ RunOutcome run_experiment(const RunOptions& o) {
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
     const std::string saved = core::read_file(run_folder::config(run_dir));
-    SACHER_CHECK(saved == e.resolved_yaml,
-                 run_dir << "/config.yaml differs from " << o.experiment
-                         << " with these overrides: resume with the same file and --set values, or "
-                            "use --force to start again");
+    if (saved != e.resolved_yaml) {
+      const int saved_epochs = extended_epochs(saved, e.resolved_yaml);
+      SACHER_CHECK(saved_epochs >= 0,
+                   run_dir << "/config.yaml differs from " << o.experiment
+                           << " with these overrides: resume with the same file and --set values (only "
+                              "train.epochs may grow, to extend the trials), or use --force to start again");
+      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
+                  e.train.epochs);
+    }
   } else if (exists && !o.force) {
     SACHER_CHECK(false, run_dir << " already holds a run: use --resume to continue it or --force to "
                                    "replace it");
@@ -191,8 +208,11 @@ RunOutcome run_experiment(const RunOptions& o) {
     prepare_run_dir(e, run_dir);
   }
   std::vector<int> pending_trials;
-  for (const auto& t : e.trials())
-    if (read_status(trial_dir(run_dir, t.dir_name())).state != "done") pending_trials.push_back(t.index);
+  for (const auto& t : e.trials()) {
+    // A done trial with fewer epochs than asked for is extended from its last checkpoint.
+    const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));
+    if (st.state != "done" || st.epoch < e.train.epochs) pending_trials.push_back(t.index);
+  }
 
   if (launcher == "slurm") {
     auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");

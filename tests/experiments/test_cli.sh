@@ -48,7 +48,25 @@ expect_error "cannot create the folder" run "$tmp/tiny.yaml" --out /proc/sacher-
 before=$(md5sum "$tmp/run/sac/seed_0/progress.csv")
 expect_error "already holds a run: use --resume" run "$tmp/tiny.yaml" --out "$tmp/run"
 [ "$before" = "$(md5sum "$tmp/run/sac/seed_0/progress.csv")" ] || { echo "FAIL: existing run changed"; fails=$((fails + 1)); }
-expect_error "differs from" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.epochs=3
+expect_error "differs from" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.episodes_per_epoch=3
+expect_error "only train.epochs may grow" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.epochs=1
+
+# --resume with more epochs extends finished trials from their last checkpoint: the rows are
+# those of a run that had the larger budget from the start (wall time aside).
+drop_wall() { awk -F, 'NR==1 {for (i=1;i<=NF;i++) if ($i ~ /^wall_time/) skip[i]=1} {s=""; for (i=1;i<=NF;i++) if (!skip[i]) s=s (s==""?"":",") $i; print s}' "$1"; }
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/extended" > /dev/null 2>&1
+ext_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/extended" --resume --set train.epochs=4 2>&1)
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/straight" --set train.epochs=4 > /dev/null 2>&1
+same=1
+for t in sac ddpg; do
+  [ "$(grep -c '^' "$tmp/extended/$t/seed_0/progress.csv")" -eq 5 ] || same=0
+  [ "$(drop_wall "$tmp/extended/$t/seed_0/progress.csv")" = "$(drop_wall "$tmp/straight/$t/seed_0/progress.csv")" ] || same=0
+done
+if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$ext_out" && grep -q "epochs: 4" "$tmp/extended/config.yaml"; then
+  echo "ok: --resume --set train.epochs=4 extends a 2-epoch run to the rows of a straight 4-epoch run"
+else
+  echo "FAIL: extending a run"; echo "$ext_out" | tail -3; fails=$((fails + 1))
+fi
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" --force > /dev/null 2>&1 || { echo "FAIL: --force"; fails=$((fails + 1)); }
 
 # A trial whose checkpoint is corrupt fails with its error; the other one still runs.
