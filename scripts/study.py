@@ -10,7 +10,8 @@ configuration, each a folder with a progress.csv (`sacher compare` calls it with
 run and algorithm). Writes OUT.png (and OUT.svg with --svg) (evaluation success and
 clean success vs env steps: mean over the label's seeds with a min-max band) and OUT.md, and
 prints the table: per label the env steps at which each seed's evaluation success first
-reached 25 / 50 / 66 / 90 %, the final success, clean success and collision rate (mean of the
+reached 25 / 50 / 66 / 90 % and its clean success 80 % ("not within N k" where a seed's N k
+env steps did not get there), the final success, clean success and collision rate (mean of the
 last FINAL_FRACTION of each seed's evaluations, then mean, min and max over seeds), the env
 steps and the wall time per trial. Rows are aligned by epoch (seeds differ in env steps per
 epoch because arrivals end episodes early); the x axis is the mean env steps of that epoch
@@ -37,6 +38,7 @@ except ImportError as import_error:
     raise
 
 THRESHOLDS = (0.25, 0.50, 0.66, 0.90)
+CLEAN_THRESHOLD = 0.80
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2")
 
 
@@ -51,8 +53,8 @@ def read_progress(trial_dir):
     return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
 
 
-def first_reaching(progress, threshold):
-    hits = np.nonzero(progress["eval_success"] >= threshold - 1e-9)[0]
+def first_reaching(progress, threshold, key="eval_success"):
+    hits = np.nonzero(progress[key] >= threshold - 1e-9)[0]
     return progress["env_steps"][hits[0]] if hits.size else math.nan
 
 
@@ -61,15 +63,19 @@ def final_mean(values, fraction):
     return float(np.mean(values[-n:]))
 
 
-def steps_text(values):
+def steps_text(values, budgets):
+    """Milestone env steps per seed; a seed that never reached it is "not within" its budget
+    (its last env steps), since a longer run might have."""
     finite = [v for v in values if not math.isnan(v)]
+    missing = [b for v, b in zip(values, budgets) if math.isnan(v)]
+    within = f"not within {max(missing) / 1000:.0f}k" if missing else ""
     if not finite:
-        return "never"
+        return within
     text = f"{np.mean(finite) / 1000:.0f}k"
     if len(values) > 1:
         text += f" ({min(finite) / 1000:.0f}-{max(finite) / 1000:.0f}k)"
-    if len(finite) < len(values):
-        text += f", {len(values) - len(finite)} of {len(values)} never"
+    if missing:
+        text += f", {len(missing)} of {len(values)} {within}"
     return text
 
 
@@ -97,9 +103,10 @@ def main():
         label, dirs = item.split("=", 1)
         configs.append((label, [read_progress(d) for d in dirs.split(",") if d]))
 
-    header = ("| configuration | seeds | env steps to 25 % | 50 % | 66 % | 90 % | final success % | "
-              "clean success % | collision % | env steps per trial | wall time per trial [min] |")
-    lines = [header, "|" + "---|" * 11]
+    header = ("| configuration | seeds | env steps to 25 % | 50 % | 66 % | 90 % | to 80 % clean | "
+              "final success % | clean success % | collision % | env steps per trial | "
+              "wall time per trial [min] |")
+    lines = [header, "|" + "---|" * 12]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), sharey=True)
     for index, (label, trials) in enumerate(configs):
         colour = COLOURS[index % len(COLOURS)]
@@ -121,8 +128,11 @@ def main():
             if len(trials) > 1:
                 ax.fill_between(x, low[k], high[k], where=count > 1, color=colour, alpha=0.2)
         cells = [label, str(len(trials))]
+        budgets = [t["env_steps"][-1] for t in trials]
         for threshold in THRESHOLDS:
-            cells.append(steps_text([first_reaching(t, threshold) for t in trials]))
+            cells.append(steps_text([first_reaching(t, threshold) for t in trials], budgets))
+        cells.append(steps_text([first_reaching(t, CLEAN_THRESHOLD, "eval_clean_success")
+                                 for t in trials], budgets))
         f = args.final_fraction
         cells.append(stat_text([final_mean(t["eval_success"], f) for t in trials]))
         cells.append(stat_text([final_mean(t["eval_clean_success"], f) for t in trials]))

@@ -49,17 +49,30 @@ class StudyTable(unittest.TestCase):
             self.assertEqual(cells[2], "3k (2-4k)")       # 25 %: epochs 2 and 4
             self.assertEqual(cells[3], "4k (3-5k)")       # 50 %
             self.assertEqual(cells[4], "5k (4-6k)")       # 66 %: epochs 4 and 6
-            self.assertEqual(cells[5], "8k (8-8k), 1 of 2 never")
-            self.assertEqual(cells[6], "70.0 (60.0-80.0)")  # last 10 % = the last epoch
-            self.assertEqual(cells[7], "40.0 (30.0-50.0)")
-            self.assertEqual(cells[8], "30.0 (20.0-40.0)")
-            self.assertEqual(cells[9], "10k")
-            self.assertEqual(cells[10], "1.0")
+            self.assertEqual(cells[5], "8k (8-8k), 1 of 2 not within 10k")
+            self.assertEqual(cells[6], "not within 10k")   # clean success never reaches 80 %
+            self.assertEqual(cells[7], "70.0 (60.0-80.0)")  # last 10 % = the last epoch
+            self.assertEqual(cells[8], "40.0 (30.0-50.0)")
+            self.assertEqual(cells[9], "30.0 (20.0-40.0)")
+            self.assertEqual(cells[10], "10k")
+            self.assertEqual(cells[11], "1.0")
             one = [line for line in result.stdout.splitlines() if line.startswith("| one")][0]
-            self.assertIn("| never |", one)
+            self.assertIn("| not within 10k | not within 10k |", one)
             self.assertTrue(os.path.getsize(out + ".png") > 1000)
             with open(out + ".md") as f:
                 self.assertEqual(f.read(), result.stdout)
+
+    def test_clean_success_milestone(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            c = os.path.join(tmp, "c")
+            write_trial(c, [0.9] * 5, [0.5, 0.79, 0.8, 0.9, 0.7], [0.1] * 5)
+            result = subprocess.run([PYTHON, SCRIPT, "--out", os.path.join(tmp, "fig"), f"clean={c}"],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            row = [line for line in result.stdout.splitlines() if line.startswith("| clean")][0]
+            cells = [x.strip() for x in row.strip("|").split("|")]
+            self.assertEqual(cells[5], "1k")  # 90 % success at epoch 1
+            self.assertEqual(cells[6], "3k")  # 80 % clean first at epoch 3
 
     def test_bad_arguments_are_named(self):
         with tempfile.TemporaryDirectory() as tmp:
