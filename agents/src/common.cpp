@@ -510,9 +510,9 @@ const std::vector<AlgorithmEntry>& algorithm_registry() {
       {"sac", "soft actor-critic (Haarnoja et al. 2018; paper Sec. 2.1, eqs. 2-6), learned temperature",
        [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<SacAgent>(c, d, seed); }},
       {"ddpg", "deep deterministic policy gradient (Lillicrap et al. 2016), one critic, Gaussian exploration",
-       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<DdpgAgent>(c, d, seed); }},
+       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kDdpg, c, d, seed); }},
       {"td3", "twin delayed DDPG (Fujimoto et al. 2018): twin critics, target smoothing, delayed actor",
-       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<Td3Agent>(c, d, seed); }},
+       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kTd3, c, d, seed); }},
   };
   return table;
 }

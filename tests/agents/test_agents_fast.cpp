@@ -42,34 +42,30 @@ std::vector<torch::Tensor> trained(Agent& agent) {
                 sac->critic2()->parameters(),
                 {sac->log_alpha()}});
   }
-  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent))
-    return cat({ddpg->actor()->parameters(), ddpg->critic()->parameters()});
-  auto* td3 = dynamic_cast<Td3Agent*>(&agent);
-  return cat(
-      {td3->actor()->parameters(), td3->critic1()->parameters(), td3->critic2()->parameters()});
+  auto& det = dynamic_cast<DeterministicAgent&>(agent);
+  std::vector<std::vector<torch::Tensor>> parts = {det.actor()->parameters()};
+  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.critic(j)->parameters());
+  return cat(parts);
 }
 
 /// Every target tensor of an agent.
 std::vector<torch::Tensor> targets(Agent& agent) {
   if (auto* sac = dynamic_cast<SacAgent*>(&agent))
     return cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
-  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent))
-    return cat({ddpg->target_actor()->parameters(), ddpg->target_critic()->parameters()});
-  auto* td3 = dynamic_cast<Td3Agent*>(&agent);
-  return cat({td3->target_actor()->parameters(), td3->target_critic1()->parameters(),
-              td3->target_critic2()->parameters()});
+  auto& det = dynamic_cast<DeterministicAgent&>(agent);
+  std::vector<std::vector<torch::Tensor>> parts = {det.target_actor()->parameters()};
+  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.target_critic(j)->parameters());
+  return cat(parts);
 }
 
 bool has_fast_path(Agent& agent) {
   if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->fast_update() != nullptr;
-  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent)) return ddpg->fast_update() != nullptr;
-  return dynamic_cast<Td3Agent&>(agent).fast_update() != nullptr;
+  return dynamic_cast<DeterministicAgent&>(agent).fast_update() != nullptr;
 }
 
 at::Generator& generator_of(Agent& agent) {
   if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->generator();
-  if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent)) return ddpg->generator();
-  return dynamic_cast<Td3Agent&>(agent).generator();
+  return dynamic_cast<DeterministicAgent&>(agent).generator();
 }
 
 std::vector<torch::Tensor> gradients(Agent& agent) {

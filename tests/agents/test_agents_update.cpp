@@ -48,18 +48,18 @@ Networks networks_of(Agent& agent) {
     n.targets = cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
     n.target_sources = n.critics;
     n.actor.push_back(sac->log_alpha());
-  } else if (auto* ddpg = dynamic_cast<DdpgAgent*>(&agent)) {
-    n.actor = ddpg->actor()->parameters();
-    n.critics = ddpg->critic()->parameters();
-    n.targets = cat({ddpg->target_critic()->parameters(), ddpg->target_actor()->parameters()});
-    n.target_sources = cat({n.critics, n.actor});
   } else {
-    auto* td3 = dynamic_cast<Td3Agent*>(&agent);
-    EXPECT_NE(td3, nullptr);
-    n.actor = td3->actor()->parameters();
-    n.critics = cat({td3->critic1()->parameters(), td3->critic2()->parameters()});
-    n.targets = cat({td3->target_critic1()->parameters(), td3->target_critic2()->parameters(),
-                     td3->target_actor()->parameters()});
+    auto* det = dynamic_cast<DeterministicAgent*>(&agent);
+    EXPECT_NE(det, nullptr);
+    n.actor = det->actor()->parameters();
+    std::vector<std::vector<torch::Tensor>> critics, targets;
+    for (size_t j = 0; j < det->critic_count(); ++j) {
+      critics.push_back(det->critic(j)->parameters());
+      targets.push_back(det->target_critic(j)->parameters());
+    }
+    targets.push_back(det->target_actor()->parameters());
+    n.critics = cat(critics);
+    n.targets = cat(targets);
     n.target_sources = cat({n.critics, n.actor});
   }
   return n;
@@ -624,12 +624,12 @@ TEST_F(AgentTest, NormaliserFollowsRunningMeanAndStdWithClipping) {
 TEST_F(AgentTest, ObserveFeedsTheAgentNormaliserOnlyWhenEnabled) {
   AgentConfig config = small_config("ddpg");
   config.normalize_observations = true;
-  DdpgAgent on(config, uav_dims(), 1);
+  DeterministicAgent on(DeterministicAgent::Kind::kDdpg, config, uav_dims(), 1);
   const core::Batch batch = batch_for_step(0, 16, uav_dims());
   on.observe(batch.obs_goal.data(), 16);
   EXPECT_EQ(on.normalizer().count(), 16);
   config.normalize_observations = false;
-  DdpgAgent off(config, uav_dims(), 1);
+  DeterministicAgent off(DeterministicAgent::Kind::kDdpg, config, uav_dims(), 1);
   off.observe(batch.obs_goal.data(), 16);
   EXPECT_EQ(off.normalizer().count(), 0);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// The three agents behind make_agent(), with torch-level access to their networks for tests
-// and tools. Each has one update() that reads top to bottom: critic target under no-grad,
-// critic step, actor step, temperature step (SAC), Polyak averaging.
+// The agents behind make_agent() (SAC; DDPG and TD3 as one class), with torch-level access to
+// their networks for tests and tools. Each has one update() that reads top to bottom: critic
+// target under no-grad, critic step, actor step, temperature step (SAC), Polyak averaging.
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,85 +70,50 @@ class SacAgent final : public Agent {
   void checkpoint_parts(Archive& archive);
 };
 
-/// DDPG (Lillicrap et al. 2016; SB3): a deterministic tanh actor with Gaussian exploration
-/// noise, one critic, Polyak target copies of both.
-class DdpgAgent final : public Agent {
+/// DDPG (Lillicrap et al. 2016) and TD3 (Fujimoto et al. 2018), one class as Stable-Baselines3
+/// derives DDPG from TD3: a deterministic tanh actor with Gaussian exploration noise and Polyak
+/// target copies of actor and critics.
+/// - DDPG: one critic; the actor steps every actor_update_interval updates and the targets
+///   every target_update_interval updates.
+/// - TD3: twin critics (clipped double Q in the target), target policy smoothing, the actor
+///   (on critic 1) and the targets every policy_delay updates.
+class DeterministicAgent final : public Agent {
  public:
-  DdpgAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
-  ~DdpgAgent() override;
+  enum class Kind { kDdpg, kTd3 };
+  DeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  ~DeterministicAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
   /// "exploration" stream (core::normal01, row-major order).
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
   void observe(const float* obs_goal, int n) override;
+  /// Random draws: TD3's target smoothing noise [B, A] from the torch generator; DDPG none.
   UpdateStats update(const core::Batch& batch) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
   int64_t update_count() const override { return updates_; }
-  std::string algorithm() const override { return "ddpg"; }
+  std::string algorithm() const override { return kind_ == Kind::kTd3 ? "td3" : "ddpg"; }
   AgentDims dims() const override { return dims_; }
   const AgentConfig& config() const override { return config_; }
 
   /// The actor MLP; the policy is tanh(actor(s)).
   Mlp& actor() { return actor_; }
   Mlp& target_actor() { return actor_target_; }
-  Mlp& critic() { return q_; }
-  Mlp& target_critic() { return q_target_; }
+  /// Critic i (DDPG: 0; TD3: 0 and 1) and its target copy.
+  Mlp& critic(size_t i = 0) { return critics_.at(i); }
+  Mlp& target_critic(size_t i = 0) { return target_critics_.at(i); }
+  size_t critic_count() const { return critics_.size(); }
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
   /// The fast update path, or null when the reference path runs.
   const DeterministicFastUpdate* fast_update() const { return fast_.get(); }
 
  private:
-  AgentConfig config_;
-  AgentDims dims_;
-  torch::Device device_;
-  at::Generator generator_;
-  core::Rng exploration_;
-  ObsNormalizer normalizer_;
-  Mlp actor_{nullptr}, actor_target_{nullptr}, q_{nullptr}, q_target_{nullptr};
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
-  std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
-  int64_t updates_ = 0;
-  UpdateStats last_;
-
   template <class Archive>
   void checkpoint_parts(Archive& archive);  // as SacAgent's
-};
 
-/// TD3 (Fujimoto et al. 2018; SB3): twin critics, target policy smoothing, the actor and the
-/// targets updated every policy_delay updates.
-class Td3Agent final : public Agent {
- public:
-  Td3Agent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
-  ~Td3Agent() override;
-
-  /// Exploration as DdpgAgent::act.
-  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
-  void observe(const float* obs_goal, int n) override;
-  /// Random draws: target smoothing noise [B, A] from the torch generator.
-  UpdateStats update(const core::Batch& batch) override;
-  void save(const std::string& path) const override;
-  void load(const std::string& path) override;
-  void export_policy(const std::string& path, const ExportInfo& info) const override;
-  int64_t update_count() const override { return updates_; }
-  std::string algorithm() const override { return "td3"; }
-  AgentDims dims() const override { return dims_; }
-  const AgentConfig& config() const override { return config_; }
-
-  Mlp& actor() { return actor_; }
-  Mlp& target_actor() { return actor_target_; }
-  Mlp& critic1() { return q1_; }
-  Mlp& critic2() { return q2_; }
-  Mlp& target_critic1() { return q1_target_; }
-  Mlp& target_critic2() { return q2_target_; }
-  at::Generator& generator() { return generator_; }
-  ObsNormalizer& normalizer() { return normalizer_; }
-  /// The fast update path, or null when the reference path runs.
-  const DeterministicFastUpdate* fast_update() const { return fast_.get(); }
-
- private:
+  Kind kind_;
   AgentConfig config_;
   AgentDims dims_;
   torch::Device device_;
@@ -156,14 +121,11 @@ class Td3Agent final : public Agent {
   core::Rng exploration_;
   ObsNormalizer normalizer_;
   Mlp actor_{nullptr}, actor_target_{nullptr};
-  Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
+  std::vector<Mlp> critics_, target_critics_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
-
-  template <class Archive>
-  void checkpoint_parts(Archive& archive);  // as SacAgent's
 };
 
 }  // namespace sacher::agents

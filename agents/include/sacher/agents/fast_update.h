@@ -1,7 +1,7 @@
 #pragma once
-// The fast updates (agent.implementation: fast): the updates of SacAgent, DdpgAgent and Td3Agent
-// computed with explicit matrix products instead of autograd, on parameters kept in flat
-// buffers.
+// The fast updates (agent.implementation: fast): the updates of SacAgent and
+// DeterministicAgent (DDPG, TD3) computed with explicit matrix products instead of autograd, on
+// parameters kept in flat buffers.
 //
 // - Each group of networks (the actor; the critics; the target critics; the target actor;
 //   log alpha) lives in one contiguous buffer of values and one of gradients. The module
@@ -208,8 +208,8 @@ class SacFastUpdate {
   torch::Tensor act_noise_;                          // act(): [n, A]
 };
 
-/// The fast path of DdpgAgent (one critic) and Td3Agent (twin critics, target smoothing, delayed
-/// actor and targets) update and act on the agent's own networks. CPU only.
+/// The fast path of DeterministicAgent: DDPG (one critic) and TD3 (twin critics, target
+/// smoothing, delayed actor and targets) update and act on the agent's own networks. CPU only.
 class DeterministicFastUpdate {
  public:
   /// `critics` and `target_critics`: one (DDPG) or two (TD3) networks; `td3` selects the rule.
