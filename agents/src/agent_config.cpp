@@ -68,6 +68,15 @@ Field hidden_field() {
           }};
 }
 
+// The activation: its text in YAML, the enum in AgentConfig.
+Field activation_field() {
+  const core::Rule<std::string> names = core::one_of({"relu", "tanh"});
+  return {[=](core::Config& node, AgentConfig& c) {
+            c.activation = parse_activation(node.get<std::string>("activation", activation_name(c.activation), names));
+          },
+          [](const AgentConfig&) {}};  // every enum value is valid
+}
+
 // log_std_max > log_std_min (read after both).
 Field log_std_order_field() {
   return {[](core::Config& node, AgentConfig& c) {
@@ -94,7 +103,7 @@ const std::vector<Field>& fields() {
       field("input_features", &C::input_features,
             core::Rule<std::string>{[](const std::string& v) { return !v.empty(); }, "a feature set name"}),
       hidden_field(),
-      field("activation", &C::activation, core::one_of({"relu", "tanh"})),
+      activation_field(),
       field("lr_actor", &C::lr_actor, greater_than(0.0)),
       field("lr_critic", &C::lr_critic, greater_than(0.0)),
       field("lr_alpha", &C::lr_alpha, greater_than(0.0)),

@@ -17,7 +17,7 @@ namespace sacher::agents {
 // ---------------------------------------------------------------------------------------------
 // Networks
 
-Activation parse_activation(const std::string& name) {
+Activation parse_activation(const std::string& name) {  // agent.h
   if (name == "relu") return Activation::kRelu;
   if (name == "tanh") return Activation::kTanh;
   SACHER_CHECK(false, "unknown activation '" << name << "' (expected relu or tanh)");
@@ -329,7 +329,7 @@ CheckpointWriter::CheckpointWriter(const std::string& algorithm, const AgentDims
   integer("goal_dim", dims.goal_dim);
   integer("action_dim", dims.action_dim);
   archive_.write("hidden", c10::IValue(widths(config)));
-  text("activation", config.activation);
+  text("activation", activation_name(config.activation));
 }
 
 void CheckpointWriter::module(const std::string& key, const torch::nn::Module& module) {
@@ -414,9 +414,9 @@ CheckpointReader::CheckpointReader(const std::string& path, const std::string& a
                path << ": checkpoint hidden layers " << widths_text(saved_widths)
                     << " differ from the agent's " << widths_text(widths(config)));
   const std::string activation = text("activation");
-  SACHER_CHECK(activation == config.activation, path << ": checkpoint activation '" << activation
-                                                     << "' differs from the agent's '"
-                                                     << config.activation << "'");
+  SACHER_CHECK(activation == activation_name(config.activation),
+               path << ": checkpoint activation '" << activation << "' differs from the agent's '"
+                    << activation_name(config.activation) << "'");
 }
 
 c10::IValue CheckpointReader::value(const std::string& key) {

@@ -19,7 +19,7 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
       exploration_(core::make_rng(trial_seed, "exploration")),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
                   config.normalizer_clip, config.normalizer_eps, device_) {
-  const Activation activation = parse_activation(config_.activation);
+  const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> actor_sizes = detail::mlp_sizes(in, config_.hidden, a);
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);

@@ -37,7 +37,7 @@ DeterministicFastUpdate::DeterministicFastUpdate(const AgentConfig& config, cons
                 "DDPG has one critic, TD3 two");
   const torch::Device device = actor->layers().front()->weight.device();
   SACHER_CHECK(device.is_cpu(), "the fast DDPG/TD3 update runs on the CPU only");
-  const Activation activation = parse_activation(config.activation);
+  const Activation activation = config.activation;
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
   critics_ = StackedMlps(networks(critics), /*with_grads=*/true, activation);

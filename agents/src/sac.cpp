@@ -16,7 +16,7 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
       generator_(make_torch_generator(trial_seed)),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
                   config.normalizer_clip, config.normalizer_eps, device_) {
-  const Activation activation = parse_activation(config_.activation);
+  const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
   actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.log_std_min,

@@ -39,7 +39,7 @@ SacFastUpdate::SacFastUpdate(const AgentConfig& config, const AgentDims& dims,
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
   const torch::Device device = log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the fast SAC update runs on the CPU only");
-  const Activation activation = parse_activation(config.activation);
+  const Activation activation = config.activation;
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
                          activation);

@@ -164,7 +164,7 @@ TEST_P(FastTest, OneUpdateMatchesTheReferenceAtTable1Sizes) {
 
 TEST_P(FastTest, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
   AgentConfig config = one_step_config(testing::small_config(GetParam()));
-  config.activation = "tanh";
+  config.activation = Activation::kTanh;
   config.normalize_observations = true;
   config.initial_alpha = 0.3;
   expect_one_update_matches(config, uav_dims(), true);

@@ -80,7 +80,7 @@ TEST(AgentConfig, DefaultsFollowTable1) {
   root.finish();
   EXPECT_EQ(c.algorithm, "sac");
   EXPECT_EQ(c.hidden, (std::vector<int>{256, 256}));  // 2 hidden layers of 256 units
-  EXPECT_EQ(c.activation, "relu");
+  EXPECT_EQ(c.activation, Activation::kRelu);
   EXPECT_DOUBLE_EQ(c.lr_actor, 3e-4);
   EXPECT_DOUBLE_EQ(c.lr_critic, 3e-4);
   EXPECT_DOUBLE_EQ(c.lr_alpha, 3e-4);
@@ -115,7 +115,7 @@ TEST(AgentConfig, ReadsEveryKey) {
   EXPECT_NO_THROW(root.finish());
   EXPECT_EQ(c.algorithm, "td3");
   EXPECT_EQ(c.hidden, (std::vector<int>{64, 32, 16}));
-  EXPECT_EQ(c.activation, "tanh");
+  EXPECT_EQ(c.activation, Activation::kTanh);
   EXPECT_DOUBLE_EQ(c.lr_actor, 1e-3);
   EXPECT_DOUBLE_EQ(c.lr_critic, 2e-3);
   EXPECT_DOUBLE_EQ(c.lr_alpha, 5e-4);
@@ -184,7 +184,6 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"policy_delay: 0", [](AgentConfig& c) { c.policy_delay = 0; }},
       {"noise_clip: -1", [](AgentConfig& c) { c.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
-      {"activation: gelu", [](AgentConfig& c) { c.activation = "gelu"; }},
       {"device: gpu", [](AgentConfig& c) { c.device = "gpu"; }},
       {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},
       {"log_std_min: 2", [](AgentConfig& c) { c.log_std_min = 2; }},

@@ -49,6 +49,13 @@ struct ExportInfo {
   core::InputFeatures features;
 };
 
+/// The nonlinearity between hidden layers (`agent.activation`: relu | tanh).
+enum class Activation { kRelu, kTanh };
+/// "relu" or "tanh"; throws Error naming the value otherwise.
+Activation parse_activation(const std::string& name);
+/// The key's text and TorchScript builtin name of `activation` ("relu", "tanh").
+std::string activation_name(Activation activation);
+
 /// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1).
 struct AgentConfig {
   std::string algorithm = "sac";  ///< sac | ddpg | td3
@@ -56,7 +63,7 @@ struct AgentConfig {
   /// "raw" = [observation, desired_goal] as the environment gives them (the paper).
   std::string input_features = "raw";
   std::vector<int> hidden = {256, 256};  ///< hidden layer widths of actor and critics
-  std::string activation = "relu";       ///< relu | tanh, between hidden layers
+  Activation activation = Activation::kRelu;  ///< between hidden layers (parsed when loaded)
   double lr_actor = 3e-4;                ///< Adam learning rate of the actor (lambda_pi)
   double lr_critic = 3e-4;               ///< Adam learning rate of the critics (lambda_Q)
   double lr_alpha = 3e-4;                ///< Adam learning rate of log alpha (lambda)

@@ -5,6 +5,8 @@
 // code (use agent.h there).
 #include <torch/torch.h>
 
+#include "sacher/agents/agent.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,13 +15,6 @@
 
 namespace sacher::agents {
 
-/// The nonlinearity between hidden layers.
-enum class Activation { kRelu, kTanh };
-
-/// "relu" or "tanh"; throws Error otherwise.
-Activation parse_activation(const std::string& name);
-/// The TorchScript builtin name of `activation` ("relu", "tanh").
-std::string activation_name(Activation activation);
 /// Applies `activation` elementwise.
 torch::Tensor activate(const torch::Tensor& x, Activation activation);
 
