@@ -121,6 +121,25 @@ void write_layout(const std::string& out_dir, const envs::EnvLayout& layout) {
   core::write_file_atomic(run_folder::arena_csv(out_dir), arena.str());
 }
 
+// Where the env can tell (GoalEnv::collision_forced): how many of the fixed evaluation tasks
+// force a collision, which bounds the clean success every curve of the run can show.
+std::string forced_collision_note(const ExperimentConfig& e) {
+  const auto env = e.make_env();
+  int forced = 0;
+  const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes);
+  for (const auto& task : tasks) {
+    const auto f = env->collision_forced(task);
+    if (!f) return "";
+    forced += *f;
+  }
+  if (tasks.empty()) return "";
+  std::ostringstream out;
+  out << " A collision is forced from the start in " << forced << " of them (the UAV starts too close to "
+      << "an obstacle, heading for it, to turn away), so clean success can reach at most "
+      << pct(1.0 - static_cast<double>(forced) / tasks.size()) << " %.";
+  return out.str();
+}
+
 }  // namespace
 
 std::string python_command() {
@@ -198,7 +217,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
          "collision_mean,clean_success_mean,wall_time_s_mean,env_steps_mean,updates_mean\n";
   md << "# " << e.name << "\n\nFinal evaluation success: mean over the last "
      << pct(e.evaluation.final_fraction) << " % of epochs of each trial, on " << e.evaluation.episodes
-     << " fixed evaluation episodes (seed " << e.evaluation.seed << ").\n\n"
+     << " fixed evaluation episodes (seed " << e.evaluation.seed << ")." << forced_collision_note(e) << "\n\n"
      << "| algorithm | seeds | success mean % | min % | max % | collision % | clean success % | wall time "
         "[s] | env steps | updates |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& a : e.algorithms) {

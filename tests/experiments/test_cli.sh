@@ -108,7 +108,7 @@ algorithms:
     agent: {hidden: [16, 16], batch_size: 16}
 seeds: [0]
 train: {epochs: 1, episodes_per_epoch: 1, updates_per_episode: 2, random_steps: 100, learning_starts: 100}
-evaluation: {episodes: 2}
+evaluation: {episodes: 30}
 report: {plots: false}
 YAML
 "$sacher" run "$tmp/uav.yaml" --out "$tmp/uav" > /dev/null 2>&1
@@ -124,6 +124,16 @@ if [ "$(grep -c '^' "$tmp/episodes.csv")" -eq 51 ] && head -1 "$tmp/episodes.csv
   echo "ok: eval --episodes-csv writes 50 episodes, $forced_rows with a forced collision, as eval prints"
 else
   echo "FAIL: eval --episodes-csv ($forced_rows forced rows)"; echo "$out" | tail -4; head -3 "$tmp/episodes.csv"; fails=$((fails + 1))
+fi
+# The report names the forced collisions among its fixed evaluation tasks, as eval counts them.
+ev=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 30 --seed 20220614 2>&1)
+share=$(grep -o "collision forced from the start in [0-9.]* %" <<<"$ev" | grep -o "[0-9.]*")
+count=$(awk -v p="$share" 'BEGIN { printf "%d", p * 30 / 100 + 0.5 }')
+if [ "$count" -gt 0 ] && grep -q "A collision is forced from the start in $count of them" "$tmp/uav/summary.md" \
+   && ! grep -q "collision is forced" "$tmp/run/summary.md"; then
+  echo "ok: the UAV report names its $count forced collisions of 30 evaluation tasks; the point report none"
+else
+  echo "FAIL: forced collisions in summary.md ($count expected)"; head -4 "$tmp/uav/summary.md"; fails=$((fails + 1))
 fi
 out=$("$sacher" eval "$tmp/run/sac/seed_0/policy.pt" --episodes 5 2>&1)
 if grep -q "success" <<<"$out" && ! grep -q "collision forced" <<<"$out"; then
