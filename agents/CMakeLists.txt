@@ -8,7 +8,7 @@ add_library(sacher::agents ALIAS sacher_agents)
 target_include_directories(sacher_agents PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sacher_agents PUBLIC sacher::core ${TORCH_LIBRARIES})
 sacher_warnings(sacher_agents)
-# The fast update kernels: sqrt without errno vectorises (results are the same).
-set_source_files_properties(src/fast_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-# The fast updates find LibTorch's BLAS product with dlsym.
+# The update kernels: sqrt without errno vectorises (results are the same).
+set_source_files_properties(src/flat_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The updates find LibTorch's BLAS product with dlsym.
 target_link_libraries(sacher_agents PRIVATE ${CMAKE_DL_LIBS})

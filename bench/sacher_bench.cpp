@@ -442,13 +442,11 @@ struct TrainingFigures {
 
 /// Trains one trial with the real Trainer on the UAV env and measures the epochs after
 /// learning has started (from progress.csv: env_steps and wall_time_s per epoch).
-TrainingFigures measure_training(const std::string& preset, const std::string& implementation,
-                                 const std::string& schedule, int epochs, int episodes,
-                                 const fs::path& dir) {
+TrainingFigures measure_training(const std::string& preset, const std::string& schedule, int epochs,
+                                 int episodes, const fs::path& dir) {
   const int warmup = 200 * episodes;  // the first epoch acts at random and does not learn
   std::ostringstream yaml;
-  yaml << "name: bench\nenv:\n  name: uav\nalgorithms:\n  - name: " << preset
-       << "\n    agent:\n      implementation: " << implementation << "\nseeds: [0]\n"
+  yaml << "name: bench\nenv:\n  name: uav\nalgorithms:\n  - name: " << preset << "\nseeds: [0]\n"
        << "train:\n  epochs: " << epochs << "\n  episodes_per_epoch: " << episodes
        << "\n  schedule: " << schedule << "\n  updates_per_step: 1\n  updates_per_episode: 50\n"
        << "  random_steps: " << warmup << "\n  learning_starts: " << warmup
@@ -457,7 +455,7 @@ TrainingFigures measure_training(const std::string& preset, const std::string& i
   const experiments::ExperimentConfig experiment =
       experiments::parse_experiment(yaml.str(), "sacher_bench (training)");
   const std::vector<experiments::TrialSpec> trials = experiment.trials();
-  const fs::path trial_dir = dir / (preset + "_" + implementation + "_" + schedule);
+  const fs::path trial_dir = dir / (preset + "_" + schedule);
   fs::remove_all(trial_dir);
   auto logger =
       std::make_shared<spdlog::logger>("bench", std::make_shared<spdlog::sinks::null_sink_mt>());
@@ -500,10 +498,9 @@ TrainingFigures measure_training(const std::string& preset, const std::string& i
 // ---------------------------------------------------------------------------------------------
 // Parallel trials: the same fixed work in one process, then in two at once.
 
-agents::AgentConfig table1(const std::string& algorithm, const std::string& implementation) {
+agents::AgentConfig table1(const std::string& algorithm) {
   agents::AgentConfig c;
   c.algorithm = algorithm;
-  c.implementation = implementation;
   return c;
 }
 
@@ -526,7 +523,7 @@ double process_cpu_seconds() {
 int parallel_worker(int updates) {
   single_threaded();
   const agents::AgentDims dims{5, 2, 1};
-  auto agent = agents::make_agent(table1("sac", "fast"), dims, 1);
+  auto agent = agents::make_agent(table1("sac"), dims, 1);
   core::Rng rng = core::make_rng(9, "bench-worker");
   core::Batch batch;
   batch.resize(256, dims.obs_dim, dims.goal_dim, dims.action_dim);
@@ -603,7 +600,7 @@ int run(const Options& o) {
 
   // FLOP per update at Table 1 sizes on the UAV dims.
   const agents::AgentDims dims{5, 2, 1};
-  const agents::AgentConfig sac_config = table1("sac", "fast");
+  const agents::AgentConfig sac_config = table1("sac");
   const FlopCounts flop = flop_counts(dims, sac_config);
   res.number("flop", "F_critic", flop.f_critic / 1e6, "MFLOP", "one 2x256 critic forward, B 256");
   res.number("flop", "F_sac_actor", flop.f_sac_actor / 1e6, "MFLOP", "SAC actor forward");
@@ -626,29 +623,24 @@ int run(const Options& o) {
   // Updates.
   const int per_repeat = o.quick ? 20 : 50;
   struct Case {
-    std::string key, algorithm, implementation;
+    std::string key, algorithm;
     double flop;
   };
+  // Keys keep their names of the runs before the autograd updates moved to tests/ as oracles.
   const std::vector<Case> cases = {
-      {"sac_fast", "sac", "fast", flop.sac},    {"sac_reference", "sac", "reference", flop.sac},
-      {"ddpg_fast", "ddpg", "fast", flop.ddpg}, {"ddpg_reference", "ddpg", "reference", flop.ddpg},
-      {"td3_fast", "td3", "fast", flop.td3},    {"td3_reference", "td3", "reference", flop.td3}};
+      {"sac_fast", "sac", flop.sac}, {"ddpg_fast", "ddpg", flop.ddpg}, {"td3_fast", "td3", flop.td3}};
   std::map<std::string, UpdateFigures> updates;
   for (const Case& c : cases) {
-    auto agent = agents::make_agent(table1(c.algorithm, c.implementation), dims, 1);
+    auto agent = agents::make_agent(table1(c.algorithm), dims, 1);
     const UpdateFigures u = measure_updates(*agent, batches, repeats, per_repeat, c.flop);
     updates[c.key] = u;
     res.number("updates", c.key + "_updates_per_s", u.updates_per_s, "updates/s",
-               c.key == "sac_fast" ? "SAC = SACHER's update, fast path" : "");
+               c.key == "sac_fast" ? "SAC = SACHER's update" : "");
     res.number(
         "updates", c.key + "_fraction_of_ceiling", u.fraction, "",
         "GEMM " + std::to_string(static_cast<int>(std::lround(u.gemm))) + " GFLOP/s alongside");
   }
   const double sac_ups = updates["sac_fast"].updates_per_s;
-  for (const std::string algorithm : {"sac", "ddpg", "td3"})
-    res.number("updates", algorithm + "_fast_speedup_over_reference",
-               updates[algorithm + "_fast"].fraction / updates[algorithm + "_reference"].fraction,
-               "x", "ratio of the ceiling fractions (each against its own GEMM rate)");
   if (default_openblas_threads > 1) {
     // What a process gets that leaves OpenBLAS at its default thread count.
     set_openblas_threads(default_openblas_threads);
@@ -694,7 +686,7 @@ int run(const Options& o) {
                "at 1 update per env step");
     const int n = o.quick ? 2000 : 10000;
     auto sac = agents::make_agent(sac_config, dims, 1);
-    auto ddpg = agents::make_agent(table1("ddpg", "fast"), dims, 1);
+    auto ddpg = agents::make_agent(table1("ddpg"), dims, 1);
     res.number("act", "sac_act_per_s", measure_act(*sac, batches[0], false, repeats, n), "calls/s",
                "one observation, stochastic");
     res.number("act", "sac_act_deterministic_per_s",
@@ -724,21 +716,18 @@ int run(const Options& o) {
     const int epochs = o.quick ? 3 : 5, episodes = o.quick ? 1 : 2;
     const fs::path dir = fs::temp_directory_path() / ("sacher_bench_" + std::to_string(::getpid()));
     struct Run {
-      std::string preset, implementation, schedule;
+      std::string preset, schedule;
     };
-    std::vector<Run> runs = {{"sacher", "fast", "per_step"}, {"sac", "fast", "per_step"},
-                             {"ddpg", "fast", "per_step"},   {"sacher", "fast", "per_episode"},
-                             {"sac", "fast", "per_episode"}, {"ddpg", "fast", "per_episode"}};
-    if (!o.quick) runs.push_back({"sacher", "reference", "per_step"});
+    const std::vector<Run> runs = {{"sacher", "per_step"},    {"sac", "per_step"},    {"ddpg", "per_step"},
+                                   {"sacher", "per_episode"}, {"sac", "per_episode"}, {"ddpg", "per_episode"}};
     res.text("training", "window",
              std::to_string(epochs) + " epochs x " + std::to_string(episodes) +
                  " episodes; epoch 1 random warm-up; measured from the end of the first "
                  "learning epoch to the last");
     for (const Run& r : runs) {
       const TrainingFigures f =
-          measure_training(r.preset, r.implementation, r.schedule, epochs, episodes, dir);
-      const std::string key =
-          r.preset + (r.implementation == "reference" ? "_reference" : "") + "_" + r.schedule;
+          measure_training(r.preset, r.schedule, epochs, episodes, dir);
+      const std::string key = r.preset + "_" + r.schedule;
       char note[160];
       std::snprintf(note, sizeof note, "median of epochs %d-%d: %lld env steps, %.2f updates/step",
                     f.first_epoch, f.last_epoch, static_cast<long long>(f.env_steps),

@@ -4,7 +4,6 @@
 //
 // Every key is declared once below, with its rule: the YAML loader reads it through the rule
 // and check_agent_config (configs built in code) checks the same rule, in the same words.
-#include <cctype>
 #include <functional>
 #include <sstream>
 
@@ -13,15 +12,6 @@
 
 namespace sacher::agents {
 namespace {
-
-bool is_device_name(const std::string& name) {
-  if (name == "cpu" || name == "cuda") return true;
-  const std::string prefix = "cuda:";
-  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return false;
-  for (size_t i = prefix.size(); i < name.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
-  return true;
-}
 
 template <class T>
 std::string shown(const T& value) {
@@ -126,8 +116,8 @@ const std::vector<Field>& fields() {
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),
       field("device", &C::device,
-            core::Rule<std::string>{is_device_name, "a torch device name (cpu, cuda or cuda:N)"}),
-      field("implementation", &C::implementation, core::one_of({"fast", "reference"})),
+            core::Rule<std::string>{[](const std::string& v) { return v == "cpu"; },
+                                    "cpu (the updates are explicit products on the CPU)"}),
   };
   return table;
 }
@@ -135,6 +125,10 @@ const std::vector<Field>& fields() {
 }  // namespace
 
 AgentConfig load_agent_config(core::Config& node) {
+  // Run folders written while there were two update paths list this key.
+  if (node.has("implementation"))
+    node.fail("implementation", "retired: each algorithm has one update now (the autograd versions are test "
+                                "oracles); remove the key (a run folder from before the change cannot be resumed)");
   AgentConfig c;
   for (const Field& f : fields()) f.load(node, c);
   return c;

@@ -1,4 +1,7 @@
-# Agent suites on fake batches (no environment). Three torch translation units: each costs ~30 s.
+# Agent suites on fake batches (no environment). Four torch translation units: each costs ~30 s.
+# reference_agents.cpp holds the autograd updates the production updates are checked against;
+# it uses the library's private checkpoint plumbing (agents/src/agent_io.h).
 sacher_add_test(test_agents SOURCES test_agents_update.cpp test_agents_export.cpp
-                test_agents_fast.cpp
+                test_agents_reference.cpp reference_agents.cpp
                 LIBS sacher::agents sacher::envs)
+target_include_directories(test_agents PRIVATE ${PROJECT_SOURCE_DIR}/agents/src)

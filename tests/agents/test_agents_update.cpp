@@ -233,10 +233,8 @@ TEST(MakeAgent, RejectsBadDimsAndConfig) {
   c = small_config("a2c");
   EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
   c = small_config("sac");
-  c.device = "cuda:0";
-  if (!torch::cuda::is_available()) {
-    EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
-  }
+  c.device = "cuda:0";  // the updates run on the CPU
+  EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
 }
 
 TEST_F(AgentTest, UpdateRejectsBatchOfOtherDims) {

@@ -84,12 +84,9 @@ struct AgentConfig {
   bool normalize_observations = false;   ///< running mean/std normaliser on network inputs
   double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
   double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
-  std::string device = "cpu";    ///< torch device: cpu, cuda or cuda:N
-  /// Update path of every algorithm: "fast" (explicit products on flat, stacked parameters,
-  /// fast_update.h; CPU) or "reference" (autograd and torch::optim::Adam). Both compute the
-  /// same update to float rounding and read and write the same checkpoints; on a CUDA device
-  /// the reference path runs.
-  std::string implementation = "fast";
+  /// Where the networks live: cpu (the updates are explicit products on flat buffers,
+  /// flat_update.h; the autograd versions they are tested against are in tests/agents).
+  std::string device = "cpu";
 };
 
 /// Reads every AgentConfig field from the `agent` mapping `node` (e.g. root.child("agent")),

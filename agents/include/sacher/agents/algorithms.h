@@ -1,7 +1,8 @@
 #pragma once
 // The agents behind make_agent() (SAC; DDPG and TD3 as one class), with torch-level access to
-// their networks for tests and tools. Each has one update() that reads top to bottom: critic
-// target under no-grad, critic step, actor step, temperature step (SAC), Polyak averaging.
+// their networks for tests and tools. Each has one update (flat_update.h: sac_update.cpp,
+// deterministic_update.cpp) that reads top to bottom: critic target, critic step, actor step,
+// temperature step (SAC), Polyak averaging, each loss with its derivative written beside it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,8 +13,8 @@
 
 namespace sacher::agents {
 
-class SacFastUpdate;
-class DeterministicFastUpdate;
+class SacUpdate;
+class DeterministicUpdate;
 
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
 /// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
@@ -25,7 +26,7 @@ class SacAgent final : public Agent {
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
   void observe(const float* obs_goal, int n) override;
   /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
-  /// Runs the fast path (fast_update.h) when config.implementation is "fast" on the CPU.
+  /// The update is SacUpdate's (flat_update.h).
   UpdateStats update(const core::Batch& batch) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
@@ -46,8 +47,8 @@ class SacAgent final : public Agent {
   double alpha() const;
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
-  /// The fast update path, or null when the reference path runs.
-  const SacFastUpdate* fast_update() const { return fast_.get(); }
+  /// The update: flat buffers, explicit gradients (flat_update.h).
+  const SacUpdate& flat_update() const { return *update_; }
 
  private:
   AgentConfig config_;
@@ -59,9 +60,9 @@ class SacAgent final : public Agent {
   Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
-  // The fast path binds the networks above to flat buffers and keeps its own Adam states,
+  // The update binds the networks above to flat buffers and keeps its own Adam states,
   // written into the optimisers above for checkpoints.
-  std::unique_ptr<SacFastUpdate> fast_;
+  std::unique_ptr<SacUpdate> update_;
   int64_t updates_ = 0;
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
 
@@ -106,8 +107,8 @@ class DeterministicAgent final : public Agent {
   size_t critic_count() const { return critics_.size(); }
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
-  /// The fast update path, or null when the reference path runs.
-  const DeterministicFastUpdate* fast_update() const { return fast_.get(); }
+  /// The update: flat buffers, explicit gradients (flat_update.h).
+  const DeterministicUpdate& flat_update() const { return *update_; }
 
  private:
   template <class Archive>
@@ -123,7 +124,7 @@ class DeterministicAgent final : public Agent {
   Mlp actor_{nullptr}, actor_target_{nullptr};
   std::vector<Mlp> critics_, target_critics_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
-  std::unique_ptr<DeterministicFastUpdate> fast_;  // as SacAgent's
+  std::unique_ptr<DeterministicUpdate> update_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
 };

@@ -1,6 +1,6 @@
-// Shared pieces of the fast updates (fast_update.h): flat parameter buffers, Adam on them,
+// Shared pieces of the updates (flat_update.h): flat parameter buffers, Adam on them,
 // stacked networks with written-out passes, and the BLAS product they use.
-#include "sacher/agents/fast_update.h"
+#include "sacher/agents/flat_update.h"
 
 #include <dlfcn.h>
 
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <utility>
 
-#include "fast_internal.h"
-#include "fast_kernels.h"
+#include "flat_internal.h"
+#include "flat_kernels.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {

@@ -1,13 +1,13 @@
-// The fast SAC update (fast_update.h): the reference update of sac.cpp (paper eqs. 2-6) with the
-// backward passes written out. Notation: B batch rows, D = obs_dim + goal_dim, A = action_dim,
+// The SAC update (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
+// autograd version it is checked against is tests/agents/reference_agents.cpp. Notation: B batch rows, D = obs_dim + goal_dim, A = action_dim,
 // C = D + A critic inputs; the critics are stacked networks 0 (Q1) and 1 (Q2).
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "agent_io.h"
-#include "fast_internal.h"
-#include "sacher/agents/fast_update.h"
+#include "flat_internal.h"
+#include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -29,7 +29,7 @@ NetworkParameters actor_network(const SquashedGaussianActor& actor) {
 
 }  // namespace
 
-SacFastUpdate::SacFastUpdate(const AgentConfig& config, const AgentDims& dims,
+SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims,
                              SquashedGaussianActor actor, Mlp q1, Mlp q2, Mlp q1_target,
                              Mlp q2_target, torch::Tensor log_alpha)
     : config_(config),
@@ -38,7 +38,7 @@ SacFastUpdate::SacFastUpdate(const AgentConfig& config, const AgentDims& dims,
       action_dim_(dims.action_dim),
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
   const torch::Device device = log_alpha.device();
-  SACHER_CHECK(device.is_cpu(), "the fast SAC update runs on the CPU only");
+  SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   const Activation activation = config.activation;
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
@@ -51,13 +51,13 @@ SacFastUpdate::SacFastUpdate(const AgentConfig& config, const AgentDims& dims,
   alpha_adam_ = FlatAdam(1, config_.lr_alpha, device);
 }
 
-void SacFastUpdate::ensure_bound() {
+void SacUpdate::ensure_bound() {
   for (FlatParameters* flat :
        {&actor_.parameters(), &critics_.parameters(), &targets_.parameters(), &log_alpha_})
     if (!flat->bound()) flat->rebind();
 }
 
-void SacFastUpdate::ensure_workspace(int64_t batch) {
+void SacUpdate::ensure_workspace(int64_t batch) {
   if (batch == batch_) return;
   batch_ = batch;
   const auto f32 = torch::TensorOptions().dtype(torch::kFloat32);
@@ -76,7 +76,7 @@ void SacFastUpdate::ensure_workspace(int64_t batch) {
   targets_.prepare(target_ws_, batch);
 }
 
-void SacFastUpdate::sample_policy(at::Generator& generator, float* action_out,
+void SacUpdate::sample_policy(at::Generator& generator, float* action_out,
                                   int64_t action_stride, float* log_prob) {
   // sample_squashed_gaussian: u = mean + exp(log_std) noise, a = tanh(u), log pi = sum_j
   // [-noise^2 / 2 - log_std - log(2 pi) / 2 - 2 (log 2 - u - softplus(-2 u))].
@@ -109,7 +109,7 @@ void SacFastUpdate::sample_policy(at::Generator& generator, float* action_out,
   }
 }
 
-UpdateStats SacFastUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                                   const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
   detail::batch_tensors(batch, dims_, torch::kCPU, config_.gamma);  // checks the batch's sizes
@@ -233,7 +233,7 @@ UpdateStats SacFastUpdate::update(const core::Batch& batch, int64_t update_index
   return stats;
 }
 
-void SacFastUpdate::act(const float* obs_goal, int n, bool deterministic, float* action,
+void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* action,
                         const ObsNormalizer& normalizer, at::Generator& generator) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
   ensure_bound();
@@ -262,14 +262,14 @@ void SacFastUpdate::act(const float* obs_goal, int n, bool deterministic, float*
     }
 }
 
-void SacFastUpdate::export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic,
+void SacUpdate::export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic,
                                       torch::optim::Adam& alpha) const {
   actor_adam_.export_state(actor_.parameters(), actor);
   critic_adam_.export_state(critics_.parameters(), critic);
   alpha_adam_.export_state(log_alpha_, alpha);
 }
 
-void SacFastUpdate::import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
+void SacUpdate::import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
                                       torch::optim::Adam& alpha, const std::string& source) {
   ensure_bound();
   actor_adam_.import_state(actor_.parameters(), actor, source);

@@ -1,6 +1,6 @@
-// Kernels of the fast updates (fast_kernels.h). Built with -fno-math-errno (see
+// Kernels of the updates (flat_kernels.h). Built with -fno-math-errno (see
 // agents/CMakeLists.txt) so that sqrt vectorises; results do not depend on it.
-#include "fast_kernels.h"
+#include "flat_kernels.h"
 
 #include <algorithm>
 #include <cmath>

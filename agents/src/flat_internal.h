@@ -1,5 +1,5 @@
 #pragma once
-// Input preparation shared by the fast updates (fast_update.h); private to the library.
+// Input preparation shared by the updates (flat_update.h); private to the library.
 #include <cstdint>
 
 #include "sacher/agents/networks.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Elementwise and narrow-product kernels of the fast updates (fast_update.h) (torch-free, row-major
+// Elementwise and narrow-product kernels of the updates (flat_update.h) (torch-free, row-major
 // float arrays). Each has an AVX2 and a baseline build chosen at load time; both give the same bits
 // (no fused multiply-add, fixed summation order).
 #include <cstdint>

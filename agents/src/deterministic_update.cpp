@@ -1,12 +1,12 @@
-// The fast DDPG and TD3 updates (fast_update.h): the reference updates of ddpg.cpp and td3.cpp
-// with the backward passes written out. Notation as sac_fast.cpp; the critics are stacked
+// The DDPG and TD3 updates (flat_update.h) with the backward passes written out; the autograd
+// versions they are checked against are tests/agents/reference_agents.cpp. Notation as sac_update.cpp; the critics are stacked
 // networks 0 (Q or Q1) and 1 (Q2, TD3 only).
 #include <algorithm>
 #include <cmath>
 
 #include "agent_io.h"
-#include "fast_internal.h"
-#include "sacher/agents/fast_update.h"
+#include "flat_internal.h"
+#include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -23,7 +23,7 @@ std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
 
 }  // namespace
 
-DeterministicFastUpdate::DeterministicFastUpdate(const AgentConfig& config, const AgentDims& dims,
+DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
                                                  bool td3, Mlp actor, Mlp target_actor,
                                                  const std::vector<Mlp>& critics,
                                                  const std::vector<Mlp>& target_critics)
@@ -36,7 +36,7 @@ DeterministicFastUpdate::DeterministicFastUpdate(const AgentConfig& config, cons
   SACHER_DEMAND(critics.size() == (td3 ? 2u : 1u) && target_critics.size() == critics.size(),
                 "DDPG has one critic, TD3 two");
   const torch::Device device = actor->layers().front()->weight.device();
-  SACHER_CHECK(device.is_cpu(), "the fast DDPG/TD3 update runs on the CPU only");
+  SACHER_CHECK(device.is_cpu(), "the DDPG/TD3 update runs on the CPU only");
   const Activation activation = config.activation;
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
@@ -46,13 +46,13 @@ DeterministicFastUpdate::DeterministicFastUpdate(const AgentConfig& config, cons
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
 }
 
-void DeterministicFastUpdate::ensure_bound() {
+void DeterministicUpdate::ensure_bound() {
   for (FlatParameters* flat : {&actor_.parameters(), &target_actor_.parameters(),
                                &critics_.parameters(), &target_critics_.parameters()})
     if (!flat->bound()) flat->rebind();
 }
 
-void DeterministicFastUpdate::ensure_workspace(int64_t batch) {
+void DeterministicUpdate::ensure_workspace(int64_t batch) {
   if (batch == batch_) return;
   batch_ = batch;
   const auto f32 = torch::TensorOptions().dtype(torch::kFloat32);
@@ -68,7 +68,7 @@ void DeterministicFastUpdate::ensure_workspace(int64_t batch) {
   target_critics_.prepare(target_ws_, batch);
 }
 
-UpdateStats DeterministicFastUpdate::update(const core::Batch& batch, int64_t update_index,
+UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update_index,
                                             UpdateStats stats, const ObsNormalizer& normalizer,
                                             at::Generator& generator) {
   torch::NoGradGuard no_grad;
@@ -183,7 +183,7 @@ UpdateStats DeterministicFastUpdate::update(const core::Batch& batch, int64_t up
   return stats;
 }
 
-void DeterministicFastUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
+void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
                                   float* action) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
   ensure_bound();
@@ -196,13 +196,13 @@ void DeterministicFastUpdate::act(const float* obs_goal, int n, const ObsNormali
   for (int64_t i = 0; i < n * A; ++i) action[i] = std::tanh(mu[i]);
 }
 
-void DeterministicFastUpdate::export_optimizers(torch::optim::Adam& actor,
+void DeterministicUpdate::export_optimizers(torch::optim::Adam& actor,
                                                 torch::optim::Adam& critic) const {
   actor_adam_.export_state(actor_.parameters(), actor);
   critic_adam_.export_state(critics_.parameters(), critic);
 }
 
-void DeterministicFastUpdate::import_checkpoint(torch::optim::Adam& actor,
+void DeterministicUpdate::import_checkpoint(torch::optim::Adam& actor,
                                                 torch::optim::Adam& critic,
                                                 const std::string& source) {
   ensure_bound();

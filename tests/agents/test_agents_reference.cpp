@@ -1,15 +1,16 @@
-// The fast updates (fast_update.h) against the reference updates (autograd, torch::optim::Adam)
-// for SAC, DDPG and TD3: same losses, gradients and Adam steps from identical weights, batch and
-// noise; the same actions; flat buffers aliasing the module parameters; checkpoints readable by
-// either path; Adam on flat buffers; the config key.
+// The production updates (flat_update.h) against the reference updates (reference_agents.h:
+// autograd, torch::optim::Adam) for SAC, DDPG and TD3: same losses, gradients and Adam steps
+// from identical weights, batch and noise; the same actions; flat buffers aliasing the module
+// parameters; checkpoints readable by either; Adam on flat buffers; the retired config key.
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "agent_test_util.h"
+#include "reference_agents.h"
 #include "sacher/agents/algorithms.h"
-#include "sacher/agents/fast_update.h"
+#include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -20,13 +21,12 @@ using testing::batch_for_step;
 using testing::snapshot;
 using testing::uav_dims;
 
-/// Fast-path suites, one instance per algorithm.
-class FastTest : public testing::AlgorithmTest {};
+/// Production-against-reference suites, one instance per algorithm.
+class AgainstReference : public testing::AlgorithmTest {};
 
-AgentConfig with_implementation(AgentConfig config, const std::string& implementation) {
-  config.implementation = implementation;
-  return config;
-}
+using testing::make_reference_agent;
+using testing::ReferenceDeterministicAgent;
+using testing::ReferenceSacAgent;
 
 std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
   std::vector<torch::Tensor> out;
@@ -34,38 +34,56 @@ std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
   return out;
 }
 
+// The production agents and the reference ones have the same accessors.
+bool is_reference(Agent& agent) {
+  return dynamic_cast<ReferenceSacAgent*>(&agent) || dynamic_cast<ReferenceDeterministicAgent*>(&agent);
+}
+
 /// Every trained tensor of an agent in a fixed order: actor, critics (SAC: log alpha last).
-std::vector<torch::Tensor> trained(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) {
+template <class Sac, class Det>
+std::vector<torch::Tensor> trained_of(Agent& agent) {
+  if (auto* sac = dynamic_cast<Sac*>(&agent)) {
     return cat({sac->actor()->parameters(),
                 sac->critic1()->parameters(),
                 sac->critic2()->parameters(),
                 {sac->log_alpha()}});
   }
-  auto& det = dynamic_cast<DeterministicAgent&>(agent);
+  auto& det = dynamic_cast<Det&>(agent);
   std::vector<std::vector<torch::Tensor>> parts = {det.actor()->parameters()};
   for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.critic(j)->parameters());
   return cat(parts);
 }
 
+std::vector<torch::Tensor> trained(Agent& agent) {
+  return is_reference(agent) ? trained_of<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
+                             : trained_of<SacAgent, DeterministicAgent>(agent);
+}
+
 /// Every target tensor of an agent.
-std::vector<torch::Tensor> targets(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent))
+template <class Sac, class Det>
+std::vector<torch::Tensor> targets_of(Agent& agent) {
+  if (auto* sac = dynamic_cast<Sac*>(&agent))
     return cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
-  auto& det = dynamic_cast<DeterministicAgent&>(agent);
+  auto& det = dynamic_cast<Det&>(agent);
   std::vector<std::vector<torch::Tensor>> parts = {det.target_actor()->parameters()};
   for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.target_critic(j)->parameters());
   return cat(parts);
 }
 
-bool has_fast_path(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->fast_update() != nullptr;
-  return dynamic_cast<DeterministicAgent&>(agent).fast_update() != nullptr;
+std::vector<torch::Tensor> targets(Agent& agent) {
+  return is_reference(agent) ? targets_of<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
+                             : targets_of<SacAgent, DeterministicAgent>(agent);
+}
+
+template <class Sac, class Det>
+at::Generator& generator_in(Agent& agent) {
+  if (auto* sac = dynamic_cast<Sac*>(&agent)) return sac->generator();
+  return dynamic_cast<Det&>(agent).generator();
 }
 
 at::Generator& generator_of(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->generator();
-  return dynamic_cast<DeterministicAgent&>(agent).generator();
+  return is_reference(agent) ? generator_in<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
+                             : generator_in<SacAgent, DeterministicAgent>(agent);
 }
 
 std::vector<torch::Tensor> gradients(Agent& agent) {
@@ -109,12 +127,11 @@ void expect_close_stats(const UpdateStats& fast, const UpdateStats& ref, double 
   EXPECT_TRUE(near(fast.q_mean, ref.q_mean)) << fast.q_mean << " vs " << ref.q_mean;
 }
 
-/// A fast and a reference agent made alike (same seed: same weights and generators).
+/// A production and a reference agent made alike (same seed: same weights and generators).
 struct Pair {
   std::unique_ptr<Agent> fast, ref;
   Pair(const AgentConfig& config, const AgentDims& dims, uint64_t seed)
-      : fast(make_agent(with_implementation(config, "fast"), dims, seed)),
-        ref(make_agent(with_implementation(config, "reference"), dims, seed)) {}
+      : fast(make_agent(config, dims, seed)), ref(make_reference_agent(config, dims, seed)) {}
 };
 
 /// Table 1 settings for `algorithm`; TD3's actor and targets step in every update so that one
@@ -128,8 +145,8 @@ AgentConfig one_step_config(AgentConfig config) {
 /// step agree to float rounding.
 void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims, bool normalize) {
   Pair pair(config, dims, 31);
-  ASSERT_TRUE(has_fast_path(*pair.fast));
-  ASSERT_FALSE(has_fast_path(*pair.ref));
+  ASSERT_FALSE(is_reference(*pair.fast));
+  ASSERT_TRUE(is_reference(*pair.ref));
   const core::Batch batch = batch_for_step(3, config.batch_size, dims);
   if (normalize) {
     pair.fast->observe(batch.obs_goal.data(), batch.size);
@@ -158,11 +175,11 @@ void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims,
                            torch::randn({4}, generator_of(*pair.ref))));
 }
 
-TEST_P(FastTest, OneUpdateMatchesTheReferenceAtTable1Sizes) {
+TEST_P(AgainstReference, OneUpdateMatchesTheReferenceAtTable1Sizes) {
   expect_one_update_matches(one_step_config(testing::table1_config(GetParam())), uav_dims(), false);
 }
 
-TEST_P(FastTest, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
+TEST_P(AgainstReference, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
   AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.activation = Activation::kTanh;
   config.normalize_observations = true;
@@ -170,7 +187,7 @@ TEST_P(FastTest, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
   expect_one_update_matches(config, uav_dims(), true);
 }
 
-TEST_P(FastTest, OneUpdateMatchesTheReferenceForOtherShapes) {
+TEST_P(AgainstReference, OneUpdateMatchesTheReferenceForOtherShapes) {
   AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.hidden = {12, 20, 8};  // three hidden layers of different widths
   config.batch_size = 17;
@@ -183,7 +200,7 @@ TEST_P(FastTest, OneUpdateMatchesTheReferenceForOtherShapes) {
   expect_one_update_matches(config, {3, 0, 1}, false);
 }
 
-TEST_P(FastTest, TracksTheReferenceOverUpdatesWithIntervals) {
+TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {
   AgentConfig config = testing::small_config(GetParam());
   config.actor_update_interval = 2;
   config.target_update_interval = 3;
@@ -202,7 +219,7 @@ TEST_P(FastTest, TracksTheReferenceOverUpdatesWithIntervals) {
             1e-4);
 }
 
-TEST_P(FastTest, ActMatchesTheReference) {
+TEST_P(AgainstReference, ActMatchesTheReference) {
   for (const bool normalize : {false, true}) {
     AgentConfig config = testing::table1_config(GetParam());
     config.normalize_observations = normalize;
@@ -246,11 +263,11 @@ void expect_checkpoint_crosses(Agent& from, Agent& into, const std::string& name
   EXPECT_LT(max_relative_difference(snapshot(trained(into)), snapshot(trained(from))), 1e-4);
 }
 
-TEST_P(FastTest, CheckpointsCrossBetweenFastAndReference) {
+TEST_P(AgainstReference, CheckpointsCrossBetweenUpdateAndReference) {
   AgentConfig config = testing::small_config(GetParam());
   config.normalize_observations = true;
-  const auto make = [&](const std::string& implementation, uint64_t seed) {
-    return make_agent(with_implementation(config, implementation), uav_dims(), seed);
+  const auto make = [&](const std::string& which, uint64_t seed) {
+    return which == "reference" ? make_reference_agent(config, uav_dims(), seed) : make_agent(config, uav_dims(), seed);
   };
   {
     auto ref = make("reference", 3), fast = make("fast", 99);
@@ -269,12 +286,12 @@ TEST_P(FastTest, CheckpointsCrossBetweenFastAndReference) {
   expect_close_stats(fast->update(b), fresh->update(b), 1e-5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Agents, FastTest, ::testing::Values("sac", "ddpg", "td3"),
+INSTANTIATE_TEST_SUITE_P(Agents, AgainstReference, ::testing::Values("sac", "ddpg", "td3"),
                          [](const auto& info) { return info.param; });
 
 TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
   SacAgent agent(testing::small_config("sac"), uav_dims(), 2);
-  const SacFastUpdate& fast = *agent.fast_update();
+  const SacUpdate& fast = agent.flat_update();
   // Module parameters are views of the buffers: a write through either shows in the other.
   {
     torch::NoGradGuard no_grad;
@@ -350,32 +367,16 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
   }
 }
 
-TEST(AgentConfig, ImplementationKeySelectsThePath) {
-  const auto load = [](const std::string& yaml) {
-    core::Config root = core::Config::from_string(yaml, "test.yaml");
-    core::Config node = root.child("agent");
-    const AgentConfig c = load_agent_config(node);
-    root.finish();
-    return c;
-  };
-  EXPECT_EQ(load("agent: {}\n").implementation, "fast");
-  EXPECT_EQ(load("agent:\n  implementation: reference\n").implementation, "reference");
+// One update per algorithm: the key that chose between two is gone, and says so.
+TEST(AgentConfig, TheImplementationKeyIsRetired) {
+  core::Config root = core::Config::from_string("agent:\n  implementation: fast\n", "test.yaml");
+  core::Config node = root.child("agent");
   try {
-    load("agent:\n  implementation: turbo\n");
+    load_agent_config(node);
     ADD_FAILURE() << "expected an error";
   } catch (const core::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("agent.implementation"), std::string::npos) << e.what();
-  }
-  AgentConfig bad = testing::small_config("sac");
-  bad.implementation = "turbo";
-  EXPECT_THROW(check_agent_config(bad), core::Error);
-  at::set_num_threads(1);
-  for (const std::string algorithm : {"sac", "ddpg", "td3"}) {
-    auto fast = make_agent(testing::small_config(algorithm), uav_dims(), 1);
-    EXPECT_TRUE(has_fast_path(*fast)) << algorithm;
-    auto ref = make_agent(with_implementation(testing::small_config(algorithm), "reference"),
-                          uav_dims(), 1);
-    EXPECT_FALSE(has_fast_path(*ref)) << algorithm;
+    EXPECT_NE(std::string(e.what()).find("test.yaml:2: agent.implementation: retired"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The fast updates (agent.implementation: fast): the updates of SacAgent and
-// DeterministicAgent (DDPG, TD3) computed with explicit matrix products instead of autograd, on
-// parameters kept in flat buffers.
+// The updates of SacAgent and DeterministicAgent (DDPG, TD3), the only ones: explicit matrix
+// products instead of autograd, on parameters kept in flat buffers. The autograd versions they
+// are tested against are tests/agents/reference_agents.cpp.
 //
 // - Each group of networks (the actor; the critics; the target critics; the target actor;
 //   log alpha) lives in one contiguous buffer of values and one of gradients. The module
@@ -18,7 +18,7 @@
 // - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula.
 // - The batch is copied once into preallocated inputs; nothing is allocated per update once
 //   the batch size has been seen. act() runs the actor the same way.
-// Random draws, their order and their generators are those of the reference updates.
+// Random draws, their order and their generators are those of the autograd references.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -154,11 +154,11 @@ class StackedMlps {
   mutable std::vector<float> columns_;  // backward's gathered input columns of layer 0
 };
 
-/// The fast path of SacAgent::update and act on the agent's own networks (bound to flat buffers
+/// SacAgent::update and act on the agent's own networks (bound to flat buffers
 /// by the constructor). CPU only.
-class SacFastUpdate {
+class SacUpdate {
  public:
-  SacFastUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
+  SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
                 Mlp q1, Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha);
 
   /// Update number `update_index` (1-based, as SacAgent counts) on `batch`; `stats` holds the
@@ -208,16 +208,16 @@ class SacFastUpdate {
   torch::Tensor act_noise_;                          // act(): [n, A]
 };
 
-/// The fast path of DeterministicAgent: DDPG (one critic) and TD3 (twin critics, target
+/// DeterministicAgent::update and act: DDPG (one critic) and TD3 (twin critics, target
 /// smoothing, delayed actor and targets) update and act on the agent's own networks. CPU only.
-class DeterministicFastUpdate {
+class DeterministicUpdate {
  public:
   /// `critics` and `target_critics`: one (DDPG) or two (TD3) networks; `td3` selects the rule.
-  DeterministicFastUpdate(const AgentConfig& config, const AgentDims& dims, bool td3, Mlp actor,
+  DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, bool td3, Mlp actor,
                           Mlp target_actor, const std::vector<Mlp>& critics,
                           const std::vector<Mlp>& target_critics);
 
-  /// Update number `update_index` (1-based) on `batch`; `stats` as SacFastUpdate::update. TD3
+  /// Update number `update_index` (1-based) on `batch`; `stats` as SacUpdate::update. TD3
   /// draws target smoothing noise [B, A] from `generator`, as the reference.
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                      const ObsNormalizer& normalizer, at::Generator& generator);
