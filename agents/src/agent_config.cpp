@@ -38,6 +38,24 @@ Field field(const std::string& key, T AgentConfig::*member, core::Rule<T> rule) 
           }};
 }
 
+// A key of one algorithm's own struct (AgentConfig::sac, ::td3).
+template <class Group, class T>
+Field field(const std::string& key, Group AgentConfig::*group, T Group::*member, core::Rule<T> rule) {
+  return {[=](core::Config& node, AgentConfig& c) {
+            (c.*group).*member = node.get<T>(key, (c.*group).*member, rule);
+          },
+          [=](const AgentConfig& c) {
+            SACHER_CHECK(rule.ok((c.*group).*member), "agent." << key << ": expected " << rule.expected
+                                                                << ", got " << shown((c.*group).*member));
+          }};
+}
+
+template <class Group, class T>
+Field field(const std::string& key, Group AgentConfig::*group, T Group::*member) {  // any value
+  return {[=](core::Config& node, AgentConfig& c) { (c.*group).*member = node.get<T>(key, (c.*group).*member); },
+          [](const AgentConfig&) {}};
+}
+
 template <class T>
 Field field(const std::string& key, T AgentConfig::*member) {  // any value of its type
   return {[=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
@@ -70,14 +88,15 @@ Field activation_field() {
 // log_std_max > log_std_min (read after both).
 Field log_std_order_field() {
   return {[](core::Config& node, AgentConfig& c) {
-            if (!(c.log_std_min < c.log_std_max))
-              node.fail("log_std_max", "expected a value > log_std_min (" + core::rule_number(c.log_std_min) +
-                                           "), got " + core::rule_number(c.log_std_max));
+            if (!(c.sac.log_std_min < c.sac.log_std_max))
+              node.fail("log_std_max", "expected a value > log_std_min (" + core::rule_number(c.sac.log_std_min) +
+                                           "), got " + core::rule_number(c.sac.log_std_max));
           },
           [](const AgentConfig& c) {
-            SACHER_CHECK(c.log_std_min < c.log_std_max, "agent.log_std_max: expected a value > log_std_min ("
-                                                            << core::rule_number(c.log_std_min) << "), got "
-                                                            << core::rule_number(c.log_std_max));
+            SACHER_CHECK(c.sac.log_std_min < c.sac.log_std_max,
+                         "agent.log_std_max: expected a value > log_std_min ("
+                             << core::rule_number(c.sac.log_std_min) << "), got "
+                             << core::rule_number(c.sac.log_std_max));
           }};
 }
 
@@ -96,22 +115,22 @@ const std::vector<Field>& fields() {
       activation_field(),
       field("lr_actor", &C::lr_actor, greater_than(0.0)),
       field("lr_critic", &C::lr_critic, greater_than(0.0)),
-      field("lr_alpha", &C::lr_alpha, greater_than(0.0)),
+      field("lr_alpha", &C::sac, &SacConfig::lr_alpha, greater_than(0.0)),
       field("gamma", &C::gamma, in_range(0.0, 1.0)),
       field("tau", &C::tau, in_open_closed(0.0, 1.0)),
       field("batch_size", &C::batch_size, at_least(1)),
-      field("target_entropy", &C::target_entropy),
-      field("initial_alpha", &C::initial_alpha, greater_than(0.0)),
-      field("learn_alpha", &C::learn_alpha),
-      field("log_std_min", &C::log_std_min),
-      field("log_std_max", &C::log_std_max),
+      field("target_entropy", &C::sac, &SacConfig::target_entropy),
+      field("initial_alpha", &C::sac, &SacConfig::initial_alpha, greater_than(0.0)),
+      field("learn_alpha", &C::sac, &SacConfig::learn_alpha),
+      field("log_std_min", &C::sac, &SacConfig::log_std_min),
+      field("log_std_max", &C::sac, &SacConfig::log_std_max),
       log_std_order_field(),
       field("actor_update_interval", &C::actor_update_interval, at_least(1)),
       field("target_update_interval", &C::target_update_interval, at_least(1)),
       field("exploration_noise", &C::exploration_noise, at_least(0.0)),
-      field("policy_noise", &C::policy_noise, at_least(0.0)),
-      field("noise_clip", &C::noise_clip, at_least(0.0)),
-      field("policy_delay", &C::policy_delay, at_least(1)),
+      field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)),
+      field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)),
+      field("policy_delay", &C::td3, &Td3Config::policy_delay, at_least(1)),
       field("normalize_observations", &C::normalize_observations),
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),

@@ -89,8 +89,8 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     if (td3_) {
       noise_.normal_(0.0, 1.0, generator);
       const float* noise = ptr(noise_);
-      const float scale = static_cast<float>(config_.policy_noise);
-      const float clip = static_cast<float>(config_.noise_clip);
+      const float scale = static_cast<float>(config_.td3.policy_noise);
+      const float clip = static_cast<float>(config_.td3.noise_clip);
       for (int64_t i = 0; i < B; ++i)
         for (int64_t j = 0; j < A; ++j) {
           const float eps = std::min(std::max(noise[i * A + j] * scale, -clip), clip);
@@ -137,7 +137,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   // Actor step (DDPG every actor_update_interval, TD3 every policy_delay updates):
   // J_mu = -mean Q_1(s, tanh(mu(s))) through the updated first critic, to its action only.
   const bool actor_step =
-      update_index % (td3_ ? config_.policy_delay : config_.actor_update_interval) == 0;
+      update_index % (td3_ ? config_.td3.policy_delay : config_.actor_update_interval) == 0;
   if (actor_step) {
     const float* obs = ptr(in_);
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));

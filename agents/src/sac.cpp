@@ -21,8 +21,8 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
-  actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.log_std_min,
-                                 config_.log_std_max);
+  actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
+                                 config_.sac.log_std_max);
   q1_ = Mlp(critic_sizes, activation, false);
   q2_ = Mlp(critic_sizes, activation, false);
   // Targets are separate instances holding copies (a holder copy would alias the network).
@@ -38,11 +38,11 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   for (Mlp* m : {&q1_, &q2_, &q1_target_, &q2_target_}) (*m)->to(device_);
 
   log_alpha_ =
-      torch::full({1}, std::log(config_.initial_alpha), torch::TensorOptions().device(device_))
+      torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
   actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
   critic_optimizer_ = make_adam(parameters_of({q1_.get(), q2_.get()}), config_.lr_critic);
-  alpha_optimizer_ = make_adam({log_alpha_}, config_.lr_alpha);
+  alpha_optimizer_ = make_adam({log_alpha_}, config_.sac.lr_alpha);
   // The update (sac_update.cpp) binds the networks to its flat buffers.
   update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_, log_alpha_);
 }

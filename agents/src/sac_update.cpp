@@ -48,7 +48,7 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims,
   log_alpha_ = FlatParameters({std::move(log_alpha)}, /*with_grads=*/true);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
-  alpha_adam_ = FlatAdam(1, config_.lr_alpha, device);
+  alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
 }
 
 void SacUpdate::ensure_bound() {
@@ -82,8 +82,8 @@ void SacUpdate::sample_policy(at::Generator& generator, float* action_out,
   // [-noise^2 / 2 - log_std - log(2 pi) / 2 - 2 (log 2 - u - softplus(-2 u))].
   noise_.normal_(0.0, 1.0, generator);
   const int64_t a_dim = action_dim_;
-  const float lo = static_cast<float>(config_.log_std_min);
-  const float hi = static_cast<float>(config_.log_std_max);
+  const float lo = static_cast<float>(config_.sac.log_std_min);
+  const float hi = static_cast<float>(config_.sac.log_std_max);
   const float half_log_2pi = static_cast<float>(0.5 * std::log(2 * M_PI));
   const float log2 = static_cast<float>(std::log(2.0));
   const float* head = actor_.output(0, actor_ws_);
@@ -188,8 +188,8 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
       // Through a = tanh(u), u = mean + exp(log_std) noise and log pi: dlog pi/du = 2 tanh(u),
       // dlog pi/dlog_std = -1 (direct), the log-std clamp passing gradient inside its bounds.
       const float coef = alpha * inv_b;  // dJ/dlog pi_i
-      const float lo = static_cast<float>(config_.log_std_min);
-      const float hi = static_cast<float>(config_.log_std_max);
+      const float lo = static_cast<float>(config_.sac.log_std_min);
+      const float hi = static_cast<float>(config_.sac.log_std_max);
       const float* da = d_action_.data();
       const float* action = ptr(pi_in_) + D;
       const float* head = actor_.output(0, actor_ws_);
@@ -214,9 +214,9 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
 
     // Temperature step, eq. (6): J(alpha) = -mean(exp(log_alpha) (log pi + H_target)), whose
     // derivative with respect to log alpha is J itself.
-    if (config_.learn_alpha) {
+    if (config_.sac.learn_alpha) {
       double sum = 0.0;
-      for (int64_t i = 0; i < B; ++i) sum += log_prob_[i] + config_.target_entropy;
+      for (int64_t i = 0; i < B; ++i) sum += log_prob_[i] + config_.sac.target_entropy;
       const float alpha_loss = static_cast<float>(-(alpha * sum) / static_cast<double>(B));
       ptr(log_alpha_.grads())[0] = alpha_loss;
       alpha_adam_.step(log_alpha_.values(), log_alpha_.grads());
@@ -253,8 +253,8 @@ void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* act
     act_noise_ = torch::empty({n, A}, torch::kFloat32);
   act_noise_.normal_(0.0, 1.0, generator);
   const float* noise = ptr(act_noise_);
-  const float lo = static_cast<float>(config_.log_std_min);
-  const float hi = static_cast<float>(config_.log_std_max);
+  const float lo = static_cast<float>(config_.sac.log_std_min);
+  const float hi = static_cast<float>(config_.sac.log_std_max);
   for (int64_t i = 0; i < n; ++i)
     for (int64_t j = 0; j < A; ++j) {
       const float log_std = std::min(std::max(head[i * 2 * A + A + j], lo), hi);

@@ -23,8 +23,8 @@ ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims&
   const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
-  actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.log_std_min,
-                                 config_.log_std_max);
+  actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
+                                 config_.sac.log_std_max);
   q1_ = Mlp(critic_sizes, activation, false);
   q2_ = Mlp(critic_sizes, activation, false);
   // Targets are separate instances holding copies (a holder copy would alias the network).
@@ -40,11 +40,11 @@ ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims&
   for (Mlp* m : {&q1_, &q2_, &q1_target_, &q2_target_}) (*m)->to(device_);
 
   log_alpha_ =
-      torch::full({1}, std::log(config_.initial_alpha), torch::TensorOptions().device(device_))
+      torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
   actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
   critic_optimizer_ = make_adam(parameters_of({q1_.get(), q2_.get()}), config_.lr_critic);
-  alpha_optimizer_ = make_adam({log_alpha_}, config_.lr_alpha);
+  alpha_optimizer_ = make_adam({log_alpha_}, config_.sac.lr_alpha);
 }
 
 ReferenceSacAgent::~ReferenceSacAgent() = default;
@@ -113,9 +113,9 @@ UpdateStats ReferenceSacAgent::update(const core::Batch& batch) {
 
     // Temperature step, eq. (6): J(alpha) = E[-alpha (log pi(a | s) + H_target)]; its gradient
     // (entropy - H_target) lowers alpha while the entropy exceeds the target.
-    if (config_.learn_alpha) {
+    if (config_.sac.learn_alpha) {
       const torch::Tensor alpha_loss =
-          -(log_alpha_.exp() * (log_prob + config_.target_entropy)).mean();
+          -(log_alpha_.exp() * (log_prob + config_.sac.target_entropy)).mean();
       adam_step(*alpha_optimizer_, alpha_loss);
       stats.alpha_loss = alpha_loss.item<double>();
     }
@@ -248,8 +248,8 @@ UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
     if (td3) {
       const torch::Tensor noise =
           (torch::randn({b.action.size(0), b.action.size(1)}, generator_, torch::kFloat32).to(device_) *
-           config_.policy_noise)
-              .clamp(-config_.noise_clip, config_.noise_clip);
+           config_.td3.policy_noise)
+              .clamp(-config_.td3.noise_clip, config_.td3.noise_clip);
       next_action = (next_action + noise).clamp(-1.0, 1.0);
     }
     const torch::Tensor next_in = torch::cat({next_obs, next_action}, 1);
@@ -274,8 +274,8 @@ UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
 
   // Actor step: J_mu = -E[Q_1(s, mu(s))]; the critic is frozen (only its action gradient is
   // used). TD3 delays it, and the targets, to every policy_delay updates.
-  const int actor_every = td3 ? config_.policy_delay : config_.actor_update_interval;
-  const int targets_every = td3 ? config_.policy_delay : config_.target_update_interval;
+  const int actor_every = td3 ? config_.td3.policy_delay : config_.actor_update_interval;
+  const int targets_every = td3 ? config_.td3.policy_delay : config_.target_update_interval;
   if (updates_ % actor_every == 0) {
     FrozenParameters frozen_critic(critics_[0]->parameters());
     const torch::Tensor pi_action = torch::tanh(actor_->forward(obs));

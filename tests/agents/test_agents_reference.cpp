@@ -137,7 +137,7 @@ struct Pair {
 /// Table 1 settings for `algorithm`; TD3's actor and targets step in every update so that one
 /// update exercises all of it.
 AgentConfig one_step_config(AgentConfig config) {
-  config.policy_delay = 1;
+  config.td3.policy_delay = 1;
   return config;
 }
 
@@ -183,7 +183,7 @@ TEST_P(AgainstReference, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
   AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.activation = Activation::kTanh;
   config.normalize_observations = true;
-  config.initial_alpha = 0.3;
+  config.sac.initial_alpha = 0.3;
   expect_one_update_matches(config, uav_dims(), true);
 }
 
@@ -191,11 +191,11 @@ TEST_P(AgainstReference, OneUpdateMatchesTheReferenceForOtherShapes) {
   AgentConfig config = one_step_config(testing::small_config(GetParam()));
   config.hidden = {12, 20, 8};  // three hidden layers of different widths
   config.batch_size = 17;
-  config.log_std_min = -1.0;  // SAC: clamps some log-stds, whose gradient stops
-  config.log_std_max = -0.5;
+  config.sac.log_std_min = -1.0;  // SAC: clamps some log-stds, whose gradient stops
+  config.sac.log_std_max = -0.5;
   expect_one_update_matches(config, {4, 3, 2}, false);
   config.hidden = {6};
-  config.learn_alpha = false;
+  config.sac.learn_alpha = false;
   config.batch_size = 5;  // fewer rows than the narrow-product threshold
   expect_one_update_matches(config, {3, 0, 1}, false);
 }
@@ -204,7 +204,7 @@ TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {
   AgentConfig config = testing::small_config(GetParam());
   config.actor_update_interval = 2;
   config.target_update_interval = 3;
-  config.policy_delay = 3;
+  config.td3.policy_delay = 3;
   Pair pair(config, uav_dims(), 8);
   for (int step = 0; step < 12; ++step) {
     const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());

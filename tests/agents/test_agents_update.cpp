@@ -83,13 +83,13 @@ TEST(AgentConfig, DefaultsFollowTable1) {
   EXPECT_EQ(c.activation, Activation::kRelu);
   EXPECT_DOUBLE_EQ(c.lr_actor, 3e-4);
   EXPECT_DOUBLE_EQ(c.lr_critic, 3e-4);
-  EXPECT_DOUBLE_EQ(c.lr_alpha, 3e-4);
+  EXPECT_DOUBLE_EQ(c.sac.lr_alpha, 3e-4);
   EXPECT_DOUBLE_EQ(c.gamma, 0.99);
   EXPECT_DOUBLE_EQ(c.tau, 0.005);
   EXPECT_EQ(c.batch_size, 256);
-  EXPECT_DOUBLE_EQ(c.target_entropy, -1.0);
-  EXPECT_DOUBLE_EQ(c.log_std_min, -20.0);
-  EXPECT_DOUBLE_EQ(c.log_std_max, 2.0);
+  EXPECT_DOUBLE_EQ(c.sac.target_entropy, -1.0);
+  EXPECT_DOUBLE_EQ(c.sac.log_std_min, -20.0);
+  EXPECT_DOUBLE_EQ(c.sac.log_std_max, 2.0);
   EXPECT_DOUBLE_EQ(c.exploration_noise, 0.1);
   EXPECT_FALSE(c.normalize_observations);
   EXPECT_DOUBLE_EQ(c.normalizer_clip, 5.0);
@@ -118,21 +118,21 @@ TEST(AgentConfig, ReadsEveryKey) {
   EXPECT_EQ(c.activation, Activation::kTanh);
   EXPECT_DOUBLE_EQ(c.lr_actor, 1e-3);
   EXPECT_DOUBLE_EQ(c.lr_critic, 2e-3);
-  EXPECT_DOUBLE_EQ(c.lr_alpha, 5e-4);
+  EXPECT_DOUBLE_EQ(c.sac.lr_alpha, 5e-4);
   EXPECT_DOUBLE_EQ(c.gamma, 0.95);
   EXPECT_DOUBLE_EQ(c.tau, 0.01);
   EXPECT_EQ(c.batch_size, 128);
-  EXPECT_DOUBLE_EQ(c.target_entropy, -2.0);
-  EXPECT_DOUBLE_EQ(c.initial_alpha, 0.2);
-  EXPECT_FALSE(c.learn_alpha);
-  EXPECT_DOUBLE_EQ(c.log_std_min, -5.0);
-  EXPECT_DOUBLE_EQ(c.log_std_max, 1.0);
+  EXPECT_DOUBLE_EQ(c.sac.target_entropy, -2.0);
+  EXPECT_DOUBLE_EQ(c.sac.initial_alpha, 0.2);
+  EXPECT_FALSE(c.sac.learn_alpha);
+  EXPECT_DOUBLE_EQ(c.sac.log_std_min, -5.0);
+  EXPECT_DOUBLE_EQ(c.sac.log_std_max, 1.0);
   EXPECT_EQ(c.actor_update_interval, 2);
   EXPECT_EQ(c.target_update_interval, 3);
   EXPECT_DOUBLE_EQ(c.exploration_noise, 0.3);
-  EXPECT_DOUBLE_EQ(c.policy_noise, 0.1);
-  EXPECT_DOUBLE_EQ(c.noise_clip, 0.4);
-  EXPECT_EQ(c.policy_delay, 4);
+  EXPECT_DOUBLE_EQ(c.td3.policy_noise, 0.1);
+  EXPECT_DOUBLE_EQ(c.td3.noise_clip, 0.4);
+  EXPECT_EQ(c.td3.policy_delay, 4);
   EXPECT_TRUE(c.normalize_observations);
   EXPECT_DOUBLE_EQ(c.normalizer_clip, 3.0);
   EXPECT_DOUBLE_EQ(c.normalizer_eps, 0.05);
@@ -181,12 +181,12 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"gamma: -0.1", [](AgentConfig& c) { c.gamma = -0.1; }},
       {"lr_actor: 0", [](AgentConfig& c) { c.lr_actor = 0; }},
       {"batch_size: 0", [](AgentConfig& c) { c.batch_size = 0; }},
-      {"policy_delay: 0", [](AgentConfig& c) { c.policy_delay = 0; }},
-      {"noise_clip: -1", [](AgentConfig& c) { c.noise_clip = -1; }},
+      {"policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
+      {"noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
       {"device: gpu", [](AgentConfig& c) { c.device = "gpu"; }},
       {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},
-      {"log_std_min: 2", [](AgentConfig& c) { c.log_std_min = 2; }},
+      {"log_std_min: 2", [](AgentConfig& c) { c.sac.log_std_min = 2; }},
   };
   for (const Case& k : cases) {
     const std::string from_yaml = config_error("agent:\n  " + k.yaml + "\n");
@@ -299,7 +299,7 @@ TEST_P(AlgorithmTest, TargetsMoveByThePolyakRuleExactly) {
     const auto sources_after = snapshot(nets.target_sources);
     const auto targets_after = snapshot(nets.targets);
     const bool target_step =
-        GetParam() != "td3" || agent->update_count() % config.policy_delay == 0;
+        GetParam() != "td3" || agent->update_count() % config.td3.policy_delay == 0;
     if (!target_step) {
       EXPECT_TRUE(identical(targets_after, targets_before)) << "TD3 targets moved off-delay";
       continue;
@@ -428,7 +428,7 @@ INSTANTIATE_TEST_SUITE_P(Agents, AlgorithmTest, ::testing::Values("sac", "ddpg",
 TEST_F(AgentTest, SacTemperatureMovesTowardTheTargetEntropy) {
   for (const double target : {-1.0, 5.0}) {
     AgentConfig config = small_config("sac");
-    config.target_entropy = target;
+    config.sac.target_entropy = target;
     SacAgent agent(config, uav_dims(), 3);
     const double alpha_before = agent.alpha();
     const UpdateStats s = agent.update(batch_for_step(0, config.batch_size, uav_dims()));
@@ -440,7 +440,7 @@ TEST_F(AgentTest, SacTemperatureMovesTowardTheTargetEntropy) {
     // The entropy of a tanh-squashed Gaussian on (-1, 1) is at most log 2.
     EXPECT_EQ(gradient_sign, target < 0 ? 1.0 : -1.0) << "entropy " << s.entropy;
     // Adam's first step moves log alpha by lr against the gradient's sign.
-    EXPECT_NEAR(std::log(agent.alpha()) - std::log(alpha_before), -gradient_sign * config.lr_alpha,
+    EXPECT_NEAR(std::log(agent.alpha()) - std::log(alpha_before), -gradient_sign * config.sac.lr_alpha,
                 1e-7);
     if (target < 0) {
       EXPECT_LT(agent.alpha(), alpha_before);
@@ -452,8 +452,8 @@ TEST_F(AgentTest, SacTemperatureMovesTowardTheTargetEntropy) {
 
 TEST_F(AgentTest, SacFixedTemperatureStaysPut) {
   AgentConfig config = small_config("sac");
-  config.learn_alpha = false;
-  config.initial_alpha = 0.2;
+  config.sac.learn_alpha = false;
+  config.sac.initial_alpha = 0.2;
   SacAgent agent(config, uav_dims(), 3);
   for (int step = 0; step < 3; ++step) {
     const UpdateStats s = agent.update(batch_for_step(step, config.batch_size, uav_dims()));
@@ -511,7 +511,7 @@ torch::Tensor mlp64(torch::Tensor x, const Mlp& mlp) {
 TEST_F(AgentTest, SacCriticLossMatchesAnIndependentComputation) {
   AgentConfig config = small_config("sac");
   config.hidden = {4};
-  config.initial_alpha = 0.5;
+  config.sac.initial_alpha = 0.5;
   config.gamma = 0.9;
   const AgentDims dims{2, 1, 1};
   SacAgent agent(config, dims, 8);

@@ -68,7 +68,7 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
   for (const auto& a : paper.algorithms) {  // the paper's preset: raw inputs, one-step returns
     EXPECT_EQ(a.agent.input_features, "raw");
     EXPECT_EQ(a.replay.n_step, 1);
-    EXPECT_EQ(a.agent.initial_alpha, 1.0);
+    EXPECT_EQ(a.agent.sac.initial_alpha, 1.0);
   }
   // The tuned recipe changes SACHER, SAC and DDPG alike: HER is the only difference between
   // SACHER and SAC.
@@ -83,7 +83,7 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
     agents::AgentConfig a = sacher.agent, b = sac.agent;
     EXPECT_EQ(a.input_features, "goal_obstacle") << name;
     EXPECT_EQ(a.input_features, b.input_features) << name;
-    EXPECT_EQ(a.initial_alpha, b.initial_alpha) << name;
+    EXPECT_EQ(a.sac.initial_alpha, b.sac.initial_alpha) << name;
     EXPECT_EQ(e.algorithms[2].agent.input_features, a.input_features) << name;
     EXPECT_EQ(sacher.replay.n_step, sac.replay.n_step) << name;
     EXPECT_EQ(sacher.replay.capacity, sac.replay.capacity) << name;

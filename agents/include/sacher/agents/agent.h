@@ -56,9 +56,27 @@ Activation parse_activation(const std::string& name);
 /// The key's text and TorchScript builtin name of `activation` ("relu", "tanh").
 std::string activation_name(Activation activation);
 
-/// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1).
+/// SAC's own keys (of the `agent` mapping, flat in YAML like every other key).
+struct SacConfig {
+  double lr_alpha = 3e-4;         ///< Adam learning rate of log alpha (lambda)
+  double target_entropy = -1.0;   ///< target entropy H_bar (Table 1: -1 = -action_dim)
+  double initial_alpha = 1.0;     ///< temperature at the start (SB3 "auto": 1.0)
+  bool learn_alpha = true;        ///< learn log alpha with eq. (6); else alpha fixed
+  double log_std_min = -20.0;     ///< log-std clamp, lower bound (SB3)
+  double log_std_max = 2.0;       ///< log-std clamp, upper bound (SB3)
+};
+
+/// TD3's own keys.
+struct Td3Config {
+  double policy_noise = 0.2;  ///< target policy smoothing noise std
+  double noise_clip = 0.5;    ///< smoothing noise clip
+  int policy_delay = 2;       ///< actor and target step every n updates
+};
+
+/// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1):
+/// the fields every algorithm reads, then those two of them share, then each one's own.
 struct AgentConfig {
-  std::string algorithm = "sac";  ///< sac | ddpg | td3
+  std::string algorithm = "sac";  ///< a name of algorithm_registry(): sac | ddpg | td3
   /// Feature set the networks see, one the environment offers (core/input_features.h);
   /// "raw" = [observation, desired_goal] as the environment gives them (the paper).
   std::string input_features = "raw";
@@ -66,27 +84,22 @@ struct AgentConfig {
   Activation activation = Activation::kRelu;  ///< between hidden layers (parsed when loaded)
   double lr_actor = 3e-4;                ///< Adam learning rate of the actor (lambda_pi)
   double lr_critic = 3e-4;               ///< Adam learning rate of the critics (lambda_Q)
-  double lr_alpha = 3e-4;                ///< Adam learning rate of log alpha (lambda)
   double gamma = 0.99;                   ///< discount factor
   double tau = 0.005;                    ///< Polyak target smoothing coefficient (delta), in (0, 1]
   int batch_size = 256;                  ///< minibatch size the trainer samples
-  double target_entropy = -1.0;          ///< SAC target entropy H_bar (Table 1: -1 = -action_dim)
-  double initial_alpha = 1.0;            ///< SAC temperature at the start (SB3 "auto": 1.0)
-  bool learn_alpha = true;               ///< SAC: learn log alpha with eq. (6); else alpha fixed
-  double log_std_min = -20.0;            ///< SAC log-std clamp, lower bound (SB3)
-  double log_std_max = 2.0;              ///< SAC log-std clamp, upper bound (SB3)
-  int actor_update_interval = 1;         ///< SAC/DDPG: actor (and alpha) step every n updates
-  int target_update_interval = 1;        ///< SAC/DDPG: Polyak step every n updates
-  double exploration_noise = 0.1;        ///< DDPG/TD3 Gaussian action noise std (action units)
-  double policy_noise = 0.2;             ///< TD3 target policy smoothing noise std
-  double noise_clip = 0.5;               ///< TD3 smoothing noise clip
-  int policy_delay = 2;                  ///< TD3 actor and target step every n updates
   bool normalize_observations = false;   ///< running mean/std normaliser on network inputs
   double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
   double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
   /// Where the networks live: cpu (the updates are explicit products on flat buffers,
   /// flat_update.h; the autograd versions they are tested against are in tests/agents).
   std::string device = "cpu";
+
+  int actor_update_interval = 1;   ///< SAC, DDPG: actor (and alpha) step every n updates
+  int target_update_interval = 1;  ///< SAC, DDPG: Polyak step every n updates
+  double exploration_noise = 0.1;  ///< DDPG, TD3: Gaussian action noise std (action units)
+
+  SacConfig sac;  ///< SAC only
+  Td3Config td3;  ///< TD3 only
 };
 
 /// Reads every AgentConfig field from the `agent` mapping `node` (e.g. root.child("agent")),
