@@ -144,10 +144,11 @@ const std::vector<Field>& fields() {
 }  // namespace
 
 AgentConfig load_agent_config(core::Config& node) {
-  // Run folders written while there were two update paths list this key.
-  if (node.has("implementation"))
+  // Run folders written while there were two update paths list this key: "fast" is the update
+  // that is now the only one (such folders still report, and resume), anything else is gone.
+  if (node.has("implementation") && node.get<std::string>("implementation", "fast") != "fast")
     node.fail("implementation", "retired: each algorithm has one update now (the autograd versions are test "
-                                "oracles); remove the key (a run folder from before the change cannot be resumed)");
+                                "oracles); remove the key");
   AgentConfig c;
   for (const Field& f : fields()) f.load(node, c);
   return c;

@@ -63,10 +63,17 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
   }
 }
 
-// The saved epochs when `now` is `saved` with only train.epochs raised (a run extended on
-// --resume), else -1. Both texts are read and written again, so only their content counts.
+// The saved epochs when `now` is `saved` with only train.epochs raised or kept (a run extended
+// on --resume), else -1. Both texts are read and written again, so only their content counts.
 int extended_epochs(const std::string& saved, const std::string& now) {
   YAML::Node before = YAML::Load(saved), after = YAML::Load(now);
+  // Run folders written while there were two update paths list agent.implementation; "fast"
+  // was the update that is now the only one, so such a run continues the same computation.
+  if (before["algorithms"] && before["algorithms"].IsSequence())
+    for (YAML::Node algorithm : before["algorithms"])
+      if (algorithm["agent"] && algorithm["agent"]["implementation"] &&
+          algorithm["agent"]["implementation"].as<std::string>() == "fast")
+        algorithm["agent"].remove("implementation");
   if (!before["train"] || !before["train"]["epochs"] || !after["train"] || !after["train"]["epochs"]) return -1;
   const int old_epochs = before["train"]["epochs"].as<int>();
   const int new_epochs = after["train"]["epochs"].as<int>();
@@ -192,8 +199,12 @@ RunOutcome run_experiment(const RunOptions& o) {
                    run_dir << "/config.yaml differs from " << o.experiment
                            << " with these overrides: resume with the same file and --set values (only "
                               "train.epochs may grow, to extend the trials), or use --force to start again");
-      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
-                  e.train.epochs);
+      if (saved_epochs < e.train.epochs)
+        std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
+                    e.train.epochs);
+      else
+        std::printf("%s: written before agent.implementation was retired; continuing with the same update\n",
+                    run_dir.c_str());
     }
   } else if (exists && !o.force) {
     SACHER_CHECK(false, run_dir << " already holds a run: use --resume to continue it or --force to "

@@ -369,7 +369,7 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
 
 // One update per algorithm: the key that chose between two is gone, and says so.
 TEST(AgentConfig, TheImplementationKeyIsRetired) {
-  core::Config root = core::Config::from_string("agent:\n  implementation: fast\n", "test.yaml");
+  core::Config root = core::Config::from_string("agent:\n  implementation: reference\n", "test.yaml");
   core::Config node = root.child("agent");
   try {
     load_agent_config(node);
@@ -378,6 +378,16 @@ TEST(AgentConfig, TheImplementationKeyIsRetired) {
     EXPECT_NE(std::string(e.what()).find("test.yaml:2: agent.implementation: retired"), std::string::npos)
         << e.what();
   }
+  // A run folder from before lists "fast", the update that remains: it still loads.
+  core::Config old_root = core::Config::from_string("agent:\n  implementation: fast\n", "old.yaml");
+  core::Config old_node = old_root.child("agent");
+  EXPECT_NO_THROW(load_agent_config(old_node));
+  EXPECT_NO_THROW(old_root.finish());
+  // And a config without it does not gain it.
+  core::Config new_root = core::Config::from_string("agent: {}\n", "new.yaml");
+  core::Config new_node = new_root.child("agent");
+  load_agent_config(new_node);
+  EXPECT_FALSE(new_root.resolved()["agent"]["implementation"].IsDefined());
 }
 
 }  // namespace

@@ -67,6 +67,24 @@ if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$ext_out" 
 else
   echo "FAIL: extending a run"; echo "$ext_out" | tail -3; fails=$((fails + 1))
 fi
+# A run folder written while agent.implementation existed ("fast", the update that is now the
+# only one) resumes; any other value of it does not.
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/old_run" --set train.epochs=1 > /dev/null 2>&1
+sed -i 's/device: cpu}/device: cpu, implementation: fast}/g' "$tmp/old_run/config.yaml"
+if "$sacher" status "$tmp/old_run" > /dev/null 2>&1 && "$sacher" report "$tmp/old_run" --no-plots > /dev/null 2>&1; then
+  echo "ok: status and report read a run folder with agent.implementation: fast"
+else
+  echo "FAIL: status/report of an old run folder"; "$sacher" report "$tmp/old_run" --no-plots 2>&1 | tail -2; fails=$((fails + 1))
+fi
+old_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/old_run" --resume --set train.epochs=2 2>&1); old_rc=$?
+if [ "$old_rc" -eq 0 ] && grep -q "extending" <<<"$old_out" && [ "$(grep -c '^' "$tmp/old_run/sac/seed_0/progress.csv")" -eq 3 ] \
+   && ! grep -q "implementation" "$tmp/old_run/config.yaml"; then
+  echo "ok: a run folder with agent.implementation: fast resumes and is rewritten without the key"
+else
+  echo "FAIL: old run folder (exit $old_rc)"; echo "$old_out" | tail -3; fails=$((fails + 1))
+fi
+sed -i 's/device: cpu}/device: cpu, implementation: reference}/g' "$tmp/old_run/config.yaml"
+expect_error "differs from" run "$tmp/tiny.yaml" --out "$tmp/old_run" --resume --set train.epochs=2
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" --force > /dev/null 2>&1 || { echo "FAIL: --force"; fails=$((fails + 1)); }
 
 # A trial whose checkpoint is corrupt fails with its error; the other one still runs.
