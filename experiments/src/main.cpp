@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "sacher/control/tracking.h"
@@ -62,10 +63,13 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
 
 // Where the env can tell which tasks force a collision (GoalEnv::collision_forced), how many
 // do and what the policy made of the others: the forced share bounds the clean success.
-void print_forced_collisions(const envs::GoalEnv& env, const std::vector<sacher::experiments::RolloutPath>& flown) {
+// forced_by_task[i] is GoalEnv::collision_forced of flown[i]'s task.
+void print_forced_collisions(const std::vector<sacher::experiments::RolloutPath>& flown,
+                             const std::vector<std::optional<bool>>& forced_by_task) {
   int forced = 0, others = 0, others_success = 0, others_clean = 0, others_collision = 0;
-  for (const auto& path : flown) {
-    const auto f = env.collision_forced(path.task);
+  for (size_t i = 0; i < flown.size(); ++i) {
+    const auto& path = flown[i];
+    const auto& f = forced_by_task[i];
     if (!f) return;
     if (*f) {
       ++forced;
@@ -88,8 +92,8 @@ void print_forced_collisions(const envs::GoalEnv& env, const std::vector<sacher:
 
 // One row per flown episode: the task's numbers, the outcome and whether a collision was forced
 // (empty where the env cannot tell).
-void write_episodes_csv(const std::string& file, const envs::GoalEnv& env,
-                        const std::vector<sacher::experiments::RolloutPath>& flown) {
+void write_episodes_csv(const std::string& file, const std::vector<sacher::experiments::RolloutPath>& flown,
+                        const std::vector<std::optional<bool>>& forced_by_task) {
   const size_t task_size = flown.empty() ? 0 : flown.front().task.size();
   std::ostringstream out;
   out << "episode";
@@ -99,7 +103,7 @@ void write_episodes_csv(const std::string& file, const envs::GoalEnv& env,
     const auto& path = flown[e];
     out << e;
     for (double v : path.task) out << "," << core::format_number(v);
-    const auto forced = env.collision_forced(path.task);
+    const auto& forced = forced_by_task[e];
     out << "," << path.success << "," << path.collision << "," << (forced ? std::to_string(*forced) : "") << ","
         << path.length << "," << core::format_number(path.episode_return) << "\n";
   }
@@ -248,9 +252,11 @@ int main(int argc, char** argv) {
                     "length %.1f\n",
                     100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return, s.final_distance,
                     s.length);
-        print_forced_collisions(*env, flown);
+        std::vector<std::optional<bool>> forced;  // the search runs once per task
+        for (const auto& path : flown) forced.push_back(env->collision_forced(path.task));
+        print_forced_collisions(flown, forced);
         if (!episodes_csv.empty()) {
-          write_episodes_csv(episodes_csv, *env, flown);
+          write_episodes_csv(episodes_csv, flown, forced);
           std::printf("wrote %s\n", episodes_csv.c_str());
         }
         return 0;
