@@ -15,7 +15,8 @@ env steps did not get there), the final success, clean success and collision rat
 last FINAL_FRACTION of each seed's evaluations, then mean, min and max over seeds), the env
 steps and the wall time per trial. Rows are aligned by epoch (seeds differ in env steps per
 epoch because arrivals end episodes early); the x axis is the mean env steps of that epoch
-over the seeds that reached it (seeds may have run different numbers of epochs).
+over the seeds that reached it (seeds may have run different numbers of epochs). --epochs N
+reads only each trial's first N epochs, to compare runs of different lengths at equal epochs.
 """
 
 import argparse
@@ -42,7 +43,8 @@ CLEAN_THRESHOLD = 0.80
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2")
 
 
-def read_progress(trial_dir):
+def read_progress(trial_dir, epochs=None):
+    """A trial's progress.csv as columns; with `epochs`, only its first `epochs` rows."""
     path = os.path.join(trial_dir, "progress.csv")
     if not os.path.exists(path):
         sys.exit(f"study: error: {path}: no such file")
@@ -50,6 +52,8 @@ def read_progress(trial_dir):
         rows = list(csv.DictReader(f))
     if not rows:
         sys.exit(f"study: error: {path}: no evaluation rows yet")
+    if epochs is not None:
+        rows = rows[:epochs]
     return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
 
 
@@ -94,14 +98,18 @@ def main():
     parser.add_argument("--title", default="UAV task, 100 fixed evaluation tasks")
     parser.add_argument("--table", help="where the table goes (default: OUT.md)")
     parser.add_argument("--svg", action="store_true", help="also write OUT.svg")
+    parser.add_argument("--epochs", type=int,
+                        help="only each trial's first EPOCHS epochs (to compare at equal epochs)")
     args = parser.parse_args()
+    if args.epochs is not None and args.epochs < 1:
+        sys.exit(f"study: error: --epochs {args.epochs}: expected at least 1")
 
     configs = []
     for item in args.configs:
         if "=" not in item:
             sys.exit(f"study: error: '{item}': expected LABEL=TRIAL_DIR[,TRIAL_DIR...]")
         label, dirs = item.split("=", 1)
-        configs.append((label, [read_progress(d) for d in dirs.split(",") if d]))
+        configs.append((label, [read_progress(d, args.epochs) for d in dirs.split(",") if d]))
 
     header = ("| configuration | seeds | env steps to 25 % | 50 % | 66 % | 90 % | to 80 % clean | "
               "final success % | clean success % | collision % | env steps per trial | "

@@ -74,6 +74,25 @@ class StudyTable(unittest.TestCase):
             self.assertEqual(cells[5], "1k")  # 90 % success at epoch 1
             self.assertEqual(cells[6], "3k")  # 80 % clean first at epoch 3
 
+    def test_epochs_cuts_every_trial(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            d = os.path.join(tmp, "d")
+            # 90 % success only from epoch 5 on: cut at 4 epochs it is not reached.
+            write_trial(d, [0.3, 0.5, 0.6, 0.7, 0.9, 0.9], [0.2, 0.3, 0.4, 0.5, 0.85, 0.85],
+                        [0.1] * 6)
+            result = subprocess.run([PYTHON, SCRIPT, "--out", os.path.join(tmp, "fig"),
+                                     "--epochs", "4", f"cut={d}"], capture_output=True, text=True)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            row = [line for line in result.stdout.splitlines() if line.startswith("| cut")][0]
+            cells = [x.strip() for x in row.strip("|").split("|")]
+            self.assertEqual(cells[5], "not within 4k")
+            self.assertEqual(cells[7], "70.0")   # the last of 4 epochs
+            self.assertEqual(cells[10], "4k")
+            bad = subprocess.run([PYTHON, SCRIPT, "--out", os.path.join(tmp, "fig"), "--epochs", "0",
+                                  f"cut={d}"], capture_output=True, text=True)
+            self.assertNotEqual(bad.returncode, 0)
+            self.assertIn("--epochs 0", bad.stderr)
+
     def test_bad_arguments_are_named(self):
         with tempfile.TemporaryDirectory() as tmp:
             result = subprocess.run([PYTHON, SCRIPT, "--out", os.path.join(tmp, "x"),
