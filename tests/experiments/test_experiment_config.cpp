@@ -1,5 +1,9 @@
 // Experiment files: presets, strict keys, overrides and the resolved round trip.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <tuple>
 
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
@@ -56,12 +60,16 @@ TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
 }
 
 TEST(ExperimentConfig, EveryShippedExperimentParses) {
-  for (const char* name : {"smoke", "reduced", "tuned", "paper_fig2", "point_learning",
-                           "study/paper_preset_1m", "study/candidates", "study/recipe_1m"}) {
-    const std::string path = std::string(SACHER_SOURCE_DIR) + "/experiments/" + name + ".yaml";
-    EXPECT_NO_THROW(load_experiment(path)) << path;
-  }
-  const ExperimentConfig paper = load_experiment(std::string(SACHER_SOURCE_DIR) + "/experiments/paper_fig2.yaml");
+  const std::string root = std::string(SACHER_SOURCE_DIR) + "/experiments";
+  int files = 0;
+  for (const std::string& folder : {root, root + "/study"})
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      if (entry.path().extension() == ".yaml") {
+        EXPECT_NO_THROW(load_experiment(entry.path().string())) << entry.path();
+        ++files;
+      }
+  EXPECT_GE(files, 12);
+  const ExperimentConfig paper = load_experiment(root + "/paper_fig2.yaml");
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
   EXPECT_EQ(paper.trials().size(), 12u);
@@ -71,23 +79,39 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
     EXPECT_EQ(a.agent.sac.initial_alpha, 1.0);
   }
   // The tuned recipe changes SACHER, SAC and DDPG alike: HER is the only difference between
-  // SACHER and SAC.
-  for (const char* name : {"tuned", "reduced"}) {
-    const ExperimentConfig e =
-        load_experiment(std::string(SACHER_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+  // SACHER and SAC. The reduced experiment keeps the one-obstacle, 50-update recipe, which fits
+  // its hour.
+  for (const auto& [name, features, updates] :
+       {std::tuple{"tuned", "goal_obstacles2", 100}, std::tuple{"reduced", "goal_obstacle", 50}}) {
+    const ExperimentConfig e = load_experiment(root + "/" + name + ".yaml");
     ASSERT_EQ(e.algorithms.size(), 3u) << name;
     const auto& sacher = e.algorithms[0];
     const auto& sac = e.algorithms[1];
     EXPECT_EQ(sacher.replay.sampler, "her") << name;
     EXPECT_EQ(sac.replay.sampler, "uniform") << name;
     agents::AgentConfig a = sacher.agent, b = sac.agent;
-    EXPECT_EQ(a.input_features, "goal_obstacle") << name;
+    EXPECT_EQ(a.input_features, features) << name;
     EXPECT_EQ(a.input_features, b.input_features) << name;
     EXPECT_EQ(a.sac.initial_alpha, b.sac.initial_alpha) << name;
     EXPECT_EQ(e.algorithms[2].agent.input_features, a.input_features) << name;
     EXPECT_EQ(sacher.replay.n_step, sac.replay.n_step) << name;
     EXPECT_EQ(sacher.replay.capacity, sac.replay.capacity) << name;
+    EXPECT_EQ(e.train.updates_per_episode, updates) << name;
   }
+}
+
+// tuned.yaml's SACHER trials are the study's round 4 (docs/learning.md): the same env, agent,
+// replay, schedule, evaluation and seeds, so the study's curves are that experiment's SACHER.
+TEST(ExperimentConfig, TunedSacherIsTheStudysRoundFour) {
+  const std::string root = std::string(SACHER_SOURCE_DIR) + "/experiments";
+  const ExperimentConfig tuned = load_experiment(root + "/tuned.yaml");
+  const ExperimentConfig study = load_experiment(root + "/study/obstacles2_updates100_1m.yaml");
+  const YAML::Node t = YAML::Load(tuned.resolved_yaml), s = YAML::Load(study.resolved_yaml);
+  const auto text = [](const YAML::Node& n) { return YAML::Dump(n); };
+  for (const char* key : {"env", "seeds", "train", "evaluation"})
+    EXPECT_EQ(text(t[key]), text(s[key])) << key;
+  EXPECT_EQ(text(t["algorithms"][0]["agent"]), text(s["algorithms"][0]["agent"]));
+  EXPECT_EQ(text(t["algorithms"][0]["replay"]), text(s["algorithms"][0]["replay"]));
 }
 
 TEST(ExperimentConfig, BadInputNamesTheKey) {
