@@ -171,14 +171,8 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   // (TD3: with the delayed actor step).
   const bool target_step = td3_ ? actor_step : update_index % config_.target_update_interval == 0;
   if (target_step) {
-    target_critics_.parameters()
-        .values()
-        .mul_(1.0 - config_.tau)
-        .add_(critics_.parameters().values(), config_.tau);
-    target_actor_.parameters()
-        .values()
-        .mul_(1.0 - config_.tau)
-        .add_(actor_.parameters().values(), config_.tau);
+    polyak_average(target_critics_.parameters(), critics_.parameters(), config_.tau);
+    polyak_average(target_actor_.parameters(), actor_.parameters(), config_.tau);
   }
   return stats;
 }

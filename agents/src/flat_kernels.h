@@ -1,7 +1,7 @@
 #pragma once
 // Elementwise and narrow-product kernels of the updates (flat_update.h) (torch-free, row-major
-// float arrays). Each has an AVX2 and a baseline build chosen at load time; both give the same bits
-// (no fused multiply-add, fixed summation order).
+// float arrays). Each has AVX-512, AVX2 and baseline builds chosen at load time; all give the same
+// bits (no fused multiply-add, fixed summation order).
 #include <cstdint>
 
 namespace sacher::agents::kernels {
@@ -31,6 +31,16 @@ void narrow_weight_grad(const float* g, int64_t g_stride, int64_t rows, int64_t 
 /// Its input gradient: dh[r, j] = sum_o g[r, o] w[o, j]; dh: [rows, k].
 void narrow_input_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
                        const float* w, int64_t k, float* dh);
+
+/// narrow_input_grad followed by relu_backward on its result in one pass: dh[r, j] = h[r, j] > 0 ?
+/// sum_o g[r, o] w[o, j] : 0, where h [rows, k] is the ReLU output that dh is the gradient of;
+/// gb (when not null) = column sums of dh. The same bits as the two kernels one after the other.
+void narrow_input_grad_relu(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
+                            const float* w, int64_t k, const float* h, float* dh, float* gb);
+
+/// Polyak averaging: target = keep target + tau source (keep = 1 - tau, rounded once to float),
+/// two products and a sum in float, over n values.
+void polyak(float* target, const float* source, int64_t n, float keep, float tau);
 
 /// The scalars of one Adam step (torch::optim::Adam's, as float).
 struct AdamStep {

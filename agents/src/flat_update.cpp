@@ -170,6 +170,12 @@ void FlatParameters::rebind() {
   for (size_t i = 0; i < params_.size(); ++i) bind(i);
 }
 
+void polyak_average(FlatParameters& target, const FlatParameters& source, double tau) {
+  SACHER_DEMAND(target.size() == source.size(), "polyak_average: buffer sizes differ");
+  kernels::polyak(ptr(target.values()), ptr(source.values()), target.size(),
+                  static_cast<float>(1.0 - tau), static_cast<float>(tau));
+}
+
 // ---------------------------------------------------------------------------------------------
 // FlatAdam
 
@@ -337,13 +343,15 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
                            float* d_input, int64_t first, int64_t n) const {
   const int64_t rows = ws.rows;
   const size_t last = layers_.size() - 1;
+  bool through_activation = false;  // whether g already holds the gradient before the activation
   for (size_t l = last + 1; l-- > 0;) {
     const Layer& layer = layers_[l];
     float* g = ws.dh[l].data() + net * rows * layer.out;
     float* gb = weights ? ptr(layer.gb) + net * layer.out : nullptr;
-    if (l < last)
+    if (l < last && !through_activation)
       activation_backward(g, ws.h[l].data() + net * rows * layer.out, rows, layer.out, gb,
                           activation_);
+    through_activation = false;
     const float* in = l > 0 ? ws.h[l - 1].data() + net * rows * layer.in : x;
     const int64_t in_stride = l > 0 ? layer.in : x_stride;
     const float* w = ptr(layer.w) + net * layer.out * layer.in;
@@ -358,7 +366,14 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
     }
     if (l > 0) {
       float* d_prev = ws.dh[l - 1].data() + net * rows * layer.in;
-      if (layer.out <= kNarrow) {
+      if (layer.out <= kNarrow && activation_ == Activation::kRelu) {
+        // The layer below's ReLU backward (and bias gradient) in the same pass.
+        const float* h_prev = ws.h[l - 1].data() + net * rows * layer.in;
+        float* gb_prev = weights ? ptr(layers_[l - 1].gb) + net * layer.in : nullptr;
+        kernels::narrow_input_grad_relu(g, layer.out, rows, layer.out, w, layer.in, h_prev, d_prev,
+                                        gb_prev);
+        through_activation = true;
+      } else if (layer.out <= kNarrow) {
         kernels::narrow_input_grad(g, layer.out, rows, layer.out, w, layer.in, d_prev);
       } else {
         gemm(false, false, rows, layer.in, layer.out, g, layer.out, w, layer.in, d_prev, layer.in);

@@ -226,10 +226,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
 
   // Target critics, Algorithm 1: theta_target <- (1 - tau) theta_target + tau theta.
   if (update_index % config_.target_update_interval == 0)
-    targets_.parameters()
-        .values()
-        .mul_(1.0 - config_.tau)
-        .add_(critics_.parameters().values(), config_.tau);
+    polyak_average(targets_.parameters(), critics_.parameters(), config_.tau);
   return stats;
 }
 

@@ -305,9 +305,10 @@ TEST_P(AlgorithmTest, TargetsMoveByThePolyakRuleExactly) {
       continue;
     }
     for (size_t i = 0; i < targets_after.size(); ++i) {
-      // Bit for bit against the rule applied to copies taken before the update ...
+      // Bit for bit against the rule applied to copies taken before the update (two float
+      // products and a float sum) ...
       const torch::Tensor expected =
-          targets_before[i].clone().mul_(1.0 - config.tau).add_(sources_after[i], config.tau);
+          targets_before[i].mul(1.0 - config.tau).add(sources_after[i].mul(config.tau));
       EXPECT_TRUE(torch::equal(targets_after[i], expected)) << "step " << step << " tensor " << i;
       // ... and within float rounding of the same rule evaluated in double precision.
       const torch::Tensor exact = (1.0 - config.tau) * targets_before[i].to(torch::kFloat64) +

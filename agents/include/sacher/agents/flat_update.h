@@ -65,6 +65,10 @@ class FlatParameters {
   torch::Tensor values_, grads_;
 };
 
+/// Polyak averaging of target networks: target = (1 - tau) target + tau source (two float
+/// products and a float sum per value), one pass over two buffers of the same layout.
+void polyak_average(FlatParameters& target, const FlatParameters& source, double tau);
+
 /// Adam on a flat buffer, torch::optim::Adam's update (PyTorch 1.13, no weight decay):
 /// m = beta1 m + (1 - beta1) g, v = beta2 v + (1 - beta2) g^2, t = t + 1,
 /// p = p - lr / (1 - beta1^t) * m / (sqrt(v) / sqrt(1 - beta2^t) + eps).
