@@ -13,9 +13,11 @@
 // - Forward and backward passes are written out: one BLAS product per layer and network (sgemm
 //   called directly: torch::mm_out adds ~7 us of dispatch per call, ~2 % of an update), layers
 //   with few outputs (Q values, actor outputs) as dot products, the activation derivative (a
-//   mask for ReLU) and the bias gradient fused in one pass; the actor loss back-propagates
+//   mask for ReLU) and the bias gradient fused in one pass (for ReLU below a layer with few
+//   outputs, in the same pass as that layer's input gradient); the actor loss back-propagates
 //   through the critics to the action only (no critic weight gradients).
-// - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula.
+// - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula;
+//   Polyak averaging one pass over the target and online buffers (polyak_average).
 // - The batch is copied once into preallocated inputs; nothing is allocated per update once
 //   the batch size has been seen. act() runs the actor the same way.
 // Random draws, their order and their generators are those of the autograd references.
