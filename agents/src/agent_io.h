@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sacher/agents/agent.h"
+#include "sacher/agents/flat_update.h"
 #include "sacher/agents/networks.h"
 #include "sacher/core/replay.h"
 #include "sacher/core/rng.h"
@@ -52,11 +53,16 @@ void add_exploration_noise(float* action, int64_t count, double std, core::Rng& 
 /// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
 /// the agent's entries; write() stores it atomically. Each agent lists its parts once, in a
 /// checkpoint_parts(archive) template that save() runs on a writer and load() on a reader.
+/// Format version 2 stores each optimiser as its steps and per-parameter moments (AdamMoments);
+/// version 1 stored torch::optim::Adam's own archive, which the reader still reads.
 class CheckpointWriter {
  public:
   CheckpointWriter(const std::string& algorithm, const AgentDims& dims, const AgentConfig& config);
   void module(const std::string& key, const torch::nn::Module& module);
-  void optimizer(const std::string& key, const torch::optim::Optimizer& optimizer);
+  /// An update's optimiser (its moments in the slot's parameter order).
+  void adam(const std::string& key, const AdamSlot& slot);
+  /// Adam moments as they are (for optimisers that are not an update's, e.g. the tests').
+  void adam_moments(const std::string& key, const AdamMoments& moments);
   void tensor(const std::string& key, const torch::Tensor& tensor);
   void generator(const std::string& key, const at::Generator& generator);
   void integer(const std::string& key, int64_t value);
@@ -81,7 +87,10 @@ class CheckpointReader {
   CheckpointReader(const std::string& path, const std::string& algorithm, const AgentDims& dims,
                    const AgentConfig& config);
   void module(const std::string& key, torch::nn::Module& module);
-  void optimizer(const std::string& key, torch::optim::Optimizer& optimizer);
+  /// Reads an update's optimiser into the slot's Adam (Error naming the file and the entry).
+  void adam(const std::string& key, const AdamSlot& slot);
+  /// The Adam moments stored under `key` for `params` (in the order they were written).
+  AdamMoments adam_moments(const std::string& key, const std::vector<torch::Tensor>& params);
   /// Reads a tensor with the shape and dtype of `into` and copies it in (NoGradGuard).
   void tensor(const std::string& key, const torch::Tensor& into);
   void generator(const std::string& key, at::Generator& generator);
@@ -101,6 +110,7 @@ class CheckpointReader {
   c10::IValue value(const std::string& key);
 
   std::string path_;
+  int64_t version_ = 0;
   torch::serialize::InputArchive archive_;
 };
 

@@ -1,6 +1,7 @@
 // Shared torch pieces (networks.h), the agents' plumbing (agent_io.h) and make_agent().
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -306,7 +307,7 @@ void add_exploration_noise(float* action, int64_t count, double std, core::Rng& 
 
 namespace {
 constexpr const char* kCheckpointFormat = "sacher-agent-checkpoint";
-constexpr int64_t kCheckpointVersion = 1;
+constexpr int64_t kCheckpointVersion = 2;  // 1: optimisers as torch::optim::Adam archives
 
 std::vector<int64_t> widths(const AgentConfig& config) {
   return std::vector<int64_t>(config.hidden.begin(), config.hidden.end());
@@ -338,9 +339,19 @@ void CheckpointWriter::module(const std::string& key, const torch::nn::Module& m
   archive_.write(key, nested);
 }
 
-void CheckpointWriter::optimizer(const std::string& key, const torch::optim::Optimizer& optimizer) {
+void CheckpointWriter::adam(const std::string& key, const AdamSlot& slot) {
+  adam_moments(key, slot.adam->moments(*slot.flat, slot.params));
+}
+
+void CheckpointWriter::adam_moments(const std::string& key, const AdamMoments& moments) {
   torch::serialize::OutputArchive nested;
-  optimizer.save(nested);
+  nested.write("steps", c10::IValue(moments.steps));
+  for (size_t i = 0; i < moments.exp_avg.size(); ++i) {
+    nested.write("exp_avg_" + std::to_string(i), moments.exp_avg[i].detach().to(torch::kCPU),
+                 /*is_buffer=*/true);
+    nested.write("exp_avg_sq_" + std::to_string(i),
+                 moments.exp_avg_sq[i].detach().to(torch::kCPU), /*is_buffer=*/true);
+  }
   archive_.write(key, nested);
 }
 
@@ -394,10 +405,10 @@ CheckpointReader::CheckpointReader(const std::string& path, const std::string& a
   SACHER_CHECK(archive_.try_read("format", format) && format.isString() &&
                    format.toStringRef() == kCheckpointFormat,
                path << ": not a sacher agent checkpoint (no '" << kCheckpointFormat << "' header)");
-  const int64_t version = integer("format_version");
-  SACHER_CHECK(version == kCheckpointVersion, path << ": checkpoint format version " << version
-                                                   << ", this build reads version "
-                                                   << kCheckpointVersion);
+  version_ = integer("format_version");
+  SACHER_CHECK(version_ == 1 || version_ == kCheckpointVersion,
+               path << ": checkpoint format version " << version_
+                    << ", this build reads versions 1 to " << kCheckpointVersion);
   const std::string saved_algorithm = text("algorithm");
   SACHER_CHECK(saved_algorithm == algorithm,
                path << ": checkpoint of algorithm '" << saved_algorithm
@@ -438,15 +449,58 @@ void CheckpointReader::module(const std::string& key, torch::nn::Module& module)
   }
 }
 
-void CheckpointReader::optimizer(const std::string& key, torch::optim::Optimizer& optimizer) {
+void CheckpointReader::adam(const std::string& key, const AdamSlot& slot) {
+  slot.adam->set_moments(*slot.flat, slot.params, adam_moments(key, slot.params),
+                         path_ + " (entry '" + key + "')");
+}
+
+AdamMoments CheckpointReader::adam_moments(const std::string& key,
+                                           const std::vector<torch::Tensor>& params) {
+  AdamMoments out;
   try {
     torch::serialize::InputArchive nested;
     archive_.read(key, nested);
+    if (version_ >= 2) {
+      c10::IValue steps;
+      SACHER_CHECK(nested.try_read("steps", steps) && steps.isInt(),
+                   path_ << ": optimiser '" << key << "' has no step count");
+      out.steps = steps.toInt();
+      if (out.steps == 0) return out;
+      for (size_t i = 0; i < params.size(); ++i) {
+        torch::Tensor m, v;
+        nested.read("exp_avg_" + std::to_string(i), m, /*is_buffer=*/true);
+        nested.read("exp_avg_sq_" + std::to_string(i), v, /*is_buffer=*/true);
+        out.exp_avg.push_back(m.to(params[i].device()));
+        out.exp_avg_sq.push_back(v.to(params[i].device()));
+      }
+      return out;
+    }
+    // Version 1: torch::optim::Adam's archive, read through a torch optimiser over the same
+    // parameters (it keys each state by its parameter).
+    torch::optim::Adam optimizer(params, torch::optim::AdamOptions(1e-3));
     optimizer.load(nested);
+    out.steps = -1;
+    for (const torch::Tensor& p : params) {
+      const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+      const int64_t step =
+          found == optimizer.state().end()
+              ? 0
+              : static_cast<const torch::optim::AdamParamState&>(*found->second).step();
+      SACHER_CHECK(out.steps < 0 || step == out.steps,
+                   path_ << ": optimiser '" << key << "': parameters have different step counts ("
+                         << out.steps << " and " << step << ")");
+      out.steps = step;
+      if (found == optimizer.state().end()) continue;
+      const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
+      out.exp_avg.push_back(state.exp_avg().clone());
+      out.exp_avg_sq.push_back(state.exp_avg_sq().clone());
+    }
+    out.steps = std::max<int64_t>(out.steps, 0);
   } catch (const c10::Error& e) {
     SACHER_CHECK(false, path_ << ": cannot read optimiser '" << key << "' ("
                               << e.what_without_backtrace() << ")");
   }
+  return out;
 }
 
 void CheckpointReader::tensor(const std::string& key, const torch::Tensor& into) {

@@ -43,12 +43,8 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
   for (Mlp& q : critics_) q->to(device_);
   for (Mlp& q : target_critics_) q->to(device_);
 
-  std::vector<torch::Tensor> critic_parameters;
-  for (Mlp& q : critics_)
-    for (const auto& p : q->parameters()) critic_parameters.push_back(p);
-  actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
-  critic_optimizer_ = make_adam(critic_parameters, config_.lr_critic);
-  // The update (deterministic_update.cpp) binds the networks to its flat buffers.
+  // The update (deterministic_update.cpp) binds the networks to its flat buffers and keeps the
+  // Adam states.
   update_ = std::make_unique<DeterministicUpdate>(config_, dims_, kind_ == Kind::kTd3, actor_, actor_target_,
                                                       critics_, target_critics_);
 }
@@ -83,8 +79,8 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);
   archive.module("target_actor", *actor_target_);
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("target_critic", j), *target_critics_[j]);
-  archive.optimizer("actor_optimizer", *actor_optimizer_);
-  archive.optimizer("critic_optimizer", *critic_optimizer_);
+  archive.adam("actor_optimizer", update_->actor_adam());
+  archive.adam("critic_optimizer", update_->critic_adam());
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);
@@ -93,7 +89,6 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
 }
 
 void DeterministicAgent::save(const std::string& path) const {
-  update_->export_optimizers(*actor_optimizer_, *critic_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
   // A writer only reads the parts; the walk is shared with load(), which writes them.
   const_cast<DeterministicAgent*>(this)->checkpoint_parts(out);
@@ -104,7 +99,7 @@ void DeterministicAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
   checkpoint_parts(in);
   // Module::load gave the parameters new storage: bind them to the flat buffers again.
-  update_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, path);
+  update_->rebind();
 }
 
 void DeterministicAgent::export_policy(const std::string& path, const ExportInfo& info) const {

@@ -38,6 +38,9 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
   const torch::Device device = actor->layers().front()->weight.device();
   SACHER_CHECK(device.is_cpu(), "the DDPG/TD3 update runs on the CPU only");
   const Activation activation = config.activation;
+  actor_order_ = actor->parameters();
+  for (const Mlp& q : critics)
+    for (const auto& p : q->parameters()) critic_order_.push_back(p);
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
   critics_ = StackedMlps(networks(critics), /*with_grads=*/true, activation);
@@ -188,20 +191,6 @@ void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer&
   actor_.forward(0, act_in_.data(), D, act_ws_);
   const float* mu = actor_.output(0, act_ws_);
   for (int64_t i = 0; i < n * A; ++i) action[i] = std::tanh(mu[i]);
-}
-
-void DeterministicUpdate::export_optimizers(torch::optim::Adam& actor,
-                                                torch::optim::Adam& critic) const {
-  actor_adam_.export_state(actor_.parameters(), actor);
-  critic_adam_.export_state(critics_.parameters(), critic);
-}
-
-void DeterministicUpdate::import_checkpoint(torch::optim::Adam& actor,
-                                                torch::optim::Adam& critic,
-                                                const std::string& source) {
-  ensure_bound();
-  actor_adam_.import_state(actor_.parameters(), actor, source);
-  critic_adam_.import_state(critics_.parameters(), critic, source);
 }
 
 }  // namespace sacher::agents

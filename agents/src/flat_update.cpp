@@ -18,10 +18,6 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-std::string adam_key(const torch::Tensor& p) {
-  return c10::guts::to_string(p.unsafeGetTensorImpl());
-}
-
 // Layers with at most this many outputs, or passes over at most this many rows, run as dot
 // products (kernels::narrow_*): a BLAS call costs more than such a product.
 constexpr int64_t kNarrow = 8;
@@ -203,51 +199,58 @@ void FlatAdam::step(const torch::Tensor& values, const torch::Tensor& grads) {
   kernels::adam(ptr(values), ptr(grads), ptr(m_), ptr(v_), m_.numel(), step);
 }
 
-void FlatAdam::export_state(const FlatParameters& flat, torch::optim::Adam& optimizer) const {
-  auto& state = optimizer.state();
-  for (size_t i = 0; i < flat.params().size(); ++i) {
-    const torch::Tensor& p = flat.params()[i];
-    if (steps_ == 0) {  // torch creates a parameter's state at its first step
-      state.erase(adam_key(p));
-      continue;
-    }
-    const int64_t n = p.numel(), at = flat.offset(i);
-    auto s = std::make_unique<torch::optim::AdamParamState>();
-    s->step(steps_);
-    s->exp_avg(m_.narrow(0, at, n).view(p.sizes()).clone());
-    s->exp_avg_sq(v_.narrow(0, at, n).view(p.sizes()).clone());
-    state[adam_key(p)] = std::move(s);
+namespace {
+// Where each of `params` sits in `flat`: its index among flat's parameters (same TensorImpl).
+std::vector<size_t> slots_of(const FlatParameters& flat, const std::vector<torch::Tensor>& params) {
+  std::vector<size_t> slots;
+  for (const torch::Tensor& p : params) {
+    size_t i = 0;
+    while (i < flat.params().size() &&
+           flat.params()[i].unsafeGetTensorImpl() != p.unsafeGetTensorImpl())
+      ++i;
+    SACHER_DEMAND(i < flat.params().size(), "FlatAdam: a parameter outside its flat buffer");
+    slots.push_back(i);
   }
+  return slots;
+}
+}  // namespace
+
+AdamMoments FlatAdam::moments(const FlatParameters& flat,
+                              const std::vector<torch::Tensor>& params) const {
+  AdamMoments out;
+  out.steps = steps_;
+  if (steps_ == 0) return out;  // torch creates a parameter's state at its first step
+  for (const size_t i : slots_of(flat, params)) {
+    const torch::Tensor& p = flat.params()[i];
+    const int64_t n = p.numel(), at = flat.offset(i);
+    out.exp_avg.push_back(m_.narrow(0, at, n).view(p.sizes()).clone());
+    out.exp_avg_sq.push_back(v_.narrow(0, at, n).view(p.sizes()).clone());
+  }
+  return out;
 }
 
-void FlatAdam::import_state(const FlatParameters& flat, torch::optim::Adam& optimizer,
-                            const std::string& source) {
-  auto& state = optimizer.state();
-  int64_t steps = -1;
+void FlatAdam::set_moments(const FlatParameters& flat, const std::vector<torch::Tensor>& params,
+                           const AdamMoments& moments, const std::string& source) {
+  SACHER_CHECK(moments.steps >= 0, source << ": optimiser state: negative step count "
+                                          << moments.steps);
+  const size_t count = moments.steps == 0 ? 0 : params.size();
+  SACHER_CHECK(moments.exp_avg.size() == count && moments.exp_avg_sq.size() == count,
+               source << ": optimiser state holds " << moments.exp_avg.size()
+                      << " parameters, expected " << count);
+  const std::vector<size_t> slots = slots_of(flat, params);
   torch::NoGradGuard no_grad;
   m_.zero_();
   v_.zero_();
-  for (size_t i = 0; i < flat.params().size(); ++i) {
-    const torch::Tensor& p = flat.params()[i];
-    const auto found = state.find(adam_key(p));
-    const int64_t step =
-        found == state.end()
-            ? 0
-            : static_cast<const torch::optim::AdamParamState&>(*found->second).step();
-    SACHER_CHECK(steps < 0 || step == steps,
-                 source << ": optimiser state: parameters have different step counts (" << steps
-                        << " and " << step << ")");
-    steps = step;
-    if (found == state.end()) continue;
-    const auto& s = static_cast<const torch::optim::AdamParamState&>(*found->second);
-    SACHER_CHECK(s.exp_avg().sizes() == p.sizes() && s.exp_avg_sq().sizes() == p.sizes(),
+  for (size_t k = 0; k < count; ++k) {
+    const torch::Tensor& p = flat.params()[slots[k]];
+    SACHER_CHECK(moments.exp_avg[k].sizes() == p.sizes() && moments.exp_avg_sq[k].sizes() == p.sizes(),
                  source << ": optimiser state of a parameter of shape " << p.sizes()
-                        << " has shape " << s.exp_avg().sizes());
-    const int64_t n = p.numel(), at = flat.offset(i);
-    m_.narrow(0, at, n).copy_(s.exp_avg().reshape({n}));
-    v_.narrow(0, at, n).copy_(s.exp_avg_sq().reshape({n}));
+                        << " has shape " << moments.exp_avg[k].sizes());
+    const int64_t n = p.numel(), at = flat.offset(slots[k]);
+    m_.narrow(0, at, n).copy_(moments.exp_avg[k].reshape({n}));
+    v_.narrow(0, at, n).copy_(moments.exp_avg_sq[k].reshape({n}));
   }
-  steps_ = std::max<int64_t>(steps, 0);
+  steps_ = moments.steps;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -40,10 +40,8 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   log_alpha_ =
       torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
-  actor_optimizer_ = make_adam(actor_->parameters(), config_.lr_actor);
-  critic_optimizer_ = make_adam(parameters_of({q1_.get(), q2_.get()}), config_.lr_critic);
-  alpha_optimizer_ = make_adam({log_alpha_}, config_.sac.lr_alpha);
-  // The update (sac_update.cpp) binds the networks to its flat buffers.
+  // The update (sac_update.cpp) binds the networks to its flat buffers and keeps the Adam
+  // states.
   update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_, log_alpha_);
 }
 
@@ -72,9 +70,9 @@ void SacAgent::checkpoint_parts(Archive& archive) {
   archive.module("target_critic1", *q1_target_);
   archive.module("target_critic2", *q2_target_);
   archive.tensor("log_alpha", log_alpha_);
-  archive.optimizer("actor_optimizer", *actor_optimizer_);
-  archive.optimizer("critic_optimizer", *critic_optimizer_);
-  archive.optimizer("alpha_optimizer", *alpha_optimizer_);
+  archive.adam("actor_optimizer", update_->actor_adam());
+  archive.adam("critic_optimizer", update_->critic_adam());
+  archive.adam("alpha_optimizer", update_->alpha_adam());
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);
@@ -82,7 +80,6 @@ void SacAgent::checkpoint_parts(Archive& archive) {
 }
 
 void SacAgent::save(const std::string& path) const {
-  update_->export_optimizers(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_);
   detail::CheckpointWriter out(algorithm(), dims_, config_);
   // A writer only reads the parts; the walk is shared with load(), which writes them.
   const_cast<SacAgent*>(this)->checkpoint_parts(out);
@@ -93,7 +90,7 @@ void SacAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
   checkpoint_parts(in);
   // Module::load gave the parameters new storage: bind them to the flat buffers again.
-  update_->import_checkpoint(*actor_optimizer_, *critic_optimizer_, *alpha_optimizer_, path);
+  update_->rebind();
 }
 
 void SacAgent::export_policy(const std::string& path, const ExportInfo& info) const {

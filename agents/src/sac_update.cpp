@@ -40,6 +40,9 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims,
   const torch::Device device = log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   const Activation activation = config.activation;
+  actor_order_ = actor->parameters();
+  critic_order_ = q1->parameters();
+  for (const auto& p : q2->parameters()) critic_order_.push_back(p);
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
                          activation);
@@ -257,21 +260,6 @@ void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* act
       const float log_std = std::min(std::max(head[i * 2 * A + A + j], lo), hi);
       action[i * A + j] = std::tanh(head[i * 2 * A + j] + std::exp(log_std) * noise[i * A + j]);
     }
-}
-
-void SacUpdate::export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic,
-                                      torch::optim::Adam& alpha) const {
-  actor_adam_.export_state(actor_.parameters(), actor);
-  critic_adam_.export_state(critics_.parameters(), critic);
-  alpha_adam_.export_state(log_alpha_, alpha);
-}
-
-void SacUpdate::import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
-                                      torch::optim::Adam& alpha, const std::string& source) {
-  ensure_bound();
-  actor_adam_.import_state(actor_.parameters(), actor, source);
-  critic_adam_.import_state(critics_.parameters(), critic, source);
-  alpha_adam_.import_state(log_alpha_, alpha, source);
 }
 
 }  // namespace sacher::agents

@@ -12,6 +12,48 @@
 
 namespace sacher::agents::testing {
 
+namespace {
+
+// A torch optimiser's state as checkpoints store it: its steps and each parameter's moments,
+// in its parameter order (one parameter group).
+AdamMoments torch_moments(const torch::optim::Adam& optimizer) {
+  AdamMoments out;
+  for (const torch::Tensor& p : optimizer.param_groups().at(0).params()) {
+    const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+    if (found == optimizer.state().end()) return AdamMoments{};  // no step taken yet
+    const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
+    out.steps = state.step();
+    out.exp_avg.push_back(state.exp_avg().clone());
+    out.exp_avg_sq.push_back(state.exp_avg_sq().clone());
+  }
+  return out;
+}
+
+void set_torch_moments(torch::optim::Adam& optimizer, const AdamMoments& moments) {
+  const auto& params = optimizer.param_groups().at(0).params();
+  optimizer.state().clear();
+  if (moments.steps == 0) return;
+  for (size_t i = 0; i < params.size(); ++i) {
+    auto state = std::make_unique<torch::optim::AdamParamState>();
+    state->step(moments.steps);
+    state->exp_avg(moments.exp_avg.at(i).clone());
+    state->exp_avg_sq(moments.exp_avg_sq.at(i).clone());
+    optimizer.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(state);
+  }
+}
+
+// One optimiser as a checkpoint part: written from, or read into, the torch optimiser.
+void adam_part(detail::CheckpointWriter& out, const std::string& key,
+               torch::optim::Adam& optimizer) {
+  out.adam_moments(key, torch_moments(optimizer));
+}
+void adam_part(detail::CheckpointReader& in, const std::string& key,
+               torch::optim::Adam& optimizer) {
+  set_torch_moments(optimizer, in.adam_moments(key, optimizer.param_groups().at(0).params()));
+}
+
+}  // namespace
+
 
 ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed)
     : config_(detail::checked(config, dims)),
@@ -139,9 +181,9 @@ void ReferenceSacAgent::checkpoint_parts(Archive& archive) {
   archive.module("target_critic1", *q1_target_);
   archive.module("target_critic2", *q2_target_);
   archive.tensor("log_alpha", log_alpha_);
-  archive.optimizer("actor_optimizer", *actor_optimizer_);
-  archive.optimizer("critic_optimizer", *critic_optimizer_);
-  archive.optimizer("alpha_optimizer", *alpha_optimizer_);
+  adam_part(archive, "actor_optimizer", *actor_optimizer_);
+  adam_part(archive, "critic_optimizer", *critic_optimizer_);
+  adam_part(archive, "alpha_optimizer", *alpha_optimizer_);
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);
@@ -306,8 +348,8 @@ void ReferenceDeterministicAgent::checkpoint_parts(Archive& archive) {
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);
   archive.module("target_actor", *actor_target_);
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("target_critic", j), *target_critics_[j]);
-  archive.optimizer("actor_optimizer", *actor_optimizer_);
-  archive.optimizer("critic_optimizer", *critic_optimizer_);
+  adam_part(archive, "actor_optimizer", *actor_optimizer_);
+  adam_part(archive, "critic_optimizer", *critic_optimizer_);
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "agent_io.h"
 #include "agent_test_util.h"
 #include "reference_agents.h"
 #include "sacher/agents/algorithms.h"
@@ -57,6 +58,20 @@ std::vector<torch::Tensor> trained_of(Agent& agent) {
 std::vector<torch::Tensor> trained(Agent& agent) {
   return is_reference(agent) ? trained_of<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
                              : trained_of<SacAgent, DeterministicAgent>(agent);
+}
+
+/// A production agent's actor parameters, and its critics' (in the optimisers' orders).
+std::vector<torch::Tensor> trained_actor(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->actor()->parameters();
+  return dynamic_cast<DeterministicAgent&>(agent).actor()->parameters();
+}
+std::vector<torch::Tensor> trained_critics(Agent& agent) {
+  if (auto* sac = dynamic_cast<SacAgent*>(&agent))
+    return cat({sac->critic1()->parameters(), sac->critic2()->parameters()});
+  auto& det = dynamic_cast<DeterministicAgent&>(agent);
+  std::vector<std::vector<torch::Tensor>> parts;
+  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.critic(j)->parameters());
+  return cat(parts);
 }
 
 /// Every target tensor of an agent.
@@ -339,31 +354,74 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
   EXPECT_EQ(adam.steps(), 20);
   EXPECT_LT((fa - a.detach()).abs().max().item<double>(), 1e-6);
   EXPECT_LT((fb - b.detach()).abs().max().item<double>(), 1e-6);
-  // The exported state is the one torch keeps; importing it back restores it exactly.
-  auto copy = make_adam({fa, fb}, 1e-2);
-  adam.export_state(flat, *copy);
-  const auto& state = static_cast<const torch::optim::AdamParamState&>(
-      *copy->state().at(c10::guts::to_string(fb.unsafeGetTensorImpl())));
-  EXPECT_EQ(state.step(), 20);
+  // The moments as checkpoints store them (parameters in the given order) are the ones torch
+  // keeps; setting them back restores the state exactly.
+  const AdamMoments moments = adam.moments(flat, {fb, fa});
+  EXPECT_EQ(moments.steps, 20);
+  ASSERT_EQ(moments.exp_avg_sq.size(), 2u);
   const auto& torch_state = static_cast<const torch::optim::AdamParamState&>(
       *torch_adam->state().at(c10::guts::to_string(b.unsafeGetTensorImpl())));
-  EXPECT_LT((state.exp_avg_sq() - torch_state.exp_avg_sq()).abs().max().item<double>(), 1e-10);
+  EXPECT_EQ(moments.exp_avg_sq[0].sizes(), b.sizes());
+  EXPECT_LT((moments.exp_avg_sq[0] - torch_state.exp_avg_sq()).abs().max().item<double>(), 1e-10);
   FlatAdam restored(flat.size(), 1e-2, torch::kCPU);
-  restored.import_state(flat, *copy, "test");
+  restored.set_moments(flat, {fb, fa}, moments, "test");
   EXPECT_EQ(restored.steps(), 20);
   EXPECT_TRUE(torch::equal(restored.exp_avg(), adam.exp_avg()));
   EXPECT_TRUE(torch::equal(restored.exp_avg_sq(), adam.exp_avg_sq()));
-  // Unequal step counts across one optimiser's parameters cannot be one flat state.
-  auto uneven = make_adam({fa, fb}, 1e-2);
-  adam.export_state(flat, *uneven);
-  static_cast<torch::optim::AdamParamState&>(
-      *uneven->state().at(c10::guts::to_string(fa.unsafeGetTensorImpl())))
-      .step(3);
-  try {
-    restored.import_state(flat, *uneven, "uneven.ckpt");
-    ADD_FAILURE() << "expected an error";
-  } catch (const core::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("uneven.ckpt"), std::string::npos) << e.what();
+  // Before a step there are no moments; moments of the wrong count or shape are refused.
+  EXPECT_TRUE(FlatAdam(flat.size(), 1e-2, torch::kCPU).moments(flat, {fa, fb}).exp_avg.empty());
+  AdamMoments short_list = moments;
+  short_list.exp_avg.pop_back();
+  AdamMoments wrong_shape = moments;
+  wrong_shape.exp_avg[0] = torch::zeros({3, 5});
+  for (const AdamMoments& bad : {short_list, wrong_shape}) {
+    try {
+      restored.set_moments(flat, {fb, fa}, bad, "bad.ckpt");
+      ADD_FAILURE() << "expected an error";
+    } catch (const core::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.ckpt"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Checkpoints of format version 1 (optimisers as torch::optim::Adam archives; written by the
+// smoke experiment with 8x8 networks before version 2) load, and their Adam moments survive a
+// save in version 2 exactly.
+TEST(Checkpoints, FormatVersionOneStillLoads) {
+  for (const std::string algorithm : {"sac", "ddpg"}) {
+    SCOPED_TRACE(algorithm);
+    AgentConfig config = testing::table1_config(algorithm);
+    config.hidden = {8, 8};
+    config.batch_size = 64;
+    const std::string v1 =
+        std::string(SACHER_SOURCE_DIR) + "/tests/agents/data/checkpoint_v1_" + algorithm + ".pt";
+    auto agent = make_agent(config, uav_dims(), 0);
+    agent->load(v1);
+    EXPECT_EQ(agent->update_count(), 375);  // 15 learning episodes x 25 updates
+    testing::TempDir dir("checkpoint_v1_" + algorithm);
+    agent->save(dir.file("v2.pt"));
+    detail::CheckpointReader old_file(v1, algorithm, uav_dims(), config);
+    detail::CheckpointReader new_file(dir.file("v2.pt"), algorithm, uav_dims(), config);
+    for (const std::string key : {"actor_optimizer", "critic_optimizer"}) {
+      // Only the count and device of the parameters matter to the reader.
+      const std::vector<torch::Tensor> params =
+          key == "actor_optimizer" ? trained_actor(*agent) : trained_critics(*agent);
+      const AdamMoments before = old_file.adam_moments(key, params);
+      const AdamMoments after = new_file.adam_moments(key, params);
+      EXPECT_EQ(before.steps, 375) << key;
+      EXPECT_EQ(after.steps, before.steps) << key;
+      ASSERT_EQ(after.exp_avg.size(), params.size()) << key;
+      ASSERT_EQ(before.exp_avg.size(), params.size()) << key;
+      for (size_t i = 0; i < params.size(); ++i) {
+        EXPECT_EQ(before.exp_avg[i].sizes(), params[i].sizes());
+        EXPECT_TRUE(torch::equal(after.exp_avg[i], before.exp_avg[i])) << key << " " << i;
+        EXPECT_TRUE(torch::equal(after.exp_avg_sq[i], before.exp_avg_sq[i])) << key << " " << i;
+        EXPECT_GT(before.exp_avg_sq[i].abs().sum().item<double>(), 0.0);
+      }
+    }
+    // And the agent trains on from it.
+    const UpdateStats stats = agent->update(batch_for_step(0, config.batch_size, uav_dims()));
+    EXPECT_TRUE(std::isfinite(stats.critic_loss));
   }
 }
 

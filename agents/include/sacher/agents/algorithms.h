@@ -59,9 +59,7 @@ class SacAgent final : public Agent {
   SquashedGaussianActor actor_{nullptr};
   Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   torch::Tensor log_alpha_;
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
-  // The update binds the networks above to flat buffers and keeps its own Adam states,
-  // written into the optimisers above for checkpoints.
+  // The update binds the networks above to flat buffers and keeps the Adam states.
   std::unique_ptr<SacUpdate> update_;
   int64_t updates_ = 0;
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
@@ -123,7 +121,6 @@ class DeterministicAgent final : public Agent {
   ObsNormalizer normalizer_;
   Mlp actor_{nullptr}, actor_target_{nullptr};
   std::vector<Mlp> critics_, target_critics_;
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   std::unique_ptr<DeterministicUpdate> update_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;

@@ -5,11 +5,11 @@
 //
 // - Each group of networks (the actor; the critics; the target critics; the target actor;
 //   log alpha) lives in one contiguous buffer of values and one of gradients. The module
-//   parameters stay the same tensors (same TensorImpl: modules, optimisers, checkpoints and
-//   tests still see them) but become views of the buffers (FlatParameters).
+//   parameters stay the same tensors (same TensorImpl: modules, checkpoints, export and tests
+//   still see them) but become views of the buffers (FlatParameters).
 // - Networks of the same sizes are stacked layer by layer, [W_l(net 1), W_l(net 2), b_l(net 1),
 //   b_l(net 2)] (StackedMlps), so each layer of both critics is one [2, out, in] block; the
-//   targets share that layout, so Polyak averaging is two operations on whole buffers.
+//   targets share that layout, so Polyak averaging is one pass over whole buffers.
 // - Forward and backward passes are written out: one BLAS product per layer and network (sgemm
 //   called directly: torch::mm_out adds ~7 us of dispatch per call, ~2 % of an update), layers
 //   with few outputs (Q values, actor outputs) as dot products, the activation derivative (a
@@ -17,7 +17,9 @@
 //   outputs, in the same pass as that layer's input gradient); the actor loss back-propagates
 //   through the critics to the action only (no critic weight gradients).
 // - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula;
-//   Polyak averaging one pass over the target and online buffers (polyak_average).
+//   Polyak averaging one pass over the target and online buffers (polyak_average). The Adam
+//   states are the only ones: checkpoints store their moments per parameter in the modules'
+//   order (AdamMoments, AdamSlot), no torch optimiser in between.
 // - The batch is copied once into preallocated inputs; nothing is allocated per update once
 //   the batch size has been seen. act() runs the actor the same way.
 // Random draws, their order and their generators are those of the autograd references.
@@ -71,6 +73,14 @@ class FlatParameters {
 /// products and a float sum per value), one pass over two buffers of the same layout.
 void polyak_average(FlatParameters& target, const FlatParameters& source, double tau);
 
+/// Adam's state for a list of parameters, as checkpoints store it: the steps taken (one count
+/// for all) and, once a step was taken, each parameter's first and second moments (its shape),
+/// in the list's order.
+struct AdamMoments {
+  int64_t steps = 0;
+  std::vector<torch::Tensor> exp_avg, exp_avg_sq;  ///< empty while steps == 0
+};
+
 /// Adam on a flat buffer, torch::optim::Adam's update (PyTorch 1.13, no weight decay):
 /// m = beta1 m + (1 - beta1) g, v = beta2 v + (1 - beta2) g^2, t = t + 1,
 /// p = p - lr / (1 - beta1^t) * m / (sqrt(v) / sqrt(1 - beta2^t) + eps).
@@ -85,18 +95,25 @@ class FlatAdam {
   int64_t steps() const { return steps_; }
   const torch::Tensor& exp_avg() const { return m_; }
   const torch::Tensor& exp_avg_sq() const { return v_; }
-  /// Writes the state into `optimizer` (whose parameters are `flat`'s) as per-parameter
-  /// AdamParamStates, as torch's own steps would have left them (for checkpoints).
-  void export_state(const FlatParameters& flat, torch::optim::Adam& optimizer) const;
-  /// Reads the per-parameter states of `optimizer` (e.g. just loaded from a checkpoint);
-  /// throws Error naming `source` when they do not fit (shapes, unequal step counts).
-  void import_state(const FlatParameters& flat, torch::optim::Adam& optimizer,
-                    const std::string& source);
+  /// The moments of `params` (each one of `flat`'s parameters, in any order), copied out.
+  AdamMoments moments(const FlatParameters& flat, const std::vector<torch::Tensor>& params) const;
+  /// Sets the state from `moments` of `params` (as moments() returns them); throws Error naming
+  /// `source` when they do not fit (count, shapes).
+  void set_moments(const FlatParameters& flat, const std::vector<torch::Tensor>& params,
+                   const AdamMoments& moments, const std::string& source);
 
  private:
   double lr_ = 0, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
   int64_t steps_ = 0;
   torch::Tensor m_, v_;
+};
+
+/// One optimiser of an update as a checkpoint sees it: its Adam, the buffer it steps, and the
+/// parameters in the order a checkpoint lists them (the modules' order, torch::optim::Adam's).
+struct AdamSlot {
+  FlatAdam* adam = nullptr;
+  const FlatParameters* flat = nullptr;
+  std::vector<torch::Tensor> params;
 };
 
 /// One linear layer's parameters; several modules side by side along the outputs act as one
@@ -178,12 +195,13 @@ class SacUpdate {
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator);
 
-  /// Writes the Adam states into the agent's torch optimisers (before a checkpoint is saved).
-  void export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic,
-                         torch::optim::Adam& alpha) const;
-  /// Re-binds the networks and reads the optimisers' states (after a checkpoint was loaded).
-  void import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
-                         torch::optim::Adam& alpha, const std::string& source);
+  /// The optimisers for checkpoints: the actor's, both critics' (Q1's parameters, then Q2's)
+  /// and log alpha's.
+  AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
+  AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
+  AdamSlot alpha_adam() { return {&alpha_adam_, &log_alpha_, log_alpha_.params()}; }
+  /// Binds the networks to the flat buffers again (after Module::load gave them new storage).
+  void rebind() { ensure_bound(); }
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
@@ -202,6 +220,7 @@ class SacUpdate {
   StackedMlps actor_, critics_, targets_;  // actor: one net, outputs [mean, raw log std]
   FlatParameters log_alpha_;
   FlatAdam actor_adam_, critic_adam_, alpha_adam_;
+  std::vector<torch::Tensor> actor_order_, critic_order_;  // the modules' parameter orders
 
   // Workspace for batch size batch_ (see ensure_workspace).
   int64_t batch_ = 0;
@@ -230,11 +249,11 @@ class DeterministicUpdate {
   /// The deterministic action tanh(mu(s)) for raw inputs obs_goal [n, D] into action [n, A].
   void act(const float* obs_goal, int n, const ObsNormalizer& normalizer, float* action);
 
-  /// Writes the Adam states into the agent's torch optimisers (before a checkpoint is saved).
-  void export_optimizers(torch::optim::Adam& actor, torch::optim::Adam& critic) const;
-  /// Re-binds the networks and reads the optimisers' states (after a checkpoint was loaded).
-  void import_checkpoint(torch::optim::Adam& actor, torch::optim::Adam& critic,
-                         const std::string& source);
+  /// The optimisers for checkpoints: the actor's and the critics' (in the critics' order).
+  AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
+  AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
+  /// Binds the networks to the flat buffers again (after Module::load gave them new storage).
+  void rebind() { ensure_bound(); }
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
@@ -249,6 +268,7 @@ class DeterministicUpdate {
   int64_t in_dim_, action_dim_, critic_in_;
   StackedMlps actor_, target_actor_, critics_, target_critics_;
   FlatAdam actor_adam_, critic_adam_;
+  std::vector<torch::Tensor> actor_order_, critic_order_;  // the modules' parameter orders
 
   int64_t batch_ = 0;
   StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;
