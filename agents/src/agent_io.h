@@ -50,6 +50,10 @@ void write_actions(const torch::Tensor& action, float* out);
 /// action[i] = clip(action[i] + std * normal01(rng), -1, 1) for i in [0, count).
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);
 
+/// The state of a torch optimiser (one parameter group) as checkpoints store it; throws Error
+/// naming `source` when its parameters have different step counts.
+AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source);
+
 /// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
 /// the agent's entries; write() stores it atomically. Each agent lists its parts once, in a
 /// checkpoint_parts(archive) template that save() runs on a writer and load() on a reader.

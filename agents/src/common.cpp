@@ -321,6 +321,28 @@ std::string widths_text(const std::vector<int64_t>& w) {
 }
 }  // namespace
 
+AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source) {
+  AdamMoments out;
+  out.steps = -1;
+  for (const torch::Tensor& p : optimizer.param_groups().at(0).params()) {
+    const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+    const int64_t step =
+        found == optimizer.state().end()
+            ? 0
+            : static_cast<const torch::optim::AdamParamState&>(*found->second).step();
+    SACHER_CHECK(out.steps < 0 || step == out.steps,
+                 source << ": parameters have different step counts (" << out.steps << " and "
+                        << step << ")");
+    out.steps = step;
+    if (found == optimizer.state().end()) continue;
+    const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
+    out.exp_avg.push_back(state.exp_avg().clone());
+    out.exp_avg_sq.push_back(state.exp_avg_sq().clone());
+  }
+  out.steps = std::max<int64_t>(out.steps, 0);
+  return out;
+}
+
 CheckpointWriter::CheckpointWriter(const std::string& algorithm, const AgentDims& dims,
                                    const AgentConfig& config) {
   text("format", kCheckpointFormat);
@@ -479,23 +501,7 @@ AdamMoments CheckpointReader::adam_moments(const std::string& key,
     // parameters (it keys each state by its parameter).
     torch::optim::Adam optimizer(params, torch::optim::AdamOptions(1e-3));
     optimizer.load(nested);
-    out.steps = -1;
-    for (const torch::Tensor& p : params) {
-      const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
-      const int64_t step =
-          found == optimizer.state().end()
-              ? 0
-              : static_cast<const torch::optim::AdamParamState&>(*found->second).step();
-      SACHER_CHECK(out.steps < 0 || step == out.steps,
-                   path_ << ": optimiser '" << key << "': parameters have different step counts ("
-                         << out.steps << " and " << step << ")");
-      out.steps = step;
-      if (found == optimizer.state().end()) continue;
-      const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
-      out.exp_avg.push_back(state.exp_avg().clone());
-      out.exp_avg_sq.push_back(state.exp_avg_sq().clone());
-    }
-    out.steps = std::max<int64_t>(out.steps, 0);
+    out = torch_adam_moments(optimizer, path_ + " (optimiser '" + key + "')");
   } catch (const c10::Error& e) {
     SACHER_CHECK(false, path_ << ": cannot read optimiser '" << key << "' ("
                               << e.what_without_backtrace() << ")");

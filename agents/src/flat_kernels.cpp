@@ -155,33 +155,19 @@ SACHER_KERNEL void narrow_weight_grad(const float* g, int64_t g_stride, int64_t 
 }
 
 SACHER_KERNEL void narrow_input_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
-                                     const float* w, int64_t k, float* dh) {
-  for (int64_t r = 0; r < rows; ++r) {
-    float* dr = dh + r * k;
-    const float g0 = g[r * g_stride];
-    for (int64_t j = 0; j < k; ++j) dr[j] = g0 * w[j];
-    for (int64_t o = 1; o < n_out; ++o) {
-      const float gro = g[r * g_stride + o];
-      const float* wo = w + o * k;
-      for (int64_t j = 0; j < k; ++j) dr[j] += gro * wo[j];
-    }
-  }
-}
-
-SACHER_KERNEL void narrow_input_grad_relu(const float* g, int64_t g_stride, int64_t rows,
-                                          int64_t n_out, const float* w, int64_t k, const float* h,
-                                          float* dh, float* gb) {
+                                     const float* w, int64_t k, float* dh, const float* relu_out,
+                                     float* gb) {
   if (gb) std::fill(gb, gb + k, 0.0f);
   const int64_t full = k - k % kLanes;
   const Lanes zero = {};
   for (int64_t r = 0; r < rows; ++r) {
     const float* gr = g + r * g_stride;
-    const float* hr = h + r * k;
+    const float* hr = relu_out ? relu_out + r * k : nullptr;
     float* dr = dh + r * k;
     for (int64_t j = 0; j < full; j += kLanes) {
       Lanes d = gr[0] * load(w + j);
       for (int64_t o = 1; o < n_out; ++o) d += gr[o] * load(w + o * k + j);
-      d = load(hr + j) > zero ? d : zero;
+      if (hr) d = load(hr + j) > zero ? d : zero;
       std::memcpy(dr + j, &d, sizeof d);
       if (gb) {
         const Lanes sum = load(gb + j) + d;
@@ -191,7 +177,7 @@ SACHER_KERNEL void narrow_input_grad_relu(const float* g, int64_t g_stride, int6
     for (int64_t j = full; j < k; ++j) {
       float d = gr[0] * w[j];
       for (int64_t o = 1; o < n_out; ++o) d += gr[o] * w[o * k + j];
-      dr[j] = hr[j] > 0.0f ? d : 0.0f;
+      dr[j] = (!hr || hr[j] > 0.0f) ? d : 0.0f;
       if (gb) gb[j] += dr[j];
     }
   }

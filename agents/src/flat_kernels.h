@@ -28,15 +28,13 @@ void narrow_forward(const float* h, int64_t h_stride, int64_t rows, int64_t k, c
 /// gw: [n_out, k], gb: [n_out].
 void narrow_weight_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
                         const float* h, int64_t h_stride, int64_t k, float* gw, float* gb);
-/// Its input gradient: dh[r, j] = sum_o g[r, o] w[o, j]; dh: [rows, k].
+/// Its input gradient: dh[r, j] = sum_o g[r, o] w[o, j]; dh: [rows, k]. With `relu_out` (the
+/// ReLU output [rows, k] that dh is the gradient of), also the ReLU backward in the same pass:
+/// dh[r, j] = 0 where relu_out[r, j] <= 0, and gb (when not null) = column sums of dh; the same
+/// bits as relu_backward on the plain result.
 void narrow_input_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
-                       const float* w, int64_t k, float* dh);
-
-/// narrow_input_grad followed by relu_backward on its result in one pass: dh[r, j] = h[r, j] > 0 ?
-/// sum_o g[r, o] w[o, j] : 0, where h [rows, k] is the ReLU output that dh is the gradient of;
-/// gb (when not null) = column sums of dh. The same bits as the two kernels one after the other.
-void narrow_input_grad_relu(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
-                            const float* w, int64_t k, const float* h, float* dh, float* gb);
+                       const float* w, int64_t k, float* dh, const float* relu_out = nullptr,
+                       float* gb = nullptr);
 
 /// Polyak averaging: target = keep target + tau source (keep = 1 - tau, rounded once to float),
 /// two products and a sum in float, over n values.

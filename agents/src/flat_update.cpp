@@ -369,15 +369,15 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
     }
     if (l > 0) {
       float* d_prev = ws.dh[l - 1].data() + net * rows * layer.in;
-      if (layer.out <= kNarrow && activation_ == Activation::kRelu) {
-        // The layer below's ReLU backward (and bias gradient) in the same pass.
-        const float* h_prev = ws.h[l - 1].data() + net * rows * layer.in;
-        float* gb_prev = weights ? ptr(layers_[l - 1].gb) + net * layer.in : nullptr;
-        kernels::narrow_input_grad_relu(g, layer.out, rows, layer.out, w, layer.in, h_prev, d_prev,
-                                        gb_prev);
-        through_activation = true;
-      } else if (layer.out <= kNarrow) {
-        kernels::narrow_input_grad(g, layer.out, rows, layer.out, w, layer.in, d_prev);
+      if (layer.out <= kNarrow) {
+        // With ReLU, the layer below's activation backward (and bias gradient) in the same pass.
+        through_activation = activation_ == Activation::kRelu;
+        const float* h_prev =
+            through_activation ? ws.h[l - 1].data() + net * rows * layer.in : nullptr;
+        float* gb_prev =
+            through_activation && weights ? ptr(layers_[l - 1].gb) + net * layer.in : nullptr;
+        kernels::narrow_input_grad(g, layer.out, rows, layer.out, w, layer.in, d_prev, h_prev,
+                                   gb_prev);
       } else {
         gemm(false, false, rows, layer.in, layer.out, g, layer.out, w, layer.in, d_prev, layer.in);
       }

@@ -14,21 +14,7 @@ namespace sacher::agents::testing {
 
 namespace {
 
-// A torch optimiser's state as checkpoints store it: its steps and each parameter's moments,
-// in its parameter order (one parameter group).
-AdamMoments torch_moments(const torch::optim::Adam& optimizer) {
-  AdamMoments out;
-  for (const torch::Tensor& p : optimizer.param_groups().at(0).params()) {
-    const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
-    if (found == optimizer.state().end()) return AdamMoments{};  // no step taken yet
-    const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
-    out.steps = state.step();
-    out.exp_avg.push_back(state.exp_avg().clone());
-    out.exp_avg_sq.push_back(state.exp_avg_sq().clone());
-  }
-  return out;
-}
-
+// A torch optimiser's state set from moments as checkpoints store them (its parameter order).
 void set_torch_moments(torch::optim::Adam& optimizer, const AdamMoments& moments) {
   const auto& params = optimizer.param_groups().at(0).params();
   optimizer.state().clear();
@@ -45,7 +31,7 @@ void set_torch_moments(torch::optim::Adam& optimizer, const AdamMoments& moments
 // One optimiser as a checkpoint part: written from, or read into, the torch optimiser.
 void adam_part(detail::CheckpointWriter& out, const std::string& key,
                torch::optim::Adam& optimizer) {
-  out.adam_moments(key, torch_moments(optimizer));
+  out.adam_moments(key, detail::torch_adam_moments(optimizer, key));
 }
 void adam_part(detail::CheckpointReader& in, const std::string& key,
                torch::optim::Adam& optimizer) {

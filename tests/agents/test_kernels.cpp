@@ -73,8 +73,8 @@ TEST(Kernels, FusedInputGradientAndReluBackwardEqualTheTwoKernels) {
   narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, two_step.data());
   relu_backward(two_step.data(), h.data(), rows, k, two_step_gb.data());
   std::vector<float> fused(rows * k, 3.0f), fused_gb(k, -2.0f);
-  narrow_input_grad_relu(g.data(), g_stride, rows, n_out, w.data(), k, h.data(), fused.data(),
-                         fused_gb.data());
+  narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, fused.data(), h.data(),
+                    fused_gb.data());
   EXPECT_EQ(fused, two_step);
   EXPECT_EQ(fused_gb, two_step_gb);
 
@@ -86,8 +86,8 @@ TEST(Kernels, FusedInputGradientAndReluBackwardEqualTheTwoKernels) {
   }
   // Without a bias gradient the same input gradient.
   std::vector<float> no_gb(rows * k);
-  narrow_input_grad_relu(g.data(), g_stride, rows, n_out, w.data(), k, h.data(), no_gb.data(),
-                         nullptr);
+  narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, no_gb.data(), h.data(),
+                    nullptr);
   EXPECT_EQ(no_gb, two_step);
 }
 
