@@ -3,10 +3,14 @@
 
     python3 scripts/plot_report.py runs/<experiment> [--only success|paths] [--out-dir DIR]
 
+    python3 scripts/plot_report.py --profile profile.csv --out-dir DIR
+
 Reads <run_dir>/<algorithm>/seed_<k>/progress.csv (and, when present, summary.csv,
-paths.csv, obstacles.csv, arena.csv) and writes:
-  success_rate.png/.svg  evaluation success rate vs epoch: mean over seeds, min-max band
+reference.csv, profile.csv, paths.csv, obstacles.csv, arena.csv) and writes:
+  success_rate.png/.svg  evaluation clean success and success vs epoch: mean over seeds,
+                         min-max band, the reference controllers as grey lines
   paths.png/.svg         rollouts of the best policy: path, start, landing area, obstacles
+  profile.png/.svg       performance profile of held-out clean success, bootstrap band
 Needs only Debian's python3-numpy and python3-matplotlib (Agg backend) and the csv module.
 """
 
@@ -260,7 +264,73 @@ def smoothed_aggregate(runs, window):
     return aggregate([(epochs, smooth(values, window)) for _, epochs, values in runs])
 
 
+def read_references(tables):
+    """{metric column: [(controller, value)]} from reference.csv's fixed-task rows; {} when absent."""
+    path = os.path.join(tables, "reference.csv") if tables else ""
+    if not path or not os.path.isfile(path):
+        return {}
+    rows = read_rows(path)
+    require_columns(path, rows, ("controller", "tasks", "success", "clean_success"))
+    lines = {"eval_success": [], "eval_clean_success": []}
+    for line, row in enumerate(rows, start=2):
+        if row["tasks"].strip() != "fixed":
+            continue
+        try:
+            lines["eval_success"].append((row["controller"], parse_float(row["success"])))
+            lines["eval_clean_success"].append((row["controller"], parse_float(row["clean_success"])))
+        except ValueError:
+            raise ReportError(f"{path}:{line}: not a number") from None
+    return lines
+
+
+REFERENCE_STYLES = ("dotted", "dashed", "dashdot", (0, (5, 1, 1, 1)))
+
+
+def draw_panel(axes, trials, curves, order, colours, column, with_train, window, references):
+    """One panel of Fig. 2: per algorithm the mean over seeds with a min-max band, and the
+    reference controllers (no learning) as grey horizontal lines. Returns the epochs shown."""
+    shown = []
+    for algorithm in order:
+        if algorithm not in curves:
+            continue
+        runs = curves[algorithm]
+        epochs, mean, low, high = smoothed_aggregate(runs, window)
+        if len(epochs) == 0:
+            warn(f"{algorithm}: its trials share no epoch, left out")
+            continue
+        longest = max(len(e) for _, e, _ in runs)
+        if len(epochs) < longest:
+            warn(f"{algorithm}: trials differ in length, curve shows the {len(epochs)} "
+                 f"epoch(s) all {len(runs)} trials have")
+        shown += [epochs[0], epochs[-1]]
+        colour = colours[algorithm]
+        seeds = len(runs)
+        label = f"{display_name(algorithm)} ({seeds} seed{'s' if seeds != 1 else ''})"
+        marker = "o" if len(epochs) == 1 else None
+        width = 1.0 if len(epochs) > 200 else 1.4  # long noisy curves read better thin
+        axes.fill_between(epochs, 100 * low, 100 * high, color=colour, alpha=0.22, lw=0)
+        axes.plot(epochs, 100 * mean, color=colour, lw=width, label=label, marker=marker)
+        if with_train and column == "eval_success":
+            train = load_curves({algorithm: trials[algorithm]}, "train_success")
+            if train:
+                t_epochs, t_mean, _, _ = smoothed_aggregate(train[algorithm], window)
+                axes.plot(t_epochs, 100 * t_mean, color=colour, lw=0.7, ls="--")
+    for index, (name, value) in enumerate(references.get(column, [])):
+        if math.isnan(value):
+            continue
+        axes.axhline(100 * value, color="0.45", lw=0.9,
+                     ls=REFERENCE_STYLES[index % len(REFERENCE_STYLES)],
+                     label=f"{name} (no learning)")
+    axes.set_ylim(0, 100)
+    axes.grid(True, color="0.88", lw=0.5)
+    axes.set_axisbelow(True)
+    for side in ("top", "right"):
+        axes.spines[side].set_visible(False)
+    return shown
+
+
 def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
+    """Fig. 2: clean success (the headline) and success with collisions allowed vs epoch."""
     trials = find_trials(run_dir)
     if not trials:
         raise ReportError(f"{run_dir}: no <algorithm>/seed_<k>/progress.csv found; "
@@ -268,54 +338,71 @@ def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
     curves = load_curves(trials, "eval_success")
     if not curves:
         raise ReportError(f"{run_dir}: every progress.csv is empty, nothing to plot")
+    clean = load_curves(trials, "eval_clean_success")
     order = display_order(list(curves), summary_order(tables or run_dir))
     colours = colour_map(order)
+    references = read_references(tables or run_dir)
+    panels = ([("eval_clean_success", clean, "Clean success (no collision)")] if clean else [])
+    panels.append(("eval_success", curves, "Success (collisions allowed)"))
 
     with plt.rc_context(PAPER_STYLE):
-        figure, axes = plt.subplots(figsize=(6.0, 3.8))
+        figure, axes_list = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 3.8), squeeze=False)
         shown = []
-        for algorithm in order:
-            runs = curves[algorithm]
-            epochs, mean, low, high = smoothed_aggregate(runs, window)
-            if len(epochs) == 0:
-                warn(f"{algorithm}: its trials share no epoch, left out")
-                continue
-            longest = max(len(e) for _, e, _ in runs)
-            if len(epochs) < longest:
-                warn(f"{algorithm}: trials differ in length, curve shows the {len(epochs)} "
-                     f"epoch(s) all {len(runs)} trials have")
-            shown += [epochs[0], epochs[-1]]
-            colour = colours[algorithm]
-            seeds = len(runs)
-            label = f"{display_name(algorithm)} ({seeds} seed{'s' if seeds != 1 else ''})"
-            marker = "o" if len(epochs) == 1 else None
-            width = 1.0 if len(epochs) > 200 else 1.4  # long noisy curves read better thin
-            axes.fill_between(epochs, 100 * low, 100 * high, color=colour, alpha=0.22, lw=0)
-            axes.plot(epochs, 100 * mean, color=colour, lw=width, label=label, marker=marker)
-            if with_train:
-                train = load_curves({algorithm: trials[algorithm]}, "train_success")
-                if train:
-                    t_epochs, t_mean, _, _ = smoothed_aggregate(train[algorithm], window)
-                    axes.plot(t_epochs, 100 * t_mean, color=colour, lw=0.7, ls="--")
-        handles, _ = axes.get_legend_handles_labels()
-        if with_train:
-            handles.append(plt.Line2D([], [], color="0.4", lw=0.7, ls="--",
-                                      label="training episodes (mean)"))
+        for axes, (column, panel_curves, panel_title) in zip(axes_list[0], panels):
+            shown += draw_panel(axes, trials, panel_curves, order, colours, column, with_train,
+                                window, references)
+            axes.set_title(panel_title)
+            axes.set_xlabel("Epoch")
+            axes.xaxis.set_major_locator(ticker.MaxNLocator(integer=True))
+        axes_list[0][0].set_ylabel("Evaluation rate on the fixed tasks (%)")
         first, last = min(shown), max(shown)
         if first == last:
             first, last = first - 1, last + 1
-        axes.set_xlim(first, last)
-        axes.xaxis.set_major_locator(ticker.MaxNLocator(integer=True))
-        axes.set_xlabel("Epoch")
-        axes.set_ylabel("Evaluation success rate (%)")
-        axes.set_ylim(0, 100)
-        axes.set_title(title if window <= 1 else f"{title} (moving average over {window} epochs)")
+        for axes in axes_list[0]:
+            axes.set_xlim(first, last)
+        handles, _ = axes_list[0][-1].get_legend_handles_labels()
+        if with_train:
+            handles.append(plt.Line2D([], [], color="0.4", lw=0.7, ls="--",
+                                      label="training episodes (mean)"))
+        axes_list[0][-1].legend(handles=handles, loc="best", frameon=True, framealpha=0.9,
+                                edgecolor="0.8")
+        figure.suptitle(title if window <= 1 else f"{title} (moving average over {window} epochs)")
+        return save_figure(figure, out_dir, "success_rate")
+
+
+def plot_profile(profile_csv, out_dir):
+    """Performance profile: per algorithm the share of runs whose held-out clean success
+    exceeds tau, with its bootstrap band (profile.csv of `sacher report` / `compare`)."""
+    rows = read_rows(profile_csv)
+    require_columns(profile_csv, rows, ("algorithm", "tau", "share", "ci_lo", "ci_hi"))
+    if not rows:
+        return []
+    series = {}
+    for line, row in enumerate(rows, start=2):
+        try:
+            values = [parse_float(row[c]) for c in ("tau", "share", "ci_lo", "ci_hi")]
+        except ValueError:
+            raise ReportError(f"{profile_csv}:{line}: not a number") from None
+        series.setdefault(row["algorithm"], []).append(values)
+    order = display_order(list(series), [])
+    colours = colour_map(order)
+    with plt.rc_context(PAPER_STYLE):
+        figure, axes = plt.subplots(figsize=(6.0, 3.8))
+        for algorithm in order:
+            tau, share, low, high = (np.array(v) for v in zip(*series[algorithm]))
+            colour = colours[algorithm]
+            axes.fill_between(100 * tau, low, high, step="post", color=colour, alpha=0.2, lw=0)
+            axes.step(100 * tau, share, where="post", color=colour, label=display_name(algorithm))
+        axes.set_xlabel("Held-out clean success threshold tau (%)")
+        axes.set_ylabel("Fraction of runs with score > tau")
+        axes.set_xlim(0, 100)
+        axes.set_ylim(0, 1.02)
+        axes.set_title("Performance profile")
         axes.grid(True, color="0.88", lw=0.5)
-        axes.set_axisbelow(True)
-        axes.legend(handles=handles, loc="best", frameon=True, framealpha=0.9, edgecolor="0.8")
+        axes.legend(loc="best", frameon=True, framealpha=0.9, edgecolor="0.8")
         for side in ("top", "right"):
             axes.spines[side].set_visible(False)
-        return save_figure(figure, out_dir, "success_rate")
+        return save_figure(figure, out_dir, "profile")
 
 
 # ----------------------------------------------------------------------------- Fig. 3
@@ -477,7 +564,11 @@ def plot_paths(run_dir, out_dir, max_paths):
 def parse_args(argv):
     parser = argparse.ArgumentParser(description="Draw Fig. 2 (success rate) and Fig. 3 (paths) "
                                      "of a sacher run folder from its CSV files.")
-    parser.add_argument("run_dir", help="run folder: <run_dir>/<algorithm>/seed_<k>/progress.csv")
+    parser.add_argument("run_dir", nargs="?",
+                        help="run folder: <run_dir>/<algorithm>/seed_<k>/progress.csv")
+    parser.add_argument("--profile", metavar="CSV",
+                        help="draw profile.png/.svg from this profile.csv (default: the tables' "
+                        "profile.csv, when present)")
     parser.add_argument("--only", choices=("success", "paths"), help="draw one figure only")
     parser.add_argument("--out-dir", help="where the figures go (default: the run folder)")
     parser.add_argument("--train-success", action="store_true",
@@ -491,6 +582,20 @@ def parse_args(argv):
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    if args.run_dir is None:
+        # Only the performance profile (`sacher compare`).
+        if not args.profile or not args.out_dir:
+            print("plot_report: error: give a run folder, or --profile CSV --out-dir DIR", file=sys.stderr)
+            return 2
+        try:
+            os.makedirs(args.out_dir, exist_ok=True)
+            written = plot_profile(args.profile, args.out_dir)
+        except (ReportError, OSError, csv.Error) as error:
+            print(f"plot_report: error: {error}", file=sys.stderr)
+            return 1
+        for path in written:
+            print(path)
+        return 0
     run_dir = os.path.abspath(args.run_dir)
     out_dir = os.path.abspath(args.out_dir) if args.out_dir else run_dir
     try:
@@ -514,6 +619,9 @@ def main(argv=None):
             if not os.path.isfile(os.path.join(tables, "paths.csv")):
                 raise ReportError(f"{tables}: no paths.csv")
             written += plot_paths(tables, out_dir, args.max_paths)
+        profile = args.profile or os.path.join(tables, "profile.csv")
+        if args.only is None and os.path.isfile(profile):
+            written += plot_profile(profile, out_dir)
     except (ReportError, OSError, csv.Error) as error:
         print(f"plot_report: error: {error}", file=sys.stderr)
         return 1

@@ -4,6 +4,7 @@
 //
 // Every key is declared once below, with its rule: the YAML loader reads it through the rule
 // and check_agent_config (configs built in code) checks the same rule, in the same words.
+#include <algorithm>
 #include <functional>
 #include <sstream>
 
@@ -23,49 +24,75 @@ std::string shown(const T& value) {
   return s.str();
 }
 
-// One key of the `agent` mapping: how it is read and how a value built in code is checked.
+// One key of the `agent` mapping: how it is read, how a value built in code is checked, and
+// which algorithms have it (empty: every algorithm).
 struct Field {
+  std::string key;  // "" for a rule over several keys
   std::function<void(core::Config&, AgentConfig&)> load;
   std::function<void(const AgentConfig&)> check;
+  std::function<bool(const AgentConfig&, const AgentConfig&)> same;  // the field's values agree
+  std::vector<std::string> algorithms;
+
+  bool applies_to(const std::string& algorithm) const {
+    return algorithms.empty() || std::find(algorithms.begin(), algorithms.end(), algorithm) != algorithms.end();
+  }
+  Field only(std::vector<std::string> names) const {
+    Field f = *this;
+    f.algorithms = std::move(names);
+    return f;
+  }
 };
 
 template <class T>
+std::function<bool(const AgentConfig&, const AgentConfig&)> same_member(T AgentConfig::*member) {
+  return [=](const AgentConfig& a, const AgentConfig& b) { return a.*member == b.*member; };
+}
+template <class Group, class T>
+std::function<bool(const AgentConfig&, const AgentConfig&)> same_member(Group AgentConfig::*group, T Group::*member) {
+  return [=](const AgentConfig& a, const AgentConfig& b) { return (a.*group).*member == (b.*group).*member; };
+}
+
+template <class T>
 Field field(const std::string& key, T AgentConfig::*member, core::Rule<T> rule) {
-  return {[=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member, rule); },
+  return {key, [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member, rule); },
           [=](const AgentConfig& c) {
             SACHER_CHECK(rule.ok(c.*member), "agent." << key << ": expected " << rule.expected << ", got "
                                                       << shown(c.*member));
-          }};
+          },
+          same_member(member), {}};
 }
 
 // A key of one algorithm's own struct (AgentConfig::sac, ::td3).
 template <class Group, class T>
 Field field(const std::string& key, Group AgentConfig::*group, T Group::*member, core::Rule<T> rule) {
-  return {[=](core::Config& node, AgentConfig& c) {
+  return {key,
+          [=](core::Config& node, AgentConfig& c) {
             (c.*group).*member = node.get<T>(key, (c.*group).*member, rule);
           },
           [=](const AgentConfig& c) {
             SACHER_CHECK(rule.ok((c.*group).*member), "agent." << key << ": expected " << rule.expected
                                                                 << ", got " << shown((c.*group).*member));
-          }};
+          },
+          same_member(group, member), {}};
 }
 
 template <class Group, class T>
 Field field(const std::string& key, Group AgentConfig::*group, T Group::*member) {  // any value
-  return {[=](core::Config& node, AgentConfig& c) { (c.*group).*member = node.get<T>(key, (c.*group).*member); },
-          [](const AgentConfig&) {}};
+  return {key, [=](core::Config& node, AgentConfig& c) { (c.*group).*member = node.get<T>(key, (c.*group).*member); },
+          [](const AgentConfig&) {}, same_member(group, member), {}};
 }
 
 template <class T>
 Field field(const std::string& key, T AgentConfig::*member) {  // any value of its type
-  return {[=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
-          [](const AgentConfig&) {}};
+  return {key, [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
+          [](const AgentConfig&) {}, same_member(member), {}};
 }
 
 // The widths: at least one, each >= 1.
 Field hidden_field() {
   const core::Rule<int> width = core::at_least(1);
-  return {[=](core::Config& node, AgentConfig& c) {
+  return {"hidden",
+          [=](core::Config& node, AgentConfig& c) {
             c.hidden = node.get<std::vector<int>>("hidden", c.hidden, width);
             if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
           },
@@ -73,21 +100,25 @@ Field hidden_field() {
             SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
             for (int w : c.hidden)
               SACHER_CHECK(width.ok(w), "agent.hidden: expected " << width.expected << ", got " << w);
-          }};
+          },
+          same_member(&AgentConfig::hidden), {}};
 }
 
 // The activation: its text in YAML, the enum in AgentConfig.
 Field activation_field() {
   const core::Rule<std::string> names = core::one_of({"relu", "tanh"});
-  return {[=](core::Config& node, AgentConfig& c) {
+  return {"activation",
+          [=](core::Config& node, AgentConfig& c) {
             c.activation = parse_activation(node.get<std::string>("activation", activation_name(c.activation), names));
           },
-          [](const AgentConfig&) {}};  // every enum value is valid
+          [](const AgentConfig&) {},  // every enum value is valid
+          same_member(&AgentConfig::activation), {}};
 }
 
 // log_std_max > log_std_min (read after both).
 Field log_std_order_field() {
-  return {[](core::Config& node, AgentConfig& c) {
+  return {"",
+          [](core::Config& node, AgentConfig& c) {
             if (!(c.sac.log_std_min < c.sac.log_std_max))
               node.fail("log_std_max", "expected a value > log_std_min (" + core::rule_number(c.sac.log_std_min) +
                                            "), got " + core::rule_number(c.sac.log_std_max));
@@ -97,16 +128,20 @@ Field log_std_order_field() {
                          "agent.log_std_max: expected a value > log_std_min ("
                              << core::rule_number(c.sac.log_std_min) << "), got "
                              << core::rule_number(c.sac.log_std_max));
-          }};
+          },
+          [](const AgentConfig&, const AgentConfig&) { return true; }, {}};
 }
 
-// Every key, in the order the resolved config.yaml lists them (resume compares that text).
+// Every key, in the order the resolved config.yaml lists them, each with the algorithms that
+// have it: the keys every algorithm reads, then SAC's, DDPG's and TD3's.
 const std::vector<Field>& fields() {
   using core::at_least;
   using core::greater_than;
   using core::in_open_closed;
   using core::in_range;
   using C = AgentConfig;
+  const std::vector<std::string> sac = {"sac"}, sac_ddpg = {"sac", "ddpg"}, ddpg_td3 = {"ddpg", "td3"},
+                                 td3 = {"td3"};
   static const std::vector<Field> table = {
       field("algorithm", &C::algorithm, core::one_of(algorithm_names())),
       field("input_features", &C::input_features,
@@ -115,22 +150,22 @@ const std::vector<Field>& fields() {
       activation_field(),
       field("lr_actor", &C::lr_actor, greater_than(0.0)),
       field("lr_critic", &C::lr_critic, greater_than(0.0)),
-      field("lr_alpha", &C::sac, &SacConfig::lr_alpha, greater_than(0.0)),
+      field("lr_alpha", &C::sac, &SacConfig::lr_alpha, greater_than(0.0)).only(sac),
       field("gamma", &C::gamma, in_range(0.0, 1.0)),
       field("tau", &C::tau, in_open_closed(0.0, 1.0)),
       field("batch_size", &C::batch_size, at_least(1)),
-      field("target_entropy", &C::sac, &SacConfig::target_entropy),
-      field("initial_alpha", &C::sac, &SacConfig::initial_alpha, greater_than(0.0)),
-      field("learn_alpha", &C::sac, &SacConfig::learn_alpha),
-      field("log_std_min", &C::sac, &SacConfig::log_std_min),
-      field("log_std_max", &C::sac, &SacConfig::log_std_max),
-      log_std_order_field(),
-      field("actor_update_interval", &C::actor_update_interval, at_least(1)),
-      field("target_update_interval", &C::target_update_interval, at_least(1)),
-      field("exploration_noise", &C::exploration_noise, at_least(0.0)),
-      field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)),
-      field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)),
-      field("policy_delay", &C::td3, &Td3Config::policy_delay, at_least(1)),
+      field("target_entropy", &C::sac, &SacConfig::target_entropy).only(sac),
+      field("initial_alpha", &C::sac, &SacConfig::initial_alpha, greater_than(0.0)).only(sac),
+      field("learn_alpha", &C::sac, &SacConfig::learn_alpha).only(sac),
+      field("log_std_min", &C::sac, &SacConfig::log_std_min).only(sac),
+      field("log_std_max", &C::sac, &SacConfig::log_std_max).only(sac),
+      log_std_order_field().only(sac),
+      field("actor_update_interval", &C::actor_update_interval, at_least(1)).only(sac_ddpg),
+      field("target_update_interval", &C::target_update_interval, at_least(1)).only(sac_ddpg),
+      field("exploration_noise", &C::exploration_noise, at_least(0.0)).only(ddpg_td3),
+      field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)).only(td3),
+      field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)).only(td3),
+      field("policy_delay", &C::td3, &Td3Config::policy_delay, at_least(1)).only(td3),
       field("normalize_observations", &C::normalize_observations),
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),
@@ -143,14 +178,56 @@ const std::vector<Field>& fields() {
 
 }  // namespace
 
+std::vector<std::string> agent_keys(const std::string& algorithm) {
+  std::vector<std::string> keys;
+  for (const Field& f : fields())
+    if (!f.key.empty() && f.applies_to(algorithm)) keys.push_back(f.key);
+  return keys;
+}
+
+std::vector<std::string> algorithms_with_key(const std::string& key) {
+  std::vector<std::string> names;
+  for (const Field& f : fields())
+    if (f.key == key)
+      for (const auto& a : algorithm_names())
+        if (f.applies_to(a)) names.push_back(a);
+  return names;
+}
+
 AgentConfig load_agent_config(core::Config& node) {
   // Run folders written while there were two update paths list this key: "fast" is the update
   // that is now the only one (such folders still report, and resume), anything else is gone.
-  if (node.has("implementation") && node.get<std::string>("implementation", "fast") != "fast")
-    node.fail("implementation", "retired: each algorithm has one update now (the autograd versions are test "
-                                "oracles); remove the key");
+  if (node.has("implementation")) {
+    const YAML::Node value = node.take("implementation");
+    if (!value.IsScalar() || value.Scalar() != "fast")
+      node.fail("implementation", "retired: each algorithm has one update now (the autograd versions are test "
+                                  "oracles); remove the key");
+  }
   AgentConfig c;
-  for (const Field& f : fields()) f.load(node, c);
+  const auto& table = fields();
+  table.front().load(node, c);  // the algorithm decides which keys follow
+  for (size_t i = 1; i < table.size(); ++i) {
+    const Field& f = table[i];
+    if (f.applies_to(c.algorithm)) {
+      f.load(node, c);
+      continue;
+    }
+    if (f.key.empty() || !node.has(f.key)) continue;
+    // A key of another algorithm. Run folders written before the key sets list every key with
+    // its default: such a value is dropped; any other is an error.
+    YAML::Node one(YAML::NodeType::Map);
+    one[f.key] = node.take(f.key);
+    auto scratch = core::Config::from_string(core::to_yaml_text(one), node.where(f.key));
+    AgentConfig given = c;
+    f.load(scratch, given);
+    if (!f.same(given, c)) {
+      std::string own, with;
+      for (const auto& k : agent_keys(c.algorithm)) own += (own.empty() ? "" : ", ") + k;
+      for (const auto& a : algorithms_with_key(f.key)) with += (with.empty() ? "" : ", ") + a;
+      node.fail(f.key, "algorithm " + c.algorithm + " has no key " + f.key + " (it is " + with +
+                           "'s); the keys of " + c.algorithm + " are: " + own);
+    }
+  }
   return c;
 }
 

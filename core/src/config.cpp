@@ -303,6 +303,11 @@ T Config::require(const std::string& key) {
   return get<T>(key, T{});
 }
 
+YAML::Node Config::take(const std::string& key) {
+  shared_->consumed.insert(path_of(key));
+  return lookup(key);
+}
+
 void Config::set_default(const std::string& key, const YAML::Node& value) {
   if (has(key) && !lookup(key).IsNull()) return;
   node_[key] = value;

@@ -1,5 +1,7 @@
 #include "sacher/envs/goal_env.h"
 
+#include <memory>
+
 #include "sacher/core/check.h"
 
 namespace sacher::envs {
@@ -11,6 +13,15 @@ core::InputFeatures GoalEnv::input_features(const std::string& name) const {
   SACHER_CHECK(name == "raw",
                "input features '" << name << "': env " << spec().id << " offers {" << names << "}");
   return core::raw_features(spec().obs_dim, spec().goal_dim);
+}
+
+ReferenceController random_controller(int action_dim) {
+  return {"random", "uniform random actions in [-1, 1]", [action_dim](uint64_t seed) -> ControllerFn {
+            auto rng = std::make_shared<core::Rng>(seed);
+            return [rng, action_dim](const float*, float* action) {
+              for (int i = 0; i < action_dim; ++i) action[i] = static_cast<float>(core::uniform(*rng, -1.0, 1.0));
+            };
+          }};
 }
 
 core::GoalFunctions goal_functions(const GoalEnv& env) {

@@ -78,6 +78,25 @@ UavEnv::UavEnv(UavConfig config)
 
 void UavEnv::seed(uint64_t seed) { rng_.seed(seed); }
 
+std::vector<ReferenceController> UavEnv::reference_controllers() const {
+  const double tau_max = config_.tau_max;
+  ReferenceController straight{"straight", "zero torque: the start heading held", [](uint64_t) -> ControllerFn {
+                                 return [](const float*, float* action) { action[0] = 0.0f; };
+                               }};
+  ReferenceController pursuit{
+      "pursuit", "tau = e - psi_dot toward the goal (e: bearing error), obstacles ignored",
+      [tau_max](uint64_t) -> ControllerFn {
+        return [tau_max](const float* in, float* action) {
+          // in = [x, y, z, psi, psi_dot, gx, gy]
+          const double bearing = std::atan2(in[6] - in[1], in[5] - in[0]);
+          const double e = wrap_angle(bearing - in[3]);
+          const double tau = std::clamp(1.0 * e - 1.0 * in[4], -tau_max, tau_max);
+          action[0] = static_cast<float>(tau / tau_max);
+        };
+      }};
+  return {random_controller(spec_.action_dim), straight, pursuit};
+}
+
 UavState uav_kinematics_step(const UavConfig& c, UavState s, double tau) {
   const double cos_psi = std::cos(s.psi), sin_psi = std::sin(s.psi);
   s.x += c.v1 * cos_psi * c.dt;

@@ -12,6 +12,7 @@
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
+#include "sacher/experiments/heldout.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/runner.h"
@@ -42,7 +43,7 @@ core::Config env_and_tracking(const std::string& config_path, const std::vector<
     } catch (const YAML::Exception& e) {
       SACHER_CHECK(false, config_path << ": malformed YAML: " << e.what());
     }
-    for (const char* key : {"env", "tracking"})
+    for (const char* key : {"env", "tracking", "evaluation"})
       if (file[key]) picked[key] = file[key];
   }
   return core::Config::from_string(core::to_yaml_text(picked), config_path.empty() ? "(defaults)" : config_path,
@@ -183,6 +184,10 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--seed", seed, "task seed (default 0)");
   eval_cmd->add_option("--set", overrides, "override env keys: --set env.success_mode=touchdown")
       ->allow_extra_args(false);
+  bool test_set = false;
+  eval_cmd->add_flag("--test-set", test_set,
+                     "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
+                     "trials' heldout.csv; --episodes and --seed then come from the config");
   std::string episodes_csv;
   eval_cmd->add_option("--episodes-csv", episodes_csv,
                        "write one row per episode: task, success, collision, collision_forced, length, return");
@@ -240,6 +245,15 @@ int main(int argc, char** argv) {
       tracking_node.get("enabled", false);
       tracking_node.get("path", 0);
       control::load_tracking_config(tracking_node);
+      auto evaluation = root.child("evaluation");
+      if (test_set) {
+        // The test set of the config the policy came from, read as the experiment reads it.
+        const sacher::experiments::EvalConfig defaults;
+        episodes = evaluation.get("test_episodes", defaults.test_episodes);
+        seed = evaluation.get("test_seed", defaults.test_seed);
+      }
+      for (const auto& key : evaluation.keys())
+        if (!test_set || (key != "test_episodes" && key != "test_seed")) (void)evaluation.take(key);
       root.finish();
       const auto policy_fn = sacher::experiments::load_policy_fn(policy, env->spec());
       if (*eval_cmd) {
@@ -255,6 +269,12 @@ int main(int argc, char** argv) {
         std::vector<std::optional<bool>> forced;  // the search runs once per task
         for (const auto& path : flown) forced.push_back(env->collision_forced(path.task));
         print_forced_collisions(flown, forced);
+        sacher::experiments::HeldOut held;
+        held.seed = seed;
+        for (size_t i = 0; i < flown.size(); ++i)
+          held.tasks.push_back({flown[i].success, flown[i].collision, forced[i], flown[i].length,
+                                flown[i].episode_return});
+        std::printf("%s\n", sacher::experiments::held_out_line(held).c_str());
         if (!episodes_csv.empty()) {
           write_episodes_csv(episodes_csv, flown, forced);
           std::printf("wrote %s\n", episodes_csv.c_str());

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <set>
 #include <sstream>
 
 #include "sacher/agents/policy_file.h"
@@ -11,7 +13,9 @@
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
+#include "sacher/experiments/heldout.h"
 #include "sacher/experiments/runner.h"
+#include "sacher/experiments/scores.h"
 #include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
@@ -25,60 +29,6 @@ namespace sacher::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-TrialSummary summarize_trial(const ExperimentConfig& e, const TrialSpec& t, const std::string& dir) {
-  TrialSummary s;
-  s.algorithm = t.algorithm->label;
-  s.seed = t.seed;
-  const TrialStatus st = read_status(dir);
-  s.state = st.state;
-  s.error = st.error;
-  const std::string csv = run_folder::progress(dir);
-  if (!core::path_exists(csv)) return s;
-  const core::CsvTable table = core::read_csv(csv);
-  s.epochs = static_cast<int>(table.rows.size());
-  if (table.rows.empty()) return s;
-  // "Final" figures: the mean over the last final_fraction of the epochs run.
-  const int tail = std::max(1, static_cast<int>(std::ceil(e.evaluation.final_fraction * s.epochs)));
-  const size_t succ = table.column("eval_success"), coll = table.column("eval_collision"),
-               clean = table.column("eval_clean_success");
-  for (int i = s.epochs - tail; i < s.epochs; ++i) {
-    s.final_success += table.rows[i][succ] / tail;
-    s.final_collision += table.rows[i][coll] / tail;
-    s.final_clean_success += table.rows[i][clean] / tail;
-  }
-  const auto& last = table.rows.back();
-  s.wall_time_s = last[table.column("wall_time_s")];
-  s.env_steps = last[table.column("env_steps")];
-  s.updates = last[table.column("updates")];
-  return s;
-}
-
-// Per-algorithm figures over its seeds (the trials that have evaluations); NaN success when none.
-struct SeedAggregate {
-  size_t seeds = 0;
-  int epochs = 0;
-  double mean = 0, lo = 1, hi = 0, collision = 0, clean = 0, wall = 0, steps = 0, updates = 0;
-};
-
-SeedAggregate aggregate(const std::vector<const TrialSummary*>& trials) {
-  SeedAggregate g;
-  g.seeds = trials.size();
-  for (const auto* t : trials) {
-    const double n = static_cast<double>(trials.size());
-    g.mean += t->final_success / n;
-    g.lo = std::min(g.lo, t->final_success);
-    g.hi = std::max(g.hi, t->final_success);
-    g.collision += t->final_collision / n;
-    g.clean += t->final_clean_success / n;
-    g.wall += t->wall_time_s / n;
-    g.steps += t->env_steps / n;
-    g.updates += t->updates / n;
-    g.epochs = std::max(g.epochs, t->epochs);
-  }
-  if (trials.empty()) g.lo = g.hi = g.mean = std::nan("");
-  return g;
-}
 
 std::string pct(double v) {
   char buf[32];
@@ -134,11 +84,14 @@ std::string forced_collision_note(const ExperimentConfig& e) {
   }
   if (tasks.empty()) return "";
   std::ostringstream out;
-  out << " A collision is forced from the start in " << forced << " of them (the UAV starts too close to "
-      << "an obstacle, heading for it, to turn away), so clean success can reach at most "
-      << pct(1.0 - static_cast<double>(forced) / tasks.size()) << " %.";
+  out << " On the fixed tasks a collision is forced in " << forced << " of " << tasks.size()
+      << ", so their clean success can reach at most " << pct(1.0 - static_cast<double>(forced) / tasks.size())
+      << " %.";
   return out.str();
 }
+
+// The bootstrap of every report and comparison: seeded, so the numbers repeat.
+core::BootstrapOptions report_bootstrap() { return {10000, 20211206, 0.95}; }
 
 }  // namespace
 
@@ -187,12 +140,64 @@ std::string run_tracking(const RolloutPath& path, double dt, const std::string& 
   return core::read_file(out_prefix + ".md");
 }
 
+// Held-out evaluations the trials lack (a trial killed after its last epoch, a run folder from
+// an earlier build): the final policy of each finished trial on the test set. A failure is
+// recorded in the trial's status (heldout_error); the report goes on.
+void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
+  std::unique_ptr<envs::GoalEnv> env;
+  std::vector<envs::Task> tasks;
+  for (const auto& t : e.trials()) {
+    const std::string dir = trial_dir(run_dir, t.dir_name());
+    const std::string policy = run_folder::policy(dir);
+    const TrialStatus st = read_status(dir);
+    if (st.state != "done" || !core::path_exists(policy)) continue;
+    const auto existing = read_held_out(dir);
+    if (existing && existing->epoch == st.epoch && existing->seed == e.evaluation.test_seed &&
+        static_cast<int>(existing->tasks.size()) == e.evaluation.test_episodes)
+      continue;
+    if (!env) {
+      env = e.make_env();
+      tasks = evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
+    }
+    try {
+      write_held_out(dir, evaluate_held_out(*env, tasks, load_policy_fn(policy, env->spec()), st.epoch,
+                                            e.evaluation.test_seed));
+    } catch (const std::exception& ex) {
+      TrialStatus failed = read_status(dir);
+      failed.heldout_error = ex.what();
+      write_status(dir, failed);
+    }
+  }
+}
+
+std::string test_set_note(const ExperimentConfig& e, const std::vector<ReferenceResult>& references) {
+  std::ostringstream out;
+  out << "Headline: **clean success** (arrival without any collision) of each trial's final policy on the "
+         "held-out test set, "
+      << e.evaluation.test_episodes << " tasks drawn from seed " << e.evaluation.test_seed
+      << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
+      << " fixed tasks of the curves (seed " << e.evaluation.seed << "), which tuning decisions read.";
+  if (!references.empty() && std::isfinite(references.front().test.forced())) {
+    const double forced = references.front().test.forced();
+    out << " A collision is forced from the start in " << pct(forced)
+        << " % of the test tasks (the UAV starts too close to an obstacle, heading for it, to turn away), so "
+           "clean success can reach at most "
+        << pct(1.0 - forced) << " % there.";
+  }
+  out << forced_collision_note(e) << " Success with collisions allowed comes second: a controller that ignores "
+         "the obstacles reaches most goals.\n";
+  return out.str();
+}
+
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options) {
   const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
   const std::string out = options.out_dir.empty() ? run_dir : options.out_dir;
   core::make_dirs(out);
+  complete_held_out(e, run_dir);
   std::vector<TrialSummary> trials;
-  for (const auto& t : e.trials()) trials.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
+  for (const auto& t : e.trials())
+    trials.push_back(read_trial_scores(trial_dir(run_dir, t.dir_name()), t.algorithm->label, t.seed,
+                                       e.evaluation.final_fraction));
 
   // A Slurm array task that was killed (time limit, memory, node failure) cannot write its
   // status: once the job has left the queue, an unfinished trial is a failed one.
@@ -211,63 +216,61 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     }
   }
 
-  // summary.csv / summary.md: per algorithm over its seeds.
+  const ComparisonStats stats = compare_groups(trials, report_bootstrap());
+  auto env = e.make_env();
+  const auto references =
+      evaluate_references(*env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
+                          e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+
   std::ostringstream csv, md;
-  csv << "algorithm,seeds,failed,epochs,final_success_mean,final_success_min,final_success_max,"
-         "collision_mean,clean_success_mean,wall_time_s_mean,env_steps_mean,updates_mean\n";
-  md << "# " << e.name << "\n\nFinal evaluation success: mean over the last "
-     << pct(e.evaluation.final_fraction) << " % of epochs of each trial, on " << e.evaluation.episodes
-     << " fixed evaluation episodes (seed " << e.evaluation.seed << ")." << forced_collision_note(e) << "\n\n"
-     << "| algorithm | seeds | success mean % | min % | max % | collision % | clean success % | wall time "
-        "[s] | env steps | updates |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& a : e.algorithms) {
-    std::vector<const TrialSummary*> ok;
-    int failed = 0;
-    for (const auto& t : trials)
-      if (t.algorithm == a.label) {
-        if (t.state == "failed") ++failed;
-        if (t.epochs > 0) ok.push_back(&t);
-      }
-    const SeedAggregate g = aggregate(ok);
-    csv << a.label << "," << ok.size() << "," << failed << "," << g.epochs << ","
-        << core::format_number(g.mean) << "," << core::format_number(g.lo) << ","
-        << core::format_number(g.hi) << "," << core::format_number(g.collision) << ","
-        << core::format_number(g.clean) << "," << core::format_number(g.wall) << ","
-        << core::format_number(g.steps) << "," << core::format_number(g.updates) << "\n";
-    md << "| " << a.label << " | " << ok.size() << (failed ? " (" + std::to_string(failed) + " failed)" : "")
-       << " | " << pct(g.mean) << " | " << pct(g.lo) << " | " << pct(g.hi) << " | " << pct(g.collision)
-       << " | " << pct(g.clean) << " | " << core::format_number(std::round(g.wall)) << " | "
-       << core::format_number(std::round(g.steps)) << " | " << core::format_number(std::round(g.updates))
-       << " |\n";
+  csv << "algorithm," << group_csv_header() << "\n";
+  for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g) << "\n";
+  md << "# " << e.name << "\n\n" << test_set_note(e, references) << "\n" << headline_table_md(stats) << "\n"
+     << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
+     << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n"
+     << "## Reference controllers (no learning), on the same tasks\n\n" << reference_table_md(references);
+  if (!stats.improvements.empty())
+    md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
+  md << "\n" << interval_notes_md(stats);
+  md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out success % | "
+        "curve clean success % | curve success % | collision % | wall time [s] |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : trials) {
+    std::string held = "-", held_success = "-";
+    if (t.heldout && !t.heldout->tasks.empty()) {
+      const double n = static_cast<double>(t.heldout->tasks.size());
+      const auto ci = core::wilson_interval(std::round(t.heldout->clean_success() * n), n);
+      held = pct(t.heldout->clean_success()) + " [" + pct(ci.lo) + ", " + pct(ci.hi) + "]";
+      held_success = pct(t.heldout->success());
+    }
+    md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | " << held << " | "
+       << held_success << " | " << pct(t.final_clean_success) << " | " << pct(t.final_success) << " | "
+       << pct(t.final_collision) << " | " << core::format_number(std::round(t.wall_time_s)) << " |\n";
   }
-  md << "\n## Trials\n\n| trial | state | epochs | final success % | collision % | wall time [s] |\n"
-        "|---|---|---|---|---|---|\n";
-  for (const auto& t : trials)
-    md << "| " << t.algorithm << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
-       << pct(t.final_success) << " | " << pct(t.final_collision) << " | "
-       << core::format_number(std::round(t.wall_time_s)) << " |\n";
   bool any_failed = false;
   for (const auto& t : trials)
-    if (t.state == "failed") {
-      if (!any_failed) md << "\n## Failed trials\n\n";
+    if (t.state == "failed" || !t.heldout_error.empty()) {
+      if (!any_failed) md << "\n## Failed trials and evaluations\n\n";
       any_failed = true;
-      md << "- " << t.algorithm << "/seed_" << t.seed << ": " << t.error << "\n";
+      md << "- " << t.group << "/seed_" << t.seed << ": "
+         << (t.state == "failed" ? t.error : "held-out evaluation failed: " + t.heldout_error) << "\n";
     }
 
-  // The best trial of the chosen algorithm hands its policy on.
+  // The best trial of the chosen algorithm hands its policy on. A choice, so it reads the
+  // fixed tasks (the curve's final clean success), never the test set.
   const TrialSummary* best = nullptr;
   for (const auto& t : trials) {
-    const std::string policy = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(t.algorithm, t.seed)));
-    if (t.algorithm != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy)) continue;
-    if (!best || t.final_success > best->final_success) best = &t;
+    const std::string policy = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(t.group, t.seed)));
+    if (t.group != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy) || !t.heldout_error.empty())
+      continue;
+    if (!best || t.final_clean_success > best->final_clean_success) best = &t;
   }
   const bool plots = options.plots && e.report.plots;
   if (best) {
-    const std::string from = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(best->algorithm, best->seed)));
+    const std::string from = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(best->group, best->seed)));
     core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
-    md << "\nBest policy: " << best->algorithm << "/seed_" << best->seed << " (final success "
-       << pct(best->final_success) << " %), copied to best_policy.pt.\n";
-    auto env = e.make_env();
+    md << "\nBest policy: " << best->group << "/seed_" << best->seed << " (final clean success on the fixed tasks "
+       << pct(best->final_clean_success) << " %), copied to best_policy.pt.\n";
     const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, 0));
     std::vector<RolloutPath> paths;
     evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
@@ -275,6 +278,9 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     write_layout(out, env->layout());
   }
   core::write_file_atomic(run_folder::summary_csv(out), csv.str());
+  core::write_file_atomic(out + "/reference.csv", reference_csv(references));
+  core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));
+  core::write_file_atomic(out + "/profile.csv", profile_csv(stats));
   core::write_file_atomic(run_folder::summary_md(out), md.str());
   if (plots) run_script("plot_report.py", {run_dir, "--out-dir", out});
   return trials;
@@ -304,14 +310,11 @@ std::string track_best_policy(const std::string& run_dir, const std::string& out
 void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots) {
   SACHER_CHECK(!run_dirs.empty(), "compare: give at least one run folder");
   core::make_dirs(out_dir);
-  std::ostringstream csv, md;
-  csv << "run,algorithm,seeds,epochs,final_success_mean,final_success_min,final_success_max,"
-         "collision_mean,clean_success_mean,wall_time_s_mean,env_steps_mean\n";
-  md << "# Comparison\n\nFinal evaluation success: per run, the mean over the last final_fraction "
-        "of each trial's epochs, then over its seeds.\n\n"
-        "| run | algorithm | seeds | success mean % | min % | max % | collision % | clean success % "
-        "| wall time per trial [s] | env steps per trial |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<TrialSummary> trials;
+  std::vector<std::string> group_runs, group_algorithms;  // per group, in order
   std::vector<std::string> curves;  // LABEL=TRIAL_DIR,... for scripts/study.py
+  std::ostringstream references_md, references_csv;
+  std::set<std::string> reference_sets;
   for (const std::string& run_dir : run_dirs) {
     SACHER_CHECK(core::path_exists(run_folder::config(run_dir)),
                  run_dir << ": not a run folder (no config.yaml)");
@@ -320,39 +323,66 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     fs::path normal = fs::path(run_dir).lexically_normal();
     if (normal.filename().empty()) normal = normal.parent_path();
     const std::string run = normal.string();
-    std::vector<TrialSummary> summaries;
-    for (const auto& t : e.trials()) summaries.push_back(summarize_trial(e, t, trial_dir(run_dir, t.dir_name())));
     for (const auto& a : e.algorithms) {
-      std::vector<const TrialSummary*> done;
       std::string dirs;
+      const std::string group = run + "/" + a.label;
+      bool any = false;
       for (const auto& t : e.trials()) {
-        const TrialSummary& s = summaries[t.index];
-        if (t.algorithm != &a || s.epochs == 0) continue;
-        done.push_back(&s);
-        dirs += (dirs.empty() ? "" : ",") + trial_dir(run_dir, t.dir_name());
+        if (t.algorithm != &a) continue;
+        const std::string dir = trial_dir(run_dir, t.dir_name());
+        TrialSummary s = read_trial_scores(dir, group, t.seed, e.evaluation.final_fraction);
+        if (s.epochs == 0) continue;
+        any = true;
+        dirs += (dirs.empty() ? "" : ",") + dir;
+        trials.push_back(std::move(s));
       }
-      if (done.empty()) continue;
-      const SeedAggregate g = aggregate(done);
-      csv << run << "," << a.label << "," << g.seeds << "," << g.epochs << ","
-          << core::format_number(g.mean) << "," << core::format_number(g.lo) << ","
-          << core::format_number(g.hi) << "," << core::format_number(g.collision) << ","
-          << core::format_number(g.clean) << "," << core::format_number(g.wall) << ","
-          << core::format_number(g.steps) << "\n";
-      md << "| " << run << " | " << a.label << " | " << g.seeds << " | " << pct(g.mean) << " | "
-         << pct(g.lo) << " | " << pct(g.hi) << " | " << pct(g.collision) << " | " << pct(g.clean)
-         << " | " << core::format_number(std::round(g.wall)) << " | "
-         << core::format_number(std::round(g.steps)) << " |\n";
-      curves.push_back(run + "/" + a.label + "=" + dirs);
+      if (!any) continue;
+      group_runs.push_back(run);
+      group_algorithms.push_back(a.label);
+      curves.push_back(group + "=" + dirs);
+    }
+    // The reference controllers once per distinct environment and test set.
+    const std::string key = e.env_yaml + "|" + std::to_string(e.evaluation.test_seed) + "|" +
+                            std::to_string(e.evaluation.test_episodes) + "|" + std::to_string(e.evaluation.seed) +
+                            "|" + std::to_string(e.evaluation.episodes);
+    if (reference_sets.insert(key).second) {
+      auto env = e.make_env();
+      const auto refs =
+          evaluate_references(*env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
+                              e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes << " test tasks, seed "
+                    << e.evaluation.test_seed << "):\n\n" << reference_table_md(refs);
+      std::string text = reference_csv(refs);
+      std::istringstream lines(text);
+      std::string line;
+      std::getline(lines, line);
+      if (reference_sets.size() == 1) references_csv << "run," << line << "\n";
+      while (std::getline(lines, line)) references_csv << run << "," << line << "\n";
     }
   }
   SACHER_CHECK(!curves.empty(), "compare: no trial of these run folders has an evaluation yet");
+  const ComparisonStats stats = compare_groups(trials, report_bootstrap());
+  std::ostringstream csv, md;
+  csv << "run,algorithm," << group_csv_header() << "\n";
+  for (size_t g = 0; g < stats.groups.size(); ++g)
+    csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g]) << "\n";
+  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out clean success of each trial's final "
+        "policy on its run's test set first, then the curves on the fixed tasks (the mean over the last "
+        "final_fraction of each trial's evaluations, then mean (min-max) over seeds).\n\n"
+     << headline_table_md(stats);
+  if (!stats.improvements.empty()) md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
+  md << "\n" << interval_notes_md(stats) << "\n## Reference controllers (no learning)\n" << references_md.str();
   core::write_file_atomic(out_dir + "/comparison.csv", csv.str());
   core::write_file_atomic(out_dir + "/comparison.md", md.str());
+  core::write_file_atomic(out_dir + "/reference.csv", references_csv.str());
+  core::write_file_atomic(out_dir + "/improvement.csv", improvement_csv(stats));
+  core::write_file_atomic(out_dir + "/profile.csv", profile_csv(stats));
   if (plots) {
     std::vector<std::string> args = {"--out", out_dir + "/success_rate", "--table",
                                      out_dir + "/milestones.md", "--svg"};
     args.insert(args.end(), curves.begin(), curves.end());
     run_script("study.py", args);
+    run_script("plot_report.py", {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir});
   }
 }
 

@@ -64,16 +64,9 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
 }
 
 // The saved epochs when `now` is `saved` with only train.epochs raised or kept (a run extended
-// on --resume), else -1. Both texts are read and written again, so only their content counts.
+// on --resume), else -1. Both are resolved texts of the current loader.
 int extended_epochs(const std::string& saved, const std::string& now) {
   YAML::Node before = YAML::Load(saved), after = YAML::Load(now);
-  // Run folders written while there were two update paths list agent.implementation; "fast"
-  // was the update that is now the only one, so such a run continues the same computation.
-  if (before["algorithms"] && before["algorithms"].IsSequence())
-    for (YAML::Node algorithm : before["algorithms"])
-      if (algorithm["agent"] && algorithm["agent"]["implementation"] &&
-          algorithm["agent"]["implementation"].as<std::string>() == "fast")
-        algorithm["agent"].remove("implementation");
   if (!before["train"] || !before["train"]["epochs"] || !after["train"] || !after["train"]["epochs"]) return -1;
   const int old_epochs = before["train"]["epochs"].as<int>();
   const int new_epochs = after["train"]["epochs"].as<int>();
@@ -192,19 +185,24 @@ RunOutcome run_experiment(const RunOptions& o) {
                "--launcher: expected local or slurm, got " << launcher);
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
-    const std::string saved = core::read_file(run_folder::config(run_dir));
+    // Compared by meaning: the saved config is read again by this build (keys added since take
+    // their defaults, retired ones are dropped by the loader), so only a change the user made
+    // counts.
+    const std::string saved_path = run_folder::config(run_dir);
+    std::string saved;
+    try {
+      saved = load_experiment(saved_path).resolved_yaml;
+    } catch (const core::Error& err) {
+      SACHER_CHECK(false, saved_path << " does not read with this build of sacher (" << err.what()
+                                     << "); resume it with the build that wrote it, or use --force to start again");
+    }
     if (saved != e.resolved_yaml) {
       const int saved_epochs = extended_epochs(saved, e.resolved_yaml);
       SACHER_CHECK(saved_epochs >= 0,
                    run_dir << "/config.yaml differs from " << o.experiment
                            << " with these overrides: resume with the same file and --set values (only "
                               "train.epochs may grow, to extend the trials), or use --force to start again");
-      if (saved_epochs < e.train.epochs)
-        std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
-                    e.train.epochs);
-      else
-        std::printf("%s: written before agent.implementation was retired; continuing with the same update\n",
-                    run_dir.c_str());
+      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs, e.train.epochs);
     }
   } else if (exists && !o.force) {
     SACHER_CHECK(false, run_dir << " already holds a run: use --resume to continue it or --force to "
@@ -261,6 +259,7 @@ int run_trial(const std::string& run_dir, int index) {
   st.state = "running";
   st.epochs = e.train.epochs;
   st.error.clear();
+  st.heldout_error.clear();
   write_status(dir, st);
   try {
     Trainer trainer(e, t, dir, log);

@@ -18,6 +18,7 @@ void write_status(const std::string& trial_dir, const TrialStatus& s) {
   n["wall_time_s"] = s.wall_time_s;
   n["eta_s"] = s.eta_s;
   n["error"] = s.error;
+  if (!s.heldout_error.empty()) n["heldout_error"] = s.heldout_error;
   core::write_file_atomic(run_folder::status(trial_dir), core::to_yaml_text(n));
 }
 
@@ -34,6 +35,7 @@ TrialStatus read_status(const std::string& trial_dir) {
     s.wall_time_s = n["wall_time_s"].as<double>();
     s.eta_s = n["eta_s"].as<double>();
     s.error = n["error"].as<std::string>();
+    if (n["heldout_error"]) s.heldout_error = n["heldout_error"].as<std::string>();
   } catch (const YAML::Exception& e) {
     SACHER_CHECK(false, path << ": malformed status file (" << e.what() << ")");
   }

@@ -14,6 +14,8 @@
 #include "sacher/core/rng.h"
 #include "sacher/core/samplers.h"
 #include "sacher/core/tensorboard.h"
+#include "sacher/experiments/heldout.h"
+#include "sacher/experiments/report.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
 
@@ -140,7 +142,7 @@ struct Trainer::State {
   int64_t epoch_updates = 0;
 
   State(const ExperimentConfig& e, const TrialSpec& t, std::string d, std::shared_ptr<spdlog::logger> l)
-      : experiment(e), trial(t), algo(*t.algorithm), train(e.train), dir(std::move(d)), log(std::move(l)),
+      : experiment(e), trial(t), algo(*t.algorithm), train(t.algorithm->train), dir(std::move(d)), log(std::move(l)),
         sampler_rng(core::make_rng(t.seed, "sampler")), warmup_rng(core::make_rng(t.seed, "warmup")) {}
 
   std::string checkpoint_root() const { return run_folder::checkpoints(dir); }
@@ -207,6 +209,26 @@ struct Trainer::State {
     if (train.schedule == "per_episode" && learning())
       for (int u = 0; u < train.updates_per_episode; ++u) update_once();
     success = ok, collision = hit, ret = total;
+  }
+
+  // The final policy (policy.pt, as `sacher eval` loads it) on the held-out test tasks. A
+  // failure here marks the evaluation failed in status.yaml; the trial and its curve stand.
+  void evaluate_final_policy() {
+    const auto existing = read_held_out(dir);
+    if (existing && existing->epoch == epoch) return;
+    const EvalConfig& ev = experiment.evaluation;
+    try {
+      const auto tasks = evaluation_tasks(*eval_env, ev.test_seed, ev.test_episodes);
+      const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
+      const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
+      write_held_out(dir, result);
+      log->info("held-out test set: {}", held_out_line(result));
+    } catch (const std::exception& e) {
+      log->error("held-out evaluation failed: {}", e.what());
+      TrialStatus st = read_status(dir);
+      st.heldout_error = e.what();
+      write_status(dir, st);
+    }
   }
 
   PolicyFn deterministic_policy() {
@@ -381,7 +403,7 @@ void Trainer::run() {
     }
     const double per_epoch = (s.wall_time - wall_before) / (s.epoch - first_epoch);
     write_status(s.dir, {"running", s.epoch, train.epochs, ev.success, s.wall_time,
-                         per_epoch * (train.epochs - s.epoch), ""});
+                         per_epoch * (train.epochs - s.epoch), "", ""});
     s.log->info("epoch {}/{}: eval success {:.3f} collision {:.3f} | train success {:.3f} | {} env steps, "
                 "{} updates, critic {:.4g}, actor {:.4g}, alpha {:.4g}",
                 s.epoch, train.epochs, ev.success, ev.collision, train_success / n, s.env_steps,
@@ -392,6 +414,7 @@ void Trainer::run() {
     }
   }
   if (!core::path_exists(run_folder::policy(s.dir))) s.agent->export_policy(run_folder::policy(s.dir), export_info);
+  s.evaluate_final_policy();
 }
 
 }  // namespace sacher::experiments

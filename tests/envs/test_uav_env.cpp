@@ -398,3 +398,91 @@ TEST(EnvLayout, KinematicsStepIsEquation7AndGoalFunctionsAreTheEnvs) {
 
 }  // namespace
 }  // namespace sacher::envs
+
+namespace sacher::envs {
+namespace {
+
+// Success and clean success of a controller on `n` tasks drawn from seed 1.
+std::pair<double, double> fly(UavEnv& env, const ReferenceController& c, int n) {
+  core::Rng tasks(1);
+  const ControllerFn act = c.make(5);
+  int success = 0, clean = 0;
+  for (int i = 0; i < n; ++i) {
+    const GoalObs* o = &env.reset(env.sample_task(tasks));
+    bool arrived = false, hit = false;
+    for (;;) {
+      float in[7], a = 0;
+      std::copy(o->observation.begin(), o->observation.end(), in);
+      std::copy(o->desired_goal.begin(), o->desired_goal.end(), in + 5);
+      act(in, &a);
+      const StepResult& r = env.step(&a);
+      arrived = arrived || r.info.success;
+      hit = hit || r.info.collision;
+      if (r.terminated || r.truncated) break;
+      o = &r.obs;
+    }
+    success += arrived;
+    clean += arrived && !hit;
+  }
+  return {static_cast<double>(success) / n, static_cast<double>(clean) / n};
+}
+
+TEST(UavReferenceControllers, PursuitTurnsTowardTheGoalByHand) {
+  UavEnv env;
+  const auto controllers = env.reference_controllers();
+  ASSERT_EQ(controllers.size(), 3u);
+  EXPECT_EQ(controllers[0].name, "random");
+  EXPECT_EQ(controllers[1].name, "straight");
+  EXPECT_EQ(controllers[2].name, "pursuit");
+  const ControllerFn pursuit = controllers[2].make(0);
+  // At (0, 0) heading 0 with the goal at (0, 10): e = pi/2, psi_dot = 0.2 -> tau = 1.3708 ->
+  // clipped to tau_max 0.5 -> action 1.
+  float in[7] = {0, 0, 10, 0, 0.2f, 0, 10}, a = 0;
+  pursuit(in, &a);
+  EXPECT_FLOAT_EQ(a, 1.0f);
+  // Goal slightly to the right: e = atan2(-1, 10) = -0.0996687, psi_dot = 0.05 -> tau = -0.1496687
+  // -> action -0.2993374.
+  float in2[7] = {0, 0, 10, 0, 0.05f, 10, -1};
+  pursuit(in2, &a);
+  EXPECT_NEAR(a, (std::atan2(-1.0, 10.0) - 0.05) / 0.5, 1e-6);
+  // The bearing error wraps: heading 3 rad, goal behind at bearing -3 rad -> e = -6 + 2 pi = 0.283.
+  float in3[7] = {0, 0, 10, 3.0f, 0, static_cast<float>(10 * std::cos(-3.0)), static_cast<float>(10 * std::sin(-3.0))};
+  pursuit(in3, &a);
+  EXPECT_NEAR(a, (2 * M_PI - 6.0) / 0.5, 1e-4);
+  float zero = 1;
+  controllers[1].make(0)(in, &zero);
+  EXPECT_EQ(zero, 0.0f);
+}
+
+TEST(UavReferenceControllers, RandomRepeatsWithItsSeedWithinTheBounds) {
+  UavEnv env;
+  const auto random = env.reference_controllers()[0];
+  const ControllerFn a = random.make(3), b = random.make(3), c = random.make(4);
+  float in[7] = {}, x = 0, y = 0, z = 0;
+  bool differs = false;
+  for (int i = 0; i < 100; ++i) {
+    a(in, &x);
+    b(in, &y);
+    c(in, &z);
+    EXPECT_EQ(x, y);
+    EXPECT_GE(x, -1.0f);
+    EXPECT_LE(x, 1.0f);
+    differs = differs || x != z;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(UavReferenceControllers, PursuitArrivesButCollidesOftenStraightAndRandomRarelyArrive) {
+  // comparison.md measured pursuit at ~98 % success and ~35 % clean on 1000 tasks, random ~5 %.
+  UavEnv env;
+  const auto controllers = env.reference_controllers();
+  const auto [pursuit_success, pursuit_clean] = fly(env, controllers[2], 300);
+  EXPECT_GT(pursuit_success, 0.9);
+  EXPECT_LT(pursuit_clean, 0.6);
+  EXPECT_GT(pursuit_clean, 0.15);
+  EXPECT_LT(fly(env, controllers[0], 300).first, 0.15);
+  EXPECT_LT(fly(env, controllers[1], 300).first, 0.15);
+}
+
+}  // namespace
+}  // namespace sacher::envs

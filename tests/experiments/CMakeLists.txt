@@ -1,5 +1,5 @@
 # Experiment files, the trainer (resume, determinism) and learning on the toy env.
-sacher_add_test(test_experiments SOURCES test_experiment_config.cpp test_trainer.cpp LIBS sacher::experiments)
+sacher_add_test(test_experiments SOURCES test_experiment_config.cpp test_scores.cpp test_trainer.cpp LIBS sacher::experiments)
 sacher_add_test(test_learning SOURCES test_learning.cpp LIBS sacher::experiments TIMEOUT 600)
 # The command line on bad input, and a SIGKILLed experiment resumed to the same progress.csv.
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:sacher>

@@ -84,7 +84,7 @@ else
   echo "FAIL: old run folder (exit $old_rc)"; echo "$old_out" | tail -3; fails=$((fails + 1))
 fi
 sed -i 's/device: cpu}/device: cpu, implementation: reference}/g' "$tmp/old_run/config.yaml"
-expect_error "differs from" run "$tmp/tiny.yaml" --out "$tmp/old_run" --resume --set train.epochs=2
+expect_error "does not read with this build of sacher" run "$tmp/tiny.yaml" --out "$tmp/old_run" --resume --set train.epochs=2
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" --force > /dev/null 2>&1 || { echo "FAIL: --force"; fails=$((fails + 1)); }
 
 # A trial whose checkpoint is corrupt fails with its error; the other one still runs.
@@ -147,7 +147,7 @@ fi
 ev=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 30 --seed 20220614 2>&1)
 share=$(grep -o "collision forced from the start in [0-9.]* %" <<<"$ev" | grep -o "[0-9.]*")
 count=$(awk -v p="$share" 'BEGIN { printf "%d", p * 30 / 100 + 0.5 }')
-if [ "$count" -gt 0 ] && grep -q "A collision is forced from the start in $count of them" "$tmp/uav/summary.md" \
+if [ "$count" -gt 0 ] && grep -q "On the fixed tasks a collision is forced in $count of 30" "$tmp/uav/summary.md" \
    && ! grep -q "collision is forced" "$tmp/run/summary.md"; then
   echo "ok: the UAV report names its $count forced collisions of 30 evaluation tasks; the point report none"
 else
@@ -158,6 +158,79 @@ if grep -q "success" <<<"$out" && ! grep -q "collision forced" <<<"$out"; then
   echo "ok: eval on an env that cannot tell prints no forced-collision line"
 else
   echo "FAIL: eval on the point env"; echo "$out" | tail -3; fails=$((fails + 1))
+fi
+
+# The held-out test set: the trial's heldout.yaml is what `sacher eval --test-set` prints.
+ev=$("$sacher" eval "$tmp/uav/sacher/seed_0/policy.pt" --test-set 2>&1)
+held=$(awk '/^clean_success:/ {printf "%.1f", 100 * $2}' "$tmp/uav/sacher/seed_0/heldout.yaml")
+if grep -q "on 1000 episodes (task seed 1" <<<"$ev" && grep -q "^clean success $held %" <<<"$ev" \
+   && grep -q "held-out clean success IQM" "$tmp/uav/summary.md" && grep -q "| pursuit |" "$tmp/uav/summary.md"; then
+  echo "ok: eval --test-set gives the trial's held-out clean success ($held %); the report has it and the reference controllers"
+else
+  echo "FAIL: held-out evaluation ($held %)"; echo "$ev" | tail -3; fails=$((fails + 1))
+fi
+# A held-out evaluation that fails marks the evaluation failed; the curve stands.
+cp -r "$tmp/uav" "$tmp/uav_bad_policy"
+rm "$tmp/uav_bad_policy/sacher/seed_0/heldout.yaml"
+echo "not a policy" > "$tmp/uav_bad_policy/sacher/seed_0/policy.pt"
+before=$(md5sum < "$tmp/uav_bad_policy/sacher/seed_0/progress.csv")
+"$sacher" report "$tmp/uav_bad_policy" --no-plots --no-tracking > "$tmp/bad_policy.log" 2>&1
+if grep -q "held-out evaluation failed" "$tmp/uav_bad_policy/summary.md" && grep -q "heldout_error" "$tmp/uav_bad_policy/sacher/seed_0/status.yaml" \
+   && [ "$before" = "$(md5sum < "$tmp/uav_bad_policy/sacher/seed_0/progress.csv")" ]; then
+  echo "ok: a failed held-out evaluation is reported, the curve kept"
+else
+  echo "FAIL: failed held-out evaluation"; tail -3 "$tmp/bad_policy.log"; fails=$((fails + 1))
+fi
+
+# Sweeps: one file, trials = algorithms x variants x seeds, each variant its own row.
+cat > "$tmp/sweep.yaml" <<'YAML'
+name: sweep
+env: {name: point, max_steps: 10}
+algorithms:
+  - name: sac
+    agent: {hidden: [16, 16], batch_size: 16}
+  - name: ddpg
+    agent: {hidden: [16, 16], batch_size: 16}
+variants:
+  - {label: alpha_0.01, algorithms: [sac], set: {agent.learn_alpha: false, agent.initial_alpha: 0.01}}
+  - grid: {agent.exploration_noise: [0.1, 0.3]}
+    algorithms: [ddpg]
+seeds: [0, 1]
+train: {epochs: 2, episodes_per_epoch: 2, updates_per_episode: 2, random_steps: 20, learning_starts: 20, checkpoint_every: 1}
+evaluation: {episodes: 3, test_episodes: 20}
+report: {plots: false}
+YAML
+out=$("$sacher" run "$tmp/sweep.yaml" --out "$tmp/sweep" 2>&1); rc=$?
+st=$("$sacher" status "$tmp/sweep" 2>&1)
+if [ "$rc" -eq 0 ] && [ -f "$tmp/sweep/ddpg+exploration_noise=0.3/seed_1/progress.csv" ] && grep -q "6 of 6 trials done" <<<"$st" \
+   && grep -q "^| sac+alpha_0.01 | 2 |" "$tmp/sweep/summary.md" && grep -q "^| ddpg+exploration_noise=0.1 | ddpg+exploration_noise=0.3 |" "$tmp/sweep/summary.md" \
+   && "$sacher" run "$tmp/sweep.yaml" --out "$tmp/sweep" --resume > /dev/null 2>&1; then
+  echo "ok: a sweep file runs 3 variants x 2 seeds, each variant a row of the report; status and --resume read it"
+else
+  echo "FAIL: sweep (exit $rc)"; echo "$out" | tail -3; echo "$st" | tail -3; fails=$((fails + 1))
+fi
+"$sacher" run "$tmp/sweep.yaml" --out "$tmp/sweep_slurm" --launcher slurm --dry-run > "$tmp/sweep_slurm.txt" 2>&1
+if grep -q "#SBATCH --array=0-5" "$tmp/sweep_slurm.txt"; then
+  echo "ok: a sweep is one Slurm array of its 6 trials"
+else
+  echo "FAIL: sweep on Slurm"; tail -3 "$tmp/sweep_slurm.txt"; fails=$((fails + 1))
+fi
+expect_error "variants[0].grid: agent.exploration_noise: algorithm 'sac' (sac) has no such key" run "$tmp/sweep.yaml" \
+  --set 'variants=[{grid: {agent.exploration_noise: [0.1]}}]' --out "$tmp/sweep_bad"
+expect_error "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is td3's)" \
+  run "$tmp/tiny.yaml" --out "$tmp/key_sets" --set algorithms.0.agent.policy_delay=3
+
+# Resume compares configs by meaning: a run folder whose config.yaml lacks the keys added since
+# (here the held-out test set) and lists every algorithm's keys (as builds before the key sets
+# did) resumes and is rewritten in this build's form.
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/older" --set train.epochs=1 > /dev/null 2>&1
+sed -i '/test_episodes\|test_seed/d; s/device: cpu}/device: cpu, policy_noise: 0.2}/' "$tmp/older/config.yaml"
+older_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/older" --resume --set train.epochs=2 2>&1); older_rc=$?
+if [ "$older_rc" -eq 0 ] && grep -q "extending" <<<"$older_out" && grep -q "test_episodes" "$tmp/older/config.yaml" \
+   && [ "$(grep -c '^' "$tmp/older/sac/seed_0/progress.csv")" -eq 3 ]; then
+  echo "ok: a config.yaml of an earlier build (no test-set keys, every algorithm's keys) resumes and extends"
+else
+  echo "FAIL: resume of an earlier build's run folder (exit $older_rc)"; echo "$older_out" | tail -3; fails=$((fails + 1))
 fi
 
 [ "$fails" -eq 0 ] && echo "all CLI checks passed" || echo "$fails CLI checks failed"

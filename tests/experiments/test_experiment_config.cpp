@@ -168,3 +168,118 @@ TEST(ExperimentConfig, BadLeversAreNamed) {
 
 }  // namespace
 }  // namespace sacher::experiments
+
+namespace sacher::experiments {
+namespace {
+
+const char* kSweep = R"(name: sweep
+algorithms:
+  - name: sac
+  - name: ddpg
+  - name: sacher
+variants:
+  - {label: alpha_0.01, algorithms: [sac], set: {agent.learn_alpha: false, agent.initial_alpha: 0.01}}
+  - {label: entropy_-3, algorithms: [sac], set: {agent.target_entropy: -3}}
+  - grid: {agent.exploration_noise: [0.1, 0.3], train.updates_per_episode: [50, 100]}
+    algorithms: [ddpg]
+seeds: [0, 1]
+)";
+
+TEST(Variants, TrialsAreAlgorithmsTimesVariantsTimesSeeds) {
+  const ExperimentConfig e = parse_experiment(kSweep, "sweep.yaml");
+  std::vector<std::string> labels;
+  for (const auto& a : e.algorithms) labels.push_back(a.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"sac+alpha_0.01", "sac+entropy_-3",
+                                              "ddpg+exploration_noise=0.1,updates_per_episode=50",
+                                              "ddpg+exploration_noise=0.1,updates_per_episode=100",
+                                              "ddpg+exploration_noise=0.3,updates_per_episode=50",
+                                              "ddpg+exploration_noise=0.3,updates_per_episode=100", "sacher"}));
+  EXPECT_EQ(e.trials().size(), 14u);
+  EXPECT_EQ(e.trials()[2].dir_name(), "sac+entropy_-3/seed_0");
+  EXPECT_FALSE(e.algorithms[0].agent.sac.learn_alpha);
+  EXPECT_DOUBLE_EQ(e.algorithms[0].agent.sac.initial_alpha, 0.01);
+  EXPECT_TRUE(e.algorithms[1].agent.sac.learn_alpha);
+  EXPECT_DOUBLE_EQ(e.algorithms[1].agent.sac.target_entropy, -3);
+  EXPECT_EQ(e.algorithms[1].preset, "sac");
+  EXPECT_DOUBLE_EQ(e.algorithms[4].agent.exploration_noise, 0.3);
+  EXPECT_EQ(e.algorithms[4].train.updates_per_episode, 50);
+  EXPECT_EQ(e.algorithms[5].train.updates_per_episode, 100);
+  EXPECT_EQ(e.algorithms[5].preset, "ddpg");
+  // The untouched entry keeps its name, the experiment's train keys and its preset's sampler.
+  EXPECT_EQ(e.algorithms[6].replay.sampler, "her");
+  EXPECT_EQ(e.algorithms[6].train.updates_per_episode, e.train.updates_per_episode);
+  // The resolved file lists the expanded entries and reads back to itself.
+  EXPECT_EQ(e.resolved_yaml.find("variants"), std::string::npos);
+  const ExperimentConfig again = parse_experiment(e.resolved_yaml, "config.yaml");
+  EXPECT_EQ(again.resolved_yaml, e.resolved_yaml);
+  EXPECT_EQ(again.trials().size(), 14u);
+}
+
+TEST(Variants, BadVariantsNameTheKey) {
+  const std::string head = "name: s\nalgorithms:\n  - name: sac\n  - name: ddpg\nvariants:\n";
+  // A key one algorithm lacks: scope it.
+  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.exploration_noise: [0.1, 0.2]}\n"),
+                  "agent.exploration_noise: algorithm 'sac' (sac) has no such key; it is ddpg, td3's: scope the "
+                  "variant");
+  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.exploration_noise: [0.1, 0.2]}\n    algorithms: [ddpg]\n"),
+                  "(no error)");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {agent.lr_acter: 1}}\n"), "exp.yaml:6: variants[0].set: "
+                                                                                 "agent.lr_acter: unknown agent key");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {env.goal_radius: 1}}\n"),
+                  "expected a key path inside an algorithm entry");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {train.epochs: 3}}\n"), "train.epochs is the experiment's");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {replay.her_kk: 3}}\n"), "unknown replay key");
+  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.gamma: []}\n"),
+                  "variants[0].grid: agent.gamma: expected a non-empty list of values, got []");
+  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.gamma: 0.9}\n"), "expected a non-empty list of values, got 0.9");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, set: {agent.gamma: 0.9}}\n  - {label: a, set: {agent.tau: 0.1}}\n"),
+                  "two variants of 'sac' have the label 'a'");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, algorithms: [td3], set: {agent.gamma: 0.9}}\n"),
+                  "variants[0].algorithms: no algorithm is named 'td3'");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a}\n"), "expected either `set` (with a `label`) or `grid`");
+  EXPECT_CONTAINS(error_of(head + "  - {set: {agent.gamma: 0.9}}\n"), "variants[0].label: this key is required");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, sett: 1, set: {agent.gamma: 0.9}}\n"), "unknown key");
+  // Values are checked by the entry's own rules.
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, set: {agent.gamma: 2}}\n"), "agent.gamma: expected a value in [0, 1]");
+}
+
+TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnlyItsOwn) {
+  const std::string sac = "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 3}\n";
+  EXPECT_CONTAINS(error_of(sac), "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is "
+                                 "td3's); the keys of sac are: algorithm, input_features");
+  EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.1.agent.exploration_noise=0.3"}),
+                  "algorithm sac has no key exploration_noise");
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
+  const YAML::Node resolved = YAML::Load(e.resolved_yaml);
+  EXPECT_FALSE(resolved["algorithms"][1]["agent"]["exploration_noise"]);
+  EXPECT_FALSE(resolved["algorithms"][1]["agent"]["policy_noise"]);
+  EXPECT_TRUE(resolved["algorithms"][1]["agent"]["target_entropy"]);
+  EXPECT_TRUE(resolved["algorithms"][2]["agent"]["exploration_noise"]);
+  EXPECT_FALSE(resolved["algorithms"][2]["agent"]["target_entropy"]);
+  // Run folders written before the key sets list every key with its default: still read.
+  const ExperimentConfig old = parse_experiment(
+      "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 2, exploration_noise: 0.1, implementation: fast}\n",
+      "config.yaml");
+  EXPECT_EQ(old.resolved_yaml.find("policy_delay"), std::string::npos);
+  EXPECT_EQ(old.resolved_yaml.find("implementation"), std::string::npos);
+  // An entry's own train keys; the shared ones stay the experiment's.
+  const ExperimentConfig own = parse_experiment(
+      "name: k\nalgorithms:\n  - name: sac\n    train: {updates_per_episode: 7}\n  - name: ddpg\n", "exp.yaml");
+  EXPECT_EQ(own.algorithms[0].train.updates_per_episode, 7);
+  EXPECT_EQ(own.algorithms[1].train.updates_per_episode, 50);
+  EXPECT_CONTAINS(error_of("name: k\nalgorithms:\n  - name: sac\n    train: {epochs: 7}\n"),
+                  "train.epochs is the experiment's");
+}
+
+TEST(HeldOutConfig, TheTestSetIsItsOwnAndAtLeastOneTask) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
+  EXPECT_EQ(e.evaluation.test_episodes, 1000);
+  EXPECT_NE(e.evaluation.test_seed, e.evaluation.seed);
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_episodes=0"}),
+                  "evaluation.test_episodes: expected a value >= 1, got 0");
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_seed=20220614"}),
+                  "evaluation.test_seed: expected a seed other than evaluation.seed");
+}
+
+}  // namespace
+}  // namespace sacher::experiments

@@ -19,6 +19,7 @@
 #include "sacher/envs/uav_env.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/runner.h"
+#include "sacher/experiments/heldout.h"
 #include "sacher/experiments/trainer.h"
 #include "test_helpers.h"
 
@@ -163,6 +164,44 @@ TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
 TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
   expect_killed_and_resumed_matches_straight(parse_experiment(kUavLeversExperiment, "levers.yaml"),
                                              "trainer_levers");
+}
+
+TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
+  const ExperimentConfig e = parse_experiment(kUavLeversExperiment, "levers.yaml",
+                                              {"evaluation.test_episodes=60", "evaluation.test_seed=9"});
+  const std::string dir = testing::fresh_dir("trainer_heldout");
+  train(e, 1, dir);
+  const auto held = read_held_out(dir);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(held->epoch, 4);
+  EXPECT_EQ(held->seed, 9u);
+  ASSERT_EQ(held->tasks.size(), 60u);
+  // The same numbers from policy.pt on the same tasks (what `sacher eval --test-set` flies).
+  auto env = e.make_env();
+  const auto again = evaluate_held_out(*env, evaluation_tasks(*env, 9, 60),
+                                       load_policy_fn(dir + "/policy.pt", env->spec()), 4, 9);
+  for (size_t i = 0; i < 60; ++i) {
+    EXPECT_EQ(held->tasks[i].success, again.tasks[i].success) << i;
+    EXPECT_EQ(held->tasks[i].collision, again.tasks[i].collision) << i;
+    EXPECT_EQ(held->tasks[i].collision_forced, again.tasks[i].collision_forced) << i;
+    EXPECT_EQ(held->tasks[i].length, again.tasks[i].length) << i;
+  }
+  EXPECT_DOUBLE_EQ(held->clean_success(), again.clean_success());
+  EXPECT_TRUE(std::isfinite(held->forced()));  // the UAV env tells forced collisions
+  // Disjoint from the fixed tasks.
+  const auto fixed = evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes);
+  const auto test = evaluation_tasks(*env, 9, 60);
+  for (const auto& t : fixed) EXPECT_EQ(std::count(test.begin(), test.end(), t), 0);
+  // The files read back as written.
+  write_held_out(dir, again);
+  const auto back = read_held_out(dir);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_DOUBLE_EQ(back->success(), again.success());
+  EXPECT_DOUBLE_EQ(back->clean_success_unforced(), again.clean_success_unforced());
+  // Run again on a done trial: nothing to train, and the evaluation is not repeated.
+  const auto stamp = std::filesystem::last_write_time(dir + "/heldout.yaml");
+  train(e, 1, dir);
+  EXPECT_EQ(std::filesystem::last_write_time(dir + "/heldout.yaml"), stamp);
 }
 
 TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {

@@ -231,7 +231,8 @@ class ScriptTest(unittest.TestCase):
             with open(os.path.join(run, "success_rate.svg")) as stream:
                 svg = stream.read()
             for text in ("SACHER (3 seeds)", "SAC (3 seeds)", "fake_experiment", "Epoch",
-                         "Evaluation success rate (%)"):
+                         "Evaluation rate on the fixed tasks (%)", "Clean success (no collision)",
+                         "Success (collisions allowed)"):
                 self.assertIn(text, svg)
             self.assertNotIn("DDPG", svg)
             # summary.csv lists sac before sacher: the legend follows it.
@@ -241,6 +242,34 @@ class ScriptTest(unittest.TestCase):
             for text in ("Path 0: success", "Path 2: no success", "Path 3: success, collision",
                          "landing area", "obstacle", "start"):
                 self.assertIn(text, svg)
+
+    def test_reference_lines_and_profile(self):
+        with tempfile.TemporaryDirectory() as root:
+            run = make_run(root)
+            write_csv(os.path.join(run, "reference.csv"),
+                      ["controller", "tasks", "episodes", "success", "collision", "clean_success",
+                       "clean_success_ci_lo", "clean_success_ci_hi", "clean_success_unforced"],
+                      [["pursuit", "test", 1000, 0.97, 0.66, 0.33, 0.3, 0.36, 0.36],
+                       ["pursuit", "fixed", "", 0.96, 0.65, 0.31, "", "", ""],
+                       ["random", "fixed", "", 0.05, 0.4, 0.03, "", "", ""]])
+            write_csv(os.path.join(run, "profile.csv"), ["algorithm", "tau", "share", "ci_lo", "ci_hi"],
+                      [["sacher", t / 10, 1.0 if t < 8 else 0.5, 0.5, 1.0] for t in range(11)]
+                      + [["sac", t / 10, 1.0 if t < 2 else 0.0, 0.0, 1.0] for t in range(11)])
+            result = run_script(run)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(os.path.join(run, "success_rate.svg")) as stream:
+                svg = stream.read()
+            self.assertIn("pursuit (no learning)", svg)
+            self.assertIn("random (no learning)", svg)
+            with open(os.path.join(run, "profile.svg")) as stream:
+                svg = stream.read()
+            for text in ("Performance profile", "SACHER", "SAC", "Held-out clean success threshold"):
+                self.assertIn(text, svg)
+            # compare's form: the profile alone.
+            out = os.path.join(root, "cmp")
+            result = run_script("--profile", os.path.join(run, "profile.csv"), "--out-dir", out)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertTrue(os.path.isfile(os.path.join(out, "profile.png")))
 
     def test_only_and_out_dir(self):
         with tempfile.TemporaryDirectory() as root:

@@ -102,11 +102,19 @@ struct AgentConfig {
   Td3Config td3;  ///< TD3 only
 };
 
-/// Reads every AgentConfig field from the `agent` mapping `node` (e.g. root.child("agent")),
+/// Reads the `agent` mapping `node` (e.g. root.child("agent")): `algorithm`, then the keys
+/// that algorithm has (agent_keys); a key of another algorithm is an error naming the keys it
+/// does have, except with its default value (run folders from before the key sets list every
+/// key), which is dropped. Reads every AgentConfig field of the algorithm,
 /// Table 1 defaults for absent keys; throws Error naming the YAML path for a bad value. The
 /// caller calls finish() on the root.
 AgentConfig load_agent_config(core::Config& node);
 
+/// The keys of the `agent` mapping that `algorithm` has (every algorithm's, then its own), in
+/// the order the resolved config lists them. A key of another algorithm is an error.
+std::vector<std::string> agent_keys(const std::string& algorithm);
+/// The algorithms that have `key` (empty for an unknown key).
+std::vector<std::string> algorithms_with_key(const std::string& key);
 /// Throws Error naming the field when a value is out of its range (for configs built in code).
 void check_agent_config(const AgentConfig& config);
 

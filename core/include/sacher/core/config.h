@@ -78,6 +78,15 @@ class Config {
   template <class T>
   T require(const std::string& key);
 
+  /// Consumes `key` without recording it in the resolved tree (a key read only to be dropped:
+  /// a retired one, or one an older build wrote for every algorithm); the value, undefined
+  /// when absent.
+  YAML::Node take(const std::string& key);
+
+  /// The mapping as written (overrides applied), for code that rewrites a file before reading
+  /// it (variant expansion); reading through it consumes nothing.
+  YAML::Node raw() const { return node_; }
+
   /// Sets `key` to `value` in this mapping unless the file (or an override) gives it: a
   /// default chosen by another key (e.g. an algorithm preset).
   void set_default(const std::string& key, const YAML::Node& value);

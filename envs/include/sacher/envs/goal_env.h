@@ -8,6 +8,7 @@
 // goals: the step reward always equals compute_reward for the state the step reached.
 // Agents act in [-1, 1]^action_dim; the environment scales and clips.
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -74,6 +75,22 @@ struct EnvLayout {
 /// The state of a flown path at one step: x, y, z and yaw (unwrapped) [m, rad].
 using PathState = std::array<double, 4>;
 
+/// A controller acting on one raw input row [observation, desired_goal] -> action
+/// [action_dim] in agent units; it may keep state (a random stream).
+using ControllerFn = std::function<void(const float* obs_goal, float* action)>;
+
+/// A policy that needs no learning, evaluated beside the learned ones so that a reader sees
+/// what learning adds (the report's reference rows and the horizontal lines of Fig. 2).
+struct ReferenceController {
+  std::string name;         ///< e.g. "random", "pursuit"
+  std::string description;  ///< one line: what it does
+  /// A fresh controller; `seed` seeds its random stream, if it has one.
+  std::function<ControllerFn(uint64_t seed)> make;
+};
+
+/// Uniform random actions in [-1, 1]^action_dim from core::Rng(seed): chance level in any env.
+ReferenceController random_controller(int action_dim);
+
 /// A goal-conditioned environment with pure batched reward and termination.
 class GoalEnv {
  public:
@@ -104,6 +121,11 @@ class GoalEnv {
   /// heading for it, to turn away); nullopt where the env cannot tell. The share of forced
   /// tasks bounds the clean success (arrival without a collision) a task set allows.
   virtual std::optional<bool> collision_forced(const Task& /*task*/) const { return std::nullopt; }
+  /// The controllers that need no learning this env offers (random first); the report
+  /// evaluates each on the same tasks as the learned policies.
+  virtual std::vector<ReferenceController> reference_controllers() const {
+    return {random_controller(spec().action_dim)};
+  }
   /// The arena, obstacles, goal radius and step time, for the report's figures and tracking.
   virtual EnvLayout layout() const = 0;
   /// The current state (after reset() or step()) as a path records it; zeros where the env has

@@ -77,6 +77,10 @@ class UavEnv final : public GoalEnv {
   core::InputFeatures input_features(const std::string& name) const override;
   /// True where uav_clear_start finds no clear path (a collision within 4 s is forced).
   std::optional<bool> collision_forced(const Task& task) const override;
+  /// "random" (uniform torque), "straight" (zero torque: the start heading held) and
+  /// "pursuit": tau = kp * e - kd * psi_dot with kp = kd = 1, e the bearing to the goal minus
+  /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles.
+  std::vector<ReferenceController> reference_controllers() const override;
   /// Arena, obstacles, goal radius; the paths are flights with dt seconds per step.
   EnvLayout layout() const override;
   /// [x, y, z] as observed (float) and the unwrapped yaw.

@@ -2,6 +2,16 @@
 // An experiment file: the environment, the algorithms (each a preset plus agent and replay
 // keys), the seeds, the training schedule, evaluation, the runner, the report and the
 // tracking stage. Trials are algorithms x seeds, numbered algorithm-major.
+//
+// Sweeps: a `variants` list turns each algorithm entry into one entry per variant that applies
+// to it (trials = algorithms x variants x seeds). A variant is named overrides
+//   {label: alpha_0.01, algorithms: [sac], set: {agent.learn_alpha: false, agent.initial_alpha: 0.01}}
+// or a grid, one variant per combination, labelled key=value[,key=value]
+//   {grid: {agent.exploration_noise: [0.1, 0.2, 0.3]}, algorithms: [ddpg]}
+// Keys are paths inside an algorithm entry (agent.*, replay.*, train.*); `algorithms` scopes
+// the variant (default: every entry), and an entry that no variant applies to runs as written.
+// A key the algorithm does not have is an error: scope the variant to those that have it.
+// The resolved config lists the expanded entries (name "sac+alpha_0.01", preset explicit).
 #include <functional>
 #include <memory>
 #include <string>
@@ -37,11 +47,15 @@ struct TrainConfig {
   bool tensorboard = true;        ///< TensorBoard event files in <trial>/tb, written every epoch
 };
 
-/// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol).
+/// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol), and
+/// of the final policy on a held-out test set drawn from its own seed. Tuning decisions read
+/// the curve on the fixed tasks; reported results read the test set.
 struct EvalConfig {
   int episodes = 100;
   uint64_t seed = 20220614;       ///< draws the fixed tasks; the same for every trial
   double final_fraction = 0.1;    ///< "final" success = mean over the last fraction of epochs
+  int test_episodes = 1000;       ///< held-out test tasks, one episode each, at the trial's end
+  uint64_t test_seed = 1;         ///< draws the test tasks (evaluation_tasks), != seed
 };
 
 /// Local and cluster execution.
@@ -57,12 +71,13 @@ struct ReportConfig {
   bool plots = true;              ///< draw the figures with scripts/plot_*.py
 };
 
-/// One algorithm of the experiment.
+/// One algorithm of the experiment (a variant of an entry counts as an algorithm of its own).
 struct AlgorithmSpec {
-  std::string label;              ///< folder and legend name, e.g. "sacher"
+  std::string label;              ///< folder and legend name, e.g. "sacher" or "sac+alpha_0.01"
   std::string preset;             ///< sacher | sac | ddpg | ddpg_her | td3 | td3_her
   agents::AgentConfig agent;
   ReplayConfig replay;
+  TrainConfig train;              ///< the experiment's train keys with the entry's own `train` keys
 };
 
 /// One trial: an algorithm and a seed.
@@ -98,6 +113,10 @@ struct ExperimentConfig {
 
 /// The preset names the `algorithms[].preset` key accepts.
 std::vector<std::string> algorithm_presets();
+
+/// The separator between an algorithm's name and its variant's label in the expanded label:
+/// "sac" with variant "alpha_0.01" is "sac+alpha_0.01" (its trials: sac+alpha_0.01/seed_<k>).
+inline constexpr char kVariantSeparator = '+';
 
 /// Reads and validates an experiment file with "key.path=value" overrides; throws Error
 /// naming the file, line and key for anything wrong (unknown keys included).

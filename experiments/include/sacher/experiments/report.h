@@ -8,24 +8,13 @@
 
 #include "sacher/envs/goal_env.h"
 #include "sacher/experiments/experiment_config.h"
+#include "sacher/experiments/scores.h"
 #include "sacher/experiments/trainer.h"
 
 namespace sacher::experiments {
 
-/// Per-trial figures read from progress.csv.
-struct TrialSummary {
-  std::string algorithm;
-  uint64_t seed = 0;
-  std::string state;          ///< from status.yaml
-  std::string error;
-  int epochs = 0;             ///< rows in progress.csv
-  double final_success = 0;   ///< mean eval success over the last final_fraction of epochs
-  double final_collision = 0;
-  double final_clean_success = 0;
-  double wall_time_s = 0;
-  double env_steps = 0;
-  double updates = 0;
-};
+/// Per-trial figures read from the trial folder (progress.csv, heldout.csv, status.yaml).
+using TrialSummary = TrialScores;
 
 /// What the report should do beyond the tables.
 struct ReportOptions {
@@ -33,9 +22,14 @@ struct ReportOptions {
   std::string out_dir;     ///< folder of everything the report writes (default: the run folder)
 };
 
-/// Reads every trial of the run folder and writes summary.csv, summary.md, best_policy.pt,
-/// paths.csv (+ obstacles.csv, arena.csv where the env has an arena) and the figures.
-/// Returns the trial summaries.
+/// Reads every trial of the run folder (first evaluating, on the held-out test set, the final
+/// policy of each finished trial that lacks it) and writes summary.csv, summary.md (held-out
+/// clean success IQM with bootstrap intervals first, the curves, the reference controllers,
+/// the probability of improvement for each pair), reference.csv, improvement.csv,
+/// profile.csv, best_policy.pt (the best trial of report.best_algorithm by the curve's final
+/// clean success on the fixed tasks), paths.csv (+ obstacles.csv, arena.csv where the env has
+/// an arena) and the figures (Fig. 2 with the reference controllers as lines, Fig. 3, the
+/// performance profile). Returns the trial summaries.
 std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportOptions& options);
 
 /// The tracking stage (when the experiment enables it and the report wrote best_policy.pt):
@@ -46,10 +40,12 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
 std::string track_best_policy(const std::string& run_dir, const std::string& out_dir, bool plots);
 
 /// Several run folders side by side (e.g. the paper preset and a tuned recipe, or two
-/// machines): writes into `out_dir` comparison.csv and comparison.md (per run and algorithm:
-/// final success mean / min / max over seeds, collision, clean success, wall time, env steps)
+/// machines): writes into `out_dir` comparison.csv and comparison.md (per run and algorithm
+/// the report's statistics: held-out clean success IQM with intervals, the curves, milestones,
+/// the probability of improvement for each pair), reference.csv, improvement.csv, profile.csv
 /// and, with `plots`, success_rate.png/.svg and milestones.md (scripts/study.py: evaluation
-/// success and clean success vs env steps, mean and min-max band per run and algorithm).
+/// success and clean success vs env steps, mean and min-max band per run and algorithm) and
+/// profile.png/.svg.
 /// Throws Error naming a folder that is not a run folder.
 void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots);
 

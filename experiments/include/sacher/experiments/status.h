@@ -14,6 +14,7 @@ struct TrialStatus {
   double wall_time_s = 0;         ///< training time so far
   double eta_s = 0;               ///< estimated time left
   std::string error;              ///< why it failed
+  std::string heldout_error;      ///< why the held-out evaluation failed (the curve stands)
 };
 
 /// Writes `<trial_dir>/status.yaml` atomically.

@@ -1,0 +1,76 @@
+#pragma once
+// The held-out evaluation of a trial's final policy: one episode on each task of the test set
+// (evaluation.test_episodes tasks drawn from evaluation.test_seed, apart from the fixed tasks
+// the curve is measured on). Written by the trial when it ends, by the report for a trial that
+// lacks it, and read by report and compare:
+//   <trial>/heldout.csv    one row per task: task,success,collision,collision_forced,length,return
+//   <trial>/heldout.yaml   epoch, seed, episodes, the counts and their 95 % Wilson intervals
+// `sacher eval <policy> --test-set` flies the same tasks.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sacher/envs/goal_env.h"
+#include "sacher/experiments/trainer.h"
+
+namespace sacher::experiments {
+
+/// One test task's episode.
+struct TaskOutcome {
+  bool success = false;
+  bool collision = false;
+  std::optional<bool> collision_forced;  ///< GoalEnv::collision_forced; nullopt where the env cannot tell
+  int length = 0;
+  double episode_return = 0;
+  bool clean() const { return success && !collision; }
+};
+
+/// The outcomes on a task set and what they add up to.
+struct HeldOut {
+  int epoch = 0;        ///< the epochs the policy had trained when it was evaluated
+  uint64_t seed = 0;    ///< the task seed
+  std::vector<TaskOutcome> tasks;
+
+  double share(bool (*pick)(const TaskOutcome&)) const;
+  double success() const;
+  double collision() const;
+  double clean_success() const;
+  /// The share of tasks whose collision is forced; NaN where the env cannot tell.
+  double forced() const;
+  /// Clean success on the tasks without a forced collision; NaN where the env cannot tell.
+  double clean_success_unforced() const;
+};
+
+/// Flies `policy` once on each task and asks the env which tasks force a collision.
+HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
+                          int epoch, uint64_t seed);
+
+/// Writes heldout.csv and heldout.yaml into `trial_dir` atomically.
+void write_held_out(const std::string& trial_dir, const HeldOut& result);
+/// Reads them back; nullopt when the trial has none. Throws Error naming a malformed file.
+std::optional<HeldOut> read_held_out(const std::string& trial_dir);
+
+/// A reference controller (GoalEnv::reference_controllers) on the held-out test tasks and on
+/// the fixed evaluation tasks of the curve.
+struct ReferenceResult {
+  std::string name, description;
+  HeldOut test;
+  EvalStats fixed;
+};
+
+/// Every reference controller the env offers, each made with seed 0, on the test tasks and on
+/// the fixed tasks. `forced` (optional, one per test task) saves the forced-collision search.
+std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env, const std::vector<envs::Task>& test_tasks,
+                                                 uint64_t test_seed, const std::vector<envs::Task>& fixed_tasks);
+
+/// reference.csv: controller,tasks (test | fixed),episodes,success,collision,clean_success,
+/// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced.
+std::string reference_csv(const std::vector<ReferenceResult>& references);
+/// The markdown table of the same.
+std::string reference_table_md(const std::vector<ReferenceResult>& references);
+
+/// The held-out summary as the report and `sacher eval` print it: success, collision and
+/// clean success with their Wilson intervals, the forced share and clean success elsewhere.
+std::string held_out_line(const HeldOut& result);
+
+}  // namespace sacher::experiments

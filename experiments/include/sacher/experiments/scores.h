@@ -1,0 +1,94 @@
+#pragma once
+// The statistics of a comparison (core/stats.h), from the files of trial folders: each trial's
+// curve (progress.csv) and held-out evaluation (heldout.csv). Used by `sacher report` (the
+// algorithms of one run) and `sacher compare` (those of several runs).
+//
+// The score of a trial is its final policy's clean success on the held-out test set (success
+// second); per group of trials (an algorithm, or a run's algorithm in compare):
+//   - IQM with a stratified bootstrap 95 % CI over seeds, and the interval given the seeds (the
+//     test tasks resampled, the same draw for every seed);
+//   - the curve's final values (mean of the last final_fraction of evaluations on the fixed
+//     tasks) as mean (min-max);
+//   - milestones: env steps at which the 5-evaluation moving average of clean success first
+//     reaches 50 % and 80 %;
+//   - the probability of improvement for each pair, and performance profiles.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sacher/core/stats.h"
+#include "sacher/experiments/heldout.h"
+
+namespace sacher::experiments {
+
+/// What the statistics read of one trial.
+struct TrialScores {
+  std::string group;      ///< the label it is compared under
+  uint64_t seed = 0;
+  std::string state;      ///< from status.yaml
+  std::string error, heldout_error;
+  int epochs = 0;         ///< rows in progress.csv
+  std::vector<double> env_steps, eval_success, eval_clean_success;  ///< the curve
+  double final_success = 0, final_collision = 0, final_clean_success = 0;
+  double wall_time_s = 0, env_steps_total = 0, updates = 0;
+  std::optional<HeldOut> heldout;
+};
+
+/// Reads a trial folder (a missing progress.csv gives no curve). `final_fraction` as the
+/// experiment's evaluation.final_fraction.
+TrialScores read_trial_scores(const std::string& trial_dir, const std::string& group, uint64_t seed,
+                              double final_fraction);
+
+/// The milestone levels of clean success and the moving-average window.
+inline const std::vector<double> kMilestoneLevels = {0.5, 0.8};
+inline constexpr int kMilestoneWindow = 5;
+
+/// One group's figures.
+struct GroupStats {
+  std::string group;
+  int trials = 0, failed = 0, with_curve = 0, with_heldout = 0;
+  int epochs = 0;
+  core::Estimate clean_iqm, success_iqm;   ///< held-out, over seeds
+  core::Estimate clean_iqm_tasks;          ///< held-out, the interval given the seeds
+  double collision_mean = 0, clean_unforced_mean = 0;
+  double final_clean_mean = 0, final_clean_min = 0, final_clean_max = 0;
+  double final_success_mean = 0, final_success_min = 0, final_success_max = 0, final_collision_mean = 0;
+  /// Per level of kMilestoneLevels: the trials' env steps where reached, and how many did.
+  std::vector<std::vector<double>> milestones;
+  double max_env_steps = 0;
+  double wall_mean = 0, steps_mean = 0, updates_mean = 0;
+  std::vector<double> clean_scores;  ///< held-out clean success per trial, in seed order
+};
+
+/// P(X > Y) on held-out clean success.
+struct Improvement {
+  std::string x, y;
+  core::Estimate p;
+};
+
+/// The whole comparison.
+struct ComparisonStats {
+  std::vector<GroupStats> groups;
+  std::vector<Improvement> improvements;  ///< each pair (X listed before Y) with held-out scores
+  std::vector<double> profile_taus;
+  std::vector<std::vector<core::ProfilePoint>> profiles;  ///< per group
+  core::BootstrapOptions bootstrap;
+};
+
+/// Groups are the distinct TrialScores::group values in order of first appearance.
+ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const core::BootstrapOptions& bootstrap);
+
+/// "83.9 [82.3, 85.6]"-style cells (percent) and the tables: the headline table and the
+/// probability of improvement, in markdown.
+std::string headline_table_md(const ComparisonStats& stats);
+std::string improvement_table_md(const ComparisonStats& stats);
+/// Notes on what the intervals can and cannot say with these seeds.
+std::string interval_notes_md(const ComparisonStats& stats);
+/// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
+/// pair (improvement.csv), one per group and threshold (profile.csv).
+std::string group_csv_header();
+std::string group_csv_row(const GroupStats& g);
+std::string improvement_csv(const ComparisonStats& stats);
+std::string profile_csv(const ComparisonStats& stats);
+
+}  // namespace sacher::experiments

@@ -1,0 +1,220 @@
+#include "sacher/experiments/heldout.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "sacher/core/check.h"
+#include "sacher/core/csv.h"
+#include "sacher/core/files.h"
+#include "sacher/core/stats.h"
+
+namespace sacher::experiments {
+
+namespace {
+
+std::string csv_path(const std::string& dir) { return dir + "/heldout.csv"; }
+std::string yaml_path(const std::string& dir) { return dir + "/heldout.yaml"; }
+
+YAML::Node interval_node(double share, size_t n) {
+  YAML::Node node(YAML::NodeType::Sequence);
+  const auto ci = core::wilson_interval(std::round(share * n), static_cast<double>(n));
+  node.push_back(ci.lo);
+  node.push_back(ci.hi);
+  return node;
+}
+
+}  // namespace
+
+double HeldOut::share(bool (*pick)(const TaskOutcome&)) const {
+  if (tasks.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double n = 0;
+  for (const auto& t : tasks) n += pick(t);
+  return n / static_cast<double>(tasks.size());
+}
+double HeldOut::success() const { return share([](const TaskOutcome& t) { return t.success; }); }
+double HeldOut::collision() const { return share([](const TaskOutcome& t) { return t.collision; }); }
+double HeldOut::clean_success() const { return share([](const TaskOutcome& t) { return t.clean(); }); }
+
+double HeldOut::forced() const {
+  for (const auto& t : tasks)
+    if (!t.collision_forced) return std::numeric_limits<double>::quiet_NaN();
+  return share([](const TaskOutcome& t) { return *t.collision_forced; });
+}
+
+double HeldOut::clean_success_unforced() const {
+  double n = 0, clean = 0;
+  for (const auto& t : tasks) {
+    if (!t.collision_forced) return std::numeric_limits<double>::quiet_NaN();
+    if (*t.collision_forced) continue;
+    ++n;
+    clean += t.clean();
+  }
+  return n > 0 ? clean / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
+                          int epoch, uint64_t seed) {
+  HeldOut out;
+  out.epoch = epoch;
+  out.seed = seed;
+  std::vector<RolloutPath> flown;
+  evaluate(env, tasks, policy, &flown);
+  for (const auto& path : flown) {
+    TaskOutcome t;
+    t.success = path.success;
+    t.collision = path.collision;
+    t.collision_forced = env.collision_forced(path.task);
+    t.length = path.length;
+    t.episode_return = path.episode_return;
+    out.tasks.push_back(t);
+  }
+  return out;
+}
+
+void write_held_out(const std::string& trial_dir, const HeldOut& r) {
+  std::ostringstream csv;
+  csv << "task,success,collision,collision_forced,length,return\n";
+  for (size_t i = 0; i < r.tasks.size(); ++i) {
+    const auto& t = r.tasks[i];
+    csv << i << "," << t.success << "," << t.collision << ","
+        << (t.collision_forced ? std::to_string(*t.collision_forced) : "") << "," << t.length << ","
+        << core::format_number(t.episode_return) << "\n";
+  }
+  const size_t n = r.tasks.size();
+  YAML::Node y;
+  y["epoch"] = r.epoch;
+  y["seed"] = r.seed;
+  y["episodes"] = n;
+  y["success"] = r.success();
+  y["success_ci95"] = interval_node(r.success(), n);
+  y["collision"] = r.collision();
+  y["clean_success"] = r.clean_success();
+  y["clean_success_ci95"] = interval_node(r.clean_success(), n);
+  if (std::isfinite(r.forced())) {
+    y["collision_forced"] = r.forced();
+    y["clean_success_unforced"] = r.clean_success_unforced();
+  }
+  // The CSV first: the YAML (with the epoch) is what marks the evaluation as complete.
+  core::write_file_atomic(csv_path(trial_dir), csv.str());
+  core::write_file_atomic(yaml_path(trial_dir), core::to_yaml_text(y));
+}
+
+std::optional<HeldOut> read_held_out(const std::string& trial_dir) {
+  if (!core::path_exists(yaml_path(trial_dir)) || !core::path_exists(csv_path(trial_dir))) return std::nullopt;
+  HeldOut r;
+  try {
+    const YAML::Node y = YAML::Load(core::read_file(yaml_path(trial_dir)));
+    r.epoch = y["epoch"].as<int>();
+    r.seed = y["seed"].as<uint64_t>();
+  } catch (const YAML::Exception& e) {
+    SACHER_CHECK(false, yaml_path(trial_dir) << ": malformed held-out summary (" << e.what() << ")");
+  }
+  const core::CsvTable table = core::read_csv(csv_path(trial_dir));
+  const size_t success = table.column("success"), collision = table.column("collision"),
+               forced = table.column("collision_forced"), length = table.column("length"),
+               ret = table.column("return");
+  for (const auto& row : table.rows) {
+    TaskOutcome t;
+    t.success = row[success] != 0;
+    t.collision = row[collision] != 0;
+    if (std::isfinite(row[forced])) t.collision_forced = row[forced] != 0;
+    t.length = static_cast<int>(row[length]);
+    t.episode_return = row[ret];
+    r.tasks.push_back(t);
+  }
+  return r;
+}
+
+std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env, const std::vector<envs::Task>& test_tasks,
+                                                 uint64_t test_seed, const std::vector<envs::Task>& fixed_tasks) {
+  std::vector<ReferenceResult> out;
+  std::vector<std::optional<bool>> forced;  // the search runs once per task, for all controllers
+  for (const auto& c : env.reference_controllers()) {
+    ReferenceResult r;
+    r.name = c.name;
+    r.description = c.description;
+    envs::ControllerFn act = c.make(0);
+    const PolicyFn policy = [&act](const float* in, float* a) { act(in, a); };
+    std::vector<RolloutPath> flown;
+    evaluate(env, test_tasks, policy, &flown);
+    if (forced.empty())
+      for (const auto& task : test_tasks) forced.push_back(env.collision_forced(task));
+    r.test.seed = test_seed;
+    for (size_t i = 0; i < flown.size(); ++i) {
+      TaskOutcome t;
+      t.success = flown[i].success;
+      t.collision = flown[i].collision;
+      t.collision_forced = forced[i];
+      t.length = flown[i].length;
+      t.episode_return = flown[i].episode_return;
+      r.test.tasks.push_back(t);
+    }
+    act = c.make(0);
+    r.fixed = evaluate(env, fixed_tasks, policy);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string reference_csv(const std::vector<ReferenceResult>& references) {
+  std::ostringstream csv;
+  csv << "controller,tasks,episodes,success,collision,clean_success,clean_success_ci_lo,clean_success_ci_hi,"
+         "clean_success_unforced\n";
+  auto num = [](double v) { return std::isfinite(v) ? core::format_number(v) : std::string(); };
+  for (const auto& r : references) {
+    const double n = static_cast<double>(r.test.tasks.size());
+    const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
+    csv << r.name << ",test," << r.test.tasks.size() << "," << num(r.test.success()) << ","
+        << num(r.test.collision()) << "," << num(r.test.clean_success()) << "," << num(ci.lo) << "," << num(ci.hi)
+        << "," << num(r.test.clean_success_unforced()) << "\n";
+    csv << r.name << ",fixed,," << num(r.fixed.success) << "," << num(r.fixed.collision) << ","
+        << num(r.fixed.clean_success) << ",,,\n";
+  }
+  return csv.str();
+}
+
+std::string reference_table_md(const std::vector<ReferenceResult>& references) {
+  std::ostringstream md;
+  md << "| reference controller | what it does | held-out clean success % [95 % CI] | success % | collision % | "
+        "clean on unforced tasks % | fixed tasks: clean success % | success % |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  auto pct = [](double v) {
+    if (!std::isfinite(v)) return std::string("-");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", 100 * v);
+    return std::string(buf);
+  };
+  for (const auto& r : references) {
+    const double n = static_cast<double>(r.test.tasks.size());
+    const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
+    md << "| " << r.name << " | " << r.description << " | " << pct(r.test.clean_success()) << " [" << pct(ci.lo)
+       << ", " << pct(ci.hi) << "] | " << pct(r.test.success()) << " | " << pct(r.test.collision()) << " | "
+       << pct(r.test.clean_success_unforced()) << " | " << pct(r.fixed.clean_success) << " | " << pct(r.fixed.success)
+       << " |\n";
+  }
+  return md.str();
+}
+
+std::string held_out_line(const HeldOut& r) {
+  const double n = static_cast<double>(r.tasks.size());
+  auto pct_ci = [&](double share) {
+    const auto ci = core::wilson_interval(std::round(share * n), n);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.1f %% [%.1f, %.1f]", 100 * share, 100 * ci.lo, 100 * ci.hi);
+    return std::string(buf);
+  };
+  std::ostringstream out;
+  out << "clean success " << pct_ci(r.clean_success()) << ", success " << pct_ci(r.success()) << ", collision "
+      << pct_ci(r.collision()) << " (95 % Wilson intervals, " << r.tasks.size() << " tasks, seed " << r.seed << ")";
+  if (std::isfinite(r.forced())) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; a collision is forced in %.1f %% of them, clean success on the others %.1f %%",
+                  100 * r.forced(), 100 * r.clean_success_unforced());
+    out << buf;
+  }
+  return out.str();
+}
+
+}  // namespace sacher::experiments

@@ -1,0 +1,287 @@
+#include "sacher/experiments/scores.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "sacher/core/csv.h"
+#include "sacher/core/files.h"
+#include "sacher/experiments/run_folder.h"
+#include "sacher/experiments/status.h"
+
+namespace sacher::experiments {
+
+namespace {
+
+std::string pct(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * v);
+  return buf;
+}
+
+std::string pct_ci(const core::Estimate& e) {
+  if (!std::isfinite(e.value)) return "-";
+  return pct(e.value) + " [" + pct(e.ci.lo) + ", " + pct(e.ci.hi) + "]" + (e.degenerate() ? " (point)" : "");
+}
+
+std::string kilo(double steps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0fk", steps / 1000.0);
+  return buf;
+}
+
+std::string number(double v) { return std::isfinite(v) ? core::format_number(v) : ""; }
+
+// "131k (120-152k)" when every trial reached the level, "2 of 4: 131k, 150k; not within 550k" else.
+std::string milestone_cell(const std::vector<double>& reached, int trials, double max_steps) {
+  if (trials == 0) return "-";
+  if (reached.empty()) return "not within " + kilo(max_steps);
+  const auto [lo, hi] = std::minmax_element(reached.begin(), reached.end());
+  const std::string range = kilo(core::mean(reached)) + " (" + kilo(*lo) + "-" + kilo(*hi) + ")";
+  if (static_cast<int>(reached.size()) == trials) return range;
+  return std::to_string(reached.size()) + " of " + std::to_string(trials) + ": " + range + ", the others not within " +
+         kilo(max_steps);
+}
+
+}  // namespace
+
+TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed, double final_fraction) {
+  TrialScores s;
+  s.group = group;
+  s.seed = seed;
+  const TrialStatus st = read_status(dir);
+  s.state = st.state;
+  s.error = st.error;
+  s.heldout_error = st.heldout_error;
+  s.heldout = read_held_out(dir);
+  const std::string csv = run_folder::progress(dir);
+  if (!core::path_exists(csv)) return s;
+  const core::CsvTable table = core::read_csv(csv);
+  s.epochs = static_cast<int>(table.rows.size());
+  if (table.rows.empty()) return s;
+  const size_t steps = table.column("env_steps"), succ = table.column("eval_success"),
+               coll = table.column("eval_collision"), clean = table.column("eval_clean_success");
+  for (const auto& row : table.rows) {
+    s.env_steps.push_back(row[steps]);
+    s.eval_success.push_back(row[succ]);
+    s.eval_clean_success.push_back(row[clean]);
+  }
+  // "Final" figures: the mean over the last final_fraction of the epochs run.
+  const int tail = std::max(1, static_cast<int>(std::ceil(final_fraction * s.epochs)));
+  for (int i = s.epochs - tail; i < s.epochs; ++i) {
+    s.final_success += table.rows[i][succ] / tail;
+    s.final_collision += table.rows[i][coll] / tail;
+    s.final_clean_success += table.rows[i][clean] / tail;
+  }
+  const auto& last = table.rows.back();
+  s.wall_time_s = last[table.column("wall_time_s")];
+  s.env_steps_total = last[steps];
+  s.updates = last[table.column("updates")];
+  return s;
+}
+
+ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const core::BootstrapOptions& bootstrap) {
+  ComparisonStats out;
+  out.bootstrap = bootstrap;
+  std::vector<std::string> names;
+  for (const auto& t : trials)
+    if (std::find(names.begin(), names.end(), t.group) == names.end()) names.push_back(t.group);
+  for (int k = 0; k <= 100; ++k) out.profile_taus.push_back(k / 100.0);
+  std::vector<std::vector<double>> clean_by_group;
+  for (size_t gi = 0; gi < names.size(); ++gi) {
+    GroupStats g;
+    g.group = names[gi];
+    g.milestones.resize(kMilestoneLevels.size());
+    std::vector<double> success, collision, unforced, final_clean, final_success, final_collision;
+    std::vector<std::vector<double>> per_task;  // held-out clean per seed and task
+    for (const auto& t : trials) {
+      if (t.group != g.group) continue;
+      ++g.trials;
+      g.failed += t.state == "failed";
+      if (t.epochs > 0) {
+        ++g.with_curve;
+        g.epochs = std::max(g.epochs, t.epochs);
+        final_clean.push_back(t.final_clean_success);
+        final_success.push_back(t.final_success);
+        final_collision.push_back(t.final_collision);
+        g.max_env_steps = std::max(g.max_env_steps, t.env_steps_total);
+        for (size_t m = 0; m < kMilestoneLevels.size(); ++m)
+          if (auto at = core::sustained_milestone(t.env_steps, t.eval_clean_success, kMilestoneLevels[m],
+                                                  kMilestoneWindow))
+            g.milestones[m].push_back(*at);
+        g.wall_mean += t.wall_time_s;
+        g.steps_mean += t.env_steps_total;
+        g.updates_mean += t.updates;
+      }
+      if (t.heldout && !t.heldout->tasks.empty()) {
+        ++g.with_heldout;
+        g.clean_scores.push_back(t.heldout->clean_success());
+        success.push_back(t.heldout->success());
+        collision.push_back(t.heldout->collision());
+        unforced.push_back(t.heldout->clean_success_unforced());
+        std::vector<double> row;
+        for (const auto& task : t.heldout->tasks) row.push_back(task.clean());
+        per_task.push_back(std::move(row));
+      }
+    }
+    if (g.with_curve > 0) {
+      g.wall_mean /= g.with_curve, g.steps_mean /= g.with_curve, g.updates_mean /= g.with_curve;
+    }
+    g.final_clean_mean = core::mean(final_clean);
+    g.final_success_mean = core::mean(final_success);
+    g.final_collision_mean = core::mean(final_collision);
+    auto lo = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::min_element(v.begin(), v.end()); };
+    auto hi = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+    g.final_clean_min = lo(final_clean), g.final_clean_max = hi(final_clean);
+    g.final_success_min = lo(final_success), g.final_success_max = hi(final_success);
+    // Each statistic its own stream of the one seed: adding one never shifts another.
+    core::BootstrapOptions b = bootstrap;
+    b.seed = bootstrap.seed + 1000 * gi;
+    g.clean_iqm = core::stratified_bootstrap({g.clean_scores}, core::iqm, b);
+    b.seed += 1;
+    g.success_iqm = core::stratified_bootstrap({success}, core::iqm, b);
+    b.seed += 1;
+    // Tasks differ per seed only where test sets differ; then the task bootstrap is not defined.
+    bool same_tasks = !per_task.empty();
+    for (const auto& row : per_task) same_tasks = same_tasks && row.size() == per_task.front().size();
+    if (same_tasks) g.clean_iqm_tasks = core::task_bootstrap(per_task, core::iqm, b);
+    else g.clean_iqm_tasks = {NAN, {NAN, NAN}};
+    g.collision_mean = core::mean(collision);
+    g.clean_unforced_mean = core::mean(unforced);
+    b.seed += 1;
+    out.profiles.push_back(core::performance_profile(g.clean_scores, out.profile_taus, b));
+    clean_by_group.push_back(g.clean_scores);
+    out.groups.push_back(std::move(g));
+  }
+  for (size_t i = 0; i < out.groups.size(); ++i)
+    for (size_t j = i + 1; j < out.groups.size(); ++j) {
+      if ( clean_by_group[i].empty() || clean_by_group[j].empty()) continue;
+      core::BootstrapOptions b = bootstrap;
+      b.seed = bootstrap.seed + 500000 + 1000 * i + j;
+      out.improvements.push_back({out.groups[i].group, out.groups[j].group,
+                                  core::probability_of_improvement_ci(clean_by_group[i], clean_by_group[j], b)});
+    }
+  return out;
+}
+
+std::string headline_table_md(const ComparisonStats& s) {
+  std::ostringstream md;
+  md << "| algorithm | seeds | held-out clean success IQM % [95 % CI over seeds] | [CI given the seeds] | "
+        "held-out success IQM % [CI] | collision % | clean on unforced tasks % | curve clean success % "
+        "mean (min-max) | curve success % mean (min-max) | env steps to 50 % clean | to 80 % clean | "
+        "wall time per trial [min] | env steps per trial |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : s.groups) {
+    std::string seeds = std::to_string(g.with_heldout) + (g.with_heldout != g.trials ? " of " + std::to_string(g.trials) : "");
+    if (g.failed) seeds += " (" + std::to_string(g.failed) + " failed)";
+    md << "| " << g.group << " | " << seeds << " | " << pct_ci(g.clean_iqm) << " | "
+       << (std::isfinite(g.clean_iqm_tasks.value)
+               ? "[" + pct(g.clean_iqm_tasks.ci.lo) + ", " + pct(g.clean_iqm_tasks.ci.hi) + "]"
+               : "-")
+       << " | " << pct_ci(g.success_iqm) << " | " << pct(g.collision_mean) << " | " << pct(g.clean_unforced_mean)
+       << " | " << pct(g.final_clean_mean) << " (" << pct(g.final_clean_min) << "-" << pct(g.final_clean_max) << ") | "
+       << pct(g.final_success_mean) << " (" << pct(g.final_success_min) << "-" << pct(g.final_success_max) << ") | ";
+    for (size_t m = 0; m < g.milestones.size(); ++m)
+      md << milestone_cell(g.milestones[m], g.with_curve, g.max_env_steps) << " | ";
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.1f", g.wall_mean / 60.0);
+    md << (g.with_curve ? wall : "-") << " | " << (g.with_curve ? kilo(g.steps_mean) : "-") << " |\n";
+  }
+  return md.str();
+}
+
+std::string improvement_table_md(const ComparisonStats& s) {
+  if (s.improvements.empty()) return "";
+  std::ostringstream md;
+  md << "| X | Y | P(X > Y) on held-out clean success [95 % CI] | runs |\n|---|---|---|---|\n";
+  for (const auto& imp : s.improvements) {
+    size_t nx = 0, ny = 0;
+    for (const auto& g : s.groups) {
+      if (g.group == imp.x) nx = g.clean_scores.size();
+      if (g.group == imp.y) ny = g.clean_scores.size();
+    }
+    char p[96];
+    std::snprintf(p, sizeof p, "%.3f [%.3f, %.3f]%s", imp.p.value, imp.p.ci.lo, imp.p.ci.hi,
+                  imp.p.degenerate() ? " (point)" : "");
+    md << "| " << imp.x << " | " << imp.y << " | " << p << " | " << nx << " vs " << ny << " |\n";
+  }
+  return md.str();
+}
+
+std::string interval_notes_md(const ComparisonStats& s) {
+  std::ostringstream md;
+  md << "Intervals: percentile bootstrap, " << s.bootstrap.resamples << " resamples, seed " << s.bootstrap.seed
+     << " (the numbers repeat). IQM as rliable (scipy trim_mean 0.25: with 4 seeds the mean of the middle two). "
+        "\"CI given the seeds\" resamples the test tasks with the seeds fixed: the evaluation's own noise. "
+        "Milestones: the first evaluation at which the mean of the last "
+     << kMilestoneWindow << " evaluations of clean success on the fixed tasks reaches the level.";
+  size_t fewest = SIZE_MAX;
+  for (const auto& g : s.groups)
+    if (g.with_heldout > 0) fewest = std::min(fewest, static_cast<size_t>(g.with_heldout));
+  if (fewest != SIZE_MAX && fewest <= 4) {
+    // A bootstrap over n runs has C(2n - 1, n) distinct resamples: 35 with 4 seeds.
+    double distinct = 1;
+    for (size_t k = 1; k <= fewest; ++k) distinct = distinct * (fewest - 1 + k) / k;
+    md << " With " << fewest << (fewest == 1 ? " seed" : " seeds") << " a bootstrap over seeds has only " << core::format_number(std::round(distinct))
+       << " distinct resamples and P(X > Y) over " << fewest << " x " << fewest << " runs takes at most "
+       << 2 * fewest * fewest + 1 << " values (" << fewest * fewest + 1
+       << " without ties), so these intervals are coarse; \"(point)\" marks one that collapsed to a point.";
+  }
+  md << "\n";
+  return md.str();
+}
+
+std::string group_csv_header() {
+  std::string h = "trials,failed,epochs,heldout_trials,test_clean_success_iqm,test_clean_success_ci_lo,"
+                  "test_clean_success_ci_hi,test_clean_success_task_ci_lo,test_clean_success_task_ci_hi,"
+                  "test_success_iqm,test_success_ci_lo,test_success_ci_hi,test_collision_mean,"
+                  "test_clean_success_unforced_mean,final_success_mean,final_success_min,final_success_max,"
+                  "collision_mean,clean_success_mean,clean_success_min,clean_success_max";
+  for (double level : kMilestoneLevels) {
+    const std::string l = std::to_string(static_cast<int>(std::round(level * 100)));
+    h += ",steps_to_" + l + "_clean_mean,reached_" + l + "_clean";
+  }
+  return h + ",wall_time_s_mean,env_steps_mean,updates_mean";
+}
+
+std::string group_csv_row(const GroupStats& g) {
+  std::ostringstream r;
+  r << g.trials << "," << g.failed << "," << g.epochs << "," << g.with_heldout << "," << number(g.clean_iqm.value)
+    << "," << number(g.clean_iqm.ci.lo) << "," << number(g.clean_iqm.ci.hi) << "," << number(g.clean_iqm_tasks.ci.lo)
+    << "," << number(g.clean_iqm_tasks.ci.hi) << "," << number(g.success_iqm.value) << ","
+    << number(g.success_iqm.ci.lo) << "," << number(g.success_iqm.ci.hi) << "," << number(g.collision_mean) << ","
+    << number(g.clean_unforced_mean) << "," << number(g.final_success_mean) << "," << number(g.final_success_min)
+    << "," << number(g.final_success_max) << "," << number(g.final_collision_mean) << ","
+    << number(g.final_clean_mean) << "," << number(g.final_clean_min) << "," << number(g.final_clean_max);
+  for (const auto& reached : g.milestones)
+    r << "," << number(reached.size() == static_cast<size_t>(g.with_curve) && !reached.empty() ? core::mean(reached) : NAN)
+      << "," << reached.size();
+  r << "," << number(g.with_curve ? g.wall_mean : NAN) << "," << number(g.with_curve ? g.steps_mean : NAN) << ","
+    << number(g.with_curve ? g.updates_mean : NAN);
+  return r.str();
+}
+
+std::string improvement_csv(const ComparisonStats& s) {
+  std::ostringstream csv;
+  csv << "x,y,probability_of_improvement,ci_lo,ci_hi\n";
+  for (const auto& imp : s.improvements)
+    csv << imp.x << "," << imp.y << "," << number(imp.p.value) << "," << number(imp.p.ci.lo) << ","
+        << number(imp.p.ci.hi) << "\n";
+  return csv.str();
+}
+
+std::string profile_csv(const ComparisonStats& s) {
+  std::ostringstream csv;
+  csv << "algorithm,tau,share,ci_lo,ci_hi\n";
+  for (size_t g = 0; g < s.groups.size(); ++g) {
+    if (s.groups[g].clean_scores.empty()) continue;
+    for (const auto& p : s.profiles[g])
+      csv << s.groups[g].group << "," << number(p.tau) << "," << number(p.share.value) << ","
+          << number(p.share.ci.lo) << "," << number(p.share.ci.hi) << "\n";
+  }
+  return csv.str();
+}
+
+}  // namespace sacher::experiments

@@ -1,0 +1,117 @@
+// The report's statistics (scores.h) on small fixtures with values computed by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "sacher/core/files.h"
+#include "sacher/experiments/scores.h"
+#include "test_helpers.h"
+
+namespace sacher::experiments {
+namespace {
+
+// A trial whose held-out clean success is `clean` on `n` test tasks (the first round(clean n)
+// tasks clean, the rest collided), with a four-row curve.
+TrialScores trial(const std::string& group, uint64_t seed, double clean, int n = 100) {
+  TrialScores t;
+  t.group = group;
+  t.seed = seed;
+  t.state = "done";
+  t.epochs = 6;
+  t.env_steps = {1000, 2000, 3000, 4000, 5000, 6000};
+  t.eval_success = {0.2, 0.6, 0.9, 0.9, 1.0, 1.0};
+  t.eval_clean_success = {0.1, 0.5, 0.5, 0.6, 0.6, 0.6};
+  t.final_clean_success = 0.6;
+  t.final_success = 1.0;
+  t.env_steps_total = 6000;
+  t.wall_time_s = 120;
+  HeldOut h;
+  h.epoch = 6;
+  h.seed = 1;
+  const int clean_tasks = static_cast<int>(std::round(clean * n));
+  for (int i = 0; i < n; ++i) h.tasks.push_back({true, i >= clean_tasks, false, 100, -1.0});
+  t.heldout = h;
+  return t;
+}
+
+TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
+  const std::vector<TrialScores> trials = {trial("a", 0, 0.90), trial("a", 1, 0.80), trial("a", 2, 0.85),
+                                           trial("a", 3, 0.95), trial("b", 0, 0.50), trial("b", 1, 0.60),
+                                           trial("b", 2, 0.85), trial("b", 3, 0.70)};
+  const ComparisonStats s = compare_groups(trials, {4000, 3, 0.95});
+  ASSERT_EQ(s.groups.size(), 2u);
+  const GroupStats& a = s.groups[0];
+  // IQM of {0.80, 0.85, 0.90, 0.95}: the middle two, 0.875; of {0.5, 0.6, 0.7, 0.85}: 0.65.
+  EXPECT_NEAR(a.clean_iqm.value, 0.875, 1e-12);
+  EXPECT_NEAR(s.groups[1].clean_iqm.value, 0.65, 1e-12);
+  EXPECT_GE(a.clean_iqm.ci.lo, 0.80);
+  EXPECT_LE(a.clean_iqm.ci.hi, 0.95);
+  EXPECT_DOUBLE_EQ(a.success_iqm.value, 1.0);
+  EXPECT_TRUE(a.success_iqm.degenerate());
+  EXPECT_NEAR(a.collision_mean, 1.0 - 0.875, 1e-12);
+  // P(a > b): 0.9 beats all four, 0.8 three, 0.85 three and ties one, 0.95 all four: 14.5 / 16.
+  ASSERT_EQ(s.improvements.size(), 1u);
+  EXPECT_EQ(s.improvements[0].x, "a");
+  EXPECT_EQ(s.improvements[0].y, "b");
+  EXPECT_DOUBLE_EQ(s.improvements[0].p.value, 14.5 / 16);
+  EXPECT_LE(s.improvements[0].p.ci.hi, 1.0);
+  // Clean success 0.1, 0.5, 0.5, 0.6, 0.6, 0.6: the 5-evaluation mean first reaches 50 % at the
+  // 6th evaluation (mean 0.56), 80 % never.
+  ASSERT_EQ(a.milestones.size(), 2u);
+  EXPECT_EQ(a.milestones[0], (std::vector<double>{6000, 6000, 6000, 6000}));
+  EXPECT_TRUE(a.milestones[1].empty());
+  // The profile at tau = 0.85: runs strictly above it, 0.90 and 0.95 of a (1/2), none of b.
+  EXPECT_DOUBLE_EQ(s.profiles[0][85].share.value, 0.5);
+  EXPECT_DOUBLE_EQ(s.profiles[1][85].share.value, 0.0);
+  // Every seed solved the same tasks alike apart from its clean count: resampling tasks moves
+  // the IQM, so the interval given the seeds is not a point.
+  EXPECT_FALSE(a.clean_iqm_tasks.degenerate());
+  // The tables say so.
+  const std::string md = headline_table_md(s);
+  EXPECT_NE(md.find("| a | 4 | 87.5 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| 6k (6k-6k) | not within 6k |"), std::string::npos) << md;
+  EXPECT_NE(improvement_table_md(s).find("| a | b | 0.906 ["), std::string::npos);
+  EXPECT_NE(interval_notes_md(s).find("only 35 distinct resamples"), std::string::npos);
+  // Seeded: the same numbers again.
+  const ComparisonStats again = compare_groups(trials, {4000, 3, 0.95});
+  EXPECT_EQ(again.groups[0].clean_iqm.ci.lo, a.clean_iqm.ci.lo);
+  EXPECT_EQ(group_csv_row(again.groups[1]), group_csv_row(s.groups[1]));
+}
+
+TEST(Scores, TrialsWithoutHeldOutKeepTheirCurves) {
+  TrialScores t = trial("c", 0, 0.5);
+  t.heldout.reset();
+  const ComparisonStats s = compare_groups({t}, {100, 1, 0.95});
+  EXPECT_EQ(s.groups[0].with_heldout, 0);
+  EXPECT_TRUE(std::isnan(s.groups[0].clean_iqm.value));
+  EXPECT_DOUBLE_EQ(s.groups[0].final_clean_mean, 0.6);
+  EXPECT_TRUE(s.improvements.empty());
+  EXPECT_NE(headline_table_md(s).find("| c | 0 of 1 | - |"), std::string::npos) << headline_table_md(s);
+}
+
+TEST(Scores, ReadsATrialFolder) {
+  const std::string dir = testing::fresh_dir("scores_trial");
+  core::write_file_atomic(dir + "/progress.csv",
+                          "epoch,env_steps,updates,wall_time_s,eval_success,eval_collision,eval_clean_success\n"
+                          "1,100,10,1.5,0.2,0.5,0.1\n2,200,20,3,0.4,0.3,0.3\n3,300,30,4.5,0.8,0.2,0.7\n");
+  HeldOut h;
+  h.epoch = 3;
+  h.seed = 7;
+  h.tasks = {{true, false, false, 50, -1}, {true, true, true, 60, -2}, {false, false, std::nullopt, 200, -3}};
+  write_held_out(dir, h);
+  const TrialScores t = read_trial_scores(dir, "g", 2, 0.5);
+  EXPECT_EQ(t.epochs, 3);
+  // The last ceil(0.5 * 3) = 2 rows: success (0.4 + 0.8) / 2, clean (0.3 + 0.7) / 2.
+  EXPECT_DOUBLE_EQ(t.final_success, 0.6);
+  EXPECT_DOUBLE_EQ(t.final_clean_success, 0.5);
+  EXPECT_DOUBLE_EQ(t.env_steps_total, 300);
+  ASSERT_TRUE(t.heldout.has_value());
+  EXPECT_EQ(t.heldout->tasks.size(), 3u);
+  EXPECT_DOUBLE_EQ(t.heldout->clean_success(), 1.0 / 3);
+  EXPECT_FALSE(t.heldout->tasks[2].collision_forced.has_value());
+  EXPECT_TRUE(std::isnan(t.heldout->forced()));  // one task the env could not tell
+}
+
+}  // namespace
+}  // namespace sacher::experiments
