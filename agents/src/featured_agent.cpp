@@ -21,6 +21,9 @@ class FeaturedAgent final : public Agent {
   void act(const float* obs_goal, int n, bool deterministic, float* action) override {
     inner_->act(transform(obs_goal, n), n, deterministic, action);
   }
+  PolicyStats policy_stats(const float* obs_goal, int n) override {
+    return inner_->policy_stats(transform(obs_goal, n), n);
+  }
   void observe(const float* obs_goal, int n) override {
     inner_->observe(transform(obs_goal, n), n);
   }

@@ -53,6 +53,10 @@ void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* acti
   update_->act(obs_goal, n, deterministic, action, normalizer_, generator_);
 }
 
+PolicyStats SacAgent::policy_stats(const float* obs_goal, int n) {
+  return update_->policy_stats(obs_goal, n, normalizer_);
+}
+
 void SacAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats SacAgent::update(const core::Batch& batch) {

@@ -233,6 +233,26 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   return stats;
 }
 
+PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
+  SACHER_CHECK(n >= 1, "policy_stats: expected n >= 1 rows, got " << n);
+  ensure_bound();
+  const int64_t D = in_dim_, A = action_dim_;
+  act_in_.resize(static_cast<size_t>(n) * D);
+  detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);
+  actor_.prepare(act_ws_, n);
+  actor_.forward(0, act_in_.data(), D, act_ws_);
+  const float* head = actor_.output(0, act_ws_);
+  const double lo = config_.sac.log_std_min, hi = config_.sac.log_std_max;
+  double mu = 0, sigma = 0;
+  for (int64_t i = 0; i < n; ++i)
+    for (int64_t j = 0; j < A; ++j) {
+      mu += std::abs(head[i * 2 * A + j]);
+      sigma += std::exp(std::min(std::max(static_cast<double>(head[i * 2 * A + A + j]), lo), hi));
+    }
+  const double count = static_cast<double>(n * A);
+  return {mu / count, sigma / count};
+}
+
 void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* action,
                         const ObsNormalizer& normalizer, at::Generator& generator) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);

@@ -269,12 +269,29 @@ T Config::convert(const std::string& key, const YAML::Node& value) const {
   }
 }
 
+namespace {
+// A value as the resolved tree records it: numbers in the shortest text that reads back to the
+// same double ("0.0003", not "0.00029999999999999997").
+template <class T>
+YAML::Node resolved_node(const T& value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return YAML::Node(rule_number(static_cast<double>(value)));
+  } else if constexpr (IsVector<T>::value) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const auto& v : value) list.push_back(resolved_node(v));
+    return list;
+  } else {
+    return YAML::Node(value);
+  }
+}
+}  // namespace
+
 template <class T>
 T Config::get(const std::string& key, const T& fallback) {
   YAML::Node value = lookup(key);
   shared_->consumed.insert(path_of(key));
   T out = (value.IsDefined() && !value.IsNull()) ? convert<T>(key, value) : fallback;
-  resolved_[key] = out;
+  resolved_[key] = resolved_node(out);
   return out;
 }
 

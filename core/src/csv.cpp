@@ -1,5 +1,6 @@
 #include "sacher/core/csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,13 +41,19 @@ void CsvWriter::resume(size_t rows) {
   lines_.clear();
   if (rows == 0) return;
   const CsvTable table = read_csv(path_);
-  SACHER_CHECK(table.columns == columns_, path_ << ": cannot resume, the header differs from this version's columns");
+  // A file written by an earlier version may lack columns added at the end since: its rows
+  // keep their values and read "nan" in the new columns.
+  const bool prefix = table.columns.size() <= columns_.size() &&
+                      std::equal(table.columns.begin(), table.columns.end(), columns_.begin());
+  SACHER_CHECK(prefix, path_ << ": cannot resume, the header differs from this version's columns");
+  std::string padding;
+  for (size_t i = table.columns.size(); i < columns_.size(); ++i) padding += ",nan";
   SACHER_CHECK(table.rows.size() >= rows, path_ << ": cannot resume, it has " << table.rows.size()
                                                 << " rows and the checkpoint expects " << rows);
   std::stringstream text(read_file(path_));
   std::string line;
   std::getline(text, line);  // header
-  for (size_t i = 0; i < rows && std::getline(text, line); ++i) lines_.push_back(line);
+  for (size_t i = 0; i < rows && std::getline(text, line); ++i) lines_.push_back(line + padding);
   std::string content = join(columns_) + "\n";
   for (const auto& l : lines_) content += l + "\n";
   write_file_atomic(path_, content);

@@ -14,8 +14,8 @@ namespace sacher::experiments {
 
 namespace {
 
-std::string csv_path(const std::string& dir) { return dir + "/heldout.csv"; }
-std::string yaml_path(const std::string& dir) { return dir + "/heldout.yaml"; }
+std::string csv_path(const std::string& dir, const std::string& name) { return dir + "/" + name + ".csv"; }
+std::string yaml_path(const std::string& dir, const std::string& name) { return dir + "/" + name + ".yaml"; }
 
 YAML::Node interval_node(double share, size_t n) {
   YAML::Node node(YAML::NodeType::Sequence);
@@ -73,7 +73,7 @@ HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tas
   return out;
 }
 
-void write_held_out(const std::string& trial_dir, const HeldOut& r) {
+void write_held_out(const std::string& trial_dir, const HeldOut& r, const std::string& name) {
   std::ostringstream csv;
   csv << "task,success,collision,collision_forced,length,return\n";
   for (size_t i = 0; i < r.tasks.size(); ++i) {
@@ -97,21 +97,21 @@ void write_held_out(const std::string& trial_dir, const HeldOut& r) {
     y["clean_success_unforced"] = r.clean_success_unforced();
   }
   // The CSV first: the YAML (with the epoch) is what marks the evaluation as complete.
-  core::write_file_atomic(csv_path(trial_dir), csv.str());
-  core::write_file_atomic(yaml_path(trial_dir), core::to_yaml_text(y));
+  core::write_file_atomic(csv_path(trial_dir, name), csv.str());
+  core::write_file_atomic(yaml_path(trial_dir, name), core::to_yaml_text(y));
 }
 
-std::optional<HeldOut> read_held_out(const std::string& trial_dir) {
-  if (!core::path_exists(yaml_path(trial_dir)) || !core::path_exists(csv_path(trial_dir))) return std::nullopt;
+std::optional<HeldOut> read_held_out(const std::string& trial_dir, const std::string& name) {
+  if (!core::path_exists(yaml_path(trial_dir, name)) || !core::path_exists(csv_path(trial_dir, name))) return std::nullopt;
   HeldOut r;
   try {
-    const YAML::Node y = YAML::Load(core::read_file(yaml_path(trial_dir)));
+    const YAML::Node y = YAML::Load(core::read_file(yaml_path(trial_dir, name)));
     r.epoch = y["epoch"].as<int>();
     r.seed = y["seed"].as<uint64_t>();
   } catch (const YAML::Exception& e) {
-    SACHER_CHECK(false, yaml_path(trial_dir) << ": malformed held-out summary (" << e.what() << ")");
+    SACHER_CHECK(false, yaml_path(trial_dir, name) << ": malformed held-out summary (" << e.what() << ")");
   }
-  const core::CsvTable table = core::read_csv(csv_path(trial_dir));
+  const core::CsvTable table = core::read_csv(csv_path(trial_dir, name));
   const size_t success = table.column("success"), collision = table.column("collision"),
                forced = table.column("collision_forced"), length = table.column("length"),
                ret = table.column("return");

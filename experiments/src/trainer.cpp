@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "sacher/core/check.h"
@@ -47,7 +48,7 @@ const std::vector<std::string>& progress_columns() {
       "train_success",  "train_collision", "train_return",   "eval_success",
       "eval_collision", "eval_clean_success", "eval_return", "eval_final_distance",
       "eval_length",    "critic_loss",    "actor_loss",      "alpha",
-      "entropy"};
+      "entropy",        "action_saturation", "policy_abs_mu", "policy_sigma"};
   return columns;
 }
 
@@ -128,6 +129,7 @@ struct Trainer::State {
   core::Rng sampler_rng, warmup_rng;
   core::Batch batch;
   core::EpisodeData episode, expanded;
+  std::vector<float> policy_inputs;  // the inputs of the agent's own actions this episode
   core::ReplayDims dims;
 
   int epoch = 0;  // epochs completed
@@ -140,6 +142,10 @@ struct Trainer::State {
   // Per-epoch sums of update statistics.
   double critic_loss_sum = 0, actor_loss_sum = 0, entropy_sum = 0, alpha_last = 0;
   int64_t epoch_updates = 0;
+  // Per-epoch policy diagnostics over the steps the agent chose (not the warm-up's): actions
+  // with |a| > 0.95 (bang-bang behaviour), and SAC's Gaussian (mean |mu|, mean sigma).
+  int64_t policy_steps = 0, saturated_actions = 0, action_count = 0;
+  double abs_mu_sum = 0, sigma_sum = 0;
 
   State(const ExperimentConfig& e, const TrialSpec& t, std::string d, std::shared_ptr<spdlog::logger> l)
       : experiment(e), trial(t), algo(*t.algorithm), train(t.algorithm->train), dir(std::move(d)), log(std::move(l)),
@@ -169,6 +175,7 @@ struct Trainer::State {
     const envs::GoalObs& start = env->reset();
     copy_obs_goal(start, input);
     episode.clear();
+    policy_inputs.clear();
     bool ok = false, hit = false;
     double total = 0;
     for (;;) {
@@ -176,6 +183,9 @@ struct Trainer::State {
         for (auto& a : action) a = static_cast<float>(core::uniform(warmup_rng, -1.0, 1.0));
       } else {
         agent->act(input.data(), 1, false, action.data());
+        for (float a : action) saturated_actions += std::abs(a) > 0.95f;
+        action_count += spec.action_dim;
+        policy_inputs.insert(policy_inputs.end(), input.begin(), input.end());
       }
       const envs::StepResult& r = env->step(action.data());
       ++env_steps;
@@ -189,6 +199,14 @@ struct Trainer::State {
       if (train.schedule == "per_step" && learning())
         for (int u = 0; u < train.updates_per_step; ++u) update_once();
       if (done) break;
+    }
+    // The distribution the agent acted from, before the normaliser and the updates move it.
+    if (!policy_inputs.empty()) {
+      const int n = static_cast<int>(policy_inputs.size() / input.size());
+      const agents::PolicyStats p = agent->policy_stats(policy_inputs.data(), n);
+      abs_mu_sum += p.mean_abs_mu * n;
+      sigma_sum += p.mean_sigma * n;
+      policy_steps += n;
     }
     // The normaliser sees the inputs of the episode just flown (as the original HER code).
     std::vector<float> rows;
@@ -223,12 +241,27 @@ struct Trainer::State {
       const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
       write_held_out(dir, result);
       log->info("held-out test set: {}", held_out_line(result));
+      if (std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1).mean_sigma)) {
+        // SAC's stochastic policy too, sampled as in training: is it the one that learned? Its
+        // draws come after the last checkpoint, so an extended run is not changed by them.
+        const PolicyFn sampled = [this](const float* in, float* out) { agent->act(in, 1, false, out); };
+        const HeldOut stochastic = evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.test_seed);
+        write_held_out(dir, stochastic, "heldout_stochastic");
+        log->info("held-out test set, stochastic policy: {}", held_out_line(stochastic));
+      }
     } catch (const std::exception& e) {
       log->error("held-out evaluation failed: {}", e.what());
       TrialStatus st = read_status(dir);
       st.heldout_error = e.what();
       write_status(dir, st);
     }
+  }
+
+  // The raw input of a task's start, for a one-row query of the agent.
+  std::vector<float> first_input(const std::vector<envs::Task>& tasks) {
+    std::vector<float> input;
+    copy_obs_goal(eval_env->reset(tasks.front()), input);
+    return input;
   }
 
   PolicyFn deterministic_policy() {
@@ -361,6 +394,8 @@ void Trainer::run() {
     const int64_t epoch_steps_before = s.env_steps;
     s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
     s.epoch_updates = 0;
+    s.policy_steps = s.saturated_actions = s.action_count = 0;
+    s.abs_mu_sum = s.sigma_sum = 0;
     double train_success = 0, train_collision = 0, train_return = 0;
     for (int e = 0; e < train.episodes_per_epoch; ++e) {
       double ok, hit, ret;
@@ -372,12 +407,16 @@ void Trainer::run() {
     s.wall_time = wall_before + seconds_since(started);
     const double n = train.episodes_per_epoch;
     const double nu = std::max<int64_t>(s.epoch_updates, 1);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double saturation = s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan;
+    const double abs_mu = s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan;
+    const double sigma = s.policy_steps ? s.sigma_sum / s.policy_steps : nan;
     s.progress->append({static_cast<double>(s.epoch), static_cast<double>(s.env_steps),
                         static_cast<double>(s.agent->update_count()), s.wall_time, train_success / n,
                         train_collision / n, train_return / n, ev.success, ev.collision,
                         ev.clean_success, ev.mean_return, ev.final_distance, ev.length,
                         s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last,
-                        s.entropy_sum / nu});
+                        s.entropy_sum / nu, saturation, abs_mu, sigma});
     if (s.events) {
       const double epoch_seconds = s.wall_time - epoch_wall_before;
       s.events->scalars(
@@ -395,6 +434,9 @@ void Trainer::run() {
            {"losses/actor_loss", s.actor_loss_sum / nu},
            {"losses/alpha", s.alpha_last},
            {"losses/entropy", s.entropy_sum / nu},
+           {"policy/action_saturation", saturation},
+           {"policy/abs_mu", abs_mu},
+           {"policy/sigma", sigma},
            {"time/env_steps_per_second",
             epoch_seconds > 0 ? (s.env_steps - epoch_steps_before) / epoch_seconds : 0.0},
            {"time/updates", static_cast<double>(s.agent->update_count())},

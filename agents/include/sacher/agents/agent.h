@@ -14,6 +14,7 @@
 // The global torch generator is never used.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ struct UpdateStats {
   double alpha_loss = 0.0;   ///< SAC temperature loss, eq. (6); 0 when not learned or DDPG/TD3
   double entropy = 0.0;      ///< SAC estimate -E[log pi(a|s)] on the batch; 0 for DDPG/TD3
   double q_mean = 0.0;       ///< mean of the (first) critic on the batch's (s, a)
+};
+
+/// The policy's action distribution on a set of inputs (SAC: the Gaussian before tanh), for
+/// diagnostics; NaN where the algorithm has no such distribution (DDPG, TD3).
+struct PolicyStats {
+  double mean_abs_mu = std::numeric_limits<double>::quiet_NaN();  ///< mean |mu| over rows and actions
+  double mean_sigma = std::numeric_limits<double>::quiet_NaN();   ///< mean exp(clamped log_std)
 };
 
 /// What the exported policy needs from the environment.
@@ -127,6 +135,8 @@ class Agent {
   /// action: [n, action_dim] in [-1, 1], written by the call. `deterministic`: the mean
   /// (SAC) or noise-free (DDPG/TD3) action; otherwise exploration noise is added.
   virtual void act(const float* obs_goal, int n, bool deterministic, float* action) = 0;
+  /// The action distribution on `n` raw inputs (no random draws: training is unchanged).
+  virtual PolicyStats policy_stats(const float* /*obs_goal*/, int /*n*/) { return {}; }
   /// Feeds raw inputs obs_goal: [n, obs_dim + goal_dim] to the running normaliser (a no-op
   /// when normalize_observations is off).
   virtual void observe(const float* obs_goal, int n) = 0;

@@ -24,6 +24,7 @@ class SacAgent final : public Agent {
   ~SacAgent() override;
 
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  PolicyStats policy_stats(const float* obs_goal, int n) override;
   void observe(const float* obs_goal, int n) override;
   /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
   /// The update is SacUpdate's (flat_update.h).

@@ -192,6 +192,8 @@ class SacUpdate {
 
   /// SacAgent::act on the same networks without torch dispatch: obs_goal [n, D] raw inputs,
   /// action [n, A]; the stochastic action draws noise [n, A] from `generator` as the reference.
+  /// Mean |mu| and mean sigma of the actor's Gaussian on `n` raw inputs (no random draws).
+  PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer);
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator);
 

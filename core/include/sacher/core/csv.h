@@ -12,8 +12,9 @@ class CsvWriter {
  public:
   /// `columns` are the header; nothing is written until the first append.
   CsvWriter(std::string path, std::vector<std::string> columns);
-  /// Keeps the first `rows` rows of an existing file with the same header (resume).
-  /// Throws Error when the file has another header or fewer rows.
+  /// Keeps the first `rows` rows of an existing file with the same header (resume); a header
+  /// that is a prefix of `columns` (an earlier version's file) is extended, its rows reading
+  /// "nan" in the new columns. Throws Error when the file has another header or fewer rows.
   void resume(size_t rows);
   /// Appends one row (one value per column) and rewrites the file atomically.
   void append(const std::vector<double>& values);

@@ -45,10 +45,11 @@ struct HeldOut {
 HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
                           int epoch, uint64_t seed);
 
-/// Writes heldout.csv and heldout.yaml into `trial_dir` atomically.
-void write_held_out(const std::string& trial_dir, const HeldOut& result);
+/// Writes <name>.csv and <name>.yaml into `trial_dir` atomically ("heldout": the final
+/// policy.pt; "heldout_stochastic": SAC's stochastic policy, sampled).
+void write_held_out(const std::string& trial_dir, const HeldOut& result, const std::string& name = "heldout");
 /// Reads them back; nullopt when the trial has none. Throws Error naming a malformed file.
-std::optional<HeldOut> read_held_out(const std::string& trial_dir);
+std::optional<HeldOut> read_held_out(const std::string& trial_dir, const std::string& name = "heldout");
 
 /// A reference controller (GoalEnv::reference_controllers) on the held-out test tasks and on
 /// the fixed evaluation tasks of the curve.
