@@ -24,7 +24,7 @@ packages=(
   g++ cmake ninja-build ccache pkg-config git
   libtorch-dev libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev libgtest-dev
   libopenblas0-pthread   # without it LibTorch uses the reference BLAS (~13x slower here)
-  python3 python3-torch python3-numpy python3-matplotlib
+  python3 python3-torch python3-numpy python3-matplotlib python3-yaml
   protobuf-compiler      # protoc --decode_raw checks the TensorBoard event files in the tests
 )
 missing=()

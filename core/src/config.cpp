@@ -120,13 +120,19 @@ void apply_override(YAML::Node root, const std::string& source, const std::strin
 }  // namespace
 
 std::string rule_number(double value) {
-  // The shortest %g form that reads back to the same double.
+  // The shortest %g form that reads back to the same double, plain digits preferred to an
+  // exponent unless they are much longer: "0.0003", "-20", "1e-06".
+  std::string best;
+  int best_cost = 1 << 30;
   char buf[40];
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
+    if (std::strtod(buf, nullptr) != value) continue;
+    const std::string text = buf;
+    const int cost = static_cast<int>(text.size()) + (text.find('e') != std::string::npos ? 3 : 0);
+    if (cost < best_cost) best = text, best_cost = cost;
   }
-  return buf;
+  return best;
 }
 
 Rule<std::string> one_of(std::vector<std::string> choices) {

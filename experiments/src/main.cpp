@@ -12,6 +12,7 @@
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
+#include "sacher/experiments/experiment_config.h"
 #include "sacher/experiments/heldout.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/run_folder.h"
@@ -143,6 +144,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "slurm"}));
   run_cmd->add_flag("--dry-run", run.dry_run, "with --launcher slurm: print the batch script only");
 
+  std::string config_file;
+  std::vector<std::string> config_overrides;
+  auto* config_cmd = app.add_subcommand("config", "Print an experiment file resolved: every default written out, "
+                                                  "variants expanded (what run saves as config.yaml)");
+  config_cmd->add_option("experiment", config_file, "experiment YAML, or a run folder's config.yaml")->required();
+  config_cmd->add_option("--set", config_overrides, "override any key (repeatable)")->allow_extra_args(false);
+
   std::string run_dir;
   int trial = -1;
   auto* trial_cmd = app.add_subcommand("run-trial", "Run one trial of a prepared run folder (used by run)");
@@ -221,6 +229,10 @@ int main(int argc, char** argv) {
       return outcome.exit_code;
     }
     if (*trial_cmd) return sacher::experiments::run_trial(run_dir, trial);
+    if (*config_cmd) {
+      std::cout << sacher::experiments::load_experiment(config_file, config_overrides).resolved_yaml;
+      return 0;
+    }
     if (*status_cmd) return sacher::experiments::show_status(run_dir);
     if (*report_cmd) {
       sacher::experiments::write_report(run_dir, {!no_plots, report_out});

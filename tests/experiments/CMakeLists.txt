@@ -8,3 +8,9 @@ add_test(NAME smoke_resume_after_sigkill
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/ci_resume_test.sh $<TARGET_FILE:sacher>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bad_input smoke_resume_after_sigkill PROPERTIES TIMEOUT 900)
+# Every table of docs/results/*/report and every results block of README and docs/*.md is what
+# the committed trial data give (scripts/results.py regenerate --check).
+add_test(NAME results_regenerate
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --sacher $<TARGET_FILE:sacher> regenerate --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(results_regenerate PROPERTIES TIMEOUT 600)

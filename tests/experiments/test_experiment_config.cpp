@@ -283,3 +283,19 @@ TEST(HeldOutConfig, TheTestSetIsItsOwnAndAtLeastOneTask) {
 
 }  // namespace
 }  // namespace sacher::experiments
+
+namespace sacher::experiments {
+namespace {
+
+TEST(ResolvedConfig, NumbersAreWrittenInTheirShortestForm) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"algorithms.0.agent.lr_alpha=1e-6"});
+  for (const char* text : {"lr_actor: 0.0003", "gamma: 0.99", "tau: 0.005", "log_std_min: -20", "lr_alpha: 1e-06",
+                           "exploration_noise: 0.1"})
+    EXPECT_CONTAINS(e.resolved_yaml, text);
+  EXPECT_EQ(e.resolved_yaml.find("0.00029999"), std::string::npos);
+  EXPECT_EQ(e.resolved_yaml.find("0.98999"), std::string::npos);
+  EXPECT_EQ(core::rule_number(0.1 + 0.2), "0.30000000000000004");  // a number that needs them keeps them
+}
+
+}  // namespace
+}  // namespace sacher::experiments

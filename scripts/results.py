@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""The committed results (docs/results/) and everything made from them.
+
+    scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--sacher BIN]
+    scripts/results.py regenerate [--check] [--sacher BIN]
+
+collect: copies the small files of each finished trial of a run folder (config.yaml,
+status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint, no policy) into
+docs/results/NAME/<algorithm>/seed_<k>/, after checking with `sacher config` that the trial's
+settings are those of the experiment file, and writes NAME/config.yaml (the experiment
+resolved, with the seeds of every trial collected). Trials of one experiment run in several
+pieces (seeds 0-1, then 2-3) land in one folder.
+
+regenerate: for every docs/results/NAME/config.yaml, `sacher report` writes its tables and
+figures into docs/results/NAME/report/ (held-out statistics, reference controllers, curves,
+performance profile); then every block of README.md and docs/*.md between
+    <!-- results: NAME/report/FILE.md -->   and   <!-- end results -->
+is replaced by that file (its title line left out). With --check nothing is written: the
+tables are made in a temporary folder and any difference from the committed ones is an error
+(figures are not compared: matplotlib's bytes differ between machines).
+"""
+
+import argparse
+import difflib
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+try:
+    import yaml
+except ImportError:  # pragma: no cover - Debian's python3-yaml is in scripts/setup.sh
+    sys.exit("results: error: needs python3-yaml (scripts/setup.sh installs it)")
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "docs", "results")
+TRIAL_FILES = ("config.yaml", "status.yaml", "progress.csv", "heldout.csv", "heldout.yaml",
+               "heldout_stochastic.csv", "heldout_stochastic.yaml")
+TABLES = ("summary.md", "summary.csv", "reference.csv", "improvement.csv", "profile.csv")
+BLOCK = re.compile(r"(<!-- results: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end results -->)", re.S)
+
+
+class ResultsError(Exception):
+    pass
+
+
+def resolved(sacher, path, overrides=()):
+    args = [sacher, "config", path] + [a for o in overrides for a in ("--set", o)]
+    run = subprocess.run(args, capture_output=True, text=True)
+    if run.returncode != 0:
+        raise ResultsError(f"sacher config {path}: {run.stderr.strip()}")
+    return yaml.safe_load(run.stdout)
+
+
+def same_settings(a, b):
+    """The parts of two resolved experiments that decide a trial's numbers."""
+    return all(a.get(k) == b.get(k) for k in ("env", "train")) and \
+        {k: v for k, v in a["evaluation"].items()} == {k: v for k, v in b["evaluation"].items()}
+
+
+def collect(args):
+    experiment = resolved(args.sacher, args.experiment)
+    source = resolved(args.sacher, os.path.join(args.run_dir, "config.yaml"))
+    if not same_settings(experiment, source):
+        raise ResultsError(f"{args.run_dir}: env, train or evaluation differ from {args.experiment}")
+    entries = {a["name"]: a for a in experiment["algorithms"]}
+    into = args.into
+    old_seeds = set()
+    if os.path.isfile(os.path.join(into, "config.yaml")):
+        with open(os.path.join(into, "config.yaml")) as stream:
+            old_seeds = set(yaml.safe_load(stream)["seeds"])
+    seeds = set(old_seeds)
+    copied = 0
+    for algorithm in source["algorithms"]:
+        name = algorithm["name"]
+        if name not in entries:
+            print(f"results: {name}: not an algorithm of {args.experiment}, left out")
+            continue
+        if entries[name] != algorithm:
+            raise ResultsError(f"{args.run_dir}: {name}'s settings differ from {args.experiment}'s")
+        for seed in source["seeds"]:
+            trial = os.path.join(args.run_dir, name, f"seed_{seed}")
+            status = os.path.join(trial, "status.yaml")
+            if not os.path.isfile(status):
+                continue
+            with open(status) as stream:
+                state = yaml.safe_load(stream)
+            if state.get("state") != "done" or state.get("epoch") != source["train"]["epochs"]:
+                print(f"results: {name}/seed_{seed}: {state.get('state')} at epoch {state.get('epoch')}, left out")
+                continue
+            target = os.path.join(into, name, f"seed_{seed}")
+            os.makedirs(target, exist_ok=True)
+            for file in TRIAL_FILES:
+                if os.path.isfile(os.path.join(trial, file)):
+                    shutil.copy2(os.path.join(trial, file), os.path.join(target, file))
+            seeds.add(seed)
+            copied += 1
+    overrides = [f"seeds=[{','.join(str(s) for s in sorted(seeds))}]"] if seeds else []
+    text = subprocess.run([args.sacher, "config", args.experiment] +
+                          [a for o in overrides for a in ("--set", o)],
+                          capture_output=True, text=True, check=True).stdout
+    os.makedirs(into, exist_ok=True)
+    with open(os.path.join(into, "config.yaml"), "w") as stream:
+        stream.write(text)
+    print(f"results: {copied} trial(s) of {args.run_dir} collected into {into} (seeds {sorted(seeds)})")
+
+
+def run_report(sacher, run_dir, out, plots):
+    args = [sacher, "report", run_dir, "--out", out, "--no-tracking"] + ([] if plots else ["--no-plots"])
+    run = subprocess.run(args, capture_output=True, text=True)
+    if run.returncode != 0:
+        raise ResultsError(f"sacher report {run_dir}: {run.stderr.strip()}")
+
+
+def block_text(path):
+    with open(path) as stream:
+        lines = stream.read().splitlines(keepends=True)
+    if lines and lines[0].startswith("# "):
+        lines = lines[1:]
+    return "".join(lines).strip("\n") + "\n"
+
+
+def fill_blocks(text, base):
+    def replace(match):
+        path = os.path.join(base, match.group("path"))
+        if not os.path.isfile(path):
+            raise ResultsError(f"results block {match.group('path')}: no such generated file")
+        return match.group(1) + block_text(path) + match.group(4)
+    return BLOCK.sub(replace, text)
+
+
+def documents():
+    docs = [os.path.join(ROOT, "README.md")]
+    docs += sorted(os.path.join(ROOT, "docs", f) for f in os.listdir(os.path.join(ROOT, "docs"))
+                   if f.endswith(".md"))
+    return docs
+
+
+def regenerate(args):
+    names = sorted(n for n in os.listdir(RESULTS)
+                   if os.path.isfile(os.path.join(RESULTS, n, "config.yaml")))
+    problems = []
+    with tempfile.TemporaryDirectory() as tmp:
+        base = tmp if args.check else RESULTS
+        for name in names:
+            out = os.path.join(base, name, "report")
+            os.makedirs(out, exist_ok=True)
+            run_report(args.sacher, os.path.join(RESULTS, name), out, plots=not args.check)
+            if args.check:
+                for table in TABLES:
+                    new, old = os.path.join(out, table), os.path.join(RESULTS, name, "report", table)
+                    if not os.path.isfile(old) or open(new).read() != open(old).read():
+                        problems.append(f"docs/results/{name}/report/{table} differs from its data")
+            print(f"results: docs/results/{name}/report/ from {name}'s trials")
+        for doc in documents():
+            with open(doc) as stream:
+                text = stream.read()
+            filled = fill_blocks(text, base)
+            if filled == text:
+                continue
+            if args.check:
+                diff = "".join(difflib.unified_diff(text.splitlines(True), filled.splitlines(True),
+                                                    doc, "regenerated", n=1))
+                problems.append(f"{os.path.relpath(doc, ROOT)}: a results block differs:\n{diff[:2000]}")
+            else:
+                with open(doc, "w") as stream:
+                    stream.write(filled)
+                print(f"results: {os.path.relpath(doc, ROOT)} updated")
+    if problems:
+        raise ResultsError("the committed results are not what their data give (run scripts/results.py "
+                           "regenerate):\n" + "\n".join(problems))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sacher", default=os.path.join(ROOT, "build", "experiments", "sacher"))
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("collect", help="copy a run folder's finished trials into docs/results/NAME")
+    c.add_argument("run_dir")
+    c.add_argument("--experiment", required=True, help="the experiment file the trials belong to")
+    c.add_argument("--into", required=True, help="docs/results/NAME")
+    r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
+    r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
+    args = parser.parse_args(argv)
+    try:
+        collect(args) if args.command == "collect" else regenerate(args)
+    except (ResultsError, OSError, subprocess.CalledProcessError) as error:
+        print(f"results: error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
