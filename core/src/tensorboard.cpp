@@ -170,6 +170,13 @@ void EventWriter::text(int64_t step, const std::string& tag, const std::string& 
   write_record(event(step, 5, summary));
 }
 
+void EventWriter::session_start(int64_t step) {
+  std::string session_log;
+  put_key(session_log, 1, kVarint);  // SessionLog.status
+  put_varint(session_log, 1);        // START
+  write_record(event(step, 7, session_log));  // Event.session_log
+}
+
 void EventWriter::flush() {
   SACHER_CHECK(std::fflush(file_) == 0, path_ << ": cannot write the TensorBoard event file");
 }

@@ -7,6 +7,7 @@
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
+#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/stats.h"
 
@@ -98,6 +99,7 @@ void write_held_out(const std::string& trial_dir, const HeldOut& r, const std::s
   }
   // The CSV first: the YAML (with the epoch) is what marks the evaluation as complete.
   core::write_file_atomic(csv_path(trial_dir, name), csv.str());
+  core::failpoint("heldout_write");
   core::write_file_atomic(yaml_path(trial_dir, name), core::to_yaml_text(y));
 }
 

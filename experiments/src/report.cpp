@@ -12,6 +12,7 @@
 #include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
+#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/heldout.h"
 #include "sacher/experiments/runner.h"
@@ -278,6 +279,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     write_layout(out, env->layout());
   }
   core::write_file_atomic(run_folder::summary_csv(out), csv.str());
+  core::failpoint("report_write");
   core::write_file_atomic(out + "/reference.csv", reference_csv(references));
   core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));
   core::write_file_atomic(out + "/profile.csv", profile_csv(stats));

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include "sacher/core/check.h"
+#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
 #include "sacher/experiments/experiment_config.h"
@@ -28,6 +30,17 @@ namespace sacher::experiments {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The signal that asked this process to stop (SIGTERM, SIGINT, SIGUSR1), 0 while none did.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+void catch_stop_signals() {
+  struct sigaction action = {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  for (int sig : {SIGTERM, SIGINT, SIGUSR1}) sigaction(sig, &action, nullptr);
+}
 
 std::string format_duration(double seconds) {
   if (!(seconds >= 0) || seconds > 1e8) return "-";
@@ -117,18 +130,28 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
   };
   std::printf("%s: %zu trials (%zu to run), %d workers, folder %s\n", e.name.c_str(), trials.size(),
               pending_trials.size(), workers, run_dir.c_str());
+  catch_stop_signals();
+  int forwarded = 0;  // the stop signal passed on to the running trials
   draw(true);
   auto last_draw = std::chrono::steady_clock::now();
-  while (next < pending_trials.size() || !running.empty()) {
-    while (next < pending_trials.size() && static_cast<int>(running.size()) < workers) {
+  while ((next < pending_trials.size() && g_stop_signal == 0) || !running.empty()) {
+    if (g_stop_signal != 0 && forwarded == 0) {
+      // Asked to stop: each running trial stops at its next safe point; none starts.
+      forwarded = g_stop_signal;
+      for (const auto& [pid, index] : running) ::kill(pid, forwarded);
+    }
+    while (g_stop_signal == 0 && next < pending_trials.size() && static_cast<int>(running.size()) < workers) {
       const int index = pending_trials[next++];
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const std::string console = run_folder::console_log(dir);
+      const pid_t runner_pid = ::getpid();
       const pid_t pid = fork();
       SACHER_CHECK(pid >= 0, "cannot start a trial process (fork failed)");
       if (pid == 0) {
-        // The trial dies with the runner: a killed experiment leaves no orphan writing files.
+        // The trial dies with the runner: a killed experiment leaves no orphan writing files
+        // (and a runner killed before this line was reached is noticed here).
         prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != runner_pid) _exit(1);
         const int fd = ::open(console.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
         if (fd >= 0) {
           dup2(fd, STDOUT_FILENO);
@@ -149,7 +172,16 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
       running.erase(done);
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-      if (!ok) {
+      const bool interrupted = (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == kInterruptedExit) ||
+                               (forwarded != 0 && WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == forwarded);
+      if (interrupted && read_status(dir).state != "interrupted") {
+        // Stopped before it could catch the signal (while starting): nothing was lost.
+        TrialStatus st = read_status(dir);
+        st.state = "interrupted";
+        st.error = "stopped by signal " + std::to_string(forwarded) + " while starting";
+        write_status(dir, st);
+      }
+      if (!ok && !interrupted) {
         ++failed;
         TrialStatus st = read_status(dir);
         if (st.state != "failed") {
@@ -170,6 +202,11 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   draw(true);
+  if (g_stop_signal != 0) {
+    std::printf("stopped by signal %d: each trial kept its checkpoint; --resume continues\n",
+                static_cast<int>(g_stop_signal));
+    return -1;
+  }
   return failed;
 }
 
@@ -242,10 +279,12 @@ RunOutcome run_experiment(const RunOptions& o) {
   int workers = o.workers >= 0 ? o.workers : e.runner.workers;
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
   const int failed = pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
+  if (failed < 0) return {kInterruptedExit, run_dir, false};  // stopped: no report of a half run
   return {failed == 0 ? 0 : 1, run_dir, true};
 }
 
 int run_trial(const std::string& run_dir, int index) {
+  catch_stop_signals();
   const ExperimentConfig e = load_run_config(run_dir);
   const auto trials = e.trials();
   SACHER_CHECK(index >= 0 && index < static_cast<int>(trials.size()),
@@ -260,10 +299,22 @@ int run_trial(const std::string& run_dir, int index) {
   st.epochs = e.train.epochs;
   st.error.clear();
   st.heldout_error.clear();
+  st.pid = static_cast<long>(::getpid());
+  st.host = host_name();
+  st.heartbeat = unix_time();
   write_status(dir, st);
   try {
     Trainer trainer(e, t, dir, log);
-    trainer.run();
+    trainer.run(&g_stop_signal);
+  } catch (const Interrupted& ex) {
+    log->warn("trial interrupted: {}", ex.what());
+    st = read_status(dir);
+    st.state = "interrupted";
+    st.error = ex.what();
+    st.eta_s = 0;
+    write_status(dir, st);
+    std::fprintf(stderr, "sacher: trial %d (%s) interrupted: %s\n", index, t.dir_name().c_str(), ex.what());
+    return kInterruptedExit;
   } catch (const std::exception& ex) {
     log->error("trial failed: {}", ex.what());
     st = read_status(dir);
@@ -273,6 +324,7 @@ int run_trial(const std::string& run_dir, int index) {
     std::fprintf(stderr, "sacher: trial %d (%s) failed: %s\n", index, t.dir_name().c_str(), ex.what());
     return 1;
   }
+  core::failpoint("trial_end");
   st = read_status(dir);
   st.state = "done";
   st.eta_s = 0;
@@ -286,12 +338,16 @@ int show_status(const std::string& run_dir) {
   int done = 0, failed = 0;
   for (const auto& t : e.trials()) {
     const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));
-    done += st.state == "done";
-    failed += st.state == "failed";
-    std::printf("%-28s %-8s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n", t.dir_name().c_str(),
-                st.state.c_str(), st.epoch, e.train.epochs, 100.0 * st.eval_success,
-                st.state == "running" ? format_duration(st.eta_s).c_str() : "-",
-                st.state == "failed" ? ("  error: " + one_line(st.error)).c_str() : "");
+    const std::string state = shown_state(st);
+    done += state == "done";
+    failed += state == "failed";
+    std::string note;
+    if (state == "failed" || state == "interrupted") note = "  " + one_line(st.error);
+    if (state == "dead")
+      note = "  the trial's process is gone (killed?) without a word; --resume continues from its checkpoint";
+    std::printf("%-28s %-11s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n", t.dir_name().c_str(),
+                state.c_str(), st.epoch, e.train.epochs, 100.0 * st.eval_success,
+                state == "running" ? format_duration(st.eta_s).c_str() : "-", note.c_str());
   }
   std::printf("%d of %zu trials done, %d failed\n", done, e.trials().size(), failed);
   if (core::path_exists(run_folder::slurm_job_id(run_dir))) {

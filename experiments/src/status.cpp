@@ -1,6 +1,12 @@
 #include "sacher/experiments/status.h"
 
+#include <signal.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 
 #include "sacher/core/check.h"
 #include "sacher/core/config.h"
@@ -19,6 +25,11 @@ void write_status(const std::string& trial_dir, const TrialStatus& s) {
   n["eta_s"] = s.eta_s;
   n["error"] = s.error;
   if (!s.heldout_error.empty()) n["heldout_error"] = s.heldout_error;
+  if (s.state == "running") {
+    n["pid"] = s.pid;
+    n["host"] = s.host;
+    n["heartbeat"] = s.heartbeat;
+  }
   core::write_file_atomic(run_folder::status(trial_dir), core::to_yaml_text(n));
 }
 
@@ -36,10 +47,35 @@ TrialStatus read_status(const std::string& trial_dir) {
     s.eta_s = n["eta_s"].as<double>();
     s.error = n["error"].as<std::string>();
     if (n["heldout_error"]) s.heldout_error = n["heldout_error"].as<std::string>();
+    if (n["pid"]) s.pid = n["pid"].as<long>();
+    if (n["host"]) s.host = n["host"].as<std::string>();
+    if (n["heartbeat"]) s.heartbeat = n["heartbeat"].as<double>();
   } catch (const YAML::Exception& e) {
     SACHER_CHECK(false, path << ": malformed status file (" << e.what() << ")");
   }
   return s;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "";
+  return buf;
+}
+
+double unix_time() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string shown_state(const TrialStatus& s) {
+  if (s.state != "running") return s.state;
+  if (s.pid > 0 && !s.host.empty() && s.host == host_name())
+    return (::kill(static_cast<pid_t>(s.pid), 0) == 0 || errno == EPERM) ? "running" : "dead";
+  if (s.heartbeat > 0) {
+    const double per_epoch = s.epoch > 0 ? s.wall_time_s / s.epoch : 0;
+    const double limit = std::max(600.0, 3 * per_epoch);
+    if (unix_time() - s.heartbeat > limit) return "dead";
+  }
+  return "running";
 }
 
 }  // namespace sacher::experiments

@@ -2,6 +2,8 @@
 // N gradient steps), or one gradient step per env step as SB3 does.
 #include "sacher/experiments/trainer.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +12,7 @@
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
+#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/rng.h"
@@ -133,6 +136,7 @@ struct Trainer::State {
   core::ReplayDims dims;
 
   int epoch = 0;  // epochs completed
+  int epochs_planned = 0;  // train.epochs when the checkpoint was written (0: not recorded)
   int64_t env_steps = 0, episodes = 0;
   double wall_time = 0;  // training seconds before this process started
   std::unique_ptr<core::CsvWriter> progress;
@@ -284,6 +288,7 @@ struct Trainer::State {
     t["episodes"] = episodes;
     t["updates"] = agent->update_count();
     t["wall_time_s"] = wall_time;
+    t["epochs_planned"] = train.epochs;
     t["progress_rows"] = progress->rows();
     t["env_rng"] = env->rng_state();
     t["sampler_rng"] = core::rng_state(sampler_rng);
@@ -291,6 +296,7 @@ struct Trainer::State {
     core::write_file_atomic(tmp_dir + "/trainer.yaml", core::to_yaml_text(t));
     fs::remove_all(final_dir);
     fs::rename(tmp_dir, final_dir);
+    core::failpoint("checkpoint_commit");
     // The pointer file is the commit point: until it is replaced the old checkpoint stands.
     core::write_file_atomic(root + "/latest", std::string(name) + "\n");
     for (const auto& entry : fs::directory_iterator(root))
@@ -300,7 +306,7 @@ struct Trainer::State {
   // A new event file in <trial>/tb. Resumed: earlier files are cut back to the checkpoint's
   // env step first, so the log continues without duplicates. Fresh: earlier files (of a run
   // killed before its first checkpoint) are removed, and the trial's configuration is logged.
-  void open_events(bool resumed) {
+  void open_events(bool resumed, bool extended) {
     const std::string tb = run_folder::tensorboard(dir);
     if (resumed) {
       core::trim_events(tb, env_steps);
@@ -308,17 +314,27 @@ struct Trainer::State {
       fs::remove_all(tb);
     }
     events = std::make_unique<core::EventWriter>(tb);
-    if (!resumed && core::path_exists(run_folder::trial_config(dir))) {
+    // A TensorBoard already watching drops the killed attempt's points after this step.
+    if (resumed) events->session_start(env_steps);
+    if ((!resumed || extended) && core::path_exists(run_folder::trial_config(dir))) {
       // Indented by four spaces: a code block in TensorBoard's markdown text view.
       std::string text, line;
       std::istringstream in(core::read_file(run_folder::trial_config(dir)));
       while (std::getline(in, line)) text += "    " + line + "\n";
-      events->text(0, "config", text);
+      events->text(resumed ? env_steps : 0, "config", text);
     }
     events->flush();
   }
 
+  // Folders a kill left half-written (epoch_N.tmp); the committed checkpoint is untouched.
+  void remove_stale_checkpoints() {
+    if (!core::path_exists(checkpoint_root())) return;
+    for (const auto& entry : fs::directory_iterator(checkpoint_root()))
+      if (entry.is_directory() && entry.path().extension() == ".tmp") fs::remove_all(entry.path());
+  }
+
   bool load_checkpoint() {
+    remove_stale_checkpoints();
     const std::string latest = checkpoint_root() + "/latest";
     if (!core::path_exists(latest)) return false;
     std::string name = core::read_file(latest);
@@ -338,6 +354,7 @@ struct Trainer::State {
       core::set_rng_state(sampler_rng, t["sampler_rng"].as<std::string>());
       core::set_rng_state(warmup_rng, t["warmup_rng"].as<std::string>());
       progress->resume(t["progress_rows"].as<size_t>());
+      if (t["epochs_planned"]) epochs_planned = t["epochs_planned"].as<int>();
     } catch (const YAML::Exception& e) {
       SACHER_CHECK(false, trainer_file << ": malformed checkpoint (" << e.what() << ")");
     }
@@ -375,7 +392,7 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
 
 Trainer::~Trainer() = default;
 
-void Trainer::run() {
+void Trainer::run(const volatile std::sig_atomic_t* stop) {
   State& s = *s_;
   const auto& train = s.train;
   if (!s.load_checkpoint()) {
@@ -385,7 +402,12 @@ void Trainer::run() {
   const auto started = Clock::now();
   const double wall_before = s.wall_time;
   const int first_epoch = s.epoch;
-  if (train.tensorboard) s.open_events(first_epoch > 0);
+  // Extended: resumed with more epochs than the checkpoint's run planned (--resume --set
+  // train.epochs=N); TensorBoard then shows the new configuration.
+  const bool extended = first_epoch > 0 && s.epochs_planned > 0 && s.epochs_planned != train.epochs;
+  if (train.tensorboard) s.open_events(first_epoch > 0, extended);
+  auto stop_signal = [stop] { return stop ? static_cast<int>(*stop) : 0; };
+  int checkpointed = first_epoch;
   agents::ExportInfo export_info;
   export_info.env_id = s.env->spec().id;
   export_info.action_scale = s.env->spec().action_scale;
@@ -401,6 +423,10 @@ void Trainer::run() {
       double ok, hit, ret;
       s.run_episode(ok, hit, ret);
       train_success += ok, train_collision += hit, train_return += ret;
+      const int sig = stop_signal();
+      if (sig != 0 && sig != SIGUSR1)
+        throw Interrupted("stopped by signal " + std::to_string(sig) + " during epoch " + std::to_string(s.epoch + 1) +
+                          "; the checkpoint of epoch " + std::to_string(checkpointed) + " stands");
     }
     const EvalStats ev = evaluate(*s.eval_env, s.eval_tasks, s.deterministic_policy());
     ++s.epoch;
@@ -444,16 +470,30 @@ void Trainer::run() {
       s.events->flush();
     }
     const double per_epoch = (s.wall_time - wall_before) / (s.epoch - first_epoch);
-    write_status(s.dir, {"running", s.epoch, train.epochs, ev.success, s.wall_time,
-                         per_epoch * (train.epochs - s.epoch), "", ""});
+    TrialStatus st;
+    st.state = "running";
+    st.epoch = s.epoch;
+    st.epochs = train.epochs;
+    st.eval_success = ev.success;
+    st.wall_time_s = s.wall_time;
+    st.eta_s = per_epoch * (train.epochs - s.epoch);
+    st.pid = static_cast<long>(::getpid());
+    st.host = host_name();
+    st.heartbeat = unix_time();
+    write_status(s.dir, st);
     s.log->info("epoch {}/{}: eval success {:.3f} collision {:.3f} | train success {:.3f} | {} env steps, "
                 "{} updates, critic {:.4g}, actor {:.4g}, alpha {:.4g}",
                 s.epoch, train.epochs, ev.success, ev.collision, train_success / n, s.env_steps,
                 s.agent->update_count(), s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last);
-    if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs) {
+    const int sig = stop_signal();
+    if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs || sig != 0) {
       s.save_checkpoint();
       s.agent->export_policy(run_folder::policy(s.dir), export_info);
+      checkpointed = s.epoch;
     }
+    if (sig != 0 && s.epoch < train.epochs)
+      throw Interrupted("stopped by signal " + std::to_string(sig) + " after epoch " + std::to_string(s.epoch) +
+                        ", checkpoint written");
   }
   if (!core::path_exists(run_folder::policy(s.dir))) s.agent->export_policy(run_folder::policy(s.dir), export_info);
   s.evaluate_final_policy();

@@ -7,7 +7,12 @@ add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
 add_test(NAME smoke_resume_after_sigkill
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/ci_resume_test.sh $<TARGET_FILE:sacher>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_bad_input smoke_resume_after_sigkill PROPERTIES TIMEOUT 900)
+# 24 kills at moments spread over a smoke run (random, graceful, inside a checkpoint commit, the
+# held-out evaluation, a trial's end and the report), each resumed: the rows of a straight run.
+add_test(NAME smoke_kill_torture
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/ci_kill_test.sh $<TARGET_FILE:sacher>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bad_input smoke_resume_after_sigkill smoke_kill_torture PROPERTIES TIMEOUT 900)
 # Every table of docs/results/*/report and every results block of README and docs/*.md is what
 # the committed trial data give (scripts/results.py regenerate --check).
 add_test(NAME results_regenerate

@@ -35,6 +35,10 @@ class EventWriter {
   void scalars(int64_t step, const std::vector<std::pair<std::string, double>>& values);
   /// One event with a text value (TensorBoard's text dashboard; markdown) at `step`.
   void text(int64_t step, const std::string& tag, const std::string& markdown);
+  /// A SessionLog START event at `step` (Event.session_log, status START): TensorBoard drops
+  /// the points at and after `step` that earlier files of the run wrote, so a resumed run's
+  /// curve shows no orphaned points of the attempt that was killed.
+  void session_start(int64_t step);
   /// Pushes written events to the file (and the disk's cache) so a live TensorBoard sees them.
   void flush();
   const std::string& path() const { return path_; }

@@ -7,7 +7,7 @@ namespace sacher::experiments {
 
 /// The state of one trial as its status.yaml records it.
 struct TrialStatus {
-  std::string state = "pending";  ///< pending | running | done | failed
+  std::string state = "pending";  ///< pending | running | interrupted | done | failed
   int epoch = 0;                  ///< epochs completed
   int epochs = 0;                 ///< epochs planned
   double eval_success = 0;        ///< the latest evaluation
@@ -15,7 +15,23 @@ struct TrialStatus {
   double eta_s = 0;               ///< estimated time left
   std::string error;              ///< why it failed
   std::string heldout_error;      ///< why the held-out evaluation failed (the curve stands)
+  long pid = 0;                   ///< the trial process, while running
+  std::string host;               ///< where it runs
+  double heartbeat = 0;           ///< when the running trial last wrote this file (Unix time [s])
 };
+
+/// Exit status of a trial (and of `sacher run`) stopped by SIGTERM, SIGINT or SIGUSR1 after
+/// keeping its checkpoint: EX_TEMPFAIL, "try again" (`--resume` continues it).
+inline constexpr int kInterruptedExit = 75;
+
+/// The state to show for `s`: "running" only while the trial's process lives; a running trial
+/// whose process is gone (same host) or whose heartbeat is older than its stale limit (another
+/// host: 3 epochs' time, at least 10 minutes) is "dead".
+std::string shown_state(const TrialStatus& s);
+/// This machine's host name.
+std::string host_name();
+/// The current Unix time [s].
+double unix_time();
 
 /// Writes `<trial_dir>/status.yaml` atomically.
 void write_status(const std::string& trial_dir, const TrialStatus& status);

@@ -6,7 +6,9 @@
 // point and run again continues from its last checkpoint and writes the same rows.
 #include <spdlog/logger.h>
 
+#include <csignal>
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,14 +53,22 @@ EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, con
 /// The columns of progress.csv, in order.
 const std::vector<std::string>& progress_columns();
 
+/// A trial stopped by a signal at a safe point; its checkpoint stands.
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Trains one trial in `trial_dir` (created if needed), resuming from its checkpoint.
 class Trainer {
  public:
   Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std::string trial_dir,
           std::shared_ptr<spdlog::logger> logger);
   ~Trainer();
-  /// Runs the remaining epochs; throws Error (e.g. a non-finite loss) on failure.
-  void run();
+  /// Runs the remaining epochs; throws Error (e.g. a non-finite loss) on failure, and
+  /// Interrupted when `stop` (if set) reads a signal number: SIGUSR1 finishes the epoch and
+  /// writes a checkpoint, SIGTERM and SIGINT abandon the epoch at the next episode's end and
+  /// keep the last checkpoint. Either way --resume then writes the rows of a straight run.
+  void run(const volatile std::sig_atomic_t* stop = nullptr);
 
  private:
   struct State;
