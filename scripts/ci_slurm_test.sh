@@ -6,7 +6,10 @@
 #   3. checks that every trial's status.yaml says `state: done`;
 #   4. runs the same experiment with the local launcher;
 #   5. compares each trial's progress.csv between the two runs: every column except the
-#      wall-time ones (name starting with `wall_time`) must be equal.
+#      wall-time ones (name starting with `wall_time`) must be equal;
+#   6. runs a trial that needs more than its 1-minute time limit: Slurm's warning signal stops
+#      it with a checkpoint, the task requeues itself, and after at least two requeues the
+#      trial ends with the rows of a local run.
 #
 #   scripts/ci_slurm_test.sh <build_dir>
 #
@@ -157,4 +160,44 @@ for trial in "${trials[@]}"; do
   fi
 done
 ((differ == 0)) || fail "$differ of ${#trials[@]} trials differ between the Slurm and the local run"
-say "PASSED: ${#trials[@]} trials, Slurm and local progress.csv equal (wall_time columns aside)"
+say "${#trials[@]} trials, Slurm and local progress.csv equal (wall_time columns aside)"
+
+# --- 6. a time limit shorter than the trial: warning signal, checkpoint, requeue ---------------
+cat >"$work/requeue.yaml" <<'YAML'
+name: requeue
+env: {name: uav}
+algorithms:
+  - name: sacher
+    agent: {hidden: [256, 256], batch_size: 256}
+seeds: [0]
+train: {epochs: 24, episodes_per_epoch: 4, updates_per_episode: 100, random_steps: 400, learning_starts: 400,
+        checkpoint_every: 4}
+evaluation: {episodes: 10, test_episodes: 100}
+report: {plots: false}
+runner: {slurm: {time: "1", signal_lead: 40, max_requeues: 10}}
+YAML
+requeue_run=$work/requeue_slurm
+"$sacher" run "$work/requeue.yaml" --launcher slurm --out "$requeue_run" || fail "sacher run (requeue) exited with status $?"
+requeue_job=$(<"$requeue_run/slurm/job_id")
+start=$SECONDS
+while :; do
+  queue=$(squeue -h -r --jobs="$requeue_job" -o '%i %T %r' 2>/dev/null || true)
+  [[ -z $queue ]] && break
+  # Slurm holds a requeued job about two minutes (reason BeginTime) before it may start again;
+  # the test lifts the hold so that it runs in minutes. Nothing else is changed.
+  while read -r task state reason; do
+    [[ $state == PENDING && $reason == BeginTime ]] && scontrol update JobId="$task" StartTime=now >/dev/null 2>&1 || true
+  done <<<"$queue"
+  ((SECONDS - start > 900)) && fail "requeue job $requeue_job still queued after 900 s ($queue)"
+  sleep 2
+done
+log=$requeue_run/slurm/${requeue_job}_0.out
+requeues=$(grep -c "requeueing" "$log" || true)
+grep -q "state: done" "$requeue_run/sacher/seed_0/status.yaml" || {
+  tail -n 30 "$log" >&2; fail "the time-limited trial did not finish through requeues"; }
+((requeues >= 2)) || { tail -n 30 "$log" >&2; fail "the time-limited trial was requeued $requeues times, expected >= 2"; }
+"$sacher" run "$work/requeue.yaml" --out "$work/requeue_local" >/dev/null || fail "the local requeue run failed"
+diff <(strip_wall_time "$requeue_run/sacher/seed_0/progress.csv") <(strip_wall_time "$work/requeue_local/sacher/seed_0/progress.csv") >/dev/null ||
+  fail "the requeued trial's progress.csv differs from the local run"
+say "a trial with a 1-minute limit finished through $requeues requeues in $((SECONDS - start)) s, rows equal to the local run"
+say "PASSED"

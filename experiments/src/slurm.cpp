@@ -185,7 +185,42 @@ SlurmOptions load_slurm_options(core::Config& node) {
       "job_name", defaults.job_name,
       core::Rule<std::string>{fits_directive,
                               "a job name without quotes, backslashes or line breaks"});
+  o.signal_lead = node.get<int>("signal_lead", defaults.signal_lead, core::at_least(0));
+  o.max_requeues = node.get<int>("max_requeues", defaults.max_requeues, core::at_least(0));
+  const auto limit = slurm_time_seconds(o.time);
+  if (limit && o.signal_lead >= *limit)
+    node.fail("signal_lead", "expected fewer seconds than the time limit (" + o.time + " = " + std::to_string(*limit) +
+                                 " s), got " + std::to_string(o.signal_lead) +
+                                 ": the warning would come before the task starts");
   return o;
+}
+
+std::optional<long> slurm_time_seconds(const std::string& time) {
+  if (time == "INFINITE" || time == "UNLIMITED") return std::nullopt;
+  // minutes | MM:SS | HH:MM:SS | D-HH | D-HH:MM | D-HH:MM:SS
+  long days = 0;
+  std::string rest = time;
+  const auto dash = time.find('-');
+  if (dash != std::string::npos) {
+    days = std::stol(time.substr(0, dash));
+    rest = time.substr(dash + 1);
+  }
+  std::vector<long> parts;
+  std::stringstream ss(rest);
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(std::stol(p));
+  long seconds = 0;
+  if (dash != std::string::npos) {
+    const long h = parts.size() > 0 ? parts[0] : 0, m = parts.size() > 1 ? parts[1] : 0,
+               sec = parts.size() > 2 ? parts[2] : 0;
+    seconds = ((days * 24 + h) * 60 + m) * 60 + sec;
+  } else if (parts.size() == 1) {
+    seconds = parts[0] * 60;
+  } else if (parts.size() == 2) {
+    seconds = parts[0] * 60 + parts[1];
+  } else {
+    seconds = (parts[0] * 60 + parts[1]) * 60 + parts[2];
+  }
+  return seconds;
 }
 
 std::string array_spec(const std::vector<int>& trials) {
@@ -250,6 +285,11 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
     << "#SBATCH --cpus-per-task=" << options.cpus_per_task << "\n"
     << "#SBATCH --mem=" << options.mem << "\n"
     << "#SBATCH --time=" << options.time << "\n";
+  if (options.signal_lead > 0) {
+    s << "#SBATCH --signal=B:USR1@" << options.signal_lead << "\n"
+      << "#SBATCH --requeue\n"
+      << "#SBATCH --open-mode=append\n";  // a requeued task's log keeps every attempt
+  }
   if (!options.partition.empty()) s << "#SBATCH --partition=" << options.partition << "\n";
   if (!options.account.empty()) s << "#SBATCH --account=" << options.account << "\n";
   s << "#SBATCH --output=\"" << run_folder::slurm_dir(dir) << "/%A_%a.out\"\n";
@@ -259,9 +299,27 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
     s << line << "\n";
   }
   s << "set -euo pipefail\n"
-    << "export OMP_NUM_THREADS=" << threads_per_trial << "\n"
-    << "exec " << shell_quote(exe) << " run-trial " << shell_quote(dir)
-    << " --trial \"$SLURM_ARRAY_TASK_ID\"\n";
+    << "export OMP_NUM_THREADS=" << threads_per_trial << "\n";
+  if (options.signal_lead == 0) {
+    s << "exec " << shell_quote(exe) << " run-trial " << shell_quote(dir) << " --trial \"$SLURM_ARRAY_TASK_ID\"\n";
+    return s.str();
+  }
+  // The trial runs beside this shell, which passes Slurm's warning (USR1) and preemption
+  // (TERM) on; a trial stopped that way keeps its checkpoint and exits 75, and the task
+  // requeues itself to go on from it, at most max_requeues times.
+  s << shell_quote(exe) << " run-trial " << shell_quote(dir) << " --trial \"$SLURM_ARRAY_TASK_ID\" &\n"
+    << "trial=$!\n"
+    << "trap 'kill -USR1 \"$trial\" 2>/dev/null || true' USR1\n"
+    << "trap 'kill -TERM \"$trial\" 2>/dev/null || true' TERM\n"
+    << "rc=0\n"
+    << "wait \"$trial\" || rc=$?\n"
+    << "while kill -0 \"$trial\" 2>/dev/null; do rc=0; wait \"$trial\" || rc=$?; done\n"
+    << "if [ \"$rc\" -eq 75 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt " << options.max_requeues << " ]; then\n"
+    << "  echo \"sacher: trial $SLURM_ARRAY_TASK_ID stopped with its checkpoint; requeueing (restart "
+       "${SLURM_RESTART_COUNT:-0})\"\n"
+    << "  scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n"
+    << "fi\n"
+    << "exit \"$rc\"\n";
   return s.str();
 }
 

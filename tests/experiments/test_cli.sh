@@ -233,5 +233,22 @@ else
   echo "FAIL: resume of an earlier build's run folder (exit $older_rc)"; echo "$older_out" | tail -3; fails=$((fails + 1))
 fi
 
+# A run folder written by the build of 158a90a (tests/experiments/data: every algorithm's keys,
+# no test-set keys, the 17-column progress.csv, version-2 checkpoints) reports, shows status,
+# resumes and extends with this build; its rows are those of a straight run of this build.
+cp -r tests/experiments/data/run_158a90a "$tmp/run_158a90a"
+ext=$("$sacher" run tests/experiments/data/run_158a90a.yaml --out "$tmp/run_158a90a" --resume --set train.epochs=4 2>&1); ext_rc=$?
+"$sacher" run tests/experiments/data/run_158a90a.yaml --out "$tmp/straight_now" --set train.epochs=4 > /dev/null 2>&1
+same=1
+for t in sac ddpg; do
+  [ "$(drop_wall "$tmp/run_158a90a/$t/seed_0/progress.csv" | cut -d, -f1-16)" = "$(drop_wall "$tmp/straight_now/$t/seed_0/progress.csv" | cut -d, -f1-16)" ] || same=0
+  [ -f "$tmp/run_158a90a/$t/seed_0/heldout.yaml" ] || same=0
+done
+if [ "$ext_rc" -eq 0 ] && [ "$same" -eq 1 ] && grep -q "extending" <<<"$ext" && "$sacher" status "$tmp/run_158a90a" | grep -q "2 of 2 trials done"; then
+  echo "ok: a run folder of 158a90a resumes, extends to 4 epochs with a straight run's rows and gets its held-out evaluation"
+else
+  echo "FAIL: resume of 158a90a's run folder (exit $ext_rc)"; echo "$ext" | tail -3; fails=$((fails + 1))
+fi
+
 [ "$fails" -eq 0 ] && echo "all CLI checks passed" || echo "$fails CLI checks failed"
 [ "$fails" -eq 0 ]

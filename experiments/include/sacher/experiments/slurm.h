@@ -22,7 +22,17 @@ struct SlurmOptions {
   std::vector<std::string> extra_lines;  ///< lines copied verbatim after the #SBATCH lines
   std::string sbatch = "sbatch";         ///< sbatch command: a name looked up on PATH, or a path
   std::string job_name;                  ///< --job-name; "sacher-<run folder name>" when empty
+  /// Seconds before the time limit at which Slurm sends SIGUSR1 (--signal=B:USR1@<s>): the
+  /// trial finishes its epoch, writes a checkpoint and stops (exit 75), and the task requeues
+  /// itself to continue; 0 = no warning signal (a task cut by the limit is resubmitted by hand).
+  int signal_lead = 120;
+  /// Requeues one array task may do (SLURM_RESTART_COUNT below it): a cap for a trial that
+  /// never gets further.
+  int max_requeues = 20;
 };
+
+/// The seconds of a Slurm time limit ("30", "1:00:00", "2-12", ...); nullopt for INFINITE.
+std::optional<long> slurm_time_seconds(const std::string& time);
 
 /// Reads SlurmOptions from `node`, the `launcher.slurm` mapping (the caller calls finish()).
 SlurmOptions load_slurm_options(core::Config& node);
