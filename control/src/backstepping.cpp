@@ -8,18 +8,6 @@
 
 namespace sacher::control {
 
-namespace {
-constexpr double kTwoPi = 6.28318530717958647692;
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
-
-double wrap_angle(double angle) {
-  if (angle > -kPi && angle <= kPi) return angle;  // the common case, without a division
-  double wrapped = std::remainder(angle, kTwoPi);  // [-pi, pi]
-  if (wrapped <= -kPi) wrapped += kTwoPi;
-  return wrapped;
-}
-
 Eigen::Matrix3d rotation_from_euler_zyx(const Eigen::Vector3d& eta) {
   return (Eigen::AngleAxisd(eta(2), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(eta(1), Eigen::Vector3d::UnitY()) *

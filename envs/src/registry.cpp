@@ -9,12 +9,29 @@
 
 namespace sacher::envs {
 
-std::vector<std::string> env_names() { return {"uav", "point"}; }
+const std::vector<EnvEntry>& env_registry() {
+  static const std::vector<EnvEntry> table = {
+      {"uav", "the paper's UAV landing task with obstacles (Lee & Moon, eq. 7-9)",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> { return std::make_unique<UavEnv>(load_uav_config(node)); }},
+      {"point", "a toy point-goal task (dense or sparse reward), for learning tests in seconds",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<PointEnv>(load_point_config(node));
+       }},
+  };
+  return table;
+}
+
+std::vector<std::string> env_names() {
+  std::vector<std::string> names;
+  for (const auto& e : env_registry()) names.push_back(e.name);
+  return names;
+}
 
 std::unique_ptr<GoalEnv> make_env(core::Config& node) {
-  const std::string name = node.get<std::string>("name", "uav", core::one_of(env_names()));
-  if (name == "point") return std::make_unique<PointEnv>(load_point_config(node));
-  return std::make_unique<UavEnv>(load_uav_config(node));
+  const std::string name = node.get<std::string>("name", env_registry().front().name, core::one_of(env_names()));
+  for (const auto& e : env_registry())
+    if (e.name == name) return e.make(node);
+  SACHER_CHECK(false, "env " << name << ": not registered");  // one_of above refused it already
 }
 
 namespace {

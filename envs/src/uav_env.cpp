@@ -14,12 +14,6 @@ constexpr int kGoalDim = 2;
 constexpr int kMaxSampleTries = 100000;
 }  // namespace
 
-double wrap_angle(double psi) {
-  double w = std::fmod(psi + M_PI, 2.0 * M_PI);
-  if (w < 0) w += 2.0 * M_PI;
-  return w - M_PI;
-}
-
 UavConfig::UavConfig() {
   for (double ox : {5.0, 10.0, 15.0})
     for (double oy : {5.0, 10.0, 15.0}) obstacles.push_back({ox, oy, 1.0});

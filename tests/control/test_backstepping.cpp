@@ -1,6 +1,8 @@
 // Spec: hexarotor.md "Control law" and "Golden values".
 #include <gtest/gtest.h>
 
+#include "sacher/envs/uav_env.h"
+
 #include <cmath>
 
 #include "sacher/control/backstepping.h"
@@ -48,13 +50,15 @@ TEST(Backstepping, GoldenWrenchAndRotorSpeeds) {
     EXPECT_NEAR(ws.omega(i), omega[i], std::max(1e-6 * omega[i], 0.5e-4)) << "rotor " << i;
 }
 
-TEST(Backstepping, WrapAngleMapsIntoMinusPiExclusivePiInclusive) {
-  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
-  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
+TEST(Backstepping, WrapAngleMapsIntoMinusPiInclusivePiExclusiveAsTheEnv) {
+  // core/angles.h: one convention for the env and the controller, [-pi, pi).
+  EXPECT_DOUBLE_EQ(wrap_angle(kPi), -kPi);
+  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), -kPi);
   EXPECT_NEAR(wrap_angle(1.5 * kPi), -0.5 * kPi, 1e-15);
   EXPECT_NEAR(wrap_angle(-7.0), -7.0 + 2.0 * kPi, 1e-15);
   EXPECT_NEAR(wrap_angle(40.0 * kPi + 0.3), 0.3, 1e-12);
-  EXPECT_DOUBLE_EQ(wrap_angle(0.25), 0.25);
+  EXPECT_NEAR(wrap_angle(0.25), 0.25, 1e-15);
+  EXPECT_EQ(&wrap_angle, &sacher::envs::wrap_angle);  // the same function
 }
 
 TEST(Backstepping, EulerZyxRoundTrip) {

@@ -84,7 +84,9 @@ TEST(Reference, IsHeldAfterTheEnd) {
   EXPECT_DOUBLE_EQ(after.p_d(0), path.back().x);
   EXPECT_DOUBLE_EQ(after.p_d(1), path.back().y);
   EXPECT_DOUBLE_EQ(after.p_d(2), path.back().z);
-  EXPECT_DOUBLE_EQ(after.eta_d(2), path.back().psi);
+  // The heading is unwrapped sample to sample (core::wrap_angle of each difference): equal up
+  // to the rounding of those differences.
+  EXPECT_NEAR(after.eta_d(2), path.back().psi, 1e-12);
   EXPECT_EQ(after.v_d.norm() + after.a_d.norm() + after.eta_d_dot.norm() + after.eta_d_ddot.norm(),
             0.0);
 }

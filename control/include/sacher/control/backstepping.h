@@ -13,11 +13,12 @@
 #include <Eigen/Geometry>
 
 #include "sacher/control/multirotor.h"
+#include "sacher/core/angles.h"
 
 namespace sacher::control {
 
-/// Wraps an angle into (-pi, pi] [rad].
-double wrap_angle(double angle);
+/// Wraps an angle into [-pi, pi) [rad] (core/angles.h: the project's one convention).
+using core::wrap_angle;
 /// R_WB = Rz(psi) Ry(theta) Rx(phi) from eta = [phi, theta, psi] [rad].
 Eigen::Matrix3d rotation_from_euler_zyx(const Eigen::Vector3d& eta);
 /// eta = [phi, theta, psi] [rad] of R_WB (ZYX; psi in (-pi, pi], theta in [-pi/2, pi/2]).

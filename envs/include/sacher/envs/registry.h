@@ -1,5 +1,6 @@
 #pragma once
 // Environments by name, from the `env` mapping of an experiment file.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,7 +10,16 @@
 
 namespace sacher::envs {
 
-/// The environment names make_env knows.
+/// One environment make_env can build: its name (the `env.name` key), a line on what it is,
+/// and its factory, which reads the env's own keys from the mapping.
+struct EnvEntry {
+  std::string name;
+  std::string description;
+  std::function<std::unique_ptr<GoalEnv>(core::Config& node)> make;
+};
+/// The registration table, the first entry the default: each environment declared once.
+const std::vector<EnvEntry>& env_registry();
+/// The environment names make_env knows, in the table's order.
 std::vector<std::string> env_names();
 /// Builds the environment named by `name` in `node` ("uav" by default) with its keys.
 std::unique_ptr<GoalEnv> make_env(core::Config& node);

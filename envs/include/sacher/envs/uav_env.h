@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sacher/core/angles.h"
 #include "sacher/core/config.h"
 #include "sacher/envs/goal_env.h"
 
@@ -120,7 +121,7 @@ class UavEnv final : public GoalEnv {
 std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
                                                    int horizon_steps = 40, int hold_steps = 2);
 
-/// psi wrapped to [-pi, pi).
-double wrap_angle(double psi);
+/// psi wrapped to [-pi, pi) (core/angles.h: the project's one convention).
+using core::wrap_angle;
 
 }  // namespace sacher::envs
