@@ -95,20 +95,38 @@ TEST(AgentConfig, DefaultsFollowTable1) {
   EXPECT_DOUBLE_EQ(c.normalizer_clip, 5.0);
   // Every value read, defaults included, lands in the resolved config.
   const YAML::Node resolved = root.resolved()["agent"];
-  for (const char* key : {"algorithm", "hidden", "tau", "target_entropy", "policy_delay",
+  for (const char* key : {"algorithm", "hidden", "tau", "target_entropy", "initial_alpha",
                           "normalize_observations", "normalizer_eps", "device"})
     EXPECT_TRUE(resolved[key].IsDefined()) << key;
+  // Only SAC's own keys: none of DDPG's or TD3's.
+  for (const char* key : {"exploration_noise", "policy_noise", "noise_clip", "policy_delay"})
+    EXPECT_FALSE(resolved[key].IsDefined()) << key;
+  EXPECT_EQ(agent_keys("sac").size(), resolved.size());
 }
 
 TEST(AgentConfig, ReadsEveryKey) {
+  // Each algorithm's keys: TD3's first (with DDPG's exploration noise), then SAC's own.
   const std::string yaml =
       "agent:\n  algorithm: td3\n  hidden: [64, 32, 16]\n  activation: tanh\n  lr_actor: 1e-3\n"
-      "  lr_critic: 2e-3\n  lr_alpha: 5e-4\n  gamma: 0.95\n  tau: 0.01\n  batch_size: 128\n"
-      "  target_entropy: -2\n  initial_alpha: 0.2\n  learn_alpha: false\n  log_std_min: -5\n"
-      "  log_std_max: 1\n  actor_update_interval: 2\n  target_update_interval: 3\n"
+      "  lr_critic: 2e-3\n  gamma: 0.95\n  tau: 0.01\n  batch_size: 128\n"
       "  exploration_noise: 0.3\n  policy_noise: 0.1\n  noise_clip: 0.4\n  policy_delay: 4\n"
       "  normalize_observations: true\n  normalizer_clip: 3\n  normalizer_eps: 0.05\n"
       "  device: cpu\n";
+  core::Config sac_root = core::Config::from_string(
+      "agent:\n  lr_alpha: 5e-4\n  target_entropy: -2\n  initial_alpha: 0.2\n  learn_alpha: false\n"
+      "  log_std_min: -5\n  log_std_max: 1\n  actor_update_interval: 2\n  target_update_interval: 3\n",
+      "sac.yaml");
+  core::Config sac_node = sac_root.child("agent");
+  const AgentConfig sac = load_agent_config(sac_node);
+  EXPECT_NO_THROW(sac_root.finish());
+  EXPECT_DOUBLE_EQ(sac.sac.lr_alpha, 5e-4);
+  EXPECT_DOUBLE_EQ(sac.sac.target_entropy, -2.0);
+  EXPECT_DOUBLE_EQ(sac.sac.initial_alpha, 0.2);
+  EXPECT_FALSE(sac.sac.learn_alpha);
+  EXPECT_DOUBLE_EQ(sac.sac.log_std_min, -5.0);
+  EXPECT_DOUBLE_EQ(sac.sac.log_std_max, 1.0);
+  EXPECT_EQ(sac.actor_update_interval, 2);
+  EXPECT_EQ(sac.target_update_interval, 3);
   core::Config root = core::Config::from_string(yaml, "test.yaml");
   core::Config node = root.child("agent");
   const AgentConfig c = load_agent_config(node);
@@ -118,17 +136,9 @@ TEST(AgentConfig, ReadsEveryKey) {
   EXPECT_EQ(c.activation, Activation::kTanh);
   EXPECT_DOUBLE_EQ(c.lr_actor, 1e-3);
   EXPECT_DOUBLE_EQ(c.lr_critic, 2e-3);
-  EXPECT_DOUBLE_EQ(c.sac.lr_alpha, 5e-4);
   EXPECT_DOUBLE_EQ(c.gamma, 0.95);
   EXPECT_DOUBLE_EQ(c.tau, 0.01);
   EXPECT_EQ(c.batch_size, 128);
-  EXPECT_DOUBLE_EQ(c.sac.target_entropy, -2.0);
-  EXPECT_DOUBLE_EQ(c.sac.initial_alpha, 0.2);
-  EXPECT_FALSE(c.sac.learn_alpha);
-  EXPECT_DOUBLE_EQ(c.sac.log_std_min, -5.0);
-  EXPECT_DOUBLE_EQ(c.sac.log_std_max, 1.0);
-  EXPECT_EQ(c.actor_update_interval, 2);
-  EXPECT_EQ(c.target_update_interval, 3);
   EXPECT_DOUBLE_EQ(c.exploration_noise, 0.3);
   EXPECT_DOUBLE_EQ(c.td3.policy_noise, 0.1);
   EXPECT_DOUBLE_EQ(c.td3.noise_clip, 0.4);
@@ -181,8 +191,8 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"gamma: -0.1", [](AgentConfig& c) { c.gamma = -0.1; }},
       {"lr_actor: 0", [](AgentConfig& c) { c.lr_actor = 0; }},
       {"batch_size: 0", [](AgentConfig& c) { c.batch_size = 0; }},
-      {"policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
-      {"noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
+      {"algorithm: td3\n  policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
+      {"algorithm: td3\n  noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
       {"device: gpu", [](AgentConfig& c) { c.device = "gpu"; }},
       {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},

@@ -43,7 +43,11 @@ const char* kPointExperiment =
 std::vector<std::vector<double>> progress_without_time(const std::string& dir) {
   auto table = core::read_csv(dir + "/progress.csv");
   const size_t wall = table.column("wall_time_s");
-  for (auto& row : table.rows) row.erase(row.begin() + wall);
+  for (auto& row : table.rows) {
+    row.erase(row.begin() + wall);
+    for (double& v : row)
+      if (std::isnan(v)) v = -1e300;  // "no value" (DDPG's policy_sigma): equal to itself
+  }
   return table.rows;
 }
 
