@@ -126,6 +126,8 @@ int main(int argc, char** argv) {
       "  sacher report runs/reduced                     tables and figures again\n"
       "  sacher compare runs/paper runs/tuned --out runs/cmp   runs side by side\n"
       "  sacher eval runs/reduced/best_policy.pt --episodes 1000\n"
+      "  sacher eval runs/reduced/sacher/seed_0/policy.pt --test-set   the held-out tasks of its run\n"
+      "  sacher config experiments/comparison/tuning.yaml   a file resolved, variants expanded\n"
       "  sacher track runs/reduced/best_policy.pt --seed 3\n"};
   app.require_subcommand(1);
 

@@ -135,6 +135,25 @@ TEST(TensorBoard, EventsDecodeWithProtocAndRoundTrip) {
   EXPECT_EQ(value, 0.75f);
 }
 
+TEST(TensorBoard, SessionStartIsEventSessionLogWithStatusStart) {
+  ASSERT_EQ(std::system("protoc --version > /dev/null 2>&1"), 0);
+  const std::string dir = fresh_dir("tb_session");
+  std::string path;
+  {
+    EventWriter writer(dir + "/tb");
+    path = writer.path();
+    writer.session_start(3600);
+    writer.flush();
+  }
+  const std::vector<std::string> records = decode_tfrecords(path);
+  ASSERT_EQ(records.size(), 2u);
+  // Event { wall_time: 1, step: 2, session_log: 7 { status: 1 = START } }
+  const std::string start = decode_raw(records[1], dir);
+  EXPECT_CONTAINS(start, "2: 3600\n");
+  EXPECT_CONTAINS(start, "7 {\n  1: 1\n}");
+  EXPECT_EQ(event_step(records[1]), 3600);
+}
+
 TEST(TensorBoard, TrimKeepsTheStepsUpToTheResumePointAndDropsATornTail) {
   const std::string dir = fresh_dir("tb_trim");
   std::string path;

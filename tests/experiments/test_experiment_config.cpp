@@ -62,13 +62,21 @@ TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
 TEST(ExperimentConfig, EveryShippedExperimentParses) {
   const std::string root = std::string(SACHER_SOURCE_DIR) + "/experiments";
   int files = 0;
-  for (const std::string& folder : {root, root + "/study"})
+  for (const std::string& folder : {root, root + "/study", root + "/comparison"})
     for (const auto& entry : std::filesystem::directory_iterator(folder))
       if (entry.path().extension() == ".yaml") {
         EXPECT_NO_THROW(load_experiment(entry.path().string())) << entry.path();
         ++files;
       }
-  EXPECT_GE(files, 12);
+  EXPECT_GE(files, 15);
+  // The comparison's SACHER is tuned.yaml's (the study's round 4): the same trials.
+  const ExperimentConfig comparison = load_experiment(root + "/comparison.yaml");
+  const ExperimentConfig tuned = load_experiment(root + "/tuned.yaml");
+  const YAML::Node c = YAML::Load(comparison.resolved_yaml), t = YAML::Load(tuned.resolved_yaml);
+  for (const char* key : {"env", "train", "evaluation"})
+    EXPECT_EQ(core::to_yaml_text(c[key]), core::to_yaml_text(t[key])) << key;
+  EXPECT_EQ(core::to_yaml_text(c["algorithms"][0]), core::to_yaml_text(t["algorithms"][0]));
+  EXPECT_EQ(comparison.seeds, tuned.seeds);
   const ExperimentConfig paper = load_experiment(root + "/paper_fig2.yaml");
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
