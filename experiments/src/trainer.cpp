@@ -19,6 +19,7 @@
 #include "sacher/core/samplers.h"
 #include "sacher/core/tensorboard.h"
 #include "sacher/experiments/heldout.h"
+#include "sacher/experiments/metrics.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
@@ -44,16 +45,6 @@ void copy_obs_goal(const envs::GoalObs& o, std::vector<float>& out) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& progress_columns() {
-  static const std::vector<std::string> columns = {
-      "epoch",          "env_steps",      "updates",         "wall_time_s",
-      "train_success",  "train_collision", "train_return",   "eval_success",
-      "eval_collision", "eval_clean_success", "eval_return", "eval_final_distance",
-      "eval_length",    "critic_loss",    "actor_loss",      "alpha",
-      "entropy",        "action_saturation", "policy_abs_mu", "policy_sigma"};
-  return columns;
-}
 
 std::vector<envs::Task> evaluation_tasks(const envs::GoalEnv& env, uint64_t seed, int n) {
   core::Rng rng(core::derive_seed(seed, "evaluation"));
@@ -139,7 +130,8 @@ struct Trainer::State {
   int epochs_planned = 0;  // train.epochs when the checkpoint was written (0: not recorded)
   int64_t env_steps = 0, episodes = 0;
   double wall_time = 0;  // training seconds before this process started
-  std::unique_ptr<core::CsvWriter> progress;
+  std::unique_ptr<core::CsvWriter> progress;  // made at the first record: its columns are the header
+  size_t progress_rows = 0;                    // rows kept from the checkpoint, until then
 
   std::unique_ptr<core::EventWriter> events;  // TensorBoard log (train.tensorboard)
 
@@ -289,7 +281,7 @@ struct Trainer::State {
     t["updates"] = agent->update_count();
     t["wall_time_s"] = wall_time;
     t["epochs_planned"] = train.epochs;
-    t["progress_rows"] = progress->rows();
+    t["progress_rows"] = progress ? progress->rows() : progress_rows;
     t["env_rng"] = env->rng_state();
     t["sampler_rng"] = core::rng_state(sampler_rng);
     t["warmup_rng"] = core::rng_state(warmup_rng);
@@ -326,6 +318,16 @@ struct Trainer::State {
     events->flush();
   }
 
+  // Appends the epoch's row; the first record of this process sets the header and keeps the
+  // checkpoint's rows of the file (an earlier version's file gains the new columns).
+  void append_progress(const EpochRecord& r) {
+    if (!progress) {
+      progress = std::make_unique<core::CsvWriter>(run_folder::progress(dir), r.columns());
+      progress->resume(progress_rows);
+    }
+    progress->append(r.values());
+  }
+
   // Folders a kill left half-written (epoch_N.tmp); the committed checkpoint is untouched.
   void remove_stale_checkpoints() {
     if (!core::path_exists(checkpoint_root())) return;
@@ -353,7 +355,7 @@ struct Trainer::State {
       env->set_rng_state(t["env_rng"].as<std::string>());
       core::set_rng_state(sampler_rng, t["sampler_rng"].as<std::string>());
       core::set_rng_state(warmup_rng, t["warmup_rng"].as<std::string>());
-      progress->resume(t["progress_rows"].as<size_t>());
+      progress_rows = t["progress_rows"].as<size_t>();
       if (t["epochs_planned"]) epochs_planned = t["epochs_planned"].as<int>();
     } catch (const YAML::Exception& e) {
       SACHER_CHECK(false, trainer_file << ": malformed checkpoint (" << e.what() << ")");
@@ -387,7 +389,6 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
     s.sampler = std::make_unique<core::UniformSampler>(n_step);
     if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, envs::goal_functions(*s.env));
   }
-  s.progress = std::make_unique<core::CsvWriter>(run_folder::progress(s.dir), progress_columns());
 }
 
 Trainer::~Trainer() = default;
@@ -412,8 +413,6 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
   export_info.env_id = s.env->spec().id;
   export_info.action_scale = s.env->spec().action_scale;
   while (s.epoch < train.epochs) {
-    const double epoch_wall_before = s.wall_time;
-    const int64_t epoch_steps_before = s.env_steps;
     s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
     s.epoch_updates = 0;
     s.policy_steps = s.saturated_actions = s.action_count = 0;
@@ -434,39 +433,31 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     const double n = train.episodes_per_epoch;
     const double nu = std::max<int64_t>(s.epoch_updates, 1);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double saturation = s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan;
-    const double abs_mu = s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan;
-    const double sigma = s.policy_steps ? s.sigma_sum / s.policy_steps : nan;
-    s.progress->append({static_cast<double>(s.epoch), static_cast<double>(s.env_steps),
-                        static_cast<double>(s.agent->update_count()), s.wall_time, train_success / n,
-                        train_collision / n, train_return / n, ev.success, ev.collision,
-                        ev.clean_success, ev.mean_return, ev.final_distance, ev.length,
-                        s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last,
-                        s.entropy_sum / nu, saturation, abs_mu, sigma});
+    // The epoch's metrics, once: progress.csv, TensorBoard, the log line and status read them.
+    EpochRecord r;
+    r.add("time", "epoch", s.epoch);
+    r.add("time", "env_steps", static_cast<double>(s.env_steps));
+    r.add("time", "updates", static_cast<double>(s.agent->update_count()));
+    r.add("time", "wall_time_s", s.wall_time);
+    r.add("train", "success", train_success / n);
+    r.add("train", "collision", train_collision / n);
+    r.add("train", "return", train_return / n);
+    r.add("eval", "success", ev.success);
+    r.add("eval", "collision", ev.collision);
+    r.add("eval", "clean_success", ev.clean_success);
+    r.add("eval", "return", ev.mean_return);
+    r.add("eval", "final_distance", ev.final_distance);
+    r.add("eval", "length", ev.length);
+    r.add("losses", "critic_loss", s.critic_loss_sum / nu);
+    r.add("losses", "actor_loss", s.actor_loss_sum / nu);
+    r.add("losses", "alpha", s.alpha_last);
+    r.add("losses", "entropy", s.entropy_sum / nu);
+    r.add("policy", "saturation", s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan);
+    r.add("policy", "abs_mu", s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan);
+    r.add("policy", "sigma", s.policy_steps ? s.sigma_sum / s.policy_steps : nan);
+    s.append_progress(r);
     if (s.events) {
-      const double epoch_seconds = s.wall_time - epoch_wall_before;
-      s.events->scalars(
-          s.env_steps,
-          {{"eval/success_rate", ev.success},
-           {"eval/clean_success_rate", ev.clean_success},
-           {"eval/collision_rate", ev.collision},
-           {"eval/mean_return", ev.mean_return},
-           {"eval/final_distance", ev.final_distance},
-           {"eval/mean_ep_length", ev.length},
-           {"train/success_rate", train_success / n},
-           {"train/collision_rate", train_collision / n},
-           {"train/episode_return", train_return / n},
-           {"losses/critic_loss", s.critic_loss_sum / nu},
-           {"losses/actor_loss", s.actor_loss_sum / nu},
-           {"losses/alpha", s.alpha_last},
-           {"losses/entropy", s.entropy_sum / nu},
-           {"policy/action_saturation", saturation},
-           {"policy/abs_mu", abs_mu},
-           {"policy/sigma", sigma},
-           {"time/env_steps_per_second",
-            epoch_seconds > 0 ? (s.env_steps - epoch_steps_before) / epoch_seconds : 0.0},
-           {"time/updates", static_cast<double>(s.agent->update_count())},
-           {"time/epoch", static_cast<double>(s.epoch)}});
+      s.events->scalars(s.env_steps, r.tags());
       s.events->flush();
     }
     const double per_epoch = (s.wall_time - wall_before) / (s.epoch - first_epoch);
@@ -474,17 +465,14 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     st.state = "running";
     st.epoch = s.epoch;
     st.epochs = train.epochs;
-    st.eval_success = ev.success;
+    st.eval_success = r.get("eval_success");
     st.wall_time_s = s.wall_time;
     st.eta_s = per_epoch * (train.epochs - s.epoch);
     st.pid = static_cast<long>(::getpid());
     st.host = host_name();
     st.heartbeat = unix_time();
     write_status(s.dir, st);
-    s.log->info("epoch {}/{}: eval success {:.3f} collision {:.3f} | train success {:.3f} | {} env steps, "
-                "{} updates, critic {:.4g}, actor {:.4g}, alpha {:.4g}",
-                s.epoch, train.epochs, ev.success, ev.collision, train_success / n, s.env_steps,
-                s.agent->update_count(), s.critic_loss_sum / nu, s.actor_loss_sum / nu, s.alpha_last);
+    s.log->info("epoch {}/{}: {}", s.epoch, train.epochs, r.line());
     const int sig = stop_signal();
     if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs || sig != 0) {
       s.save_checkpoint();

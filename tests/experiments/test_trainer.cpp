@@ -60,7 +60,7 @@ std::vector<int64_t> logged_steps(const std::string& dir) {
   std::vector<int64_t> steps;
   for (const auto& file : files)
     for (const std::string& record : core::read_event_records(file))
-      if (record.find("eval/success_rate") != std::string::npos)
+      if (record.find("eval/success") != std::string::npos)
         steps.push_back(core::event_step(record));
   return steps;
 }

@@ -50,9 +50,6 @@ std::vector<envs::Task> evaluation_tasks(const envs::GoalEnv& env, uint64_t seed
 EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
                    std::vector<RolloutPath>* paths = nullptr);
 
-/// The columns of progress.csv, in order.
-const std::vector<std::string>& progress_columns();
-
 /// A trial stopped by a signal at a safe point; its checkpoint stands.
 struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
