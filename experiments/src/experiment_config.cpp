@@ -26,14 +26,47 @@ constexpr Preset kPresets[] = {
     {"ddpg_her", "ddpg", "her"}, {"td3", "td3", "uniform"}, {"td3_her", "td3", "her"},
 };
 
+// Each mode's names in the enum's order.
+template <class Mode>
+const std::vector<std::string>& mode_names();
+template <>
+const std::vector<std::string>& mode_names<SamplerKind>() {
+  static const std::vector<std::string> names = {"uniform", "her"};
+  return names;
+}
+template <>
+const std::vector<std::string>& mode_names<HerVariant>() {
+  static const std::vector<std::string> names = {"stored", "sampled"};
+  return names;
+}
+template <>
+const std::vector<std::string>& mode_names<Schedule>() {
+  static const std::vector<std::string> names = {"per_episode", "per_step"};
+  return names;
+}
+template <>
+const std::vector<std::string>& mode_names<Launcher>() {
+  static const std::vector<std::string> names = {"local", "slurm"};
+  return names;
+}
+
+// Reads a mode by its name; the rule's message lists the accepted names.
+template <class Mode>
+Mode read_mode(core::Config& node, const std::string& key, Mode fallback) {
+  const auto& names = mode_names<Mode>();
+  const std::string name =
+      node.get<std::string>(key, names[static_cast<size_t>(fallback)], core::one_of(names));
+  return static_cast<Mode>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
 ReplayConfig load_replay(core::Config& node) {
   ReplayConfig r;
-  r.sampler = node.get<std::string>("sampler", r.sampler, core::one_of({"uniform", "her"}));
+  r.sampler = read_mode(node, "sampler", r.sampler);
   const std::string strategy =
       node.get<std::string>("her_strategy", "episode", core::one_of({"episode", "future", "final"}));
   r.her.strategy = core::parse_her_strategy(strategy);
   r.her.k = node.get("her_k", r.her.k, core::at_least(0));
-  r.her_variant = node.get<std::string>("her_variant", r.her_variant, core::one_of({"stored", "sampled"}));
+  r.her_variant = read_mode(node, "her_variant", r.her_variant);
   r.capacity = node.get<int64_t>("capacity", r.capacity, core::at_least<int64_t>(1));
   r.n_step = node.get("n_step", r.n_step, core::at_least(1));
   return r;
@@ -48,7 +81,7 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
   };
   read("epochs", t.epochs, core::at_least(1));
   read("episodes_per_epoch", t.episodes_per_epoch, core::at_least(1));
-  read("schedule", t.schedule, core::one_of({"per_episode", "per_step"}));
+  if (!only_present || node.has("schedule")) t.schedule = read_mode(node, "schedule", t.schedule);
   read("updates_per_episode", t.updates_per_episode, core::at_least(0));
   read("updates_per_step", t.updates_per_step, core::at_least(0));
   read("random_steps", t.random_steps, core::at_least<int64_t>(0));
@@ -230,6 +263,18 @@ YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>
 
 }  // namespace
 
+const char* mode_name(SamplerKind mode) { return mode_names<SamplerKind>()[static_cast<size_t>(mode)].c_str(); }
+const char* mode_name(HerVariant mode) { return mode_names<HerVariant>()[static_cast<size_t>(mode)].c_str(); }
+const char* mode_name(Schedule mode) { return mode_names<Schedule>()[static_cast<size_t>(mode)].c_str(); }
+const char* mode_name(Launcher mode) { return mode_names<Launcher>()[static_cast<size_t>(mode)].c_str(); }
+
+Launcher parse_launcher(const std::string& name) {
+  const auto& names = mode_names<Launcher>();
+  const auto at = std::find(names.begin(), names.end(), name);
+  SACHER_CHECK(at != names.end(), "--launcher: expected one of {" << joined(names) << "}, got " << name);
+  return static_cast<Launcher>(at - names.begin());
+}
+
 std::string TrialSpec::dir_name() const { return run_folder::trial_name(algorithm->label, seed); }
 
 std::vector<std::string> algorithm_presets() {
@@ -322,7 +367,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       replay_node.fail("n_step", "expected at most the episode length " +
                                      std::to_string(env->spec().max_steps) + ", got " +
                                      std::to_string(a.replay.n_step));
-    if (a.replay.n_step > 1 && a.replay.sampler == "her" && a.replay.her_variant == "stored")
+    if (a.replay.n_step > 1 && a.replay.sampler == SamplerKind::kHer && a.replay.her_variant == HerVariant::kStored)
       replay_node.fail("n_step", "n-step returns need her_variant: sampled (stored HER copies "
                                  "are single steps), got n_step " + std::to_string(a.replay.n_step) +
                                  " with her_variant stored");
@@ -357,7 +402,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
 
   auto runner = root.child("runner");
   e.runner.workers = runner.get("workers", e.runner.workers, core::at_least(0));
-  e.runner.launcher = runner.get<std::string>("launcher", e.runner.launcher, core::one_of({"local", "slurm"}));
+  e.runner.launcher = read_mode(runner, "launcher", e.runner.launcher);
   auto slurm = runner.child("slurm");
   (void)load_slurm_options(slurm);
 

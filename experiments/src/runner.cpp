@@ -217,9 +217,7 @@ std::string trial_dir(const std::string& run_dir, const std::string& name) { ret
 RunOutcome run_experiment(const RunOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment, o.overrides);
   const std::string run_dir = o.out.empty() ? "runs/" + e.name : o.out;
-  const std::string launcher = o.launcher.empty() ? e.runner.launcher : o.launcher;
-  SACHER_CHECK(launcher == "local" || launcher == "slurm",
-               "--launcher: expected local or slurm, got " << launcher);
+  const Launcher launcher = o.launcher.empty() ? e.runner.launcher : parse_launcher(o.launcher);
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
     // Compared by meaning: the saved config is read again by this build (keys added since take
@@ -247,7 +245,7 @@ RunOutcome run_experiment(const RunOptions& o) {
   } else if (core::path_exists(run_dir) && o.force && !o.dry_run) {
     fs::remove_all(run_dir);
   }
-  if (!(launcher == "slurm" && o.dry_run)) {
+  if (!(launcher == Launcher::kSlurm && o.dry_run)) {
     if (core::path_exists(run_dir) && !fs::is_directory(run_dir))
       SACHER_CHECK(false, run_dir << ": exists and is not a folder");
     core::make_dirs(run_dir);
@@ -260,7 +258,7 @@ RunOutcome run_experiment(const RunOptions& o) {
     if (st.state != "done" || st.epoch < e.train.epochs) pending_trials.push_back(t.index);
   }
 
-  if (launcher == "slurm") {
+  if (launcher == Launcher::kSlurm) {
     auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
     const SlurmOptions slurm = load_slurm_options(node);
     node.finish();

@@ -192,7 +192,7 @@ struct Trainer::State {
       hit = hit || r.info.collision;
       const bool done = r.terminated || r.truncated;
       if (!done) copy_obs_goal(r.obs, input);
-      if (train.schedule == "per_step" && learning())
+      if (train.schedule == Schedule::kPerStep && learning())
         for (int u = 0; u < train.updates_per_step; ++u) update_once();
       if (done) break;
     }
@@ -220,7 +220,7 @@ struct Trainer::State {
       storage->add_episode(episode);
     }
     ++episodes;
-    if (train.schedule == "per_episode" && learning())
+    if (train.schedule == Schedule::kPerEpisode && learning())
       for (int u = 0; u < train.updates_per_episode; ++u) update_once();
     success = ok, collision = hit, ret = total;
   }
@@ -381,9 +381,9 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
   s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed,
                                s.env->input_features(s.algo.agent.input_features));
   s.storage = std::make_unique<core::ReplayStorage>(s.dims, s.algo.replay.capacity);
-  const bool her = s.algo.replay.sampler == "her";
+  const bool her = s.algo.replay.sampler == SamplerKind::kHer;
   const core::NStepConfig n_step{s.algo.replay.n_step, s.algo.agent.gamma};
-  if (her && s.algo.replay.her_variant == "sampled") {
+  if (her && s.algo.replay.her_variant == HerVariant::kSampled) {
     s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, envs::goal_functions(*s.env), n_step);
   } else {
     s.sampler = std::make_unique<core::UniformSampler>(n_step);
@@ -398,7 +398,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
   const auto& train = s.train;
   if (!s.load_checkpoint()) {
     s.log->info("trial {} ({}, seed {}): {} epochs x {} episodes, schedule {}", s.trial.index,
-                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch, train.schedule);
+                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch, mode_name(train.schedule));
   }
   const auto started = Clock::now();
   const double wall_before = s.wall_time;

@@ -29,10 +29,10 @@ TEST(ExperimentConfig, PresetsGiveThePapersThreeAlgorithmsWithTable1Defaults) {
   const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
   ASSERT_EQ(e.algorithms.size(), 3u);
   EXPECT_EQ(e.algorithms[0].agent.algorithm, "sac");
-  EXPECT_EQ(e.algorithms[0].replay.sampler, "her");
+  EXPECT_EQ(e.algorithms[0].replay.sampler, SamplerKind::kHer);
   EXPECT_EQ(e.algorithms[0].replay.her.k, 4);
   EXPECT_EQ(e.algorithms[0].replay.her.strategy, core::HerStrategy::kEpisode);
-  EXPECT_EQ(e.algorithms[1].replay.sampler, "uniform");
+  EXPECT_EQ(e.algorithms[1].replay.sampler, SamplerKind::kUniform);
   EXPECT_EQ(e.algorithms[2].agent.algorithm, "ddpg");
   for (const auto& a : e.algorithms) {
     EXPECT_EQ(a.agent.hidden, (std::vector<int>{256, 256}));
@@ -95,8 +95,8 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
     ASSERT_EQ(e.algorithms.size(), 3u) << name;
     const auto& sacher = e.algorithms[0];
     const auto& sac = e.algorithms[1];
-    EXPECT_EQ(sacher.replay.sampler, "her") << name;
-    EXPECT_EQ(sac.replay.sampler, "uniform") << name;
+    EXPECT_EQ(sacher.replay.sampler, SamplerKind::kHer) << name;
+    EXPECT_EQ(sac.replay.sampler, SamplerKind::kUniform) << name;
     agents::AgentConfig a = sacher.agent, b = sac.agent;
     EXPECT_EQ(a.input_features, features) << name;
     EXPECT_EQ(a.input_features, b.input_features) << name;
@@ -214,7 +214,7 @@ TEST(Variants, TrialsAreAlgorithmsTimesVariantsTimesSeeds) {
   EXPECT_EQ(e.algorithms[5].train.updates_per_episode, 100);
   EXPECT_EQ(e.algorithms[5].preset, "ddpg");
   // The untouched entry keeps its name, the experiment's train keys and its preset's sampler.
-  EXPECT_EQ(e.algorithms[6].replay.sampler, "her");
+  EXPECT_EQ(e.algorithms[6].replay.sampler, SamplerKind::kHer);
   EXPECT_EQ(e.algorithms[6].train.updates_per_episode, e.train.updates_per_episode);
   // The resolved file lists the expanded entries and reads back to itself.
   EXPECT_EQ(e.resolved_yaml.find("variants"), std::string::npos);
@@ -277,6 +277,23 @@ TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnly
   EXPECT_EQ(own.algorithms[1].train.updates_per_episode, 50);
   EXPECT_CONTAINS(error_of("name: k\nalgorithms:\n  - name: sac\n    train: {epochs: 7}\n"),
                   "train.epochs is the experiment's");
+}
+
+TEST(Modes, ParsedWhenLoadedWithTheAcceptedNamesInTheError) {
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"train.schedule=per_step", "runner.launcher=slurm",
+                                                                     "algorithms.0.replay.her_variant=sampled"});
+  EXPECT_EQ(e.train.schedule, Schedule::kPerStep);
+  EXPECT_EQ(e.runner.launcher, Launcher::kSlurm);
+  EXPECT_EQ(e.algorithms[0].replay.her_variant, HerVariant::kSampled);
+  EXPECT_STREQ(mode_name(Schedule::kPerEpisode), "per_episode");
+  EXPECT_STREQ(mode_name(SamplerKind::kHer), "her");
+  EXPECT_CONTAINS(e.resolved_yaml, "schedule: per_step");
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.schedule=sometimes"}),
+                  "train.schedule: expected one of {per_episode, per_step}, got sometimes");
+  EXPECT_CONTAINS(error_of(kMinimal, {"runner.launcher=pbs"}), "expected one of {local, slurm}, got pbs");
+  EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.0.replay.sampler=per"}), "expected one of {uniform, her}, got per");
+  EXPECT_THROW(parse_launcher("pbs"), core::Error);
+  EXPECT_EQ(parse_launcher("slurm"), Launcher::kSlurm);
 }
 
 TEST(HeldOutConfig, TheTestSetIsItsOwnAndAtLeastOneTask) {

@@ -24,11 +24,26 @@
 
 namespace sacher::experiments {
 
+/// The run modes, parsed from their YAML names when the file is loaded (an unknown name is an
+/// error listing the accepted ones).
+enum class SamplerKind { kUniform, kHer };        ///< replay.sampler: uniform | her
+enum class HerVariant { kStored, kSampled };      ///< replay.her_variant: stored | sampled
+enum class Schedule { kPerEpisode, kPerStep };    ///< train.schedule: per_episode | per_step
+enum class Launcher { kLocal, kSlurm };           ///< runner.launcher: local | slurm
+
+/// A mode's YAML name, and the accepted names of its type, in the enum's order.
+const char* mode_name(SamplerKind mode);
+const char* mode_name(HerVariant mode);
+const char* mode_name(Schedule mode);
+const char* mode_name(Launcher mode);
+/// The mode named `name` (e.g. a command-line --launcher); throws Error listing the names.
+Launcher parse_launcher(const std::string& name);
+
 /// How the trainer stores and samples experience.
 struct ReplayConfig {
-  std::string sampler = "uniform";  ///< "uniform" or "her"
+  SamplerKind sampler = SamplerKind::kUniform;
   core::HerConfig her;              ///< strategy (episode | future | final) and k
-  std::string her_variant = "stored";  ///< "stored" (Algorithm 1: copies at episode end) or "sampled"
+  HerVariant her_variant = HerVariant::kStored;  ///< stored (Algorithm 1: copies at episode end) or sampled
   int64_t capacity = 1000000;       ///< transitions (stored copies count)
   int n_step = 1;                   ///< n-step returns (samplers.h), 1 = one-step (the paper)
 };
@@ -37,7 +52,7 @@ struct ReplayConfig {
 struct TrainConfig {
   int epochs = 1000;
   int episodes_per_epoch = 50;
-  std::string schedule = "per_episode";  ///< "per_episode" (Algorithm 1) or "per_step"
+  Schedule schedule = Schedule::kPerEpisode;  ///< per_episode (Algorithm 1) or per_step
   int updates_per_episode = 50;   ///< gradient steps after each episode (per_episode)
   int updates_per_step = 1;       ///< gradient steps after each env step (per_step)
   int64_t random_steps = 1000;    ///< first env steps act uniformly at random
@@ -61,7 +76,7 @@ struct EvalConfig {
 /// Local and cluster execution.
 struct RunnerConfig {
   int workers = 0;                ///< parallel local trials; 0 = one per core
-  std::string launcher = "local"; ///< "local" or "slurm"
+  Launcher launcher = Launcher::kLocal;
 };
 
 /// What the report draws and hands on.
