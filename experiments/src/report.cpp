@@ -8,22 +8,15 @@
 #include <set>
 #include <sstream>
 
-#include "sacher/agents/policy_file.h"
-#include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/heldout.h"
-#include "sacher/experiments/runner.h"
 #include "sacher/experiments/scores.h"
-#include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
 
-#ifndef SACHER_SOURCE_DIR
-#define SACHER_SOURCE_DIR "."
-#endif
 
 namespace sacher::experiments {
 
@@ -35,14 +28,6 @@ std::string pct(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", 100.0 * v);
   return buf;
-}
-
-void run_script(const std::string& script, const std::vector<std::string>& args) {
-  std::string cmd = python_command() + " '" + scripts_dir() + "/" + script + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  SACHER_CHECK(rc == 0, "figure script failed (exit " << rc << "): " << cmd);
 }
 
 void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::EnvLayout& layout) {
@@ -91,55 +76,7 @@ std::string forced_collision_note(const ExperimentConfig& e) {
   return out.str();
 }
 
-// The bootstrap of every report and comparison: seeded, so the numbers repeat.
-core::BootstrapOptions report_bootstrap() { return {10000, 20211206, 0.95}; }
-
 }  // namespace
-
-std::string python_command() {
-  if (const char* p = std::getenv("SACHER_PYTHON")) return p;
-  if (core::path_exists("/usr/bin/python3")) return "/usr/bin/python3";
-  return "python3";
-}
-
-std::string scripts_dir() {
-  if (const char* p = std::getenv("SACHER_SCRIPTS_DIR")) return p;
-  return std::string(SACHER_SOURCE_DIR) + "/scripts";
-}
-
-PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec) {
-  auto policy = std::make_shared<agents::PolicyFile>(policy_path);
-  SACHER_CHECK(policy->env_id() == spec.id && policy->obs_dim() == spec.obs_dim &&
-                   policy->goal_dim() == spec.goal_dim && policy->action_dim() == spec.action_dim,
-               policy_path << ": the policy is for " << policy->env_id() << " (" << policy->obs_dim() << "+"
-                           << policy->goal_dim() << " inputs, " << policy->action_dim()
-                           << " actions), the environment is " << spec.id);
-  const std::vector<float> scale = spec.action_scale;
-  return [policy, scale](const float* in, float* out) {
-    // The file returns environment actions; the env takes agent units and scales them.
-    policy->act(in, 1, out);
-    for (size_t i = 0; i < scale.size(); ++i) out[i] /= scale[i];
-  };
-}
-
-std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
-                         const std::string& out_prefix, bool plots) {
-  auto node = core::Config::from_string(tracking_yaml, "tracking");
-  node.get("enabled", false);
-  node.get("path", 0);
-  const control::TrackingConfig cfg = control::load_tracking_config(node);
-  node.finish();
-  std::vector<control::PathSample> samples;
-  for (size_t k = 0; k < path.states.size(); ++k) {
-    const auto& s = path.states[k];
-    samples.push_back({k * dt, s[0], s[1], s[2], s[3]});
-  }
-  const control::TrackingResult result = control::track_path(samples, cfg);
-  control::write_tracking_csv(out_prefix + ".csv", result);
-  control::write_tracking_md(out_prefix + ".md", result);
-  if (plots) run_script("plot_tracking.py", {out_prefix + ".csv", out_prefix});
-  return core::read_file(out_prefix + ".md");
-}
 
 // Held-out evaluations the trials lack (a trial killed after its last epoch, a run folder from
 // an earlier build): the final policy of each finished trial on the test set. A failure is
@@ -148,7 +85,7 @@ void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
   std::unique_ptr<envs::GoalEnv> env;
   std::vector<envs::Task> tasks;
   for (const auto& t : e.trials()) {
-    const std::string dir = trial_dir(run_dir, t.dir_name());
+    const std::string dir = run_folder::trial(run_dir, t.dir_name());
     const std::string policy = run_folder::policy(dir);
     const TrialStatus st = read_status(dir);
     if (st.state != "done" || !core::path_exists(policy)) continue;
@@ -197,25 +134,10 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   complete_held_out(e, run_dir);
   std::vector<TrialSummary> trials;
   for (const auto& t : e.trials())
-    trials.push_back(read_trial_scores(trial_dir(run_dir, t.dir_name()), t.algorithm->label, t.seed,
+    trials.push_back(read_trial_scores(run_folder::trial(run_dir, t.dir_name()), t.algorithm->label, t.seed,
                                        e.evaluation.final_fraction));
 
-  // A Slurm array task that was killed (time limit, memory, node failure) cannot write its
-  // status: once the job has left the queue, an unfinished trial is a failed one.
-  if (core::path_exists(run_folder::slurm_job_id(run_dir))) {
-    auto node = core::Config::from_string(e.slurm_yaml, run_dir + "/config.yaml (runner.slurm)");
-    const SlurmOptions slurm = load_slurm_options(node);
-    const std::string job = read_slurm_job_id(run_dir);
-    const auto queued = squeue_states(slurm, job);
-    if (queued && queued->empty()) {
-      for (size_t i = 0; i < trials.size(); ++i) {
-        if (trials[i].state == "done" || trials[i].state == "failed") continue;
-        trials[i].state = "failed";
-        trials[i].error = "the Slurm array task ended before the trial finished (see " + run_folder::slurm_dir(run_dir) + "/" + job +
-                          "_" + std::to_string(i) + ".out)";
-      }
-    }
-  }
+  reconcile_with_slurm(run_dir, e, trials);
 
   const ComparisonStats stats = compare_groups(trials, report_bootstrap());
   auto env = e.make_env();
@@ -261,14 +183,14 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   // fixed tasks (the curve's final clean success), never the test set.
   const TrialSummary* best = nullptr;
   for (const auto& t : trials) {
-    const std::string policy = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(t.group, t.seed)));
+    const std::string policy = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed)));
     if (t.group != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy) || !t.heldout_error.empty())
       continue;
     if (!best || t.final_clean_success > best->final_clean_success) best = &t;
   }
   const bool plots = options.plots && e.report.plots;
   if (best) {
-    const std::string from = run_folder::policy(trial_dir(run_dir, run_folder::trial_name(best->group, best->seed)));
+    const std::string from = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(best->group, best->seed)));
     core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
     md << "\nBest policy: " << best->group << "/seed_" << best->seed << " (final clean success on the fixed tasks "
        << pct(best->final_clean_success) << " %), copied to best_policy.pt.\n";
@@ -284,108 +206,8 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));
   core::write_file_atomic(out + "/profile.csv", profile_csv(stats));
   core::write_file_atomic(run_folder::summary_md(out), md.str());
-  if (plots) run_script("plot_report.py", {run_dir, "--out-dir", out});
+  if (plots) run_figure_script("plot_report.py", {run_dir, "--out-dir", out});
   return trials;
-}
-
-std::string track_best_policy(const std::string& run_dir, const std::string& out_dir, bool plots) {
-  const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
-  const std::string out = out_dir.empty() ? run_dir : out_dir;
-  const std::string policy = run_folder::best_policy(out);
-  if (!e.tracking_enabled || !core::path_exists(policy)) return "";
-  auto env = e.make_env();
-  const envs::EnvLayout layout = env->layout();
-  SACHER_CHECK(layout.flight_dt, "tracking: the tracking stage flies vehicle paths; the paths of environment "
-                                     << env->spec().id << " are not flights (set tracking.enabled: false)");
-  // Path p is the p-th of the fixed evaluation tasks, as in paths.csv.
-  const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.tracking_path + 1);
-  std::vector<RolloutPath> flown;
-  evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(policy, env->spec()), &flown);
-  const std::string text = run_tracking(flown.front(), *layout.flight_dt, e.tracking_yaml,
-                                        run_folder::tracking_prefix(out), plots && e.report.plots);
-  const std::string section = "\n## Tracking (path " + std::to_string(e.tracking_path) + " of the best policy)\n\n" + text;
-  const std::string summary = run_folder::summary_md(out);
-  if (core::path_exists(summary)) core::write_file_atomic(summary, core::read_file(summary) + section);
-  return section;
-}
-
-void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots) {
-  SACHER_CHECK(!run_dirs.empty(), "compare: give at least one run folder");
-  core::make_dirs(out_dir);
-  std::vector<TrialSummary> trials;
-  std::vector<std::string> group_runs, group_algorithms;  // per group, in order
-  std::vector<std::string> curves;  // LABEL=TRIAL_DIR,... for scripts/study.py
-  std::ostringstream references_md, references_csv;
-  std::set<std::string> reference_sets;
-  for (const std::string& run_dir : run_dirs) {
-    SACHER_CHECK(core::path_exists(run_folder::config(run_dir)),
-                 run_dir << ": not a run folder (no config.yaml)");
-    const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
-    // Runs are named by their folder as given (two machines' runs may share a name).
-    fs::path normal = fs::path(run_dir).lexically_normal();
-    if (normal.filename().empty()) normal = normal.parent_path();
-    const std::string run = normal.string();
-    for (const auto& a : e.algorithms) {
-      std::string dirs;
-      const std::string group = run + "/" + a.label;
-      bool any = false;
-      for (const auto& t : e.trials()) {
-        if (t.algorithm != &a) continue;
-        const std::string dir = trial_dir(run_dir, t.dir_name());
-        TrialSummary s = read_trial_scores(dir, group, t.seed, e.evaluation.final_fraction);
-        if (s.epochs == 0) continue;
-        any = true;
-        dirs += (dirs.empty() ? "" : ",") + dir;
-        trials.push_back(std::move(s));
-      }
-      if (!any) continue;
-      group_runs.push_back(run);
-      group_algorithms.push_back(a.label);
-      curves.push_back(group + "=" + dirs);
-    }
-    // The reference controllers once per distinct environment and test set.
-    const std::string key = e.env_yaml + "|" + std::to_string(e.evaluation.test_seed) + "|" +
-                            std::to_string(e.evaluation.test_episodes) + "|" + std::to_string(e.evaluation.seed) +
-                            "|" + std::to_string(e.evaluation.episodes);
-    if (reference_sets.insert(key).second) {
-      auto env = e.make_env();
-      const auto refs =
-          evaluate_references(*env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
-                              e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
-      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes << " test tasks, seed "
-                    << e.evaluation.test_seed << "):\n\n" << reference_table_md(refs);
-      std::string text = reference_csv(refs);
-      std::istringstream lines(text);
-      std::string line;
-      std::getline(lines, line);
-      if (reference_sets.size() == 1) references_csv << "run," << line << "\n";
-      while (std::getline(lines, line)) references_csv << run << "," << line << "\n";
-    }
-  }
-  SACHER_CHECK(!curves.empty(), "compare: no trial of these run folders has an evaluation yet");
-  const ComparisonStats stats = compare_groups(trials, report_bootstrap());
-  std::ostringstream csv, md;
-  csv << "run,algorithm," << group_csv_header() << "\n";
-  for (size_t g = 0; g < stats.groups.size(); ++g)
-    csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g]) << "\n";
-  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out clean success of each trial's final "
-        "policy on its run's test set first, then the curves on the fixed tasks (the mean over the last "
-        "final_fraction of each trial's evaluations, then mean (min-max) over seeds).\n\n"
-     << headline_table_md(stats);
-  if (!stats.improvements.empty()) md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
-  md << "\n" << interval_notes_md(stats) << "\n## Reference controllers (no learning)\n" << references_md.str();
-  core::write_file_atomic(out_dir + "/comparison.csv", csv.str());
-  core::write_file_atomic(out_dir + "/comparison.md", md.str());
-  core::write_file_atomic(out_dir + "/reference.csv", references_csv.str());
-  core::write_file_atomic(out_dir + "/improvement.csv", improvement_csv(stats));
-  core::write_file_atomic(out_dir + "/profile.csv", profile_csv(stats));
-  if (plots) {
-    std::vector<std::string> args = {"--out", out_dir + "/success_rate", "--table",
-                                     out_dir + "/milestones.md", "--svg"};
-    args.insert(args.end(), curves.begin(), curves.end());
-    run_script("study.py", args);
-    run_script("plot_report.py", {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir});
-  }
 }
 
 }  // namespace sacher::experiments

@@ -20,7 +20,7 @@
 #include "sacher/core/tensorboard.h"
 #include "sacher/experiments/heldout.h"
 #include "sacher/experiments/metrics.h"
-#include "sacher/experiments/report.h"
+#include "sacher/experiments/evaluation.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
 
@@ -36,8 +36,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::vector<double> as_vector(const envs::PathState& state) { return {state.begin(), state.end()}; }
-
 void copy_obs_goal(const envs::GoalObs& o, std::vector<float>& out) {
   out.clear();
   out.insert(out.end(), o.observation.begin(), o.observation.end());
@@ -45,63 +43,6 @@ void copy_obs_goal(const envs::GoalObs& o, std::vector<float>& out) {
 }
 
 }  // namespace
-
-std::vector<envs::Task> evaluation_tasks(const envs::GoalEnv& env, uint64_t seed, int n) {
-  core::Rng rng(core::derive_seed(seed, "evaluation"));
-  std::vector<envs::Task> tasks;
-  for (int i = 0; i < n; ++i) tasks.push_back(env.sample_task(rng));
-  return tasks;
-}
-
-EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
-                   std::vector<RolloutPath>* paths) {
-  EvalStats stats;
-  const auto& spec = env.spec();
-  std::vector<float> input;
-  std::vector<float> action(spec.action_dim);
-  for (const auto& task : tasks) {
-    const envs::GoalObs& start = env.reset(task);
-    copy_obs_goal(start, input);
-    RolloutPath path;
-    if (paths) {
-      path.task = task;
-      path.goal = start.desired_goal;
-      path.states.push_back(as_vector(env.path_state()));
-    }
-    bool success = false, collision = false;
-    double ret = 0, distance = 0;
-    int length = 0;
-    for (;;) {
-      policy(input.data(), action.data());
-      const envs::StepResult& r = env.step(action.data());
-      ++length;
-      ret += r.reward;
-      success = success || r.info.success;
-      collision = collision || r.info.collision;
-      distance = r.info.distance;
-      if (paths) path.states.push_back(as_vector(env.path_state()));
-      if (r.terminated || r.truncated) break;
-      copy_obs_goal(r.obs, input);
-    }
-    stats.success += success;
-    stats.collision += collision;
-    stats.clean_success += success && !collision;
-    stats.mean_return += ret;
-    stats.final_distance += distance;
-    stats.length += length;
-    if (paths) {
-      path.success = success;
-      path.collision = collision;
-      path.length = length;
-      path.episode_return = ret;
-      paths->push_back(std::move(path));
-    }
-  }
-  const double n = std::max<size_t>(tasks.size(), 1);
-  stats.success /= n, stats.collision /= n, stats.clean_success /= n;
-  stats.mean_return /= n, stats.final_distance /= n, stats.length /= n;
-  return stats;
-}
 
 // Everything one trial owns; the checkpoint holds the agent, the storage and this trainer's
 // counters and random streams.

@@ -49,9 +49,6 @@ std::string track_best_policy(const std::string& run_dir, const std::string& out
 /// Throws Error naming a folder that is not a run folder.
 void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots);
 
-/// The policy in a TorchScript file as a PolicyFn in agent units.
-PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec);
-
 /// Flies `path` (an env rollout) with the hexarotor of `tracking_yaml` and writes
 /// <out_prefix>.csv, .md and the figure (.png/.svg); returns the tracking.md text.
 std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
@@ -62,5 +59,7 @@ std::string run_tracking(const RolloutPath& path, double dt, const std::string& 
 std::string python_command();
 /// The folder of the plotting scripts ($SACHER_SCRIPTS_DIR, else the source tree's scripts/).
 std::string scripts_dir();
+/// Runs scripts/<script> with `args` (output discarded); throws Error when it fails.
+void run_figure_script(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace sacher::experiments

@@ -75,6 +75,14 @@ struct ComparisonStats {
   core::BootstrapOptions bootstrap;
 };
 
+/// The bootstrap of every report and comparison: seeded, so the numbers repeat.
+inline core::BootstrapOptions report_bootstrap() { return {10000, 20211206, 0.95}; }
+
+struct ExperimentConfig;
+/// Where the run was submitted to Slurm and its job has left the queue, marks the trials that
+/// did not finish as failed (a task killed by Slurm cannot write its own status).
+void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e, std::vector<TrialScores>& trials);
+
 /// Groups are the distinct TrialScores::group values in order of first appearance.
 ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const core::BootstrapOptions& bootstrap);
 
