@@ -233,15 +233,20 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   return stats;
 }
 
-PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
-  SACHER_CHECK(n >= 1, "policy_stats: expected n >= 1 rows, got " << n);
+const float* SacUpdate::actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
+  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
   ensure_bound();
-  const int64_t D = in_dim_, A = action_dim_;
+  const int64_t D = in_dim_;
   act_in_.resize(static_cast<size_t>(n) * D);
   detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);
   actor_.prepare(act_ws_, n);
   actor_.forward(0, act_in_.data(), D, act_ws_);
-  const float* head = actor_.output(0, act_ws_);
+  return actor_.output(0, act_ws_);
+}
+
+PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
+  const float* head = actor_head(obs_goal, n, normalizer);
+  const int64_t A = action_dim_;
   const double lo = config_.sac.log_std_min, hi = config_.sac.log_std_max;
   double mu = 0, sigma = 0;
   for (int64_t i = 0; i < n; ++i)
@@ -255,14 +260,8 @@ PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNorma
 
 void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* action,
                         const ObsNormalizer& normalizer, at::Generator& generator) {
-  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
-  ensure_bound();
-  const int64_t D = in_dim_, A = action_dim_;
-  act_in_.resize(static_cast<size_t>(n) * D);
-  detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);
-  actor_.prepare(act_ws_, n);
-  actor_.forward(0, act_in_.data(), D, act_ws_);
-  const float* head = actor_.output(0, act_ws_);
+  const float* head = actor_head(obs_goal, n, normalizer);
+  const int64_t A = action_dim_;
   if (deterministic) {
     for (int64_t i = 0; i < n; ++i)
       for (int64_t j = 0; j < A; ++j) action[i * A + j] = std::tanh(head[i * 2 * A + j]);

@@ -231,6 +231,8 @@ class SacUpdate {
   torch::Tensor noise_, pre_tanh_, std_;             // [B, A]
   std::vector<float> log_prob_, next_log_prob_, y_;  // [B]
   std::vector<float> d_action_;                      // [2, B, A]
+  // The actor's head rows [n, 2A] (mean, log-std) for raw inputs: act() and policy_stats().
+  const float* actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer);
   std::vector<float> act_in_;                        // act(): [n, D]
   torch::Tensor act_noise_;                          // act(): [n, A]
 };
