@@ -580,48 +580,47 @@ def parse_args(argv):
     return parser.parse_args(argv)
 
 
-def main(argv=None):
-    args = parse_args(sys.argv[1:] if argv is None else argv)
-    if args.run_dir is None:
-        # Only the performance profile (`sacher compare`).
-        if not args.profile or not args.out_dir:
-            print("plot_report: error: give a run folder, or --profile CSV --out-dir DIR", file=sys.stderr)
-            return 2
-        try:
-            os.makedirs(args.out_dir, exist_ok=True)
-            written = plot_profile(args.profile, args.out_dir)
-        except (ReportError, OSError, csv.Error) as error:
-            print(f"plot_report: error: {error}", file=sys.stderr)
-            return 1
-        for path in written:
-            print(path)
-        return 0
+def draw_run(args):
+    """Fig. 2, Fig. 3 and the profile of a run folder; the files written."""
     run_dir = os.path.abspath(args.run_dir)
     out_dir = os.path.abspath(args.out_dir) if args.out_dir else run_dir
+    if not os.path.isdir(run_dir):
+        raise ReportError(f"{run_dir}: no such folder")
+    if args.smooth < 1:
+        raise ReportError("--smooth must be at least 1")
+    if args.max_paths < 1:
+        raise ReportError("--max-paths must be at least 1")
+    os.makedirs(out_dir, exist_ok=True)
+    # The report's tables sit beside its figures (`sacher report --out DIR`), else in the
+    # run folder.
+    tables = out_dir if os.path.isfile(os.path.join(out_dir, "summary.csv")) else run_dir
+    written = []
+    if args.only in (None, "success"):
+        title = os.path.basename(run_dir.rstrip(os.sep))
+        written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth,
+                                tables)
+    if args.only == "paths" or (args.only is None
+                                and os.path.isfile(os.path.join(tables, "paths.csv"))):
+        if not os.path.isfile(os.path.join(tables, "paths.csv")):
+            raise ReportError(f"{tables}: no paths.csv")
+        written += plot_paths(tables, out_dir, args.max_paths)
+    profile = args.profile or os.path.join(tables, "profile.csv")
+    if args.only is None and os.path.isfile(profile):
+        written += plot_profile(profile, out_dir)
+    return written
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    if args.run_dir is None and not (args.profile and args.out_dir):
+        print("plot_report: error: give a run folder, or --profile CSV --out-dir DIR", file=sys.stderr)
+        return 2
     try:
-        if not os.path.isdir(run_dir):
-            raise ReportError(f"{run_dir}: no such folder")
-        if args.smooth < 1:
-            raise ReportError("--smooth must be at least 1")
-        if args.max_paths < 1:
-            raise ReportError("--max-paths must be at least 1")
-        os.makedirs(out_dir, exist_ok=True)
-        # The report's tables sit beside its figures (`sacher report --out DIR`), else in the
-        # run folder.
-        tables = out_dir if os.path.isfile(os.path.join(out_dir, "summary.csv")) else run_dir
-        written = []
-        if args.only in (None, "success"):
-            title = os.path.basename(run_dir.rstrip(os.sep))
-            written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth,
-                                    tables)
-        if args.only == "paths" or (args.only is None
-                                    and os.path.isfile(os.path.join(tables, "paths.csv"))):
-            if not os.path.isfile(os.path.join(tables, "paths.csv")):
-                raise ReportError(f"{tables}: no paths.csv")
-            written += plot_paths(tables, out_dir, args.max_paths)
-        profile = args.profile or os.path.join(tables, "profile.csv")
-        if args.only is None and os.path.isfile(profile):
-            written += plot_profile(profile, out_dir)
+        if args.run_dir is None:  # only the performance profile (`sacher compare`)
+            os.makedirs(args.out_dir, exist_ok=True)
+            written = plot_profile(args.profile, args.out_dir)
+        else:
+            written = draw_run(args)
     except (ReportError, OSError, csv.Error) as error:
         print(f"plot_report: error: {error}", file=sys.stderr)
         return 1
