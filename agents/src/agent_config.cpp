@@ -115,6 +115,17 @@ Field activation_field() {
           same_member(&AgentConfig::activation), {}};
 }
 
+// The device: its text in YAML, the enum in AgentConfig.
+Field device_field() {
+  const core::Rule<std::string> names = core::one_of({"cpu"});
+  return {"device",
+          [=](core::Config& node, AgentConfig& c) {
+            c.device = parse_device(node.get<std::string>("device", device_name(c.device), names));
+          },
+          [](const AgentConfig&) {},  // every enum value is valid
+          same_member(&AgentConfig::device), {}};
+}
+
 // log_std_max > log_std_min (read after both).
 Field log_std_order_field() {
   return {"",
@@ -169,9 +180,7 @@ const std::vector<Field>& fields() {
       field("normalize_observations", &C::normalize_observations),
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),
-      field("device", &C::device,
-            core::Rule<std::string>{[](const std::string& v) { return v == "cpu"; },
-                                    "cpu (the updates are explicit products on the CPU)"}),
+      device_field(),
   };
   return table;
 }

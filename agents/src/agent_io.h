@@ -14,8 +14,8 @@
 
 namespace sacher::agents::detail {
 
-/// The torch device named by config.device; throws Error when it is not available.
-torch::Device parse_device(const std::string& name);
+/// The torch device of config.device.
+torch::Device torch_device(Device device);
 /// Throws Error unless every dim is positive (goal_dim may be 0).
 void check_dims(const AgentDims& dims);
 /// obs_dim + goal_dim.

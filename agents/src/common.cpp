@@ -28,6 +28,14 @@ std::string activation_name(Activation activation) {
   return activation == Activation::kRelu ? "relu" : "tanh";
 }
 
+Device parse_device(const std::string& name) {  // agent.h
+  if (name == "cpu") return Device::kCpu;
+  SACHER_CHECK(false, "unknown device '" << name
+                          << "' (expected cpu: the updates are explicit products on the CPU)");
+}
+
+std::string device_name(Device) { return "cpu"; }
+
 torch::Tensor activate(const torch::Tensor& x, Activation activation) {
   return activation == Activation::kRelu ? torch::relu(x) : torch::tanh(x);
 }
@@ -217,17 +225,7 @@ void ObsNormalizer::load(torch::serialize::InputArchive& archive, const std::str
 
 namespace detail {
 
-torch::Device parse_device(const std::string& name) {
-  torch::Device device(torch::kCPU);
-  try {
-    device = torch::Device(name);
-  } catch (const c10::Error& e) {
-    SACHER_CHECK(false, "agent.device: '" << name << "' is not a torch device name");
-  }
-  SACHER_CHECK(!device.is_cuda() || torch::cuda::is_available(),
-               "agent.device: '" << name << "' requested but this LibTorch has no CUDA device");
-  return device;
-}
+torch::Device torch_device(Device) { return torch::Device(torch::kCPU); }
 
 void check_dims(const AgentDims& dims) {
   SACHER_CHECK(dims.obs_dim >= 1 && dims.goal_dim >= 0 && dims.action_dim >= 1,
@@ -397,9 +395,9 @@ void CheckpointWriter::text(const std::string& key, const std::string& value) {
 }
 
 void CheckpointWriter::stats(const std::string& key, const UpdateStats& s) {
-  const std::vector<double> values = {s.critic_loss, s.actor_loss, s.alpha,
-                                      s.alpha_loss,  s.entropy,    s.q_mean};
-  archive_.write(key, torch::tensor(values, torch::kFloat64), /*is_buffer=*/true);
+  torch::serialize::OutputArchive nested;
+  for (const UpdateStats::Field& f : UpdateStats::fields()) nested.write(f.name, c10::IValue(s.*f.value));
+  archive_.write(key, nested);
 }
 
 void CheckpointWriter::write(const std::string& path) {
@@ -554,10 +552,22 @@ std::string CheckpointReader::text(const std::string& key) {
 }
 
 UpdateStats CheckpointReader::stats(const std::string& key) {
+  UpdateStats out;
+  torch::serialize::InputArchive nested;
+  if (archive_.try_read(key, nested)) {  // by name; a statistic the file lacks reads 0
+    for (const UpdateStats::Field& f : UpdateStats::fields()) {
+      c10::IValue v;
+      if (!nested.try_read(f.name, v)) continue;
+      SACHER_CHECK(v.isDouble(), path_ << ": statistic '" << key << "/" << f.name << "' is not a number");
+      out.*f.value = v.toDouble();
+    }
+    return out;
+  }
+  // Checkpoints written before named statistics: a tensor of the first six, in order.
   const torch::Tensor t = torch::zeros({6}, torch::kFloat64);
   tensor(key, t);
-  const double* v = t.data_ptr<double>();
-  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+  for (int i = 0; i < 6; ++i) out.*UpdateStats::fields()[i].value = t.data_ptr<double>()[i];
+  return out;
 }
 
 }  // namespace detail

@@ -16,7 +16,7 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
     : kind_(kind),
       config_(detail::checked(config, dims)),
       dims_(dims),
-      device_(detail::parse_device(config.device)),
+      device_(detail::torch_device(config.device)),
       generator_(make_torch_generator(trial_seed)),
       exploration_(core::make_rng(trial_seed, "exploration")),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,

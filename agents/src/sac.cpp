@@ -14,7 +14,7 @@ namespace sacher::agents {
 SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed)
     : config_(detail::checked(config, dims)),
       dims_(dims),
-      device_(detail::parse_device(config.device)),
+      device_(detail::torch_device(config.device)),
       generator_(make_torch_generator(trial_seed)),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
                   config.normalizer_clip, config.normalizer_eps, device_) {

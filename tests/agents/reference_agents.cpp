@@ -44,7 +44,7 @@ void adam_part(detail::CheckpointReader& in, const std::string& key,
 ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed)
     : config_(detail::checked(config, dims)),
       dims_(dims),
-      device_(detail::parse_device(config.device)),
+      device_(detail::torch_device(config.device)),
       generator_(make_torch_generator(trial_seed)),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
                   config.normalizer_clip, config.normalizer_eps, device_) {
@@ -208,7 +208,7 @@ ReferenceDeterministicAgent::ReferenceDeterministicAgent(Kind kind, const AgentC
     : kind_(kind),
       config_(detail::checked(config, dims)),
       dims_(dims),
-      device_(detail::parse_device(config.device)),
+      device_(detail::torch_device(config.device)),
       generator_(make_torch_generator(trial_seed)),
       exploration_(core::make_rng(trial_seed, "exploration")),
       normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,

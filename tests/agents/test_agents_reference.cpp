@@ -419,10 +419,44 @@ TEST(Checkpoints, FormatVersionOneStillLoads) {
         EXPECT_GT(before.exp_avg_sq[i].abs().sum().item<double>(), 0.0);
       }
     }
+    // Its positional update statistics come back by name.
+    const UpdateStats old_stats = old_file.stats("last_stats");
+    const UpdateStats new_stats = new_file.stats("last_stats");
+    EXPECT_GT(old_stats.critic_loss, 0.0);
+    for (const UpdateStats::Field& f : UpdateStats::fields())
+      EXPECT_EQ(new_stats.*f.value, old_stats.*f.value) << f.name;
     // And the agent trains on from it.
     const UpdateStats stats = agent->update(batch_for_step(0, config.batch_size, uav_dims()));
     EXPECT_TRUE(std::isfinite(stats.critic_loss));
   }
+}
+
+// Update statistics are stored by name: a statistic that a checkpoint lacks (one added after it
+// was written) reads 0, and the others keep their values.
+TEST(Checkpoints, UpdateStatisticsAreStoredByName) {
+  const AgentConfig config = testing::table1_config("sac");
+  testing::TempDir dir("stats_by_name");
+  {
+    detail::CheckpointWriter writer("sac", uav_dims(), config);
+    UpdateStats s;
+    s.critic_loss = 1.5;
+    s.q_mean = -2.25;
+    writer.stats("full", s);
+    torch::serialize::OutputArchive partial;
+    partial.write("entropy", c10::IValue(0.75));
+    partial.write("no_longer_kept", c10::IValue(9.0));
+    writer.archive().write("partial", partial);
+    writer.write(dir.file("stats.pt"));
+  }
+  detail::CheckpointReader reader(dir.file("stats.pt"), "sac", uav_dims(), config);
+  const UpdateStats full = reader.stats("full");
+  EXPECT_EQ(full.critic_loss, 1.5);
+  EXPECT_EQ(full.q_mean, -2.25);
+  EXPECT_EQ(full.alpha, 0.0);
+  const UpdateStats partial = reader.stats("partial");
+  EXPECT_EQ(partial.entropy, 0.75);
+  EXPECT_EQ(partial.critic_loss, 0.0);
+  EXPECT_EQ(partial.q_mean, 0.0);
 }
 
 // One update per algorithm: the key that chose between two is gone, and says so.

@@ -174,7 +174,9 @@ TEST(AgentConfig, RejectsBadValuesNamingTheKey) {
             std::string::npos);
   EXPECT_NE(config_error("agent:\n  policy_delay: 0\n").find("agent.policy_delay"),
             std::string::npos);
-  EXPECT_NE(config_error("agent:\n  device: gpu\n").find("agent.device"), std::string::npos);
+  const std::string device_error = config_error("agent:\n  device: gpu\n");
+  EXPECT_NE(device_error.find("agent.device"), std::string::npos) << device_error;
+  EXPECT_NE(device_error.find("cpu"), std::string::npos) << device_error;  // the accepted value
   EXPECT_NE(config_error("agent:\n  taux: 0.1\n").find("agent.taux: unknown key"),
             std::string::npos);
   EXPECT_EQ(config_error("agent:\n  tau: 1\n"), "");
@@ -194,7 +196,6 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"algorithm: td3\n  policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
       {"algorithm: td3\n  noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
-      {"device: gpu", [](AgentConfig& c) { c.device = "gpu"; }},
       {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},
       {"log_std_min: 2", [](AgentConfig& c) { c.sac.log_std_min = 2; }},
   };
@@ -241,9 +242,6 @@ TEST(MakeAgent, RejectsBadDimsAndConfig) {
   c.tau = 0.0;
   EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
   c = small_config("a2c");
-  EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
-  c = small_config("sac");
-  c.device = "cuda:0";  // the updates run on the CPU
   EXPECT_THROW(make_agent(c, uav_dims(), 1), core::Error);
 }
 

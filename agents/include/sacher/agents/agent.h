@@ -40,6 +40,21 @@ struct UpdateStats {
   double alpha_loss = 0.0;   ///< SAC temperature loss, eq. (6); 0 when not learned or DDPG/TD3
   double entropy = 0.0;      ///< SAC estimate -E[log pi(a|s)] on the batch; 0 for DDPG/TD3
   double q_mean = 0.0;       ///< mean of the (first) critic on the batch's (s, a)
+
+  /// Each statistic by name; checkpoints store them by these names, so adding one is a line
+  /// here (a checkpoint without it reads 0). The first six are in the order the positional
+  /// checkpoints written before named statistics stored them.
+  struct Field {
+    const char* name;
+    double UpdateStats::*value;
+  };
+  static const std::vector<Field>& fields() {
+    static const std::vector<Field> list = {
+        {"critic_loss", &UpdateStats::critic_loss}, {"actor_loss", &UpdateStats::actor_loss},
+        {"alpha", &UpdateStats::alpha},             {"alpha_loss", &UpdateStats::alpha_loss},
+        {"entropy", &UpdateStats::entropy},         {"q_mean", &UpdateStats::q_mean}};
+    return list;
+  }
 };
 
 /// The policy's action distribution on a set of inputs (SAC: the Gaussian before tanh), for
@@ -63,6 +78,15 @@ enum class Activation { kRelu, kTanh };
 Activation parse_activation(const std::string& name);
 /// The key's text and TorchScript builtin name of `activation` ("relu", "tanh").
 std::string activation_name(Activation activation);
+
+/// Where the networks live (`agent.device`): the CPU only, because the updates are explicit
+/// products on flat buffers (flat_update.h); the autograd versions they are tested against are
+/// in tests/agents.
+enum class Device { kCpu };
+/// "cpu"; throws Error naming the value and the accepted ones otherwise.
+Device parse_device(const std::string& name);
+/// The key's text of `device` ("cpu").
+std::string device_name(Device device);
 
 /// SAC's own keys (of the `agent` mapping, flat in YAML like every other key).
 struct SacConfig {
@@ -98,9 +122,7 @@ struct AgentConfig {
   bool normalize_observations = false;   ///< running mean/std normaliser on network inputs
   double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
   double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
-  /// Where the networks live: cpu (the updates are explicit products on flat buffers,
-  /// flat_update.h; the autograd versions they are tested against are in tests/agents).
-  std::string device = "cpu";
+  Device device = Device::kCpu;  ///< where the networks live (parsed when loaded)
 
   int actor_update_interval = 1;   ///< SAC, DDPG: actor (and alpha) step every n updates
   int target_update_interval = 1;  ///< SAC, DDPG: Polyak step every n updates
