@@ -627,8 +627,9 @@ int run(const Options& o) {
     double flop;
   };
   // Keys keep their names of the runs before the autograd updates moved to tests/ as oracles.
-  const std::vector<Case> cases = {
-      {"sac_fast", "sac", flop.sac}, {"ddpg_fast", "ddpg", flop.ddpg}, {"td3_fast", "td3", flop.td3}};
+  const std::vector<Case> cases = {{"sac_fast", "sac", flop.sac},
+                                   {"ddpg_fast", "ddpg", flop.ddpg},
+                                   {"td3_fast", "td3", flop.td3}};
   std::map<std::string, UpdateFigures> updates;
   for (const Case& c : cases) {
     auto agent = agents::make_agent(table1(c.algorithm), dims, 1);
@@ -718,15 +719,15 @@ int run(const Options& o) {
     struct Run {
       std::string preset, schedule;
     };
-    const std::vector<Run> runs = {{"sacher", "per_step"},    {"sac", "per_step"},    {"ddpg", "per_step"},
-                                   {"sacher", "per_episode"}, {"sac", "per_episode"}, {"ddpg", "per_episode"}};
+    const std::vector<Run> runs = {{"sacher", "per_step"}, {"sac", "per_step"},
+                                   {"ddpg", "per_step"},   {"sacher", "per_episode"},
+                                   {"sac", "per_episode"}, {"ddpg", "per_episode"}};
     res.text("training", "window",
              std::to_string(epochs) + " epochs x " + std::to_string(episodes) +
                  " episodes; epoch 1 random warm-up; measured from the end of the first "
                  "learning epoch to the last");
     for (const Run& r : runs) {
-      const TrainingFigures f =
-          measure_training(r.preset, r.schedule, epochs, episodes, dir);
+      const TrainingFigures f = measure_training(r.preset, r.schedule, epochs, episodes, dir);
       const std::string key = r.preset + "_" + r.schedule;
       char note[160];
       std::snprintf(note, sizeof note, "median of epochs %d-%d: %lld env steps, %.2f updates/step",
@@ -743,14 +744,15 @@ int run(const Options& o) {
   // TensorBoard: what the trainer writes after each epoch (16 scalars, then a flush), against
   // an epoch of the reduced experiment (10 episodes of 200 steps at the per_episode rate).
   {
-    const fs::path dir = fs::temp_directory_path() / ("sacher_bench_tb_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("sacher_bench_tb_" + std::to_string(::getpid()));
     std::vector<std::pair<std::string, double>> scalars;
-    for (const char* tag : {"eval/success_rate", "eval/clean_success_rate", "eval/collision_rate",
-                            "eval/mean_return", "eval/final_distance", "eval/mean_ep_length",
-                            "train/success_rate", "train/collision_rate", "train/episode_return",
-                            "losses/critic_loss", "losses/actor_loss", "losses/alpha",
-                            "losses/entropy", "time/env_steps_per_second", "time/updates",
-                            "time/epoch"})
+    for (const char* tag :
+         {"eval/success_rate", "eval/clean_success_rate", "eval/collision_rate", "eval/mean_return",
+          "eval/final_distance", "eval/mean_ep_length", "train/success_rate",
+          "train/collision_rate", "train/episode_return", "losses/critic_loss", "losses/actor_loss",
+          "losses/alpha", "losses/entropy", "time/env_steps_per_second", "time/updates",
+          "time/epoch"})
       scalars.push_back({tag, 0.5});
     std::vector<double> times;
     const int epochs = o.quick ? 200 : 1000;
@@ -768,7 +770,8 @@ int run(const Options& o) {
     res.number("tensorboard", "epoch_events", per_epoch * 1e6, "us",
                "16 scalars written and flushed, per epoch");
     if (!o.skip_training) {
-      const double epoch_seconds = 2000.0 / res.get("training", "sacher_per_episode_env_steps_per_s");
+      const double epoch_seconds =
+          2000.0 / res.get("training", "sacher_per_episode_env_steps_per_s");
       res.number("tensorboard", "share_of_an_epoch", 100.0 * per_epoch / epoch_seconds, "%",
                  "of a reduced-experiment epoch (2000 env steps, 500 updates; target < 1 %)");
     }

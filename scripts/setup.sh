@@ -26,6 +26,7 @@ packages=(
   libopenblas0-pthread   # without it LibTorch uses the reference BLAS (~13x slower here)
   python3 python3-torch python3-numpy python3-matplotlib python3-yaml
   protobuf-compiler      # protoc --decode_raw checks the TensorBoard event files in the tests
+  clang-format           # scripts/check_format.sh: the sources keep .clang-format's layout
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,3 +5,6 @@ foreach(module core envs control replay agents slurm experiments plots)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The sources keep .clang-format's layout (clang-format from scripts/setup.sh).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)

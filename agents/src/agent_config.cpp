@@ -17,10 +17,14 @@ namespace {
 template <class T>
 std::string shown(const T& value) {
   std::ostringstream s;
-  if constexpr (std::is_same_v<T, std::string>) s << "'" << value << "'";
-  else if constexpr (std::is_same_v<T, bool>) s << (value ? "true" : "false");
-  else if constexpr (std::is_arithmetic_v<T>) s << core::rule_number(static_cast<double>(value));
-  else s << value;
+  if constexpr (std::is_same_v<T, std::string>)
+    s << "'" << value << "'";
+  else if constexpr (std::is_same_v<T, bool>)
+    s << (value ? "true" : "false");
+  else if constexpr (std::is_arithmetic_v<T>)
+    s << core::rule_number(static_cast<double>(value));
+  else
+    s << value;
   return s.str();
 }
 
@@ -34,7 +38,8 @@ struct Field {
   std::vector<std::string> algorithms;
 
   bool applies_to(const std::string& algorithm) const {
-    return algorithms.empty() || std::find(algorithms.begin(), algorithms.end(), algorithm) != algorithms.end();
+    return algorithms.empty() ||
+           std::find(algorithms.begin(), algorithms.end(), algorithm) != algorithms.end();
   }
   Field only(std::vector<std::string> names) const {
     Field f = *this;
@@ -48,60 +53,80 @@ std::function<bool(const AgentConfig&, const AgentConfig&)> same_member(T AgentC
   return [=](const AgentConfig& a, const AgentConfig& b) { return a.*member == b.*member; };
 }
 template <class Group, class T>
-std::function<bool(const AgentConfig&, const AgentConfig&)> same_member(Group AgentConfig::*group, T Group::*member) {
-  return [=](const AgentConfig& a, const AgentConfig& b) { return (a.*group).*member == (b.*group).*member; };
+std::function<bool(const AgentConfig&, const AgentConfig&)> same_member(Group AgentConfig::*group,
+                                                                        T Group::*member) {
+  return [=](const AgentConfig& a, const AgentConfig& b) {
+    return (a.*group).*member == (b.*group).*member;
+  };
 }
 
 template <class T>
 Field field(const std::string& key, T AgentConfig::*member, core::Rule<T> rule) {
-  return {key, [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member, rule); },
-          [=](const AgentConfig& c) {
-            SACHER_CHECK(rule.ok(c.*member), "agent." << key << ": expected " << rule.expected << ", got "
-                                                      << shown(c.*member));
-          },
-          same_member(member), {}};
+  return {
+      key,
+      [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member, rule); },
+      [=](const AgentConfig& c) {
+        SACHER_CHECK(rule.ok(c.*member), "agent." << key << ": expected " << rule.expected
+                                                  << ", got " << shown(c.*member));
+      },
+      same_member(member),
+      {}};
 }
 
 // A key of one algorithm's own struct (AgentConfig::sac, ::td3).
 template <class Group, class T>
-Field field(const std::string& key, Group AgentConfig::*group, T Group::*member, core::Rule<T> rule) {
+Field field(const std::string& key, Group AgentConfig::*group, T Group::*member,
+            core::Rule<T> rule) {
   return {key,
           [=](core::Config& node, AgentConfig& c) {
             (c.*group).*member = node.get<T>(key, (c.*group).*member, rule);
           },
           [=](const AgentConfig& c) {
-            SACHER_CHECK(rule.ok((c.*group).*member), "agent." << key << ": expected " << rule.expected
-                                                                << ", got " << shown((c.*group).*member));
+            SACHER_CHECK(rule.ok((c.*group).*member), "agent." << key << ": expected "
+                                                               << rule.expected << ", got "
+                                                               << shown((c.*group).*member));
           },
-          same_member(group, member), {}};
+          same_member(group, member),
+          {}};
 }
 
 template <class Group, class T>
 Field field(const std::string& key, Group AgentConfig::*group, T Group::*member) {  // any value
-  return {key, [=](core::Config& node, AgentConfig& c) { (c.*group).*member = node.get<T>(key, (c.*group).*member); },
-          [](const AgentConfig&) {}, same_member(group, member), {}};
+  return {key,
+          [=](core::Config& node, AgentConfig& c) {
+            (c.*group).*member = node.get<T>(key, (c.*group).*member);
+          },
+          [](const AgentConfig&) {},
+          same_member(group, member),
+          {}};
 }
 
 template <class T>
 Field field(const std::string& key, T AgentConfig::*member) {  // any value of its type
-  return {key, [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
-          [](const AgentConfig&) {}, same_member(member), {}};
+  return {key,
+          [=](core::Config& node, AgentConfig& c) { c.*member = node.get<T>(key, c.*member); },
+          [](const AgentConfig&) {},
+          same_member(member),
+          {}};
 }
 
 // The widths: at least one, each >= 1.
 Field hidden_field() {
   const core::Rule<int> width = core::at_least(1);
-  return {"hidden",
-          [=](core::Config& node, AgentConfig& c) {
-            c.hidden = node.get<std::vector<int>>("hidden", c.hidden, width);
-            if (c.hidden.empty()) node.fail("hidden", "expected at least one hidden layer width, got []");
-          },
-          [=](const AgentConfig& c) {
-            SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
-            for (int w : c.hidden)
-              SACHER_CHECK(width.ok(w), "agent.hidden: expected " << width.expected << ", got " << w);
-          },
-          same_member(&AgentConfig::hidden), {}};
+  return {
+      "hidden",
+      [=](core::Config& node, AgentConfig& c) {
+        c.hidden = node.get<std::vector<int>>("hidden", c.hidden, width);
+        if (c.hidden.empty())
+          node.fail("hidden", "expected at least one hidden layer width, got []");
+      },
+      [=](const AgentConfig& c) {
+        SACHER_CHECK(!c.hidden.empty(), "agent.hidden: expected at least one hidden layer width");
+        for (int w : c.hidden)
+          SACHER_CHECK(width.ok(w), "agent.hidden: expected " << width.expected << ", got " << w);
+      },
+      same_member(&AgentConfig::hidden),
+      {}};
 }
 
 // The activation: its text in YAML, the enum in AgentConfig.
@@ -109,10 +134,12 @@ Field activation_field() {
   const core::Rule<std::string> names = core::one_of({"relu", "tanh"});
   return {"activation",
           [=](core::Config& node, AgentConfig& c) {
-            c.activation = parse_activation(node.get<std::string>("activation", activation_name(c.activation), names));
+            c.activation = parse_activation(
+                node.get<std::string>("activation", activation_name(c.activation), names));
           },
           [](const AgentConfig&) {},  // every enum value is valid
-          same_member(&AgentConfig::activation), {}};
+          same_member(&AgentConfig::activation),
+          {}};
 }
 
 // The device: its text in YAML, the enum in AgentConfig.
@@ -123,7 +150,8 @@ Field device_field() {
             c.device = parse_device(node.get<std::string>("device", device_name(c.device), names));
           },
           [](const AgentConfig&) {},  // every enum value is valid
-          same_member(&AgentConfig::device), {}};
+          same_member(&AgentConfig::device),
+          {}};
 }
 
 // log_std_max > log_std_min (read after both).
@@ -131,8 +159,9 @@ Field log_std_order_field() {
   return {"",
           [](core::Config& node, AgentConfig& c) {
             if (!(c.sac.log_std_min < c.sac.log_std_max))
-              node.fail("log_std_max", "expected a value > log_std_min (" + core::rule_number(c.sac.log_std_min) +
-                                           "), got " + core::rule_number(c.sac.log_std_max));
+              node.fail("log_std_max", "expected a value > log_std_min (" +
+                                           core::rule_number(c.sac.log_std_min) + "), got " +
+                                           core::rule_number(c.sac.log_std_max));
           },
           [](const AgentConfig& c) {
             SACHER_CHECK(c.sac.log_std_min < c.sac.log_std_max,
@@ -140,7 +169,8 @@ Field log_std_order_field() {
                              << core::rule_number(c.sac.log_std_min) << "), got "
                              << core::rule_number(c.sac.log_std_max));
           },
-          [](const AgentConfig&, const AgentConfig&) { return true; }, {}};
+          [](const AgentConfig&, const AgentConfig&) { return true; },
+          {}};
 }
 
 // Every key, in the order the resolved config.yaml lists them, each with the algorithms that
@@ -151,12 +181,13 @@ const std::vector<Field>& fields() {
   using core::in_open_closed;
   using core::in_range;
   using C = AgentConfig;
-  const std::vector<std::string> sac = {"sac"}, sac_ddpg = {"sac", "ddpg"}, ddpg_td3 = {"ddpg", "td3"},
-                                 td3 = {"td3"};
+  const std::vector<std::string> sac = {"sac"}, sac_ddpg = {"sac", "ddpg"},
+                                 ddpg_td3 = {"ddpg", "td3"}, td3 = {"td3"};
   static const std::vector<Field> table = {
       field("algorithm", &C::algorithm, core::one_of(algorithm_names())),
       field("input_features", &C::input_features,
-            core::Rule<std::string>{[](const std::string& v) { return !v.empty(); }, "a feature set name"}),
+            core::Rule<std::string>{[](const std::string& v) { return !v.empty(); },
+                                    "a feature set name"}),
       hidden_field(),
       activation_field(),
       field("lr_actor", &C::lr_actor, greater_than(0.0)),
@@ -209,8 +240,9 @@ AgentConfig load_agent_config(core::Config& node) {
   if (node.has("implementation")) {
     const YAML::Node value = node.take("implementation");
     if (!value.IsScalar() || value.Scalar() != "fast")
-      node.fail("implementation", "retired: each algorithm has one update now (the autograd versions are test "
-                                  "oracles); remove the key");
+      node.fail("implementation",
+                "retired: each algorithm has one update now (the autograd versions are test "
+                "oracles); remove the key");
   }
   AgentConfig c;
   const auto& table = fields();

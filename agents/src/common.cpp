@@ -30,7 +30,8 @@ std::string activation_name(Activation activation) {
 
 Device parse_device(const std::string& name) {  // agent.h
   if (name == "cpu") return Device::kCpu;
-  SACHER_CHECK(false, "unknown device '" << name
+  SACHER_CHECK(false, "unknown device '"
+                          << name
                           << "' (expected cpu: the updates are explicit products on the CPU)");
 }
 
@@ -369,8 +370,8 @@ void CheckpointWriter::adam_moments(const std::string& key, const AdamMoments& m
   for (size_t i = 0; i < moments.exp_avg.size(); ++i) {
     nested.write("exp_avg_" + std::to_string(i), moments.exp_avg[i].detach().to(torch::kCPU),
                  /*is_buffer=*/true);
-    nested.write("exp_avg_sq_" + std::to_string(i),
-                 moments.exp_avg_sq[i].detach().to(torch::kCPU), /*is_buffer=*/true);
+    nested.write("exp_avg_sq_" + std::to_string(i), moments.exp_avg_sq[i].detach().to(torch::kCPU),
+                 /*is_buffer=*/true);
   }
   archive_.write(key, nested);
 }
@@ -396,7 +397,8 @@ void CheckpointWriter::text(const std::string& key, const std::string& value) {
 
 void CheckpointWriter::stats(const std::string& key, const UpdateStats& s) {
   torch::serialize::OutputArchive nested;
-  for (const UpdateStats::Field& f : UpdateStats::fields()) nested.write(f.name, c10::IValue(s.*f.value));
+  for (const UpdateStats::Field& f : UpdateStats::fields())
+    nested.write(f.name, c10::IValue(s.*f.value));
   archive_.write(key, nested);
 }
 
@@ -558,7 +560,8 @@ UpdateStats CheckpointReader::stats(const std::string& key) {
     for (const UpdateStats::Field& f : UpdateStats::fields()) {
       c10::IValue v;
       if (!nested.try_read(f.name, v)) continue;
-      SACHER_CHECK(v.isDouble(), path_ << ": statistic '" << key << "/" << f.name << "' is not a number");
+      SACHER_CHECK(v.isDouble(),
+                   path_ << ": statistic '" << key << "/" << f.name << "' is not a number");
       out.*f.value = v.toDouble();
     }
     return out;
@@ -577,12 +580,22 @@ UpdateStats CheckpointReader::stats(const std::string& key) {
 
 const std::vector<AlgorithmEntry>& algorithm_registry() {
   static const std::vector<AlgorithmEntry> table = {
-      {"sac", "soft actor-critic (Haarnoja et al. 2018; paper Sec. 2.1, eqs. 2-6), learned temperature",
-       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<SacAgent>(c, d, seed); }},
-      {"ddpg", "deep deterministic policy gradient (Lillicrap et al. 2016), one critic, Gaussian exploration",
-       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kDdpg, c, d, seed); }},
-      {"td3", "twin delayed DDPG (Fujimoto et al. 2018): twin critics, target smoothing, delayed actor",
-       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) { return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kTd3, c, d, seed); }},
+      {"sac",
+       "soft actor-critic (Haarnoja et al. 2018; paper Sec. 2.1, eqs. 2-6), learned temperature",
+       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) {
+         return std::make_unique<SacAgent>(c, d, seed);
+       }},
+      {"ddpg",
+       "deep deterministic policy gradient (Lillicrap et al. 2016), one critic, Gaussian "
+       "exploration",
+       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) {
+         return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kDdpg, c, d, seed);
+       }},
+      {"td3",
+       "twin delayed DDPG (Fujimoto et al. 2018): twin critics, target smoothing, delayed actor",
+       [](const AgentConfig& c, const AgentDims& d, uint64_t seed) {
+         return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kTd3, c, d, seed);
+       }},
   };
   return table;
 }

@@ -30,11 +30,13 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
   for (size_t i = 0; i < count; ++i) critics_.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
   actor_target_ = Mlp(actor_sizes, activation, false);
-  for (size_t i = 0; i < count; ++i) target_critics_.push_back(Mlp(critic_sizes, activation, false));
+  for (size_t i = 0; i < count; ++i)
+    target_critics_.push_back(Mlp(critic_sizes, activation, false));
   init_linear_layers(*actor_, generator_);
   for (Mlp& q : critics_) init_linear_layers(*q, generator_);
   copy_parameters(actor_target_->parameters(), actor_->parameters());
-  for (size_t i = 0; i < count; ++i) copy_parameters(target_critics_[i]->parameters(), critics_[i]->parameters());
+  for (size_t i = 0; i < count; ++i)
+    copy_parameters(target_critics_[i]->parameters(), critics_[i]->parameters());
   for (auto& p : actor_target_->parameters()) p.requires_grad_(false);
   for (Mlp& q : target_critics_)
     for (auto& p : q->parameters()) p.requires_grad_(false);
@@ -45,8 +47,8 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
 
   // The update (deterministic_update.cpp) binds the networks to its flat buffers and keeps the
   // Adam states.
-  update_ = std::make_unique<DeterministicUpdate>(config_, dims_, kind_ == Kind::kTd3, actor_, actor_target_,
-                                                      critics_, target_critics_);
+  update_ = std::make_unique<DeterministicUpdate>(config_, dims_, kind_ == Kind::kTd3, actor_,
+                                                  actor_target_, critics_, target_critics_);
 }
 
 DeterministicAgent::~DeterministicAgent() = default;
@@ -54,8 +56,8 @@ DeterministicAgent::~DeterministicAgent() = default;
 void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
   update_->act(obs_goal, n, normalizer_, action);
   if (!deterministic) {
-    detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim, config_.exploration_noise,
-                                  exploration_);
+    detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim,
+                                  config_.exploration_noise, exploration_);
   }
 }
 
@@ -78,7 +80,8 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
   archive.module("actor", *actor_);
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);
   archive.module("target_actor", *actor_target_);
-  for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("target_critic", j), *target_critics_[j]);
+  for (size_t j = 0; j < critics_.size(); ++j)
+    archive.module(name("target_critic", j), *target_critics_[j]);
   archive.adam("actor_optimizer", update_->actor_adam());
   archive.adam("critic_optimizer", update_->critic_adam());
   archive.integer("updates", updates_);

@@ -1,6 +1,6 @@
 // The DDPG and TD3 updates (flat_update.h) with the backward passes written out; the autograd
-// versions they are checked against are tests/agents/reference_agents.cpp. Notation as sac_update.cpp; the critics are stacked
-// networks 0 (Q or Q1) and 1 (Q2, TD3 only).
+// versions they are checked against are tests/agents/reference_agents.cpp. Notation as
+// sac_update.cpp; the critics are stacked networks 0 (Q or Q1) and 1 (Q2, TD3 only).
 #include <algorithm>
 #include <cmath>
 
@@ -23,10 +23,10 @@ std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
 
 }  // namespace
 
-DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
-                                                 bool td3, Mlp actor, Mlp target_actor,
-                                                 const std::vector<Mlp>& critics,
-                                                 const std::vector<Mlp>& target_critics)
+DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, bool td3,
+                                         Mlp actor, Mlp target_actor,
+                                         const std::vector<Mlp>& critics,
+                                         const std::vector<Mlp>& target_critics)
     : config_(config),
       dims_(dims),
       td3_(td3),
@@ -72,8 +72,8 @@ void DeterministicUpdate::ensure_workspace(int64_t batch) {
 }
 
 UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update_index,
-                                            UpdateStats stats, const ObsNormalizer& normalizer,
-                                            at::Generator& generator) {
+                                        UpdateStats stats, const ObsNormalizer& normalizer,
+                                        at::Generator& generator) {
   torch::NoGradGuard no_grad;
   detail::batch_tensors(batch, dims_, torch::kCPU, config_.gamma);  // checks the batch's sizes
   ensure_bound();
@@ -181,7 +181,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
 }
 
 void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
-                                  float* action) {
+                              float* action) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
   ensure_bound();
   const int64_t D = in_dim_, A = action_dim_;

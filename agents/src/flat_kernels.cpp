@@ -76,7 +76,8 @@ SACHER_ELEMENTWISE_KERNEL void add_bias(float* z, const float* b, int64_t rows, 
   }
 }
 
-SACHER_ELEMENTWISE_KERNEL void relu_backward(float* g, const float* h, int64_t rows, int64_t cols, float* gb) {
+SACHER_ELEMENTWISE_KERNEL void relu_backward(float* g, const float* h, int64_t rows, int64_t cols,
+                                             float* gb) {
   if (gb) std::fill(gb, gb + cols, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
     float* gr = g + r * cols;
@@ -87,7 +88,8 @@ SACHER_ELEMENTWISE_KERNEL void relu_backward(float* g, const float* h, int64_t r
   }
 }
 
-SACHER_ELEMENTWISE_KERNEL void tanh_backward(float* g, const float* h, int64_t rows, int64_t cols, float* gb) {
+SACHER_ELEMENTWISE_KERNEL void tanh_backward(float* g, const float* h, int64_t rows, int64_t cols,
+                                             float* gb) {
   if (gb) std::fill(gb, gb + cols, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
     float* gr = g + r * cols;
@@ -189,7 +191,7 @@ SACHER_ELEMENTWISE_KERNEL void polyak(float* target, const float* source, int64_
 }
 
 SACHER_ELEMENTWISE_KERNEL void adam(float* p, const float* g, float* m, float* v, int64_t n,
-                        const AdamStep& s) {
+                                    const AdamStep& s) {
   const AdamStep c = s;  // locals: the loop must not reload them through the reference
   for (int64_t i = 0; i < n; ++i) {
     // exp_avg.mul_(beta1).add_(grad, 1 - beta1); exp_avg_sq.mul_(beta2).addcmul_(grad, grad,

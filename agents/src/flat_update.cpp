@@ -231,8 +231,8 @@ AdamMoments FlatAdam::moments(const FlatParameters& flat,
 
 void FlatAdam::set_moments(const FlatParameters& flat, const std::vector<torch::Tensor>& params,
                            const AdamMoments& moments, const std::string& source) {
-  SACHER_CHECK(moments.steps >= 0, source << ": optimiser state: negative step count "
-                                          << moments.steps);
+  SACHER_CHECK(moments.steps >= 0,
+               source << ": optimiser state: negative step count " << moments.steps);
   const size_t count = moments.steps == 0 ? 0 : params.size();
   SACHER_CHECK(moments.exp_avg.size() == count && moments.exp_avg_sq.size() == count,
                source << ": optimiser state holds " << moments.exp_avg.size()
@@ -243,9 +243,10 @@ void FlatAdam::set_moments(const FlatParameters& flat, const std::vector<torch::
   v_.zero_();
   for (size_t k = 0; k < count; ++k) {
     const torch::Tensor& p = flat.params()[slots[k]];
-    SACHER_CHECK(moments.exp_avg[k].sizes() == p.sizes() && moments.exp_avg_sq[k].sizes() == p.sizes(),
-                 source << ": optimiser state of a parameter of shape " << p.sizes()
-                        << " has shape " << moments.exp_avg[k].sizes());
+    SACHER_CHECK(
+        moments.exp_avg[k].sizes() == p.sizes() && moments.exp_avg_sq[k].sizes() == p.sizes(),
+        source << ": optimiser state of a parameter of shape " << p.sizes() << " has shape "
+               << moments.exp_avg[k].sizes());
     const int64_t n = p.numel(), at = flat.offset(slots[k]);
     m_.narrow(0, at, n).copy_(moments.exp_avg[k].reshape({n}));
     v_.narrow(0, at, n).copy_(moments.exp_avg_sq[k].reshape({n}));

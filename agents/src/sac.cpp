@@ -42,7 +42,8 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
           .requires_grad_(true);
   // The update (sac_update.cpp) binds the networks to its flat buffers and keeps the Adam
   // states.
-  update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_, log_alpha_);
+  update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_,
+                                        log_alpha_);
 }
 
 SacAgent::~SacAgent() = default;

@@ -1,6 +1,7 @@
 // The SAC update (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
-// autograd version it is checked against is tests/agents/reference_agents.cpp. Notation: B batch rows, D = obs_dim + goal_dim, A = action_dim,
-// C = D + A critic inputs; the critics are stacked networks 0 (Q1) and 1 (Q2).
+// autograd version it is checked against is tests/agents/reference_agents.cpp. Notation: B batch
+// rows, D = obs_dim + goal_dim, A = action_dim, C = D + A critic inputs; the critics are stacked
+// networks 0 (Q1) and 1 (Q2).
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -29,9 +30,8 @@ NetworkParameters actor_network(const SquashedGaussianActor& actor) {
 
 }  // namespace
 
-SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims,
-                             SquashedGaussianActor actor, Mlp q1, Mlp q2, Mlp q1_target,
-                             Mlp q2_target, torch::Tensor log_alpha)
+SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
+                     Mlp q1, Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha)
     : config_(config),
       dims_(dims),
       in_dim_(detail::input_dim(dims)),
@@ -79,8 +79,8 @@ void SacUpdate::ensure_workspace(int64_t batch) {
   targets_.prepare(target_ws_, batch);
 }
 
-void SacUpdate::sample_policy(at::Generator& generator, float* action_out,
-                                  int64_t action_stride, float* log_prob) {
+void SacUpdate::sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
+                              float* log_prob) {
   // sample_squashed_gaussian: u = mean + exp(log_std) noise, a = tanh(u), log pi = sum_j
   // [-noise^2 / 2 - log_std - log(2 pi) / 2 - 2 (log 2 - u - softplus(-2 u))].
   noise_.normal_(0.0, 1.0, generator);
@@ -113,7 +113,7 @@ void SacUpdate::sample_policy(at::Generator& generator, float* action_out,
 }
 
 UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
-                                  const ObsNormalizer& normalizer, at::Generator& generator) {
+                              const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
   detail::batch_tensors(batch, dims_, torch::kCPU, config_.gamma);  // checks the batch's sizes
   ensure_bound();
@@ -259,7 +259,7 @@ PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNorma
 }
 
 void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* action,
-                        const ObsNormalizer& normalizer, at::Generator& generator) {
+                    const ObsNormalizer& normalizer, at::Generator& generator) {
   const float* head = actor_head(obs_goal, n, normalizer);
   const int64_t A = action_dim_;
   if (deterministic) {

@@ -10,7 +10,8 @@ namespace {
 const char* short_path(const char* file) {
   // Keep the path from the project's top folder on, not the build machine's prefix.
   const char* best = nullptr;
-  for (const char* top : {"/core/", "/envs/", "/agents/", "/control/", "/experiments/", "/tests/", "/bench/"}) {
+  for (const char* top :
+       {"/core/", "/envs/", "/agents/", "/control/", "/experiments/", "/tests/", "/bench/"}) {
     const char* at = std::strstr(file, top);
     if (at && (!best || at < best)) best = at;
   }

@@ -22,11 +22,11 @@ namespace {
 
 template <class T>
 struct TypeName;
-#define SACHER_TYPE_NAME(T, one, many)                 \
-  template <>                                          \
-  struct TypeName<T> {                                 \
-    static constexpr const char* value = one;          \
-    static constexpr const char* plural = many;        \
+#define SACHER_TYPE_NAME(T, one, many)          \
+  template <>                                   \
+  struct TypeName<T> {                          \
+    static constexpr const char* value = one;   \
+    static constexpr const char* plural = many; \
   };
 SACHER_TYPE_NAME(bool, "a boolean (true/false)", "booleans")
 SACHER_TYPE_NAME(int, "an integer", "integers")
@@ -245,7 +245,9 @@ std::vector<Config> Config::child_list(const std::string& key) {
     const std::string item_path = path + "[" + std::to_string(i) + "]";
     shared_->consumed.insert(item_path);
     YAML::Node item = value[i];
-    if (!item.IsMap()) throw Error(where(key) + "[" + std::to_string(i) + "]: expected a mapping, got " + node_text(item));
+    if (!item.IsMap())
+      throw Error(where(key) + "[" + std::to_string(i) + "]: expected a mapping, got " +
+                  node_text(item));
     resolved_list.push_back(YAML::Node(YAML::NodeType::Map));
     out.push_back(Config(shared_, item, resolved_list[i], item_path));
   }
@@ -257,12 +259,15 @@ T Config::convert(const std::string& key, const YAML::Node& value) const {
   if constexpr (IsVector<T>::value) {
     using E = typename IsVector<T>::Element;
     if (!value.IsSequence())
-      fail(key, std::string("expected a list of ") + TypeName<E>::plural + ", got " + node_text(value));
+      fail(key,
+           std::string("expected a list of ") + TypeName<E>::plural + ", got " + node_text(value));
     T out;
-    for (size_t i = 0; i < value.size(); ++i) out.push_back(convert<E>(key + "[" + std::to_string(i) + "]", value[i]));
+    for (size_t i = 0; i < value.size(); ++i)
+      out.push_back(convert<E>(key + "[" + std::to_string(i) + "]", value[i]));
     return out;
   } else {
-    if (!value.IsScalar()) fail(key, std::string("expected ") + TypeName<T>::value + ", got " + node_text(value));
+    if (!value.IsScalar())
+      fail(key, std::string("expected ") + TypeName<T>::value + ", got " + node_text(value));
     if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) {
       if (!value.Scalar().empty() && value.Scalar()[0] == '-')
         fail(key, std::string("expected ") + TypeName<T>::value + ", got " + node_text(value));
@@ -338,31 +343,31 @@ void Config::set_default(const std::string& key, const YAML::Node& value) {
 
 void Config::finish() const {
   // Walk the whole file: every key must have been consumed by some reader.
-  std::function<void(const YAML::Node&, const std::string&)> walk =
-      [&](const YAML::Node& map, const std::string& prefix) {
-        for (const auto& kv : map) {
-          const std::string key = kv.first.as<std::string>();
-          const std::string path = prefix.empty() ? key : prefix + "." + key;
-          if (!shared_->consumed.count(path)) {
-            std::string line;
-            if (shared_->overridden.count(path)) {
-              line = " (--set " + path + ")";
-            } else if (!kv.first.Mark().is_null()) {
-              line = ":" + std::to_string(kv.first.Mark().line + 1);
-            }
-            throw Error(shared_->source + line + ": " + path + ": unknown key" +
-                        (prefix.empty() ? std::string("") : " in " + prefix));
-          }
-          const YAML::Node& value = kv.second;
-          if (value.IsMap()) walk(value, path);
-          if (value.IsSequence()) {
-            for (size_t i = 0; i < value.size(); ++i) {
-              const std::string item = path + "[" + std::to_string(i) + "]";
-              if (value[i].IsMap() && shared_->consumed.count(item)) walk(value[i], item);
-            }
-          }
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map,
+                                                                        const std::string& prefix) {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      if (!shared_->consumed.count(path)) {
+        std::string line;
+        if (shared_->overridden.count(path)) {
+          line = " (--set " + path + ")";
+        } else if (!kv.first.Mark().is_null()) {
+          line = ":" + std::to_string(kv.first.Mark().line + 1);
         }
-      };
+        throw Error(shared_->source + line + ": " + path + ": unknown key" +
+                    (prefix.empty() ? std::string("") : " in " + prefix));
+      }
+      const YAML::Node& value = kv.second;
+      if (value.IsMap()) walk(value, path);
+      if (value.IsSequence()) {
+        for (size_t i = 0; i < value.size(); ++i) {
+          const std::string item = path + "[" + std::to_string(i) + "]";
+          if (value[i].IsMap() && shared_->consumed.count(item)) walk(value[i], item);
+        }
+      }
+    }
+  };
   walk(shared_->root, "");
 }
 
@@ -378,9 +383,9 @@ std::string to_yaml_text(const YAML::Node& node) {
   return std::string(out.c_str()) + "\n";
 }
 
-#define SACHER_CONFIG_TYPE(T)                                                          \
-  template T Config::get<T>(const std::string&, const T&);                             \
-  template T Config::require<T>(const std::string&);                                   \
+#define SACHER_CONFIG_TYPE(T)                                                                     \
+  template T Config::get<T>(const std::string&, const T&);                                        \
+  template T Config::require<T>(const std::string&);                                              \
   template std::vector<T> Config::get<std::vector<T>>(const std::string&, const std::vector<T>&); \
   template std::vector<T> Config::require<std::vector<T>>(const std::string&);
 SACHER_CONFIG_TYPE(bool)
@@ -395,10 +400,10 @@ SACHER_CONFIG_TYPE(std::string)
 template std::vector<std::vector<double>> Config::get<std::vector<std::vector<double>>>(
     const std::string&, const std::vector<std::vector<double>>&);
 
-#define SACHER_CONFIG_RULE(T)                                                                \
-  template T Config::get<T, T>(const std::string&, const T&, const Rule<T>&);               \
-  template std::vector<T> Config::get<std::vector<T>, T>(const std::string&, const std::vector<T>&, \
-                                                         const Rule<T>&);
+#define SACHER_CONFIG_RULE(T)                                                 \
+  template T Config::get<T, T>(const std::string&, const T&, const Rule<T>&); \
+  template std::vector<T> Config::get<std::vector<T>, T>(const std::string&,  \
+                                                         const std::vector<T>&, const Rule<T>&);
 SACHER_CONFIG_RULE(int)
 SACHER_CONFIG_RULE(int64_t)
 SACHER_CONFIG_RULE(uint64_t)

@@ -60,8 +60,9 @@ void CsvWriter::resume(size_t rows) {
 }
 
 void CsvWriter::append(const std::vector<double>& values) {
-  SACHER_DEMAND(values.size() == columns_.size(),
-                path_ << ": row has " << values.size() << " values for " << columns_.size() << " columns");
+  SACHER_DEMAND(values.size() == columns_.size(), path_ << ": row has " << values.size()
+                                                        << " values for " << columns_.size()
+                                                        << " columns");
   std::vector<std::string> fields;
   fields.reserve(values.size());
   for (double v : values) fields.push_back(format_number(v));
@@ -87,8 +88,9 @@ CsvTable read_csv(const std::string& path) {
   for (size_t n = 2; std::getline(text, line); ++n) {
     if (line.empty()) continue;
     const auto fields = split_line(line);
-    SACHER_CHECK(fields.size() == table.columns.size(),
-                 path << ":" << n << ": " << fields.size() << " fields, expected " << table.columns.size());
+    SACHER_CHECK(fields.size() == table.columns.size(), path << ":" << n << ": " << fields.size()
+                                                             << " fields, expected "
+                                                             << table.columns.size());
     std::vector<double> row;
     for (const auto& f : fields) {
       char* end = nullptr;

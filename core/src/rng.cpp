@@ -27,7 +27,9 @@ uint64_t derive_seed(uint64_t trial_seed, std::string_view name) {
   return splitmix64(trial_seed ^ fnv1a64(name));
 }
 
-Rng make_rng(uint64_t trial_seed, std::string_view name) { return Rng(derive_seed(trial_seed, name)); }
+Rng make_rng(uint64_t trial_seed, std::string_view name) {
+  return Rng(derive_seed(trial_seed, name));
+}
 
 std::string rng_state(const Rng& rng) {
   std::ostringstream out;

@@ -34,8 +34,9 @@ void draw_indices(Rng& rng, size_t n, std::vector<size_t>& out) {
 }  // namespace
 
 Interval wilson_interval(double successes, double n, double z) {
-  SACHER_CHECK(n >= 1 && successes >= 0 && successes <= n,
-               "wilson_interval: expected 0 <= successes <= n and n >= 1, got " << successes << " of " << n);
+  SACHER_CHECK(
+      n >= 1 && successes >= 0 && successes <= n,
+      "wilson_interval: expected 0 <= successes <= n and n >= 1, got " << successes << " of " << n);
   const double p = successes / n, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
   const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
@@ -68,8 +69,8 @@ double quantile(std::vector<double> values, double q) {
   return values[below] + w * (values[above] - values[below]);
 }
 
-Estimate stratified_bootstrap(const std::vector<std::vector<double>>& runs_by_task, const Statistic& statistic,
-                              const BootstrapOptions& options) {
+Estimate stratified_bootstrap(const std::vector<std::vector<double>>& runs_by_task,
+                              const Statistic& statistic, const BootstrapOptions& options) {
   check_options(options);
   std::vector<double> flat;
   for (const auto& task : runs_by_task) flat.insert(flat.end(), task.begin(), task.end());
@@ -100,8 +101,8 @@ Estimate task_bootstrap(const std::vector<std::vector<double>>& scores, const St
   check_options(options);
   const size_t tasks = scores.empty() ? 0 : scores.front().size();
   for (const auto& run : scores)
-    SACHER_CHECK(run.size() == tasks, "task_bootstrap: every run needs the same tasks (" << tasks << "), got "
-                                                                                         << run.size());
+    SACHER_CHECK(run.size() == tasks, "task_bootstrap: every run needs the same tasks ("
+                                          << tasks << "), got " << run.size());
   auto statistic_of = [&](const std::vector<size_t>& picks) {
     std::vector<double> per_run;
     for (const auto& run : scores) {
@@ -164,7 +165,8 @@ Estimate probability_of_improvement_ci(const std::vector<double>& x, const std::
   return e;
 }
 
-std::vector<ProfilePoint> performance_profile(const std::vector<double>& runs, const std::vector<double>& taus,
+std::vector<ProfilePoint> performance_profile(const std::vector<double>& runs,
+                                              const std::vector<double>& taus,
                                               const BootstrapOptions& options) {
   check_options(options);
   auto share_above = [](const std::vector<double>& scores, double tau) {
@@ -190,10 +192,12 @@ std::vector<ProfilePoint> performance_profile(const std::vector<double>& runs, c
   return profile;
 }
 
-std::optional<double> sustained_milestone(const std::vector<double>& steps, const std::vector<double>& values,
-                                          double level, int window) {
-  SACHER_CHECK(steps.size() == values.size(), "sustained_milestone: " << steps.size() << " steps for "
-                                                                      << values.size() << " values");
+std::optional<double> sustained_milestone(const std::vector<double>& steps,
+                                          const std::vector<double>& values, double level,
+                                          int window) {
+  SACHER_CHECK(
+      steps.size() == values.size(),
+      "sustained_milestone: " << steps.size() << " steps for " << values.size() << " values");
   SACHER_CHECK(window >= 1, "sustained_milestone: expected a window >= 1, got " << window);
   const size_t w = static_cast<size_t>(window);
   double sum = 0;

@@ -172,8 +172,8 @@ void EventWriter::text(int64_t step, const std::string& tag, const std::string& 
 
 void EventWriter::session_start(int64_t step) {
   std::string session_log;
-  put_key(session_log, 1, kVarint);  // SessionLog.status
-  put_varint(session_log, 1);        // START
+  put_key(session_log, 1, kVarint);           // SessionLog.status
+  put_varint(session_log, 1);                 // START
   write_record(event(step, 7, session_log));  // Event.session_log
 }
 

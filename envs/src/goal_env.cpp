@@ -16,10 +16,12 @@ core::InputFeatures GoalEnv::input_features(const std::string& name) const {
 }
 
 ReferenceController random_controller(int action_dim) {
-  return {"random", "uniform random actions in [-1, 1]", [action_dim](uint64_t seed) -> ControllerFn {
+  return {"random", "uniform random actions in [-1, 1]",
+          [action_dim](uint64_t seed) -> ControllerFn {
             auto rng = std::make_shared<core::Rng>(seed);
             return [rng, action_dim](const float*, float* action) {
-              for (int i = 0; i < action_dim; ++i) action[i] = static_cast<float>(core::uniform(*rng, -1.0, 1.0));
+              for (int i = 0; i < action_dim; ++i)
+                action[i] = static_cast<float>(core::uniform(*rng, -1.0, 1.0));
             };
           }};
 }

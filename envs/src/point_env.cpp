@@ -26,7 +26,8 @@ PointEnv::PointEnv(PointConfig config)
   spec_.goal_dim = 2;
   spec_.action_dim = 2;
   spec_.max_steps = config_.max_steps;
-  spec_.action_scale = {static_cast<float>(config_.step_size), static_cast<float>(config_.step_size)};
+  spec_.action_scale = {static_cast<float>(config_.step_size),
+                        static_cast<float>(config_.step_size)};
   for (GoalObs* o : {&obs_, &result_.obs}) {
     o->observation.assign(2, 0.0f);
     o->achieved_goal.assign(2, 0.0f);
@@ -45,7 +46,8 @@ Task PointEnv::sample_task(core::Rng& rng) const {
 }
 
 const GoalObs& PointEnv::reset(const Task& task) {
-  SACHER_CHECK(task.size() == 4, "point env: a task is [x0, y0, gx, gy], got " << task.size() << " numbers");
+  SACHER_CHECK(task.size() == 4,
+               "point env: a task is [x0, y0, gx, gy], got " << task.size() << " numbers");
   x_ = task[0], y_ = task[1], gx_ = task[2], gy_ = task[3];
   t_ = 0;
   done_ = false;

@@ -12,7 +12,9 @@ namespace sacher::envs {
 const std::vector<EnvEntry>& env_registry() {
   static const std::vector<EnvEntry> table = {
       {"uav", "the paper's UAV landing task with obstacles (Lee & Moon, eq. 7-9)",
-       [](core::Config& node) -> std::unique_ptr<GoalEnv> { return std::make_unique<UavEnv>(load_uav_config(node)); }},
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<UavEnv>(load_uav_config(node));
+       }},
       {"point", "a toy point-goal task (dense or sparse reward), for learning tests in seconds",
        [](core::Config& node) -> std::unique_ptr<GoalEnv> {
          return std::make_unique<PointEnv>(load_point_config(node));
@@ -28,7 +30,8 @@ std::vector<std::string> env_names() {
 }
 
 std::unique_ptr<GoalEnv> make_env(core::Config& node) {
-  const std::string name = node.get<std::string>("name", env_registry().front().name, core::one_of(env_names()));
+  const std::string name =
+      node.get<std::string>("name", env_registry().front().name, core::one_of(env_names()));
   for (const auto& e : env_registry())
     if (e.name == name) return e.make(node);
   SACHER_CHECK(false, "env " << name << ": not registered");  // one_of above refused it already
@@ -52,8 +55,8 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
   if (spec.obs_dim <= 0 || spec.goal_dim <= 0 || spec.action_dim <= 0 || spec.max_steps <= 0)
     problem("spec: dimensions and max_steps must be positive");
   if (static_cast<int>(spec.action_scale.size()) != spec.action_dim)
-    problem("spec: action_scale has " + std::to_string(spec.action_scale.size()) + " entries for action_dim " +
-            std::to_string(spec.action_dim));
+    problem("spec: action_scale has " + std::to_string(spec.action_scale.size()) +
+            " entries for action_dim " + std::to_string(spec.action_dim));
   if (!problems.empty()) return problems;
 
   auto check_sizes = [&](const GoalObs& o, const std::string& where) {
@@ -91,7 +94,8 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
         uint8_t term = 0;
         env.compute_terminated(r.obs.observation.data(), r.obs.achieved_goal.data(),
                                r.obs.desired_goal.data(), 1, &term);
-        if ((term != 0) != r.terminated) problem(where + ": terminated differs from compute_terminated");
+        if ((term != 0) != r.terminated)
+          problem(where + ": terminated differs from compute_terminated");
         if (r.terminated && r.truncated) problem(where + ": both terminated and truncated");
         if (r.truncated && t != spec.max_steps) problem(where + ": truncated before max_steps");
         if (t > spec.max_steps) problem(where + ": episode longer than max_steps");
@@ -116,7 +120,8 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
     std::vector<float> batched(n);
     std::vector<uint8_t> batched_terms(n);
     env.compute_reward(obs_rows.data(), ach_rows.data(), goal_rows.data(), n, batched.data());
-    env.compute_terminated(obs_rows.data(), ach_rows.data(), goal_rows.data(), n, batched_terms.data());
+    env.compute_terminated(obs_rows.data(), ach_rows.data(), goal_rows.data(), n,
+                           batched_terms.data());
     if (batched != rewards) problem("batched compute_reward differs from the step rewards");
     if (batched_terms != terms) problem("batched compute_terminated differs from the step flags");
   };

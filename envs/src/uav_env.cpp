@@ -55,8 +55,9 @@ UavConfig load_uav_config(core::Config& node) {
 
 UavEnv::UavEnv(UavConfig config)
     : config_(std::move(config)), rng_(0), arrival_mode_(config_.success_mode == "arrival") {
-  SACHER_CHECK(arrival_mode_ || config_.success_mode == "touchdown",
-               "env.success_mode: expected one of {arrival, touchdown}, got " << config_.success_mode);
+  SACHER_CHECK(
+      arrival_mode_ || config_.success_mode == "touchdown",
+      "env.success_mode: expected one of {arrival, touchdown}, got " << config_.success_mode);
   spec_.id = "uav-landing-v0";
   spec_.obs_dim = kObsDim;
   spec_.goal_dim = kGoalDim;
@@ -74,7 +75,8 @@ void UavEnv::seed(uint64_t seed) { rng_.seed(seed); }
 
 std::vector<ReferenceController> UavEnv::reference_controllers() const {
   const double tau_max = config_.tau_max;
-  ReferenceController straight{"straight", "zero torque: the start heading held", [](uint64_t) -> ControllerFn {
+  ReferenceController straight{"straight", "zero torque: the start heading held",
+                               [](uint64_t) -> ControllerFn {
                                  return [](const float*, float* action) { action[0] = 0.0f; };
                                }};
   ReferenceController pursuit{
@@ -160,7 +162,8 @@ void UavEnv::write_obs(GoalObs& obs) const {
 const GoalObs& UavEnv::reset() { return reset(sample_task(rng_)); }
 
 const GoalObs& UavEnv::reset(const Task& task) {
-  SACHER_CHECK(task.size() == 5, "uav env: a task is [x0, y0, psi0, gx, gy], got " << task.size() << " numbers");
+  SACHER_CHECK(task.size() == 5,
+               "uav env: a task is [x0, y0, psi0, gx, gy], got " << task.size() << " numbers");
   state_ = {task[0], task[1], config_.z0, task[2], config_.psi_dot0};
   gx_ = task[3];
   gy_ = task[4];

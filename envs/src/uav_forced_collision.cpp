@@ -45,8 +45,8 @@ std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, cons
   SACHER_CHECK(task.size() == 5, "uav_clear_start: a task is [x0, y0, psi0, gx, gy], got "
                                      << task.size() << " numbers");
   SACHER_CHECK(horizon_steps >= 1 && hold_steps >= 1,
-               "uav_clear_start: horizon and hold must be >= 1 step, got " << horizon_steps << " and "
-                                                                           << hold_steps);
+               "uav_clear_start: horizon and hold must be >= 1 step, got "
+                   << horizon_steps << " and " << hold_steps);
   const UavState start{task[0], task[1], config.z0, task[2], config.psi_dot0};
   std::vector<double> actions;
   actions.reserve(horizon_steps);

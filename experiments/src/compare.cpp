@@ -14,7 +14,8 @@ namespace sacher::experiments {
 
 namespace fs = std::filesystem;
 
-void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots) {
+void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir,
+                  bool plots) {
   SACHER_CHECK(!run_dirs.empty(), "compare: give at least one run folder");
   core::make_dirs(out_dir);
   std::vector<TrialSummary> trials;
@@ -50,15 +51,17 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     }
     // The reference controllers once per distinct environment and test set.
     const std::string key = e.env_yaml + "|" + std::to_string(e.evaluation.test_seed) + "|" +
-                            std::to_string(e.evaluation.test_episodes) + "|" + std::to_string(e.evaluation.seed) +
-                            "|" + std::to_string(e.evaluation.episodes);
+                            std::to_string(e.evaluation.test_episodes) + "|" +
+                            std::to_string(e.evaluation.seed) + "|" +
+                            std::to_string(e.evaluation.episodes);
     if (reference_sets.insert(key).second) {
       auto env = e.make_env();
-      const auto refs =
-          evaluate_references(*env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
-                              e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
-      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes << " test tasks, seed "
-                    << e.evaluation.test_seed << "):\n\n" << reference_table_md(refs);
+      const auto refs = evaluate_references(
+          *env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
+          e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes
+                    << " test tasks, seed " << e.evaluation.test_seed << "):\n\n"
+                    << reference_table_md(refs);
       std::string text = reference_csv(refs);
       std::istringstream lines(text);
       std::string line;
@@ -72,13 +75,19 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
   std::ostringstream csv, md;
   csv << "run,algorithm," << group_csv_header() << "\n";
   for (size_t g = 0; g < stats.groups.size(); ++g)
-    csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g]) << "\n";
-  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out clean success of each trial's final "
-        "policy on its run's test set first, then the curves on the fixed tasks (the mean over the last "
+    csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g])
+        << "\n";
+  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out clean success of each "
+        "trial's final "
+        "policy on its run's test set first, then the curves on the fixed tasks (the mean over the "
+        "last "
         "final_fraction of each trial's evaluations, then mean (min-max) over seeds).\n\n"
      << headline_table_md(stats);
-  if (!stats.improvements.empty()) md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
-  md << "\n" << interval_notes_md(stats) << "\n## Reference controllers (no learning)\n" << references_md.str();
+  if (!stats.improvements.empty())
+    md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
+  md << "\n"
+     << interval_notes_md(stats) << "\n## Reference controllers (no learning)\n"
+     << references_md.str();
   core::write_file_atomic(out_dir + "/comparison.csv", csv.str());
   core::write_file_atomic(out_dir + "/comparison.md", md.str());
   core::write_file_atomic(out_dir + "/reference.csv", references_csv.str());
@@ -89,7 +98,8 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
                                      out_dir + "/milestones.md", "--svg"};
     args.insert(args.end(), curves.begin(), curves.end());
     run_figure_script("study.py", args);
-    run_figure_script("plot_report.py", {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir});
+    run_figure_script("plot_report.py",
+                      {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir});
   }
 }
 

@@ -82,9 +82,9 @@ PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spe
   auto policy = std::make_shared<agents::PolicyFile>(policy_path);
   SACHER_CHECK(policy->env_id() == spec.id && policy->obs_dim() == spec.obs_dim &&
                    policy->goal_dim() == spec.goal_dim && policy->action_dim() == spec.action_dim,
-               policy_path << ": the policy is for " << policy->env_id() << " (" << policy->obs_dim() << "+"
-                           << policy->goal_dim() << " inputs, " << policy->action_dim()
-                           << " actions), the environment is " << spec.id);
+               policy_path << ": the policy is for " << policy->env_id() << " ("
+                           << policy->obs_dim() << "+" << policy->goal_dim() << " inputs, "
+                           << policy->action_dim() << " actions), the environment is " << spec.id);
   const std::vector<float> scale = spec.action_scale;
   return [policy, scale](const float* in, float* out) {
     // The file returns environment actions; the env takes agent units and scales them.

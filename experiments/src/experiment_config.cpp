@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <set>
-#include <type_traits>
 #include <thread>
+#include <type_traits>
 
 #include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/envs/registry.h"
-#include "sacher/experiments/slurm.h"
 #include "sacher/experiments/run_folder.h"
+#include "sacher/experiments/slurm.h"
 
 namespace sacher::experiments {
 
@@ -22,7 +22,7 @@ struct Preset {
   const char* sampler;
 };
 constexpr Preset kPresets[] = {
-    {"sacher", "sac", "her"}, {"sac", "sac", "uniform"},   {"ddpg", "ddpg", "uniform"},
+    {"sacher", "sac", "her"},    {"sac", "sac", "uniform"}, {"ddpg", "ddpg", "uniform"},
     {"ddpg_her", "ddpg", "her"}, {"td3", "td3", "uniform"}, {"td3_her", "td3", "her"},
 };
 
@@ -62,8 +62,8 @@ Mode read_mode(core::Config& node, const std::string& key, Mode fallback) {
 ReplayConfig load_replay(core::Config& node) {
   ReplayConfig r;
   r.sampler = read_mode(node, "sampler", r.sampler);
-  const std::string strategy =
-      node.get<std::string>("her_strategy", "episode", core::one_of({"episode", "future", "final"}));
+  const std::string strategy = node.get<std::string>("her_strategy", "episode",
+                                                     core::one_of({"episode", "future", "final"}));
   r.her.strategy = core::parse_her_strategy(strategy);
   r.her.k = node.get("her_k", r.her.k, core::at_least(0));
   r.her_variant = read_mode(node, "her_variant", r.her_variant);
@@ -95,13 +95,14 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
 // Keys an algorithm entry's `train` mapping (and a variant) may set: the experiment's epochs
 // and threads are shared by every trial (resume and the runner read them once).
 const std::vector<std::string>& per_algorithm_train_keys() {
-  static const std::vector<std::string> keys = {"episodes_per_epoch", "schedule",        "updates_per_episode",
-                                                "updates_per_step",   "random_steps",    "learning_starts",
-                                                "checkpoint_every",   "tensorboard"};
+  static const std::vector<std::string> keys = {
+      "episodes_per_epoch", "schedule",        "updates_per_episode", "updates_per_step",
+      "random_steps",       "learning_starts", "checkpoint_every",    "tensorboard"};
   return keys;
 }
 const std::vector<std::string>& replay_keys() {
-  static const std::vector<std::string> keys = {"sampler", "her_strategy", "her_k", "her_variant", "capacity", "n_step"};
+  static const std::vector<std::string> keys = {"sampler",     "her_strategy", "her_k",
+                                                "her_variant", "capacity",     "n_step"};
   return keys;
 }
 
@@ -137,19 +138,22 @@ std::string value_label(const YAML::Node& value) {
 std::vector<Variant> read_variants(core::Config& root, const std::set<std::string>& entry_names) {
   std::vector<Variant> out;
   auto nodes = root.child_list("variants");
-  if (root.has("variants") && nodes.empty()) root.fail("variants", "expected a list of at least one variant");
+  if (root.has("variants") && nodes.empty())
+    root.fail("variants", "expected a list of at least one variant");
   for (auto& node : nodes) {
     // This pass reads the file only for its variants, so it checks their keys itself.
     for (const auto& key : node.keys())
       if (!contains({"label", "algorithms", "set", "grid"}, key))
         node.fail(key, "unknown key (a variant has label, algorithms, and set or grid)");
     const bool named = node.has("set"), grid = node.has("grid");
-    if (named == grid) node.fail("", "expected either `set` (with a `label`) or `grid`, not " +
-                                         std::string(named ? "both" : "neither"));
+    if (named == grid)
+      node.fail("", "expected either `set` (with a `label`) or `grid`, not " +
+                        std::string(named ? "both" : "neither"));
     std::vector<std::string> scope = node.get("algorithms", std::vector<std::string>{});
     for (const auto& a : scope)
       if (!entry_names.count(a)) node.fail("algorithms", "no algorithm is named '" + a + "'");
-    if (node.has("algorithms") && scope.empty()) node.fail("algorithms", "expected at least one algorithm name");
+    if (node.has("algorithms") && scope.empty())
+      node.fail("algorithms", "expected at least one algorithm name");
     const YAML::Node body = (named ? node.raw()["set"] : node.raw()["grid"]);
     const std::string section = named ? "set" : "grid";
     if (!body.IsMap() || body.size() == 0)
@@ -168,7 +172,8 @@ std::vector<Variant> read_variants(core::Config& root, const std::set<std::strin
       continue;
     }
     // A grid: every combination of the lists, in the order written (the last key fastest).
-    if (node.has("label")) node.fail("label", "a grid labels its variants key=value; remove `label`");
+    if (node.has("label"))
+      node.fail("label", "a grid labels its variants key=value; remove `label`");
     std::vector<std::vector<YAML::Node>> lists;
     for (const auto& [key, value] : keys) {
       if (!value.IsSequence() || value.size() == 0)
@@ -203,20 +208,26 @@ void check_variant_key(const Variant& v, const std::string& path, const std::str
   const auto dot = path.find('.');
   const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
   const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
-  auto fail = [&](const std::string& message) { throw core::Error(v.where + ": " + path + ": " + message); };
+  auto fail = [&](const std::string& message) {
+    throw core::Error(v.where + ": " + path + ": " + message);
+  };
   if (section == "agent") {
     if (contains(agents::agent_keys(algorithm), key)) return;
     const auto with = agents::algorithms_with_key(key);
-    if (with.empty()) fail("unknown agent key (the keys of " + algorithm + ": " + joined(agents::agent_keys(algorithm)) + ")");
+    if (with.empty())
+      fail("unknown agent key (the keys of " + algorithm + ": " +
+           joined(agents::agent_keys(algorithm)) + ")");
     fail("algorithm '" + entry + "' (" + algorithm + ") has no such key; it is " + joined(with) +
          "'s: scope the variant to those entries with `algorithms: [...]`");
   }
   if (section == "replay") {
-    if (!contains(replay_keys(), key)) fail("unknown replay key (expected one of " + joined(replay_keys()) + ")");
+    if (!contains(replay_keys(), key))
+      fail("unknown replay key (expected one of " + joined(replay_keys()) + ")");
     return;
   }
   if (section == "train") {
-    if (key == "epochs" || key == "threads") fail("train." + key + " is the experiment's, shared by every trial");
+    if (key == "epochs" || key == "threads")
+      fail("train." + key + " is the experiment's, shared by every trial");
     if (!contains(per_algorithm_train_keys(), key))
       fail("unknown train key (expected one of " + joined(per_algorithm_train_keys()) + ")");
     return;
@@ -229,8 +240,10 @@ void check_variant_key(const Variant& v, const std::string& path, const std::str
 YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>& variants) {
   YAML::Node out(YAML::NodeType::Sequence);
   for (const auto& entry : entries) {
-    const std::string name = entry["name"] && entry["name"].IsScalar() ? entry["name"].Scalar() : "";
-    const std::string preset_name = entry["preset"] && entry["preset"].IsScalar() ? entry["preset"].Scalar() : name;
+    const std::string name =
+        entry["name"] && entry["name"].IsScalar() ? entry["name"].Scalar() : "";
+    const std::string preset_name =
+        entry["preset"] && entry["preset"].IsScalar() ? entry["preset"].Scalar() : name;
     const Preset* preset = find_preset(preset_name);
     std::string algorithm = preset ? preset->algorithm : "";
     if (entry["agent"] && entry["agent"]["algorithm"] && entry["agent"]["algorithm"].IsScalar())
@@ -241,9 +254,11 @@ YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>
       if (!v.algorithms.empty() && !contains(v.algorithms, name)) continue;
       any = true;
       if (v.label.empty() || v.label.find('/') != std::string::npos)
-        throw core::Error(v.where + ": variant label '" + v.label + "': expected a non-empty label without '/'");
+        throw core::Error(v.where + ": variant label '" + v.label +
+                          "': expected a non-empty label without '/'");
       if (!labels.insert(v.label).second)
-        throw core::Error(v.where + ": two variants of '" + name + "' have the label '" + v.label + "'");
+        throw core::Error(v.where + ": two variants of '" + name + "' have the label '" + v.label +
+                          "'");
       YAML::Node copy = YAML::Clone(entry);
       copy["name"] = name + kVariantSeparator + v.label;
       copy["preset"] = preset_name;
@@ -251,7 +266,8 @@ YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>
         check_variant_key(v, path, name, algorithm);
         const auto dot = path.find('.');
         const std::string section = path.substr(0, dot), key = path.substr(dot + 1);
-        if (!copy[section] || !copy[section].IsMap()) copy[section] = YAML::Node(YAML::NodeType::Map);
+        if (!copy[section] || !copy[section].IsMap())
+          copy[section] = YAML::Node(YAML::NodeType::Map);
         copy[section][key] = YAML::Clone(value);
       }
       out.push_back(copy);
@@ -263,15 +279,24 @@ YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>
 
 }  // namespace
 
-const char* mode_name(SamplerKind mode) { return mode_names<SamplerKind>()[static_cast<size_t>(mode)].c_str(); }
-const char* mode_name(HerVariant mode) { return mode_names<HerVariant>()[static_cast<size_t>(mode)].c_str(); }
-const char* mode_name(Schedule mode) { return mode_names<Schedule>()[static_cast<size_t>(mode)].c_str(); }
-const char* mode_name(Launcher mode) { return mode_names<Launcher>()[static_cast<size_t>(mode)].c_str(); }
+const char* mode_name(SamplerKind mode) {
+  return mode_names<SamplerKind>()[static_cast<size_t>(mode)].c_str();
+}
+const char* mode_name(HerVariant mode) {
+  return mode_names<HerVariant>()[static_cast<size_t>(mode)].c_str();
+}
+const char* mode_name(Schedule mode) {
+  return mode_names<Schedule>()[static_cast<size_t>(mode)].c_str();
+}
+const char* mode_name(Launcher mode) {
+  return mode_names<Launcher>()[static_cast<size_t>(mode)].c_str();
+}
 
 Launcher parse_launcher(const std::string& name) {
   const auto& names = mode_names<Launcher>();
   const auto at = std::find(names.begin(), names.end(), name);
-  SACHER_CHECK(at != names.end(), "--launcher: expected one of {" << joined(names) << "}, got " << name);
+  SACHER_CHECK(at != names.end(),
+               "--launcher: expected one of {" << joined(names) << "}, got " << name);
   return static_cast<Launcher>(at - names.begin());
 }
 
@@ -303,7 +328,8 @@ std::vector<TrialSpec> ExperimentConfig::trials() const {
   return out;
 }
 
-ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
+ExperimentConfig load_experiment(const std::string& path,
+                                 const std::vector<std::string>& overrides) {
   SACHER_CHECK(core::path_exists(path), path << ": no such experiment file");
   return parse_experiment(core::read_file(path), path, overrides);
 }
@@ -322,7 +348,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     const auto variants = read_variants(root, names);
     YAML::Node expanded = YAML::Clone(root.raw());
     expanded.remove("variants");
-    if (entries && entries.IsSequence()) expanded["algorithms"] = expand_variants(entries, variants);
+    if (entries && entries.IsSequence())
+      expanded["algorithms"] = expand_variants(entries, variants);
     root = core::Config::from_string(core::to_yaml_text(expanded), source + " (variants expanded)");
   }
   ExperimentConfig e;
@@ -337,7 +364,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   (void)env;
 
   std::set<std::string> labels;
-  std::vector<core::Config> entry_trains;  // each entry's own train keys, read after the experiment's
+  std::vector<core::Config>
+      entry_trains;  // each entry's own train keys, read after the experiment's
   auto algorithm_nodes = root.child_list("algorithms");
   if (algorithm_nodes.empty()) root.fail("algorithms", "expected a list of at least one algorithm");
   for (auto& node : algorithm_nodes) {
@@ -346,7 +374,8 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     if (a.label.empty() || a.label.find('/') != std::string::npos)
       node.fail("name", "expected a non-empty name without '/' (it names the trials' folder)");
     a.preset = node.get<std::string>("preset", a.label, core::one_of(algorithm_presets()));
-    if (!labels.insert(a.label).second) node.fail("name", "algorithm '" + a.label + "' appears twice");
+    if (!labels.insert(a.label).second)
+      node.fail("name", "algorithm '" + a.label + "' appears twice");
     const Preset* preset = nullptr;
     for (const auto& p : kPresets)
       if (a.preset == p.name) preset = &p;
@@ -367,17 +396,21 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
       replay_node.fail("n_step", "expected at most the episode length " +
                                      std::to_string(env->spec().max_steps) + ", got " +
                                      std::to_string(a.replay.n_step));
-    if (a.replay.n_step > 1 && a.replay.sampler == SamplerKind::kHer && a.replay.her_variant == HerVariant::kStored)
-      replay_node.fail("n_step", "n-step returns need her_variant: sampled (stored HER copies "
-                                 "are single steps), got n_step " + std::to_string(a.replay.n_step) +
-                                 " with her_variant stored");
+    if (a.replay.n_step > 1 && a.replay.sampler == SamplerKind::kHer &&
+        a.replay.her_variant == HerVariant::kStored)
+      replay_node.fail("n_step",
+                       "n-step returns need her_variant: sampled (stored HER copies "
+                       "are single steps), got n_step " +
+                           std::to_string(a.replay.n_step) + " with her_variant stored");
     // The entry's own train keys (only when it has some: the resolved entry lists them alone).
-    auto own_train = node.has("train") ? node.child("train") : core::Config::from_string("{}", source);
+    auto own_train =
+        node.has("train") ? node.child("train") : core::Config::from_string("{}", source);
     for (const auto& key : own_train.keys())
       if (!contains(per_algorithm_train_keys(), key))
         own_train.fail(key, key == "epochs" || key == "threads"
                                 ? "train." + key + " is the experiment's, shared by every trial"
-                                : "unknown key (an algorithm's train keys: " + joined(per_algorithm_train_keys()) + ")");
+                                : "unknown key (an algorithm's train keys: " +
+                                      joined(per_algorithm_train_keys()) + ")");
     entry_trains.push_back(own_train);
     e.algorithms.push_back(std::move(a));
   }
@@ -388,16 +421,19 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
 
   auto train = root.child("train");
   e.train = load_train(train, TrainConfig{}, false);
-  for (size_t i = 0; i < e.algorithms.size(); ++i) e.algorithms[i].train = load_train(entry_trains[i], e.train, true);
+  for (size_t i = 0; i < e.algorithms.size(); ++i)
+    e.algorithms[i].train = load_train(entry_trains[i], e.train, true);
   auto evaluation = root.child("evaluation");
   e.evaluation.episodes = evaluation.get("episodes", e.evaluation.episodes, core::at_least(1));
   e.evaluation.seed = evaluation.get("seed", e.evaluation.seed);
   e.evaluation.final_fraction =
       evaluation.get("final_fraction", e.evaluation.final_fraction, core::in_open_closed(0.0, 1.0));
-  e.evaluation.test_episodes = evaluation.get("test_episodes", e.evaluation.test_episodes, core::at_least(1));
+  e.evaluation.test_episodes =
+      evaluation.get("test_episodes", e.evaluation.test_episodes, core::at_least(1));
   e.evaluation.test_seed = evaluation.get("test_seed", e.evaluation.test_seed);
   if (e.evaluation.test_seed == e.evaluation.seed)
-    evaluation.fail("test_seed", "expected a seed other than evaluation.seed (" + std::to_string(e.evaluation.seed) +
+    evaluation.fail("test_seed", "expected a seed other than evaluation.seed (" +
+                                     std::to_string(e.evaluation.seed) +
                                      "): the test tasks are held out from the fixed ones");
 
   auto runner = root.child("runner");

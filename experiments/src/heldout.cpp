@@ -15,8 +15,12 @@ namespace sacher::experiments {
 
 namespace {
 
-std::string csv_path(const std::string& dir, const std::string& name) { return dir + "/" + name + ".csv"; }
-std::string yaml_path(const std::string& dir, const std::string& name) { return dir + "/" + name + ".yaml"; }
+std::string csv_path(const std::string& dir, const std::string& name) {
+  return dir + "/" + name + ".csv";
+}
+std::string yaml_path(const std::string& dir, const std::string& name) {
+  return dir + "/" + name + ".yaml";
+}
 
 YAML::Node interval_node(double share, size_t n) {
   YAML::Node node(YAML::NodeType::Sequence);
@@ -34,9 +38,15 @@ double HeldOut::share(bool (*pick)(const TaskOutcome&)) const {
   for (const auto& t : tasks) n += pick(t);
   return n / static_cast<double>(tasks.size());
 }
-double HeldOut::success() const { return share([](const TaskOutcome& t) { return t.success; }); }
-double HeldOut::collision() const { return share([](const TaskOutcome& t) { return t.collision; }); }
-double HeldOut::clean_success() const { return share([](const TaskOutcome& t) { return t.clean(); }); }
+double HeldOut::success() const {
+  return share([](const TaskOutcome& t) { return t.success; });
+}
+double HeldOut::collision() const {
+  return share([](const TaskOutcome& t) { return t.collision; });
+}
+double HeldOut::clean_success() const {
+  return share([](const TaskOutcome& t) { return t.clean(); });
+}
 
 double HeldOut::forced() const {
   for (const auto& t : tasks)
@@ -55,8 +65,8 @@ double HeldOut::clean_success_unforced() const {
   return n > 0 ? clean / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
-                          int epoch, uint64_t seed) {
+HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks,
+                          const PolicyFn& policy, int epoch, uint64_t seed) {
   HeldOut out;
   out.epoch = epoch;
   out.seed = seed;
@@ -104,14 +114,17 @@ void write_held_out(const std::string& trial_dir, const HeldOut& r, const std::s
 }
 
 std::optional<HeldOut> read_held_out(const std::string& trial_dir, const std::string& name) {
-  if (!core::path_exists(yaml_path(trial_dir, name)) || !core::path_exists(csv_path(trial_dir, name))) return std::nullopt;
+  if (!core::path_exists(yaml_path(trial_dir, name)) ||
+      !core::path_exists(csv_path(trial_dir, name)))
+    return std::nullopt;
   HeldOut r;
   try {
     const YAML::Node y = YAML::Load(core::read_file(yaml_path(trial_dir, name)));
     r.epoch = y["epoch"].as<int>();
     r.seed = y["seed"].as<uint64_t>();
   } catch (const YAML::Exception& e) {
-    SACHER_CHECK(false, yaml_path(trial_dir, name) << ": malformed held-out summary (" << e.what() << ")");
+    SACHER_CHECK(false, yaml_path(trial_dir, name)
+                            << ": malformed held-out summary (" << e.what() << ")");
   }
   const core::CsvTable table = core::read_csv(csv_path(trial_dir, name));
   const size_t success = table.column("success"), collision = table.column("collision"),
@@ -129,8 +142,10 @@ std::optional<HeldOut> read_held_out(const std::string& trial_dir, const std::st
   return r;
 }
 
-std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env, const std::vector<envs::Task>& test_tasks,
-                                                 uint64_t test_seed, const std::vector<envs::Task>& fixed_tasks) {
+std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env,
+                                                 const std::vector<envs::Task>& test_tasks,
+                                                 uint64_t test_seed,
+                                                 const std::vector<envs::Task>& fixed_tasks) {
   std::vector<ReferenceResult> out;
   std::vector<std::optional<bool>> forced;  // the search runs once per task, for all controllers
   for (const auto& c : env.reference_controllers()) {
@@ -162,15 +177,16 @@ std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env, const std::
 
 std::string reference_csv(const std::vector<ReferenceResult>& references) {
   std::ostringstream csv;
-  csv << "controller,tasks,episodes,success,collision,clean_success,clean_success_ci_lo,clean_success_ci_hi,"
+  csv << "controller,tasks,episodes,success,collision,clean_success,clean_success_ci_lo,clean_"
+         "success_ci_hi,"
          "clean_success_unforced\n";
   auto num = [](double v) { return std::isfinite(v) ? core::format_number(v) : std::string(); };
   for (const auto& r : references) {
     const double n = static_cast<double>(r.test.tasks.size());
     const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
     csv << r.name << ",test," << r.test.tasks.size() << "," << num(r.test.success()) << ","
-        << num(r.test.collision()) << "," << num(r.test.clean_success()) << "," << num(ci.lo) << "," << num(ci.hi)
-        << "," << num(r.test.clean_success_unforced()) << "\n";
+        << num(r.test.collision()) << "," << num(r.test.clean_success()) << "," << num(ci.lo) << ","
+        << num(ci.hi) << "," << num(r.test.clean_success_unforced()) << "\n";
     csv << r.name << ",fixed,," << num(r.fixed.success) << "," << num(r.fixed.collision) << ","
         << num(r.fixed.clean_success) << ",,,\n";
   }
@@ -179,7 +195,8 @@ std::string reference_csv(const std::vector<ReferenceResult>& references) {
 
 std::string reference_table_md(const std::vector<ReferenceResult>& references) {
   std::ostringstream md;
-  md << "| reference controller | what it does | held-out clean success % [95 % CI] | success % | collision % | "
+  md << "| reference controller | what it does | held-out clean success % [95 % CI] | success % | "
+        "collision % | "
         "clean on unforced tasks % | fixed tasks: clean success % | success % |\n"
         "|---|---|---|---|---|---|---|---|\n";
   auto pct = [](double v) {
@@ -191,10 +208,10 @@ std::string reference_table_md(const std::vector<ReferenceResult>& references) {
   for (const auto& r : references) {
     const double n = static_cast<double>(r.test.tasks.size());
     const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
-    md << "| " << r.name << " | " << r.description << " | " << pct(r.test.clean_success()) << " [" << pct(ci.lo)
-       << ", " << pct(ci.hi) << "] | " << pct(r.test.success()) << " | " << pct(r.test.collision()) << " | "
-       << pct(r.test.clean_success_unforced()) << " | " << pct(r.fixed.clean_success) << " | " << pct(r.fixed.success)
-       << " |\n";
+    md << "| " << r.name << " | " << r.description << " | " << pct(r.test.clean_success()) << " ["
+       << pct(ci.lo) << ", " << pct(ci.hi) << "] | " << pct(r.test.success()) << " | "
+       << pct(r.test.collision()) << " | " << pct(r.test.clean_success_unforced()) << " | "
+       << pct(r.fixed.clean_success) << " | " << pct(r.fixed.success) << " |\n";
   }
   return md.str();
 }
@@ -208,11 +225,13 @@ std::string held_out_line(const HeldOut& r) {
     return std::string(buf);
   };
   std::ostringstream out;
-  out << "clean success " << pct_ci(r.clean_success()) << ", success " << pct_ci(r.success()) << ", collision "
-      << pct_ci(r.collision()) << " (95 % Wilson intervals, " << r.tasks.size() << " tasks, seed " << r.seed << ")";
+  out << "clean success " << pct_ci(r.clean_success()) << ", success " << pct_ci(r.success())
+      << ", collision " << pct_ci(r.collision()) << " (95 % Wilson intervals, " << r.tasks.size()
+      << " tasks, seed " << r.seed << ")";
   if (std::isfinite(r.forced())) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "; a collision is forced in %.1f %% of them, clean success on the others %.1f %%",
+    std::snprintf(buf, sizeof buf,
+                  "; a collision is forced in %.1f %% of them, clean success on the others %.1f %%",
                   100 * r.forced(), 100 * r.clean_success_unforced());
     out << buf;
   }

@@ -1,6 +1,5 @@
 // The `sacher` command: run experiments, report them, evaluate and track policies.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -35,7 +34,8 @@ std::string find_config_for(const std::string& policy) {
 
 // The env and tracking mappings of a config file (an experiment, a run or a trial config),
 // with overrides, strictly read: {env: ..., tracking: ...}.
-core::Config env_and_tracking(const std::string& config_path, const std::vector<std::string>& overrides) {
+core::Config env_and_tracking(const std::string& config_path,
+                              const std::vector<std::string>& overrides) {
   YAML::Node picked(YAML::NodeType::Map);
   if (!config_path.empty()) {
     YAML::Node file;
@@ -47,8 +47,8 @@ core::Config env_and_tracking(const std::string& config_path, const std::vector<
     for (const char* key : {"env", "tracking", "evaluation"})
       if (file[key]) picked[key] = file[key];
   }
-  return core::Config::from_string(core::to_yaml_text(picked), config_path.empty() ? "(defaults)" : config_path,
-                                   overrides);
+  return core::Config::from_string(core::to_yaml_text(picked),
+                                   config_path.empty() ? "(defaults)" : config_path, overrides);
 }
 
 std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& flag) {
@@ -59,7 +59,8 @@ std::vector<double> parse_numbers(const std::string& text, size_t n, const std::
     out.push_back(std::strtod(part.c_str(), &end));
     SACHER_CHECK(end != part.c_str() && *end == '\0', flag << ": '" << part << "' is not a number");
   }
-  SACHER_CHECK(out.size() == n, flag << ": expected " << n << " comma-separated numbers, got '" << text << "'");
+  SACHER_CHECK(out.size() == n,
+               flag << ": expected " << n << " comma-separated numbers, got '" << text << "'");
   return out;
 }
 
@@ -84,17 +85,22 @@ void print_forced_collisions(const std::vector<sacher::experiments::RolloutPath>
   }
   if (flown.empty()) return;
   const double n = static_cast<double>(flown.size());
-  std::printf("collision forced from the start in %.2f %% of the tasks (clean success can reach at most %.2f %%)\n",
-              100 * forced / n, 100 * (n - forced) / n);
+  std::printf(
+      "collision forced from the start in %.2f %% of the tasks (clean success can reach at most "
+      "%.2f %%)\n",
+      100 * forced / n, 100 * (n - forced) / n);
   if (others > 0) {
-    std::printf("on the other %d tasks: success %.2f %%  collision %.2f %%  clean success %.2f %%\n", others,
-                100.0 * others_success / others, 100.0 * others_collision / others, 100.0 * others_clean / others);
+    std::printf(
+        "on the other %d tasks: success %.2f %%  collision %.2f %%  clean success %.2f %%\n",
+        others, 100.0 * others_success / others, 100.0 * others_collision / others,
+        100.0 * others_clean / others);
   }
 }
 
 // One row per flown episode: the task's numbers, the outcome and whether a collision was forced
 // (empty where the env cannot tell).
-void write_episodes_csv(const std::string& file, const std::vector<sacher::experiments::RolloutPath>& flown,
+void write_episodes_csv(const std::string& file,
+                        const std::vector<sacher::experiments::RolloutPath>& flown,
                         const std::vector<std::optional<bool>>& forced_by_task) {
   const size_t task_size = flown.empty() ? 0 : flown.front().task.size();
   std::ostringstream out;
@@ -106,8 +112,9 @@ void write_episodes_csv(const std::string& file, const std::vector<sacher::exper
     out << e;
     for (double v : path.task) out << "," << core::format_number(v);
     const auto& forced = forced_by_task[e];
-    out << "," << path.success << "," << path.collision << "," << (forced ? std::to_string(*forced) : "") << ","
-        << path.length << "," << core::format_number(path.episode_return) << "\n";
+    out << "," << path.success << "," << path.collision << ","
+        << (forced ? std::to_string(*forced) : "") << "," << path.length << ","
+        << core::format_number(path.episode_return) << "\n";
   }
   core::write_file_atomic(file, out.str());
 }
@@ -126,45 +133,58 @@ int main(int argc, char** argv) {
       "  sacher report runs/reduced                     tables and figures again\n"
       "  sacher compare runs/paper runs/tuned --out runs/cmp   runs side by side\n"
       "  sacher eval runs/reduced/best_policy.pt --episodes 1000\n"
-      "  sacher eval runs/reduced/sacher/seed_0/policy.pt --test-set   the held-out tasks of its run\n"
+      "  sacher eval runs/reduced/sacher/seed_0/policy.pt --test-set   the held-out tasks of its "
+      "run\n"
       "  sacher config experiments/comparison/tuning.yaml   a file resolved, variants expanded\n"
       "  sacher track runs/reduced/best_policy.pt --seed 3\n"};
   app.require_subcommand(1);
 
   sacher::experiments::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run an experiment file: its trials, then the report");
-  run_cmd->add_option("experiment", run.experiment, "experiment YAML (see experiments/)")->required();
-  run_cmd->add_option("--set", run.overrides, "override any key: --set env.goal_radius=0.5 (repeatable)")
+  run_cmd->add_option("experiment", run.experiment, "experiment YAML (see experiments/)")
+      ->required();
+  run_cmd
+      ->add_option("--set", run.overrides,
+                   "override any key: --set env.goal_radius=0.5 (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--out", run.out,
                       "run folder: config.yaml, one folder per trial, then the report's tables and "
                       "figures (default runs/<name>)");
   run_cmd->add_flag("--resume", run.resume, "continue the run folder from each trial's checkpoint");
   run_cmd->add_flag("--force", run.force, "replace an existing run folder");
-  run_cmd->add_option("--workers", run.workers, "parallel local trials (default: runner.workers, 0 = cores)");
+  run_cmd->add_option("--workers", run.workers,
+                      "parallel local trials (default: runner.workers, 0 = cores)");
   run_cmd->add_option("--launcher", run.launcher, "local or slurm (default: runner.launcher)")
       ->check(CLI::IsMember({"local", "slurm"}));
   run_cmd->add_flag("--dry-run", run.dry_run, "with --launcher slurm: print the batch script only");
 
   std::string config_file;
   std::vector<std::string> config_overrides;
-  auto* config_cmd = app.add_subcommand("config", "Print an experiment file resolved: every default written out, "
-                                                  "variants expanded (what run saves as config.yaml)");
-  config_cmd->add_option("experiment", config_file, "experiment YAML, or a run folder's config.yaml")->required();
-  config_cmd->add_option("--set", config_overrides, "override any key (repeatable)")->allow_extra_args(false);
+  auto* config_cmd =
+      app.add_subcommand("config",
+                         "Print an experiment file resolved: every default written out, "
+                         "variants expanded (what run saves as config.yaml)");
+  config_cmd
+      ->add_option("experiment", config_file, "experiment YAML, or a run folder's config.yaml")
+      ->required();
+  config_cmd->add_option("--set", config_overrides, "override any key (repeatable)")
+      ->allow_extra_args(false);
 
   std::string run_dir;
   int trial = -1;
-  auto* trial_cmd = app.add_subcommand("run-trial", "Run one trial of a prepared run folder (used by run)");
+  auto* trial_cmd =
+      app.add_subcommand("run-trial", "Run one trial of a prepared run folder (used by run)");
   trial_cmd->group("");
   trial_cmd->add_option("run_dir", run_dir)->required();
   trial_cmd->add_option("--trial", trial, "trial index")->required();
 
-  auto* status_cmd = app.add_subcommand("status", "Show the trials of a run folder (and its Slurm job)");
+  auto* status_cmd =
+      app.add_subcommand("status", "Show the trials of a run folder (and its Slurm job)");
   status_cmd->add_option("run_dir", run_dir, "run folder")->required();
 
   bool no_plots = false, no_tracking = false;
-  auto* report_cmd = app.add_subcommand("report", "Write summary, best policy and figures of a run folder");
+  auto* report_cmd =
+      app.add_subcommand("report", "Write summary, best policy and figures of a run folder");
   report_cmd->add_option("run_dir", run_dir, "run folder")->required();
   report_cmd->add_flag("--no-plots", no_plots, "tables only");
   report_cmd->add_flag("--no-tracking", no_tracking, "skip the tracking stage");
@@ -177,9 +197,12 @@ int main(int argc, char** argv) {
   std::string compare_out;
   auto* compare_cmd = app.add_subcommand(
       "compare", "Compare run folders: one Fig. 2-style figure and one table over all of them");
-  compare_cmd->add_option("run_dirs", compare_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
-  compare_cmd->add_option("--out", compare_out,
-                          "folder for comparison.csv/.md, milestones.md and success_rate.png/.svg")
+  compare_cmd->add_option("run_dirs", compare_dirs, "run folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare_cmd
+      ->add_option("--out", compare_out,
+                   "folder for comparison.csv/.md, milestones.md and success_rate.png/.svg")
       ->required();
   compare_cmd->add_flag("--no-plots", no_plots, "tables only");
 
@@ -190,23 +213,28 @@ int main(int argc, char** argv) {
   auto* eval_cmd = app.add_subcommand("eval", "Evaluate a TorchScript policy on fresh tasks");
   eval_cmd->add_option("policy", policy, "policy.pt")->required()->check(CLI::ExistingFile);
   eval_cmd->add_option("--config", config, "config with the env (default: nearest config.yaml)");
-  eval_cmd->add_option("--episodes", episodes, "episodes (default 1000)")->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--episodes", episodes, "episodes (default 1000)")
+      ->check(CLI::PositiveNumber);
   eval_cmd->add_option("--seed", seed, "task seed (default 0)");
   eval_cmd->add_option("--set", overrides, "override env keys: --set env.success_mode=touchdown")
       ->allow_extra_args(false);
   bool test_set = false;
-  eval_cmd->add_flag("--test-set", test_set,
-                     "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
-                     "trials' heldout.csv; --episodes and --seed then come from the config");
+  eval_cmd->add_flag(
+      "--test-set", test_set,
+      "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
+      "trials' heldout.csv; --episodes and --seed then come from the config");
   std::string episodes_csv;
-  eval_cmd->add_option("--episodes-csv", episodes_csv,
-                       "write one row per episode: task, success, collision, collision_forced, length, return");
+  eval_cmd->add_option(
+      "--episodes-csv", episodes_csv,
+      "write one row per episode: task, success, collision, collision_forced, length, return");
 
   std::string start, goal, out;
   bool plots = true;
-  auto* track_cmd = app.add_subcommand("track", "Fly a policy's path with the tilted hexarotor (Fig. 4)");
+  auto* track_cmd =
+      app.add_subcommand("track", "Fly a policy's path with the tilted hexarotor (Fig. 4)");
   track_cmd->add_option("policy", policy, "policy.pt")->required()->check(CLI::ExistingFile);
-  track_cmd->add_option("--config", config, "config with env and tracking (default: nearest config.yaml)");
+  track_cmd->add_option("--config", config,
+                        "config with env and tracking (default: nearest config.yaml)");
   track_cmd->add_option("--start", start, "x,y,psi of the start (default: drawn from --seed)");
   track_cmd->add_option("--goal", goal, "gx,gy of the goal (with --start)");
   track_cmd->add_option("--seed", seed, "seed of the drawn start/goal (default 0)");
@@ -232,14 +260,16 @@ int main(int argc, char** argv) {
     }
     if (*trial_cmd) return sacher::experiments::run_trial(run_dir, trial);
     if (*config_cmd) {
-      std::cout << sacher::experiments::load_experiment(config_file, config_overrides).resolved_yaml;
+      std::cout
+          << sacher::experiments::load_experiment(config_file, config_overrides).resolved_yaml;
       return 0;
     }
     if (*status_cmd) return sacher::experiments::show_status(run_dir);
     if (*report_cmd) {
       sacher::experiments::write_report(run_dir, {!no_plots, report_out});
       if (!no_tracking) sacher::experiments::track_best_policy(run_dir, report_out, !no_plots);
-      std::cout << core::read_file(sacher::experiments::run_folder::summary_md(report_out.empty() ? run_dir : report_out));
+      std::cout << core::read_file(
+          sacher::experiments::run_folder::summary_md(report_out.empty() ? run_dir : report_out));
       return 0;
     }
     if (*compare_cmd) {
@@ -275,11 +305,14 @@ int main(int argc, char** argv) {
         std::vector<sacher::experiments::RolloutPath> flown;
         const auto s = sacher::experiments::evaluate(*env, tasks, policy_fn, &flown);
         std::printf("%s on %d episodes (task seed %llu, env from %s)\n", policy.c_str(), episodes,
-                    static_cast<unsigned long long>(seed), config.empty() ? "defaults" : config.c_str());
-        std::printf("success %.2f %%  collision %.2f %%  clean success %.2f %%  return %.3f  final distance %.3f  "
-                    "length %.1f\n",
-                    100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return, s.final_distance,
-                    s.length);
+                    static_cast<unsigned long long>(seed),
+                    config.empty() ? "defaults" : config.c_str());
+        std::printf(
+            "success %.2f %%  collision %.2f %%  clean success %.2f %%  return %.3f  final "
+            "distance %.3f  "
+            "length %.1f\n",
+            100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return,
+            s.final_distance, s.length);
         std::vector<std::optional<bool>> forced;  // the search runs once per task
         for (const auto& path : flown) forced.push_back(env->collision_forced(path.task));
         print_forced_collisions(flown, forced);
@@ -296,11 +329,13 @@ int main(int argc, char** argv) {
         return 0;
       }
       const envs::EnvLayout layout = env->layout();
-      SACHER_CHECK(layout.flight_dt, "track: the tracking stage flies vehicle paths; the paths of environment "
-                                         << env->spec().id << " are not flights");
+      SACHER_CHECK(layout.flight_dt,
+                   "track: the tracking stage flies vehicle paths; the paths of environment "
+                       << env->spec().id << " are not flights");
       envs::Task task;
       if (!start.empty() || !goal.empty()) {
-        SACHER_CHECK(!start.empty() && !goal.empty(), "track: give both --start x,y,psi and --goal gx,gy");
+        SACHER_CHECK(!start.empty() && !goal.empty(),
+                     "track: give both --start x,y,psi and --goal gx,gy");
         const auto s = parse_numbers(start, 3, "--start");
         const auto g = parse_numbers(goal, 2, "--goal");
         task = {s[0], s[1], s[2], g[0], g[1]};
@@ -313,13 +348,15 @@ int main(int argc, char** argv) {
       core::make_dirs(out);
       out = sacher::experiments::run_folder::tracking_prefix(out);
       const std::string tracking_yaml = core::to_yaml_text(root.resolved()["tracking"]);
-      const std::string md =
-          sacher::experiments::run_tracking(paths.front(), *layout.flight_dt, tracking_yaml, out, plots);
-      std::printf("path: start (%.2f, %.2f) goal (%.2f, %.2f), %zu samples, %s%s\n", task[0], task[1], task[3],
-                  task[4], paths.front().states.size(), stats.success > 0 ? "reached the goal" : "missed the goal",
+      const std::string md = sacher::experiments::run_tracking(paths.front(), *layout.flight_dt,
+                                                               tracking_yaml, out, plots);
+      std::printf("path: start (%.2f, %.2f) goal (%.2f, %.2f), %zu samples, %s%s\n", task[0],
+                  task[1], task[3], task[4], paths.front().states.size(),
+                  stats.success > 0 ? "reached the goal" : "missed the goal",
                   stats.collision > 0 ? ", with a collision" : "");
       std::cout << md;
-      std::printf("wrote %s.csv, %s.md%s\n", out.c_str(), out.c_str(), plots ? (", " + out + ".png/.svg").c_str() : "");
+      std::printf("wrote %s.csv, %s.md%s\n", out.c_str(), out.c_str(),
+                  plots ? (", " + out + ".png/.svg").c_str() : "");
       return 0;
     }
   } catch (const core::Error& e) {

@@ -43,7 +43,8 @@ std::string EpochRecord::line(const std::vector<std::string>& groups) const {
   std::string out;
   char buf[64];
   for (const auto& e : entries_) {
-    if (!groups.empty() && std::find(groups.begin(), groups.end(), e.group) == groups.end()) continue;
+    if (!groups.empty() && std::find(groups.begin(), groups.end(), e.group) == groups.end())
+      continue;
     std::snprintf(buf, sizeof buf, "%.4g", e.value);
     out += (out.empty() ? "" : ", ") + e.column + " " + buf;
   }

@@ -13,10 +13,9 @@
 #include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/heldout.h"
+#include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/scores.h"
 #include "sacher/experiments/status.h"
-#include "sacher/experiments/run_folder.h"
-
 
 namespace sacher::experiments {
 
@@ -30,7 +29,8 @@ std::string pct(double v) {
   return buf;
 }
 
-void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths, const envs::EnvLayout& layout) {
+void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths,
+                     const envs::EnvLayout& layout) {
   std::ostringstream out;
   out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
   for (size_t p = 0; p < paths.size(); ++p)
@@ -38,8 +38,9 @@ void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& pa
       const auto& s = paths[p].states[k];
       out << p << "," << k;
       for (double v : s) out << "," << core::format_number(v);
-      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f) << ","
-          << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision << "\n";
+      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f)
+          << "," << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision
+          << "\n";
     }
   core::write_file_atomic(path, out.str());
 }
@@ -71,8 +72,8 @@ std::string forced_collision_note(const ExperimentConfig& e) {
   if (tasks.empty()) return "";
   std::ostringstream out;
   out << " On the fixed tasks a collision is forced in " << forced << " of " << tasks.size()
-      << ", so their clean success can reach at most " << pct(1.0 - static_cast<double>(forced) / tasks.size())
-      << " %.";
+      << ", so their clean success can reach at most "
+      << pct(1.0 - static_cast<double>(forced) / tasks.size()) << " %.";
   return out.str();
 }
 
@@ -98,8 +99,8 @@ void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
       tasks = evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
     }
     try {
-      write_held_out(dir, evaluate_held_out(*env, tasks, load_policy_fn(policy, env->spec()), st.epoch,
-                                            e.evaluation.test_seed));
+      write_held_out(dir, evaluate_held_out(*env, tasks, load_policy_fn(policy, env->spec()),
+                                            st.epoch, e.evaluation.test_seed));
     } catch (const std::exception& ex) {
       TrialStatus failed = read_status(dir);
       failed.heldout_error = ex.what();
@@ -108,21 +109,26 @@ void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
   }
 }
 
-std::string test_set_note(const ExperimentConfig& e, const std::vector<ReferenceResult>& references) {
+std::string test_set_note(const ExperimentConfig& e,
+                          const std::vector<ReferenceResult>& references) {
   std::ostringstream out;
-  out << "Headline: **clean success** (arrival without any collision) of each trial's final policy on the "
+  out << "Headline: **clean success** (arrival without any collision) of each trial's final policy "
+         "on the "
          "held-out test set, "
       << e.evaluation.test_episodes << " tasks drawn from seed " << e.evaluation.test_seed
       << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
-      << " fixed tasks of the curves (seed " << e.evaluation.seed << "), which tuning decisions read.";
+      << " fixed tasks of the curves (seed " << e.evaluation.seed
+      << "), which tuning decisions read.";
   if (!references.empty() && std::isfinite(references.front().test.forced())) {
     const double forced = references.front().test.forced();
     out << " A collision is forced from the start in " << pct(forced)
-        << " % of the test tasks (the UAV starts too close to an obstacle, heading for it, to turn away), so "
+        << " % of the test tasks (the UAV starts too close to an obstacle, heading for it, to turn "
+           "away), so "
            "clean success can reach at most "
         << pct(1.0 - forced) << " % there.";
   }
-  out << forced_collision_note(e) << " Success with collisions allowed comes second: a controller that ignores "
+  out << forced_collision_note(e)
+      << " Success with collisions allowed comes second: a controller that ignores "
          "the obstacles reaches most goals.\n";
   return out.str();
 }
@@ -134,28 +140,32 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   complete_held_out(e, run_dir);
   std::vector<TrialSummary> trials;
   for (const auto& t : e.trials())
-    trials.push_back(read_trial_scores(run_folder::trial(run_dir, t.dir_name()), t.algorithm->label, t.seed,
-                                       e.evaluation.final_fraction));
+    trials.push_back(read_trial_scores(run_folder::trial(run_dir, t.dir_name()), t.algorithm->label,
+                                       t.seed, e.evaluation.final_fraction));
 
   reconcile_with_slurm(run_dir, e, trials);
 
   const ComparisonStats stats = compare_groups(trials, report_bootstrap());
   auto env = e.make_env();
-  const auto references =
-      evaluate_references(*env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
-                          e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+  const auto references = evaluate_references(
+      *env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
+      e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
 
   std::ostringstream csv, md;
   csv << "algorithm," << group_csv_header() << "\n";
   for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g) << "\n";
-  md << "# " << e.name << "\n\n" << test_set_note(e, references) << "\n" << headline_table_md(stats) << "\n"
+  md << "# " << e.name << "\n\n"
+     << test_set_note(e, references) << "\n"
+     << headline_table_md(stats) << "\n"
      << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
      << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n"
-     << "## Reference controllers (no learning), on the same tasks\n\n" << reference_table_md(references);
+     << "## Reference controllers (no learning), on the same tasks\n\n"
+     << reference_table_md(references);
   if (!stats.improvements.empty())
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
   md << "\n" << interval_notes_md(stats);
-  md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out success % | "
+  md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out "
+        "success % | "
         "curve clean success % | curve success % | collision % | wall time [s] |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : trials) {
@@ -166,9 +176,10 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
       held = pct(t.heldout->clean_success()) + " [" + pct(ci.lo) + ", " + pct(ci.hi) + "]";
       held_success = pct(t.heldout->success());
     }
-    md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | " << held << " | "
-       << held_success << " | " << pct(t.final_clean_success) << " | " << pct(t.final_success) << " | "
-       << pct(t.final_collision) << " | " << core::format_number(std::round(t.wall_time_s)) << " |\n";
+    md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
+       << held << " | " << held_success << " | " << pct(t.final_clean_success) << " | "
+       << pct(t.final_success) << " | " << pct(t.final_collision) << " | "
+       << core::format_number(std::round(t.wall_time_s)) << " |\n";
   }
   bool any_failed = false;
   for (const auto& t : trials)
@@ -176,24 +187,29 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
       if (!any_failed) md << "\n## Failed trials and evaluations\n\n";
       any_failed = true;
       md << "- " << t.group << "/seed_" << t.seed << ": "
-         << (t.state == "failed" ? t.error : "held-out evaluation failed: " + t.heldout_error) << "\n";
+         << (t.state == "failed" ? t.error : "held-out evaluation failed: " + t.heldout_error)
+         << "\n";
     }
 
   // The best trial of the chosen algorithm hands its policy on. A choice, so it reads the
   // fixed tasks (the curve's final clean success), never the test set.
   const TrialSummary* best = nullptr;
   for (const auto& t : trials) {
-    const std::string policy = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed)));
-    if (t.group != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy) || !t.heldout_error.empty())
+    const std::string policy =
+        run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed)));
+    if (t.group != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy) ||
+        !t.heldout_error.empty())
       continue;
     if (!best || t.final_clean_success > best->final_clean_success) best = &t;
   }
   const bool plots = options.plots && e.report.plots;
   if (best) {
-    const std::string from = run_folder::policy(run_folder::trial(run_dir, run_folder::trial_name(best->group, best->seed)));
+    const std::string from = run_folder::policy(
+        run_folder::trial(run_dir, run_folder::trial_name(best->group, best->seed)));
     core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
-    md << "\nBest policy: " << best->group << "/seed_" << best->seed << " (final clean success on the fixed tasks "
-       << pct(best->final_clean_success) << " %), copied to best_policy.pt.\n";
+    md << "\nBest policy: " << best->group << "/seed_" << best->seed
+       << " (final clean success on the fixed tasks " << pct(best->final_clean_success)
+       << " %), copied to best_policy.pt.\n";
     const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, 0));
     std::vector<RolloutPath> paths;
     evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);

@@ -1,10 +1,10 @@
 #include "sacher/experiments/runner.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <fcntl.h>
 
 #include <chrono>
 #include <csignal>
@@ -20,10 +20,10 @@
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
 #include "sacher/experiments/experiment_config.h"
+#include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/slurm.h"
 #include "sacher/experiments/status.h"
 #include "sacher/experiments/trainer.h"
-#include "sacher/experiments/run_folder.h"
 
 namespace sacher::experiments {
 
@@ -46,9 +46,12 @@ std::string format_duration(double seconds) {
   if (!(seconds >= 0) || seconds > 1e8) return "-";
   const long s = static_cast<long>(seconds + 0.5);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", s);
   return buf;
 }
 
@@ -80,7 +83,9 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
 // on --resume), else -1. Both are resolved texts of the current loader.
 int extended_epochs(const std::string& saved, const std::string& now) {
   YAML::Node before = YAML::Load(saved), after = YAML::Load(now);
-  if (!before["train"] || !before["train"]["epochs"] || !after["train"] || !after["train"]["epochs"]) return -1;
+  if (!before["train"] || !before["train"]["epochs"] || !after["train"] ||
+      !after["train"]["epochs"])
+    return -1;
   const int old_epochs = before["train"]["epochs"].as<int>();
   const int new_epochs = after["train"]["epochs"].as<int>();
   if (new_epochs < old_epochs) return -1;
@@ -95,8 +100,8 @@ std::string one_line(std::string s) {
 }
 
 // Local trial processes, at most `workers` at a time, with a live progress view.
-int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::vector<int>& pending_trials,
-              int workers, const std::string& exe) {
+int run_local(const ExperimentConfig& e, const std::string& run_dir,
+              const std::vector<int>& pending_trials, int workers, const std::string& exe) {
   const auto trials = e.trials();
   std::map<pid_t, int> running;
   size_t next = 0;
@@ -111,9 +116,11 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
       const std::string dir = trial_dir(run_dir, t.dir_name());
       const TrialStatus st = read_status(dir);
       char buf[256];
-      std::snprintf(buf, sizeof buf, "  %-28s %-8s epoch %4d/%-4d  eval success %5.1f %%  elapsed %-8s ETA %s",
-                    t.dir_name().c_str(), st.state.c_str(), st.epoch, st.epochs ? st.epochs : e.train.epochs,
-                    100.0 * st.eval_success, format_duration(st.wall_time_s).c_str(),
+      std::snprintf(buf, sizeof buf,
+                    "  %-28s %-8s epoch %4d/%-4d  eval success %5.1f %%  elapsed %-8s ETA %s",
+                    t.dir_name().c_str(), st.state.c_str(), st.epoch,
+                    st.epochs ? st.epochs : e.train.epochs, 100.0 * st.eval_success,
+                    format_duration(st.wall_time_s).c_str(),
                     st.state == "running" ? format_duration(st.eta_s).c_str() : "-");
       std::string line = buf;
       if (st.state == "failed") line += "  error: " + one_line(st.error).substr(0, 120);
@@ -140,7 +147,8 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
       forwarded = g_stop_signal;
       for (const auto& [pid, index] : running) ::kill(pid, forwarded);
     }
-    while (g_stop_signal == 0 && next < pending_trials.size() && static_cast<int>(running.size()) < workers) {
+    while (g_stop_signal == 0 && next < pending_trials.size() &&
+           static_cast<int>(running.size()) < workers) {
       const int index = pending_trials[next++];
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const std::string console = run_folder::console_log(dir);
@@ -172,8 +180,9 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
       running.erase(done);
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-      const bool interrupted = (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == kInterruptedExit) ||
-                               (forwarded != 0 && WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == forwarded);
+      const bool interrupted =
+          (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == kInterruptedExit) ||
+          (forwarded != 0 && WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == forwarded);
       if (interrupted && read_status(dir).state != "interrupted") {
         // Stopped before it could catch the signal (while starting): nothing was lost.
         TrialStatus st = read_status(dir);
@@ -186,8 +195,9 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
         TrialStatus st = read_status(dir);
         if (st.state != "failed") {
           st.state = "failed";
-          st.error = WIFSIGNALED(wstatus) ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
-                                          : "exited with status " + std::to_string(WEXITSTATUS(wstatus));
+          st.error = WIFSIGNALED(wstatus)
+                         ? "killed by signal " + std::to_string(WTERMSIG(wstatus))
+                         : "exited with status " + std::to_string(WEXITSTATUS(wstatus));
           st.error += " (see " + dir + "/console.log)";
           write_status(dir, st);
         }
@@ -212,7 +222,9 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir, const std::
 
 }  // namespace
 
-std::string trial_dir(const std::string& run_dir, const std::string& name) { return run_folder::trial(run_dir, name); }
+std::string trial_dir(const std::string& run_dir, const std::string& name) {
+  return run_folder::trial(run_dir, name);
+}
 
 RunOutcome run_experiment(const RunOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment, o.overrides);
@@ -228,20 +240,25 @@ RunOutcome run_experiment(const RunOptions& o) {
     try {
       saved = load_experiment(saved_path).resolved_yaml;
     } catch (const core::Error& err) {
-      SACHER_CHECK(false, saved_path << " does not read with this build of sacher (" << err.what()
-                                     << "); resume it with the build that wrote it, or use --force to start again");
+      SACHER_CHECK(
+          false,
+          saved_path << " does not read with this build of sacher (" << err.what()
+                     << "); resume it with the build that wrote it, or use --force to start again");
     }
     if (saved != e.resolved_yaml) {
       const int saved_epochs = extended_epochs(saved, e.resolved_yaml);
-      SACHER_CHECK(saved_epochs >= 0,
-                   run_dir << "/config.yaml differs from " << o.experiment
-                           << " with these overrides: resume with the same file and --set values (only "
-                              "train.epochs may grow, to extend the trials), or use --force to start again");
-      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs, e.train.epochs);
+      SACHER_CHECK(
+          saved_epochs >= 0,
+          run_dir << "/config.yaml differs from " << o.experiment
+                  << " with these overrides: resume with the same file and --set values (only "
+                     "train.epochs may grow, to extend the trials), or use --force to start again");
+      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
+                  e.train.epochs);
     }
   } else if (exists && !o.force) {
-    SACHER_CHECK(false, run_dir << " already holds a run: use --resume to continue it or --force to "
-                                   "replace it");
+    SACHER_CHECK(false,
+                 run_dir << " already holds a run: use --resume to continue it or --force to "
+                            "replace it");
   } else if (core::path_exists(run_dir) && o.force && !o.dry_run) {
     fs::remove_all(run_dir);
   }
@@ -267,16 +284,17 @@ RunOutcome run_experiment(const RunOptions& o) {
       return {0, run_dir, false};
     }
     const std::string abs_run_dir = fs::absolute(run_dir).lexically_normal().string();
-    const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, pending_trials, e.train.threads,
-                                         o.dry_run, std::cout);
+    const std::string job = launch_slurm(slurm, o.sacher_exe, abs_run_dir, pending_trials,
+                                         e.train.threads, o.dry_run, std::cout);
     if (!o.dry_run)
-      std::printf("submitted job array %s (%zu trials); follow it with: sacher status %s\n", job.c_str(),
-                  pending_trials.size(), run_dir.c_str());
+      std::printf("submitted job array %s (%zu trials); follow it with: sacher status %s\n",
+                  job.c_str(), pending_trials.size(), run_dir.c_str());
     return {0, run_dir, false};
   }
   int workers = o.workers >= 0 ? o.workers : e.runner.workers;
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
-  const int failed = pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
+  const int failed =
+      pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
   if (failed < 0) return {kInterruptedExit, run_dir, false};  // stopped: no report of a half run
   return {failed == 0 ? 0 : 1, run_dir, true};
 }
@@ -311,7 +329,8 @@ int run_trial(const std::string& run_dir, int index) {
     st.error = ex.what();
     st.eta_s = 0;
     write_status(dir, st);
-    std::fprintf(stderr, "sacher: trial %d (%s) interrupted: %s\n", index, t.dir_name().c_str(), ex.what());
+    std::fprintf(stderr, "sacher: trial %d (%s) interrupted: %s\n", index, t.dir_name().c_str(),
+                 ex.what());
     return kInterruptedExit;
   } catch (const std::exception& ex) {
     log->error("trial failed: {}", ex.what());
@@ -319,7 +338,8 @@ int run_trial(const std::string& run_dir, int index) {
     st.state = "failed";
     st.error = ex.what();
     write_status(dir, st);
-    std::fprintf(stderr, "sacher: trial %d (%s) failed: %s\n", index, t.dir_name().c_str(), ex.what());
+    std::fprintf(stderr, "sacher: trial %d (%s) failed: %s\n", index, t.dir_name().c_str(),
+                 ex.what());
     return 1;
   }
   core::failpoint("trial_end");
@@ -342,9 +362,12 @@ int show_status(const std::string& run_dir) {
     std::string note;
     if (state == "failed" || state == "interrupted") note = "  " + one_line(st.error);
     if (state == "dead")
-      note = "  the trial's process is gone (killed?) without a word; --resume continues from its checkpoint";
-    std::printf("%-28s %-11s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n", t.dir_name().c_str(),
-                state.c_str(), st.epoch, e.train.epochs, 100.0 * st.eval_success,
+      note =
+          "  the trial's process is gone (killed?) without a word; --resume continues from its "
+          "checkpoint";
+    std::printf("%-28s %-11s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n",
+                t.dir_name().c_str(), state.c_str(), st.epoch, e.train.epochs,
+                100.0 * st.eval_success,
                 state == "running" ? format_duration(st.eta_s).c_str() : "-", note.c_str());
   }
   std::printf("%d of %zu trials done, %d failed\n", done, e.trials().size(), failed);
@@ -353,9 +376,12 @@ int show_status(const std::string& run_dir) {
     const SlurmOptions slurm = load_slurm_options(node);
     const std::string job = read_slurm_job_id(run_dir);
     const auto states = squeue_states(slurm, job);
-    if (!states) std::printf("slurm job %s: squeue is not available here\n", job.c_str());
-    else if (states->empty()) std::printf("slurm job %s: no task pending or running\n", job.c_str());
-    else std::printf("slurm job %s: %s\n", job.c_str(), summarize_states(*states).c_str());
+    if (!states)
+      std::printf("slurm job %s: squeue is not available here\n", job.c_str());
+    else if (states->empty())
+      std::printf("slurm job %s: no task pending or running\n", job.c_str());
+    else
+      std::printf("slurm job %s: %s\n", job.c_str(), summarize_states(*states).c_str());
   }
   return 0;
 }

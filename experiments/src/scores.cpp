@@ -23,7 +23,8 @@ std::string pct(double v) {
 
 std::string pct_ci(const core::Estimate& e) {
   if (!std::isfinite(e.value)) return "-";
-  return pct(e.value) + " [" + pct(e.ci.lo) + ", " + pct(e.ci.hi) + "]" + (e.degenerate() ? " (point)" : "");
+  return pct(e.value) + " [" + pct(e.ci.lo) + ", " + pct(e.ci.hi) + "]" +
+         (e.degenerate() ? " (point)" : "");
 }
 
 std::string kilo(double steps) {
@@ -41,13 +42,14 @@ std::string milestone_cell(const std::vector<double>& reached, int trials, doubl
   const auto [lo, hi] = std::minmax_element(reached.begin(), reached.end());
   const std::string range = kilo(core::mean(reached)) + " (" + kilo(*lo) + "-" + kilo(*hi) + ")";
   if (static_cast<int>(reached.size()) == trials) return range;
-  return std::to_string(reached.size()) + " of " + std::to_string(trials) + ": " + range + ", the others not within " +
-         kilo(max_steps);
+  return std::to_string(reached.size()) + " of " + std::to_string(trials) + ": " + range +
+         ", the others not within " + kilo(max_steps);
 }
 
 }  // namespace
 
-TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed, double final_fraction) {
+TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed,
+                              double final_fraction) {
   TrialScores s;
   s.group = group;
   s.seed = seed;
@@ -82,7 +84,8 @@ TrialScores read_trial_scores(const std::string& dir, const std::string& group, 
   return s;
 }
 
-ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const core::BootstrapOptions& bootstrap) {
+ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
+                               const core::BootstrapOptions& bootstrap) {
   ComparisonStats out;
   out.bootstrap = bootstrap;
   std::vector<std::string> names;
@@ -108,8 +111,8 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const cor
         final_collision.push_back(t.final_collision);
         g.max_env_steps = std::max(g.max_env_steps, t.env_steps_total);
         for (size_t m = 0; m < kMilestoneLevels.size(); ++m)
-          if (auto at = core::sustained_milestone(t.env_steps, t.eval_clean_success, kMilestoneLevels[m],
-                                                  kMilestoneWindow))
+          if (auto at = core::sustained_milestone(t.env_steps, t.eval_clean_success,
+                                                  kMilestoneLevels[m], kMilestoneWindow))
             g.milestones[m].push_back(*at);
         g.wall_mean += t.wall_time_s;
         g.steps_mean += t.env_steps_total;
@@ -132,8 +135,12 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const cor
     g.final_clean_mean = core::mean(final_clean);
     g.final_success_mean = core::mean(final_success);
     g.final_collision_mean = core::mean(final_collision);
-    auto lo = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::min_element(v.begin(), v.end()); };
-    auto hi = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+    auto lo = [](const std::vector<double>& v) {
+      return v.empty() ? NAN : *std::min_element(v.begin(), v.end());
+    };
+    auto hi = [](const std::vector<double>& v) {
+      return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+    };
     g.final_clean_min = lo(final_clean), g.final_clean_max = hi(final_clean);
     g.final_success_min = lo(final_success), g.final_success_max = hi(final_success);
     // Each statistic its own stream of the one seed: adding one never shifts another.
@@ -145,9 +152,12 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const cor
     b.seed += 1;
     // Tasks differ per seed only where test sets differ; then the task bootstrap is not defined.
     bool same_tasks = !per_task.empty();
-    for (const auto& row : per_task) same_tasks = same_tasks && row.size() == per_task.front().size();
-    if (same_tasks) g.clean_iqm_tasks = core::task_bootstrap(per_task, core::iqm, b);
-    else g.clean_iqm_tasks = {NAN, {NAN, NAN}};
+    for (const auto& row : per_task)
+      same_tasks = same_tasks && row.size() == per_task.front().size();
+    if (same_tasks)
+      g.clean_iqm_tasks = core::task_bootstrap(per_task, core::iqm, b);
+    else
+      g.clean_iqm_tasks = {NAN, {NAN, NAN}};
     g.collision_mean = core::mean(collision);
     g.clean_unforced_mean = core::mean(unforced);
     b.seed += 1;
@@ -157,37 +167,45 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const cor
   }
   for (size_t i = 0; i < out.groups.size(); ++i)
     for (size_t j = i + 1; j < out.groups.size(); ++j) {
-      if ( clean_by_group[i].empty() || clean_by_group[j].empty()) continue;
+      if (clean_by_group[i].empty() || clean_by_group[j].empty()) continue;
       core::BootstrapOptions b = bootstrap;
       b.seed = bootstrap.seed + 500000 + 1000 * i + j;
-      out.improvements.push_back({out.groups[i].group, out.groups[j].group,
-                                  core::probability_of_improvement_ci(clean_by_group[i], clean_by_group[j], b)});
+      out.improvements.push_back(
+          {out.groups[i].group, out.groups[j].group,
+           core::probability_of_improvement_ci(clean_by_group[i], clean_by_group[j], b)});
     }
   return out;
 }
 
 std::string headline_table_md(const ComparisonStats& s) {
   std::ostringstream md;
-  md << "| algorithm | seeds | held-out clean success IQM % [95 % CI over seeds] | [CI given the seeds] | "
-        "held-out success IQM % [CI] | collision % | clean on unforced tasks % | curve clean success % "
-        "mean (min-max) | curve success % mean (min-max) | env steps to 50 % clean | to 80 % clean | "
+  md << "| algorithm | seeds | held-out clean success IQM % [95 % CI over seeds] | [CI given the "
+        "seeds] | "
+        "held-out success IQM % [CI] | collision % | clean on unforced tasks % | curve clean "
+        "success % "
+        "mean (min-max) | curve success % mean (min-max) | env steps to 50 % clean | to 80 % clean "
+        "| "
         "wall time per trial [min] | env steps per trial |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : s.groups) {
-    std::string seeds = std::to_string(g.with_heldout) + (g.with_heldout != g.trials ? " of " + std::to_string(g.trials) : "");
+    std::string seeds = std::to_string(g.with_heldout) +
+                        (g.with_heldout != g.trials ? " of " + std::to_string(g.trials) : "");
     if (g.failed) seeds += " (" + std::to_string(g.failed) + " failed)";
     md << "| " << g.group << " | " << seeds << " | " << pct_ci(g.clean_iqm) << " | "
        << (std::isfinite(g.clean_iqm_tasks.value)
                ? "[" + pct(g.clean_iqm_tasks.ci.lo) + ", " + pct(g.clean_iqm_tasks.ci.hi) + "]"
                : "-")
-       << " | " << pct_ci(g.success_iqm) << " | " << pct(g.collision_mean) << " | " << pct(g.clean_unforced_mean)
-       << " | " << pct(g.final_clean_mean) << " (" << pct(g.final_clean_min) << "-" << pct(g.final_clean_max) << ") | "
-       << pct(g.final_success_mean) << " (" << pct(g.final_success_min) << "-" << pct(g.final_success_max) << ") | ";
+       << " | " << pct_ci(g.success_iqm) << " | " << pct(g.collision_mean) << " | "
+       << pct(g.clean_unforced_mean) << " | " << pct(g.final_clean_mean) << " ("
+       << pct(g.final_clean_min) << "-" << pct(g.final_clean_max) << ") | "
+       << pct(g.final_success_mean) << " (" << pct(g.final_success_min) << "-"
+       << pct(g.final_success_max) << ") | ";
     for (size_t m = 0; m < g.milestones.size(); ++m)
       md << milestone_cell(g.milestones[m], g.with_curve, g.max_env_steps) << " | ";
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.1f", g.wall_mean / 60.0);
-    md << (g.with_curve ? wall : "-") << " | " << (g.with_curve ? kilo(g.steps_mean) : "-") << " |\n";
+    md << (g.with_curve ? wall : "-") << " | " << (g.with_curve ? kilo(g.steps_mean) : "-")
+       << " |\n";
   }
   return md.str();
 }
@@ -212,9 +230,12 @@ std::string improvement_table_md(const ComparisonStats& s) {
 
 std::string interval_notes_md(const ComparisonStats& s) {
   std::ostringstream md;
-  md << "Intervals: percentile bootstrap, " << s.bootstrap.resamples << " resamples, seed " << s.bootstrap.seed
-     << " (the numbers repeat). IQM as rliable (scipy trim_mean 0.25: with 4 seeds the mean of the middle two). "
-        "\"CI given the seeds\" resamples the test tasks with the seeds fixed: the evaluation's own noise. "
+  md << "Intervals: percentile bootstrap, " << s.bootstrap.resamples << " resamples, seed "
+     << s.bootstrap.seed
+     << " (the numbers repeat). IQM as rliable (scipy trim_mean 0.25: with 4 seeds the mean of the "
+        "middle two). "
+        "\"CI given the seeds\" resamples the test tasks with the seeds fixed: the evaluation's "
+        "own noise. "
         "Milestones: the first evaluation at which the mean of the last "
      << kMilestoneWindow << " evaluations of clean success on the fixed tasks reaches the level.";
   size_t fewest = SIZE_MAX;
@@ -224,21 +245,24 @@ std::string interval_notes_md(const ComparisonStats& s) {
     // A bootstrap over n runs has C(2n - 1, n) distinct resamples: 35 with 4 seeds.
     double distinct = 1;
     for (size_t k = 1; k <= fewest; ++k) distinct = distinct * (fewest - 1 + k) / k;
-    md << " With " << fewest << (fewest == 1 ? " seed" : " seeds") << " a bootstrap over seeds has only " << core::format_number(std::round(distinct))
-       << " distinct resamples and P(X > Y) over " << fewest << " x " << fewest << " runs takes at most "
-       << 2 * fewest * fewest + 1 << " values (" << fewest * fewest + 1
-       << " without ties), so these intervals are coarse; \"(point)\" marks one that collapsed to a point.";
+    md << " With " << fewest << (fewest == 1 ? " seed" : " seeds")
+       << " a bootstrap over seeds has only " << core::format_number(std::round(distinct))
+       << " distinct resamples and P(X > Y) over " << fewest << " x " << fewest
+       << " runs takes at most " << 2 * fewest * fewest + 1 << " values (" << fewest * fewest + 1
+       << " without ties), so these intervals are coarse; \"(point)\" marks one that collapsed to "
+          "a point.";
   }
   md << "\n";
   return md.str();
 }
 
 std::string group_csv_header() {
-  std::string h = "trials,failed,epochs,heldout_trials,test_clean_success_iqm,test_clean_success_ci_lo,"
-                  "test_clean_success_ci_hi,test_clean_success_task_ci_lo,test_clean_success_task_ci_hi,"
-                  "test_success_iqm,test_success_ci_lo,test_success_ci_hi,test_collision_mean,"
-                  "test_clean_success_unforced_mean,final_success_mean,final_success_min,final_success_max,"
-                  "collision_mean,clean_success_mean,clean_success_min,clean_success_max";
+  std::string h =
+      "trials,failed,epochs,heldout_trials,test_clean_success_iqm,test_clean_success_ci_lo,"
+      "test_clean_success_ci_hi,test_clean_success_task_ci_lo,test_clean_success_task_ci_hi,"
+      "test_success_iqm,test_success_ci_lo,test_success_ci_hi,test_collision_mean,"
+      "test_clean_success_unforced_mean,final_success_mean,final_success_min,final_success_max,"
+      "collision_mean,clean_success_mean,clean_success_min,clean_success_max";
   for (double level : kMilestoneLevels) {
     const std::string l = std::to_string(static_cast<int>(std::round(level * 100)));
     h += ",steps_to_" + l + "_clean_mean,reached_" + l + "_clean";
@@ -248,17 +272,24 @@ std::string group_csv_header() {
 
 std::string group_csv_row(const GroupStats& g) {
   std::ostringstream r;
-  r << g.trials << "," << g.failed << "," << g.epochs << "," << g.with_heldout << "," << number(g.clean_iqm.value)
-    << "," << number(g.clean_iqm.ci.lo) << "," << number(g.clean_iqm.ci.hi) << "," << number(g.clean_iqm_tasks.ci.lo)
-    << "," << number(g.clean_iqm_tasks.ci.hi) << "," << number(g.success_iqm.value) << ","
-    << number(g.success_iqm.ci.lo) << "," << number(g.success_iqm.ci.hi) << "," << number(g.collision_mean) << ","
-    << number(g.clean_unforced_mean) << "," << number(g.final_success_mean) << "," << number(g.final_success_min)
-    << "," << number(g.final_success_max) << "," << number(g.final_collision_mean) << ","
-    << number(g.final_clean_mean) << "," << number(g.final_clean_min) << "," << number(g.final_clean_max);
+  r << g.trials << "," << g.failed << "," << g.epochs << "," << g.with_heldout << ","
+    << number(g.clean_iqm.value) << "," << number(g.clean_iqm.ci.lo) << ","
+    << number(g.clean_iqm.ci.hi) << "," << number(g.clean_iqm_tasks.ci.lo) << ","
+    << number(g.clean_iqm_tasks.ci.hi) << "," << number(g.success_iqm.value) << ","
+    << number(g.success_iqm.ci.lo) << "," << number(g.success_iqm.ci.hi) << ","
+    << number(g.collision_mean) << "," << number(g.clean_unforced_mean) << ","
+    << number(g.final_success_mean) << "," << number(g.final_success_min) << ","
+    << number(g.final_success_max) << "," << number(g.final_collision_mean) << ","
+    << number(g.final_clean_mean) << "," << number(g.final_clean_min) << ","
+    << number(g.final_clean_max);
   for (const auto& reached : g.milestones)
-    r << "," << number(reached.size() == static_cast<size_t>(g.with_curve) && !reached.empty() ? core::mean(reached) : NAN)
+    r << ","
+      << number(reached.size() == static_cast<size_t>(g.with_curve) && !reached.empty()
+                    ? core::mean(reached)
+                    : NAN)
       << "," << reached.size();
-  r << "," << number(g.with_curve ? g.wall_mean : NAN) << "," << number(g.with_curve ? g.steps_mean : NAN) << ","
+  r << "," << number(g.with_curve ? g.wall_mean : NAN) << ","
+    << number(g.with_curve ? g.steps_mean : NAN) << ","
     << number(g.with_curve ? g.updates_mean : NAN);
   return r.str();
 }

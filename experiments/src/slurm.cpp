@@ -189,8 +189,9 @@ SlurmOptions load_slurm_options(core::Config& node) {
   o.max_requeues = node.get<int>("max_requeues", defaults.max_requeues, core::at_least(0));
   const auto limit = slurm_time_seconds(o.time);
   if (limit && o.signal_lead >= *limit)
-    node.fail("signal_lead", "expected fewer seconds than the time limit (" + o.time + " = " + std::to_string(*limit) +
-                                 " s), got " + std::to_string(o.signal_lead) +
+    node.fail("signal_lead", "expected fewer seconds than the time limit (" + o.time + " = " +
+                                 std::to_string(*limit) + " s), got " +
+                                 std::to_string(o.signal_lead) +
                                  ": the warning would come before the task starts");
   return o;
 }
@@ -301,21 +302,25 @@ std::string make_batch_script(const SlurmOptions& options, const std::string& sa
   s << "set -euo pipefail\n"
     << "export OMP_NUM_THREADS=" << threads_per_trial << "\n";
   if (options.signal_lead == 0) {
-    s << "exec " << shell_quote(exe) << " run-trial " << shell_quote(dir) << " --trial \"$SLURM_ARRAY_TASK_ID\"\n";
+    s << "exec " << shell_quote(exe) << " run-trial " << shell_quote(dir)
+      << " --trial \"$SLURM_ARRAY_TASK_ID\"\n";
     return s.str();
   }
   // The trial runs beside this shell, which passes Slurm's warning (USR1) and preemption
   // (TERM) on; a trial stopped that way keeps its checkpoint and exits 75, and the task
   // requeues itself to go on from it, at most max_requeues times.
-  s << shell_quote(exe) << " run-trial " << shell_quote(dir) << " --trial \"$SLURM_ARRAY_TASK_ID\" &\n"
+  s << shell_quote(exe) << " run-trial " << shell_quote(dir)
+    << " --trial \"$SLURM_ARRAY_TASK_ID\" &\n"
     << "trial=$!\n"
     << "trap 'kill -USR1 \"$trial\" 2>/dev/null || true' USR1\n"
     << "trap 'kill -TERM \"$trial\" 2>/dev/null || true' TERM\n"
     << "rc=0\n"
     << "wait \"$trial\" || rc=$?\n"
     << "while kill -0 \"$trial\" 2>/dev/null; do rc=0; wait \"$trial\" || rc=$?; done\n"
-    << "if [ \"$rc\" -eq 75 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt " << options.max_requeues << " ]; then\n"
-    << "  echo \"sacher: trial $SLURM_ARRAY_TASK_ID stopped with its checkpoint; requeueing (restart "
+    << "if [ \"$rc\" -eq 75 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt " << options.max_requeues
+    << " ]; then\n"
+    << "  echo \"sacher: trial $SLURM_ARRAY_TASK_ID stopped with its checkpoint; requeueing "
+       "(restart "
        "${SLURM_RESTART_COUNT:-0})\"\n"
     << "  scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n"
     << "fi\n"

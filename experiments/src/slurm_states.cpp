@@ -7,7 +7,8 @@
 
 namespace sacher::experiments {
 
-void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e, std::vector<TrialScores>& trials) {
+void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e,
+                          std::vector<TrialScores>& trials) {
   // A Slurm array task that was killed (time limit, memory, node failure) cannot write its
   // status: once the job has left the queue, an unfinished trial is a failed one.
   if (core::path_exists(run_folder::slurm_job_id(run_dir))) {
@@ -19,12 +20,12 @@ void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e,
       for (size_t i = 0; i < trials.size(); ++i) {
         if (trials[i].state == "done" || trials[i].state == "failed") continue;
         trials[i].state = "failed";
-        trials[i].error = "the Slurm array task ended before the trial finished (see " + run_folder::slurm_dir(run_dir) + "/" + job +
-                          "_" + std::to_string(i) + ".out)";
+        trials[i].error = "the Slurm array task ended before the trial finished (see " +
+                          run_folder::slurm_dir(run_dir) + "/" + job + "_" + std::to_string(i) +
+                          ".out)";
       }
     }
   }
-
 }
 
 }  // namespace sacher::experiments

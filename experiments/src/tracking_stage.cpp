@@ -33,17 +33,20 @@ std::string track_best_policy(const std::string& run_dir, const std::string& out
   if (!e.tracking_enabled || !core::path_exists(policy)) return "";
   auto env = e.make_env();
   const envs::EnvLayout layout = env->layout();
-  SACHER_CHECK(layout.flight_dt, "tracking: the tracking stage flies vehicle paths; the paths of environment "
-                                     << env->spec().id << " are not flights (set tracking.enabled: false)");
+  SACHER_CHECK(layout.flight_dt,
+               "tracking: the tracking stage flies vehicle paths; the paths of environment "
+                   << env->spec().id << " are not flights (set tracking.enabled: false)");
   // Path p is the p-th of the fixed evaluation tasks, as in paths.csv.
   const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.tracking_path + 1);
   std::vector<RolloutPath> flown;
   evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(policy, env->spec()), &flown);
   const std::string text = run_tracking(flown.front(), *layout.flight_dt, e.tracking_yaml,
                                         run_folder::tracking_prefix(out), plots && e.report.plots);
-  const std::string section = "\n## Tracking (path " + std::to_string(e.tracking_path) + " of the best policy)\n\n" + text;
+  const std::string section =
+      "\n## Tracking (path " + std::to_string(e.tracking_path) + " of the best policy)\n\n" + text;
   const std::string summary = run_folder::summary_md(out);
-  if (core::path_exists(summary)) core::write_file_atomic(summary, core::read_file(summary) + section);
+  if (core::path_exists(summary))
+    core::write_file_atomic(summary, core::read_file(summary) + section);
   return section;
 }
 

@@ -18,11 +18,11 @@
 #include "sacher/core/rng.h"
 #include "sacher/core/samplers.h"
 #include "sacher/core/tensorboard.h"
+#include "sacher/experiments/evaluation.h"
 #include "sacher/experiments/heldout.h"
 #include "sacher/experiments/metrics.h"
-#include "sacher/experiments/evaluation.h"
-#include "sacher/experiments/status.h"
 #include "sacher/experiments/run_folder.h"
+#include "sacher/experiments/status.h"
 
 namespace sacher::experiments {
 
@@ -67,12 +67,13 @@ struct Trainer::State {
   std::vector<float> policy_inputs;  // the inputs of the agent's own actions this episode
   core::ReplayDims dims;
 
-  int epoch = 0;  // epochs completed
+  int epoch = 0;           // epochs completed
   int epochs_planned = 0;  // train.epochs when the checkpoint was written (0: not recorded)
   int64_t env_steps = 0, episodes = 0;
   double wall_time = 0;  // training seconds before this process started
-  std::unique_ptr<core::CsvWriter> progress;  // made at the first record: its columns are the header
-  size_t progress_rows = 0;                    // rows kept from the checkpoint, until then
+  std::unique_ptr<core::CsvWriter>
+      progress;              // made at the first record: its columns are the header
+  size_t progress_rows = 0;  // rows kept from the checkpoint, until then
 
   std::unique_ptr<core::EventWriter> events;  // TensorBoard log (train.tensorboard)
 
@@ -84,9 +85,16 @@ struct Trainer::State {
   int64_t policy_steps = 0, saturated_actions = 0, action_count = 0;
   double abs_mu_sum = 0, sigma_sum = 0;
 
-  State(const ExperimentConfig& e, const TrialSpec& t, std::string d, std::shared_ptr<spdlog::logger> l)
-      : experiment(e), trial(t), algo(*t.algorithm), train(t.algorithm->train), dir(std::move(d)), log(std::move(l)),
-        sampler_rng(core::make_rng(t.seed, "sampler")), warmup_rng(core::make_rng(t.seed, "warmup")) {}
+  State(const ExperimentConfig& e, const TrialSpec& t, std::string d,
+        std::shared_ptr<spdlog::logger> l)
+      : experiment(e),
+        trial(t),
+        algo(*t.algorithm),
+        train(t.algorithm->train),
+        dir(std::move(d)),
+        log(std::move(l)),
+        sampler_rng(core::make_rng(t.seed, "sampler")),
+        warmup_rng(core::make_rng(t.seed, "warmup")) {}
 
   std::string checkpoint_root() const { return run_folder::checkpoints(dir); }
 
@@ -127,7 +135,8 @@ struct Trainer::State {
       const envs::StepResult& r = env->step(action.data());
       ++env_steps;
       episode.add_step(dims, input.data(), action.data(), r.reward, r.obs.observation.data(),
-                       r.obs.achieved_goal.data(), r.obs.desired_goal.data(), r.terminated, r.truncated);
+                       r.obs.achieved_goal.data(), r.obs.desired_goal.data(), r.terminated,
+                       r.truncated);
       total += r.reward;
       ok = ok || r.info.success;
       hit = hit || r.info.collision;
@@ -149,7 +158,8 @@ struct Trainer::State {
     std::vector<float> rows;
     const int obs_dim = dims.obs_dim, goal_dim = dims.goal_dim;
     for (int t = 0; t < episode.length(); ++t) {
-      rows.insert(rows.end(), episode.obs.begin() + t * obs_dim, episode.obs.begin() + (t + 1) * obs_dim);
+      rows.insert(rows.end(), episode.obs.begin() + t * obs_dim,
+                  episode.obs.begin() + (t + 1) * obs_dim);
       rows.insert(rows.end(), episode.desired_goal.begin() + t * goal_dim,
                   episode.desired_goal.begin() + (t + 1) * goal_dim);
     }
@@ -178,11 +188,15 @@ struct Trainer::State {
       const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
       write_held_out(dir, result);
       log->info("held-out test set: {}", held_out_line(result));
-      if (std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1).mean_sigma)) {
+      if (std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1)
+                            .mean_sigma)) {
         // SAC's stochastic policy too, sampled as in training: is it the one that learned? Its
         // draws come after the last checkpoint, so an extended run is not changed by them.
-        const PolicyFn sampled = [this](const float* in, float* out) { agent->act(in, 1, false, out); };
-        const HeldOut stochastic = evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.test_seed);
+        const PolicyFn sampled = [this](const float* in, float* out) {
+          agent->act(in, 1, false, out);
+        };
+        const HeldOut stochastic =
+            evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.test_seed);
         write_held_out(dir, stochastic, "heldout_stochastic");
         log->info("held-out test set, stochastic policy: {}", held_out_line(stochastic));
       }
@@ -315,20 +329,24 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
   s.env = experiment.make_env();
   s.env->seed(core::derive_seed(trial.seed, "env"));
   s.eval_env = experiment.make_env();
-  s.eval_tasks = evaluation_tasks(*s.eval_env, experiment.evaluation.seed, experiment.evaluation.episodes);
+  s.eval_tasks =
+      evaluation_tasks(*s.eval_env, experiment.evaluation.seed, experiment.evaluation.episodes);
   const auto& spec = s.env->spec();
   s.dims = {spec.obs_dim, spec.goal_dim, spec.action_dim};
   // The agent computes the features its networks see from the raw inputs it is given.
-  s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, trial.seed,
-                               s.env->input_features(s.algo.agent.input_features));
+  s.agent = agents::make_agent(s.algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim},
+                               trial.seed, s.env->input_features(s.algo.agent.input_features));
   s.storage = std::make_unique<core::ReplayStorage>(s.dims, s.algo.replay.capacity);
   const bool her = s.algo.replay.sampler == SamplerKind::kHer;
   const core::NStepConfig n_step{s.algo.replay.n_step, s.algo.agent.gamma};
   if (her && s.algo.replay.her_variant == HerVariant::kSampled) {
-    s.sampler = std::make_unique<core::HerSampler>(s.algo.replay.her, envs::goal_functions(*s.env), n_step);
+    s.sampler =
+        std::make_unique<core::HerSampler>(s.algo.replay.her, envs::goal_functions(*s.env), n_step);
   } else {
     s.sampler = std::make_unique<core::UniformSampler>(n_step);
-    if (her) s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her, envs::goal_functions(*s.env));
+    if (her)
+      s.relabeller = std::make_unique<core::HerRelabeller>(s.dims, s.algo.replay.her,
+                                                           envs::goal_functions(*s.env));
   }
 }
 
@@ -339,7 +357,8 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
   const auto& train = s.train;
   if (!s.load_checkpoint()) {
     s.log->info("trial {} ({}, seed {}): {} epochs x {} episodes, schedule {}", s.trial.index,
-                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch, mode_name(train.schedule));
+                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch,
+                mode_name(train.schedule));
   }
   const auto started = Clock::now();
   const double wall_before = s.wall_time;
@@ -365,8 +384,9 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
       train_success += ok, train_collision += hit, train_return += ret;
       const int sig = stop_signal();
       if (sig != 0 && sig != SIGUSR1)
-        throw Interrupted("stopped by signal " + std::to_string(sig) + " during epoch " + std::to_string(s.epoch + 1) +
-                          "; the checkpoint of epoch " + std::to_string(checkpointed) + " stands");
+        throw Interrupted("stopped by signal " + std::to_string(sig) + " during epoch " +
+                          std::to_string(s.epoch + 1) + "; the checkpoint of epoch " +
+                          std::to_string(checkpointed) + " stands");
     }
     const EvalStats ev = evaluate(*s.eval_env, s.eval_tasks, s.deterministic_policy());
     ++s.epoch;
@@ -393,7 +413,8 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     r.add("losses", "actor_loss", s.actor_loss_sum / nu);
     r.add("losses", "alpha", s.alpha_last);
     r.add("losses", "entropy", s.entropy_sum / nu);
-    r.add("policy", "saturation", s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan);
+    r.add("policy", "saturation",
+          s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan);
     r.add("policy", "abs_mu", s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan);
     r.add("policy", "sigma", s.policy_steps ? s.sigma_sum / s.policy_steps : nan);
     s.append_progress(r);
@@ -421,10 +442,11 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
       checkpointed = s.epoch;
     }
     if (sig != 0 && s.epoch < train.epochs)
-      throw Interrupted("stopped by signal " + std::to_string(sig) + " after epoch " + std::to_string(s.epoch) +
-                        ", checkpoint written");
+      throw Interrupted("stopped by signal " + std::to_string(sig) + " after epoch " +
+                        std::to_string(s.epoch) + ", checkpoint written");
   }
-  if (!core::path_exists(run_folder::policy(s.dir))) s.agent->export_policy(run_folder::policy(s.dir), export_info);
+  if (!core::path_exists(run_folder::policy(s.dir)))
+    s.agent->export_policy(run_folder::policy(s.dir), export_info);
   s.evaluate_final_policy();
 }
 

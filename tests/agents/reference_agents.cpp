@@ -40,8 +40,8 @@ void adam_part(detail::CheckpointReader& in, const std::string& key,
 
 }  // namespace
 
-
-ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed)
+ReferenceSacAgent::ReferenceSacAgent(const AgentConfig& config, const AgentDims& dims,
+                                     uint64_t trial_seed)
     : config_(detail::checked(config, dims)),
       dims_(dims),
       device_(detail::torch_device(config.device)),
@@ -201,10 +201,8 @@ void ReferenceSacAgent::export_policy(const std::string& path, const ExportInfo&
   detail::export_tanh_policy(path, info, algorithm(), dims_, chain, normalizer_);
 }
 
-
-
-ReferenceDeterministicAgent::ReferenceDeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims,
-                                       uint64_t trial_seed)
+ReferenceDeterministicAgent::ReferenceDeterministicAgent(Kind kind, const AgentConfig& config,
+                                                         const AgentDims& dims, uint64_t trial_seed)
     : kind_(kind),
       config_(detail::checked(config, dims)),
       dims_(dims),
@@ -222,11 +220,13 @@ ReferenceDeterministicAgent::ReferenceDeterministicAgent(Kind kind, const AgentC
   for (size_t i = 0; i < count; ++i) critics_.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
   actor_target_ = Mlp(actor_sizes, activation, false);
-  for (size_t i = 0; i < count; ++i) target_critics_.push_back(Mlp(critic_sizes, activation, false));
+  for (size_t i = 0; i < count; ++i)
+    target_critics_.push_back(Mlp(critic_sizes, activation, false));
   init_linear_layers(*actor_, generator_);
   for (Mlp& q : critics_) init_linear_layers(*q, generator_);
   copy_parameters(actor_target_->parameters(), actor_->parameters());
-  for (size_t i = 0; i < count; ++i) copy_parameters(target_critics_[i]->parameters(), critics_[i]->parameters());
+  for (size_t i = 0; i < count; ++i)
+    copy_parameters(target_critics_[i]->parameters(), critics_[i]->parameters());
   for (auto& p : actor_target_->parameters()) p.requires_grad_(false);
   for (Mlp& q : target_critics_)
     for (auto& p : q->parameters()) p.requires_grad_(false);
@@ -244,19 +244,23 @@ ReferenceDeterministicAgent::ReferenceDeterministicAgent(Kind kind, const AgentC
 
 ReferenceDeterministicAgent::~ReferenceDeterministicAgent() = default;
 
-void ReferenceDeterministicAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
+void ReferenceDeterministicAgent::act(const float* obs_goal, int n, bool deterministic,
+                                      float* action) {
   {
     c10::InferenceMode inference;
-    const torch::Tensor x = normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
+    const torch::Tensor x =
+        normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
     detail::write_actions(torch::tanh(actor_->forward(x)), action);
   }
   if (!deterministic) {
-    detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim, config_.exploration_noise,
-                                  exploration_);
+    detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim,
+                                  config_.exploration_noise, exploration_);
   }
 }
 
-void ReferenceDeterministicAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
+void ReferenceDeterministicAgent::observe(const float* obs_goal, int n) {
+  normalizer_.update(obs_goal, n);
+}
 
 UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
   const bool td3 = kind_ == Kind::kTd3;
@@ -275,7 +279,8 @@ UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
     torch::Tensor next_action = torch::tanh(actor_target_->forward(next_obs));
     if (td3) {
       const torch::Tensor noise =
-          (torch::randn({b.action.size(0), b.action.size(1)}, generator_, torch::kFloat32).to(device_) *
+          (torch::randn({b.action.size(0), b.action.size(1)}, generator_, torch::kFloat32)
+               .to(device_) *
            config_.td3.policy_noise)
               .clamp(-config_.td3.noise_clip, config_.td3.noise_clip);
       next_action = (next_action + noise).clamp(-1.0, 1.0);
@@ -333,7 +338,8 @@ void ReferenceDeterministicAgent::checkpoint_parts(Archive& archive) {
   archive.module("actor", *actor_);
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);
   archive.module("target_actor", *actor_target_);
-  for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("target_critic", j), *target_critics_[j]);
+  for (size_t j = 0; j < critics_.size(); ++j)
+    archive.module(name("target_critic", j), *target_critics_[j]);
   adam_part(archive, "actor_optimizer", *actor_optimizer_);
   adam_part(archive, "critic_optimizer", *critic_optimizer_);
   archive.integer("updates", updates_);
@@ -355,7 +361,8 @@ void ReferenceDeterministicAgent::load(const std::string& path) {
   checkpoint_parts(in);
 }
 
-void ReferenceDeterministicAgent::export_policy(const std::string& path, const ExportInfo& info) const {
+void ReferenceDeterministicAgent::export_policy(const std::string& path,
+                                                const ExportInfo& info) const {
   detail::PolicyChain chain;
   chain.activation = actor_->activation();
   for (const auto& layer : actor_->layers()) {
@@ -365,8 +372,8 @@ void ReferenceDeterministicAgent::export_policy(const std::string& path, const E
   detail::export_tanh_policy(path, info, algorithm(), dims_, chain, normalizer_);
 }
 
-
-std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims, uint64_t seed) {
+std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims,
+                                            uint64_t seed) {
   if (config.algorithm == "sac") return std::make_unique<ReferenceSacAgent>(config, dims, seed);
   const auto kind = config.algorithm == "td3" ? ReferenceDeterministicAgent::Kind::kTd3
                                               : ReferenceDeterministicAgent::Kind::kDdpg;

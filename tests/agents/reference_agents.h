@@ -74,7 +74,8 @@ class ReferenceSacAgent final : public Agent {
 class ReferenceDeterministicAgent final : public Agent {
  public:
   enum class Kind { kDdpg, kTd3 };
-  ReferenceDeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  ReferenceDeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims,
+                              uint64_t trial_seed);
   ~ReferenceDeterministicAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
@@ -121,6 +122,7 @@ class ReferenceDeterministicAgent final : public Agent {
 
 /// The reference agent for config.algorithm (sac, ddpg or td3), made as make_agent makes the
 /// production one from the same seed.
-std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims, uint64_t seed);
+std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims,
+                                            uint64_t seed);
 
 }  // namespace sacher::agents::testing

@@ -359,8 +359,8 @@ TEST_P(FeaturedExportTest, CheckpointRoundTripContinuesBitForBit) {
   auto agent = featured_agent(algorithm);
   TempDir dir("features_ckpt_" + algorithm);
   agent->save(dir.file("agent.pt"));
-  auto restored = make_agent(agent->config(), uav_dims(), 999,
-                             envs::UavEnv().input_features(kFeatureSet));
+  auto restored =
+      make_agent(agent->config(), uav_dims(), 999, envs::UavEnv().input_features(kFeatureSet));
   restored->load(dir.file("agent.pt"));
   const int batch_size = agent->config().batch_size;
   for (int step = 5; step < 8; ++step) {

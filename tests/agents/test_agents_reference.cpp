@@ -37,7 +37,8 @@ std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
 
 // The production agents and the reference ones have the same accessors.
 bool is_reference(Agent& agent) {
-  return dynamic_cast<ReferenceSacAgent*>(&agent) || dynamic_cast<ReferenceDeterministicAgent*>(&agent);
+  return dynamic_cast<ReferenceSacAgent*>(&agent) ||
+         dynamic_cast<ReferenceDeterministicAgent*>(&agent);
 }
 
 /// Every trained tensor of an agent in a fixed order: actor, critics (SAC: log alpha last).
@@ -81,7 +82,8 @@ std::vector<torch::Tensor> targets_of(Agent& agent) {
     return cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
   auto& det = dynamic_cast<Det&>(agent);
   std::vector<std::vector<torch::Tensor>> parts = {det.target_actor()->parameters()};
-  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.target_critic(j)->parameters());
+  for (size_t j = 0; j < det.critic_count(); ++j)
+    parts.push_back(det.target_critic(j)->parameters());
   return cat(parts);
 }
 
@@ -282,7 +284,8 @@ TEST_P(AgainstReference, CheckpointsCrossBetweenUpdateAndReference) {
   AgentConfig config = testing::small_config(GetParam());
   config.normalize_observations = true;
   const auto make = [&](const std::string& which, uint64_t seed) {
-    return which == "reference" ? make_reference_agent(config, uav_dims(), seed) : make_agent(config, uav_dims(), seed);
+    return which == "reference" ? make_reference_agent(config, uav_dims(), seed)
+                                : make_agent(config, uav_dims(), seed);
   };
   {
     auto ref = make("reference", 3), fast = make("fast", 99);
@@ -461,13 +464,15 @@ TEST(Checkpoints, UpdateStatisticsAreStoredByName) {
 
 // One update per algorithm: the key that chose between two is gone, and says so.
 TEST(AgentConfig, TheImplementationKeyIsRetired) {
-  core::Config root = core::Config::from_string("agent:\n  implementation: reference\n", "test.yaml");
+  core::Config root =
+      core::Config::from_string("agent:\n  implementation: reference\n", "test.yaml");
   core::Config node = root.child("agent");
   try {
     load_agent_config(node);
     ADD_FAILURE() << "expected an error";
   } catch (const core::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("test.yaml:2: agent.implementation: retired"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("test.yaml:2: agent.implementation: retired"),
+              std::string::npos)
         << e.what();
   }
   // A run folder from before lists "fast", the update that remains: it still loads.

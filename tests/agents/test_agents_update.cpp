@@ -114,7 +114,8 @@ TEST(AgentConfig, ReadsEveryKey) {
       "  device: cpu\n";
   core::Config sac_root = core::Config::from_string(
       "agent:\n  lr_alpha: 5e-4\n  target_entropy: -2\n  initial_alpha: 0.2\n  learn_alpha: false\n"
-      "  log_std_min: -5\n  log_std_max: 1\n  actor_update_interval: 2\n  target_update_interval: 3\n",
+      "  log_std_min: -5\n  log_std_max: 1\n  actor_update_interval: 2\n  target_update_interval: "
+      "3\n",
       "sac.yaml");
   core::Config sac_node = sac_root.child("agent");
   const AgentConfig sac = load_agent_config(sac_node);
@@ -196,7 +197,10 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"algorithm: td3\n  policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
       {"algorithm: td3\n  noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
-      {"hidden: [256, 0]", [](AgentConfig& c) { c.hidden = {256, 0}; }},
+      {"hidden: [256, 0]",
+       [](AgentConfig& c) {
+         c.hidden = {256, 0};
+       }},
       {"log_std_min: 2", [](AgentConfig& c) { c.sac.log_std_min = 2; }},
   };
   for (const Case& k : cases) {
@@ -211,7 +215,8 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       from_code = e.what();
     }
     ASSERT_FALSE(from_code.empty()) << k.yaml;
-    // "test.yaml:2: agent.tau: expected ..., got 1.5" and "agent.tau: expected ..., got 1.5 [at ...]"
+    // "test.yaml:2: agent.tau: expected ..., got 1.5" and "agent.tau: expected ..., got 1.5 [at
+    // ...]"
     const std::string words = from_code.substr(0, from_code.find(" [at "));
     EXPECT_NE(from_yaml.find(words.substr(0, words.find(", got"))), std::string::npos)
         << k.yaml << "\n  yaml: " << from_yaml << "\n  code: " << from_code;
@@ -449,8 +454,8 @@ TEST_F(AgentTest, SacTemperatureMovesTowardTheTargetEntropy) {
     // The entropy of a tanh-squashed Gaussian on (-1, 1) is at most log 2.
     EXPECT_EQ(gradient_sign, target < 0 ? 1.0 : -1.0) << "entropy " << s.entropy;
     // Adam's first step moves log alpha by lr against the gradient's sign.
-    EXPECT_NEAR(std::log(agent.alpha()) - std::log(alpha_before), -gradient_sign * config.sac.lr_alpha,
-                1e-7);
+    EXPECT_NEAR(std::log(agent.alpha()) - std::log(alpha_before),
+                -gradient_sign * config.sac.lr_alpha, 1e-7);
     if (target < 0) {
       EXPECT_LT(agent.alpha(), alpha_before);
     } else {

@@ -34,7 +34,8 @@ float fixed_order_dot(const float* a, const float* b, int64_t n) {
     const float product = a[j] * b[j];
     tail = tail + product;
   }
-  return (((lane[0] + lane[4]) + (lane[1] + lane[5])) + ((lane[2] + lane[6]) + (lane[3] + lane[7]))) +
+  return (((lane[0] + lane[4]) + (lane[1] + lane[5])) +
+          ((lane[2] + lane[6]) + (lane[3] + lane[7]))) +
          tail;
 }
 
@@ -58,7 +59,8 @@ TEST(Kernels, NarrowForwardIsEachRowsDotProductInTheFixedOrder) {
   // Columns beyond the outputs are left alone; without a bias the sum starts at zero.
   EXPECT_EQ(out[out_stride - 1], -7.0f);
   narrow_forward(h.data(), h_stride, rows, k, w.data(), nullptr, n_out, out.data(), out_stride);
-  EXPECT_EQ(out[2 * out_stride + 1], 0.0f + fixed_order_dot(h.data() + 2 * h_stride, w.data() + k, k));
+  EXPECT_EQ(out[2 * out_stride + 1],
+            0.0f + fixed_order_dot(h.data() + 2 * h_stride, w.data() + k, k));
 }
 
 TEST(Kernels, FusedInputGradientAndReluBackwardEqualTheTwoKernels) {
@@ -80,14 +82,13 @@ TEST(Kernels, FusedInputGradientAndReluBackwardEqualTheTwoKernels) {
 
   // By hand for one entry: dh = sum_o g[r, o] w[o, j] where h > 0, else 0.
   for (int64_t j = 0; j < k; ++j) {
-    const float by_hand = h[1 * k + j] > 0.0f ? g[1 * g_stride] * w[j] + g[1 * g_stride + 1] * w[k + j]
-                                              : 0.0f;
+    const float by_hand =
+        h[1 * k + j] > 0.0f ? g[1 * g_stride] * w[j] + g[1 * g_stride + 1] * w[k + j] : 0.0f;
     EXPECT_FLOAT_EQ(fused[1 * k + j], by_hand) << "column " << j;
   }
   // Without a bias gradient the same input gradient.
   std::vector<float> no_gb(rows * k);
-  narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, no_gb.data(), h.data(),
-                    nullptr);
+  narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, no_gb.data(), h.data(), nullptr);
   EXPECT_EQ(no_gb, two_step);
 }
 

@@ -1,12 +1,11 @@
 // Spec: hexarotor.md "Control law" and "Golden values".
 #include <gtest/gtest.h>
 
-#include "sacher/envs/uav_env.h"
-
 #include <cmath>
 
 #include "sacher/control/backstepping.h"
 #include "sacher/control/multirotor.h"
+#include "sacher/envs/uav_env.h"
 
 namespace sacher::control {
 namespace {

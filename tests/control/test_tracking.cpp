@@ -257,7 +257,8 @@ TEST(Tracking, TwentySecondFlightIsTwentyThousandStepsAndRecordsItsWallTime) {
   const TrackingResult r = track_path(testing::s_turn_path(), TrackingConfig{});
   EXPECT_EQ(r.metrics.steps, 20000);
   EXPECT_GT(r.metrics.wall_time_s, 0.0);
-  std::printf("[figures] 20 s flight (20000 RK4 steps at 1 kHz): %.2f ms\n", r.metrics.wall_time_s * 1e3);
+  std::printf("[figures] 20 s flight (20000 RK4 steps at 1 kHz): %.2f ms\n",
+              r.metrics.wall_time_s * 1e3);
 }
 
 }  // namespace

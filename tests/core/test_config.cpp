@@ -20,7 +20,8 @@ std::string error_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << text
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << text
 
 const char* kYaml =
     "env:\n"
@@ -73,7 +74,8 @@ TEST(Config, WrongTypeNamesTheKeyAndTheValue) {
   EXPECT_CONTAINS(error_of([&] { agent2.get("hidden", std::vector<int>{}); }),
                   "agent.hidden: expected a list of integers, got '256'");
   auto root3 = Config::from_string("env: 3\n", "exp.yaml");
-  EXPECT_CONTAINS(error_of([&] { root3.child("env"); }), "env: expected a mapping of keys, got '3'");
+  EXPECT_CONTAINS(error_of([&] { root3.child("env"); }),
+                  "env: expected a mapping of keys, got '3'");
   auto root4 = Config::from_string("seed: -1\n", "exp.yaml");
   EXPECT_CONTAINS(error_of([&] { root4.get<uint64_t>("seed", 0); }),
                   "seed: expected a non-negative integer, got '-1'");
@@ -85,13 +87,17 @@ TEST(Config, OutOfRangeNamesTheRule) {
   EXPECT_CONTAINS(error_of([&] { agent.get("tau", 0.005, in_open_closed(0.0, 1.0)); }),
                   "exp.yaml:2: agent.tau: expected a value in (0, 1], got 1.5");
   auto root2 = Config::from_string("algo: sacc\n", "exp.yaml");
-  EXPECT_CONTAINS(error_of([&] { root2.get<std::string>("algo", "sac", one_of({"sac", "ddpg"})); }),
+  EXPECT_CONTAINS(error_of([&] {
+                    root2.get<std::string>("algo", "sac", one_of({"sac", "ddpg"}));
+                  }),
                   "algo: expected one of {sac, ddpg}, got sacc");
 }
 
 TEST(Config, MalformedYamlNamesTheLine) {
-  EXPECT_CONTAINS(error_of([] { Config::from_string("env:\n  a: [1, 2\n", "bad.yaml"); }), "bad.yaml:");
-  EXPECT_CONTAINS(error_of([] { Config::from_string("env:\n  a: [1, 2\n", "bad.yaml"); }), "malformed YAML");
+  EXPECT_CONTAINS(error_of([] { Config::from_string("env:\n  a: [1, 2\n", "bad.yaml"); }),
+                  "bad.yaml:");
+  EXPECT_CONTAINS(error_of([] { Config::from_string("env:\n  a: [1, 2\n", "bad.yaml"); }),
+                  "malformed YAML");
   EXPECT_CONTAINS(error_of([] { Config::from_string("- 1\n- 2\n", "list.yaml"); }),
                   "list.yaml: expected a mapping of keys at the top level");
 }
@@ -108,8 +114,9 @@ TEST(Config, OverridesSetAnyKeyAndAreCheckedLikeTheFile) {
   // A bad override value names the override.
   auto bad = Config::from_string(kYaml, "exp.yaml", {"env.goal_radius=-2"});
   auto env = bad.child("env");
-  EXPECT_CONTAINS(error_of([&] { env.get("goal_radius", 1.0, greater_than(0.0)); }),
-                  "exp.yaml (--set env.goal_radius): env.goal_radius: expected a value > 0, got -2");
+  EXPECT_CONTAINS(
+      error_of([&] { env.get("goal_radius", 1.0, greater_than(0.0)); }),
+      "exp.yaml (--set env.goal_radius): env.goal_radius: expected a value > 0, got -2");
   // An override of a key nobody reads is an unknown key.
   auto typo = Config::from_string(kYaml, "exp.yaml", {"env.goal_radus=0.5"});
   typo.child("env").get("goal_radius", 1.0);
@@ -117,7 +124,8 @@ TEST(Config, OverridesSetAnyKeyAndAreCheckedLikeTheFile) {
   typo.child("agent").get("tau", 0.0);
   typo.child("agent").get("hidden", std::vector<int>{});
   typo.get("seeds", std::vector<int>{});
-  EXPECT_CONTAINS(error_of([&] { typo.finish(); }), "(--set env.goal_radus): env.goal_radus: unknown key");
+  EXPECT_CONTAINS(error_of([&] { typo.finish(); }),
+                  "(--set env.goal_radus): env.goal_radus: unknown key");
   EXPECT_CONTAINS(error_of([] { Config::from_string(kYaml, "exp.yaml", {"env.goal_radius"}); }),
                   "expected key.path=value");
   EXPECT_CONTAINS(error_of([] { Config::from_string(kYaml, "exp.yaml", {"env.goal_radius.x=1"}); }),
@@ -130,14 +138,16 @@ TEST(Config, ListsOfMappingsHaveIndexedPaths) {
   auto algos = root.child_list("algorithms");
   ASSERT_EQ(algos.size(), 2u);
   EXPECT_EQ(algos[0].get<std::string>("name", ""), "sac");
-  EXPECT_CONTAINS(error_of([&] { algos[1].get("lr", 0.1); }), "exp.yaml:4: algorithms[1].lr: expected a number, got 'fast'");
+  EXPECT_CONTAINS(error_of([&] { algos[1].get("lr", 0.1); }),
+                  "exp.yaml:4: algorithms[1].lr: expected a number, got 'fast'");
   algos[1].get<std::string>("name", "");
   EXPECT_CONTAINS(error_of([&] { root.finish(); }), "exp.yaml:5: algorithms[1].typo: unknown key");
 }
 
 TEST(Config, RequiredKeyMissingIsAnError) {
   auto root = Config::from_string("a: 1\n", "exp.yaml");
-  EXPECT_CONTAINS(error_of([&] { root.require<std::string>("name"); }), "name: this key is required");
+  EXPECT_CONTAINS(error_of([&] { root.require<std::string>("name"); }),
+                  "name: this key is required");
 }
 
 TEST(Config, LoadsFromFile) {

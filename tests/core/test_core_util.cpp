@@ -101,7 +101,9 @@ TEST(Checks, ErrorCarriesTheMessageAndTheCheckLocation) {
     FAIL();
   } catch (const Error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("arithmetic broke: 2 [at tests/core/test_core_util.cpp:"), std::string::npos) << what;
+    EXPECT_NE(what.find("arithmetic broke: 2 [at tests/core/test_core_util.cpp:"),
+              std::string::npos)
+        << what;
   }
 }
 

@@ -9,10 +9,10 @@
 namespace sc = sacher::core;
 
 TEST(Stats, IqmCutsAQuarterFromEachEndAsScipyTrimMean) {
-  EXPECT_DOUBLE_EQ(sc::iqm({4, 1, 3, 2}), 2.5);                    // 4 runs: the middle two
-  EXPECT_DOUBLE_EQ(sc::iqm({4, 1, 3, 2, 100, 0, 5, 6}), 3.5);       // 8: mean of 2, 3, 4, 5
-  EXPECT_DOUBLE_EQ(sc::iqm({10, 0, 2, 3, 1}), 2.0);                 // 5: int(1.25) = 1 cut: 1, 2, 3
-  EXPECT_DOUBLE_EQ(sc::iqm({0.2, 0.6}), 0.4);                       // 2: nothing cut
+  EXPECT_DOUBLE_EQ(sc::iqm({4, 1, 3, 2}), 2.5);                // 4 runs: the middle two
+  EXPECT_DOUBLE_EQ(sc::iqm({4, 1, 3, 2, 100, 0, 5, 6}), 3.5);  // 8: mean of 2, 3, 4, 5
+  EXPECT_DOUBLE_EQ(sc::iqm({10, 0, 2, 3, 1}), 2.0);            // 5: int(1.25) = 1 cut: 1, 2, 3
+  EXPECT_DOUBLE_EQ(sc::iqm({0.2, 0.6}), 0.4);                  // 2: nothing cut
   EXPECT_DOUBLE_EQ(sc::iqm({0.7}), 0.7);
   EXPECT_TRUE(std::isnan(sc::iqm({})));
 }
@@ -25,7 +25,8 @@ TEST(Stats, QuantileInterpolatesLinearlyAsNumpy) {
 }
 
 TEST(Stats, WilsonIntervalMatchesTheFormula) {
-  // Hand values: p = 0/10 -> [0, 0.27753]; 5/10 -> [0.23659, 0.76341]; 860/1000 -> [0.83711, 0.88013].
+  // Hand values: p = 0/10 -> [0, 0.27753]; 5/10 -> [0.23659, 0.76341]; 860/1000 -> [0.83711,
+  // 0.88013].
   auto a = sc::wilson_interval(0, 10);
   EXPECT_NEAR(a.lo, 0.0, 1e-12);
   EXPECT_NEAR(a.hi, 0.2775327998628892, 1e-12);
@@ -41,7 +42,8 @@ TEST(Stats, WilsonIntervalMatchesTheFormula) {
 TEST(Stats, ProbabilityOfImprovementCountsTiesAsHalf) {
   EXPECT_DOUBLE_EQ(sc::probability_of_improvement({1, 2, 3}, {2, 2}), 0.5);
   // 0.9 beats all four, 0.8 three, 0.85 three and ties one, 0.95 all four: 14.5 / 16.
-  EXPECT_DOUBLE_EQ(sc::probability_of_improvement({0.9, 0.8, 0.85, 0.95}, {0.5, 0.6, 0.85, 0.7}), 14.5 / 16);
+  EXPECT_DOUBLE_EQ(sc::probability_of_improvement({0.9, 0.8, 0.85, 0.95}, {0.5, 0.6, 0.85, 0.7}),
+                   14.5 / 16);
   EXPECT_DOUBLE_EQ(sc::probability_of_improvement({1, 1}, {0, 0}), 1.0);
   // Every resample of two runs that always win still wins: the interval is the point 1.
   const auto e = sc::probability_of_improvement_ci({1, 1.5}, {0, 0.5}, {2000, 3, 0.95});
@@ -90,7 +92,8 @@ TEST(Stats, TaskBootstrapResamplesTasksForEveryRunAlike) {
   EXPECT_LE(e.ci.hi, 1.0);
   EXPECT_LT(e.ci.lo, e.value);
   // Tasks that every run solves alike move nothing.
-  EXPECT_TRUE(sc::task_bootstrap({{1, 1, 1}, {0.0, 0.0, 0.0}}, sc::mean, {300, 5, 0.95}).degenerate());
+  EXPECT_TRUE(
+      sc::task_bootstrap({{1, 1, 1}, {0.0, 0.0, 0.0}}, sc::mean, {300, 5, 0.95}).degenerate());
   EXPECT_THROW(sc::task_bootstrap({{1, 0}, {1}}, sc::mean, {10, 1, 0.95}), sacher::core::Error);
 }
 
@@ -110,7 +113,9 @@ TEST(Stats, SustainedMilestoneNeedsAFullWindowAtTheLevel) {
   // Windows of three: 1/3, 2/3, 2/3, 1 -> reached at step 60; the single 1 at step 20 is not.
   EXPECT_EQ(sc::sustained_milestone(steps, {0, 1, 0, 1, 1, 1}, 0.8, 3), std::optional<double>(60));
   EXPECT_EQ(sc::sustained_milestone(steps, {0, 1, 0, 0, 0, 0}, 0.5, 3), std::nullopt);
-  EXPECT_EQ(sc::sustained_milestone(steps, {0.8, 0.8, 0.8, 0, 0, 0}, 0.8, 3), std::optional<double>(30));
+  EXPECT_EQ(sc::sustained_milestone(steps, {0.8, 0.8, 0.8, 0, 0, 0}, 0.8, 3),
+            std::optional<double>(30));
   EXPECT_EQ(sc::sustained_milestone(steps, {0, 1, 0, 0, 0, 0}, 0.5, 1), std::optional<double>(20));
-  EXPECT_EQ(sc::sustained_milestone({10, 20}, {1, 1}, 0.5, 5), std::nullopt);  // shorter than a window
+  EXPECT_EQ(sc::sustained_milestone({10, 20}, {1, 1}, 0.5, 5),
+            std::nullopt);  // shorter than a window
 }

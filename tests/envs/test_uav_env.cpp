@@ -33,15 +33,15 @@ TEST(UavDynamics, ThreeStepsMatchEquation7ByHand) {
   env.reset({3.0, 4.0, 0.3, 12.0, 2.0});
   // THEN each state is eq. (7) with every right-hand side at time t: psi uses the old
   // psi_dot and psi_dot the new torque (values computed by hand in double precision).
-  const double expected[4][5] = {
-      {3.1910672978251213, 4.059104041332268, 9.95, 0.3, 0.05},
-      {3.3821345956502427, 4.118208082664536, 9.9, 0.305, 0.03},
-      {3.572903986163788, 4.178266717706388, 9.85, 0.308, 0.06},
-      {3.763492342580858, 4.238897389797664, 9.8, 0.314, 0.11}};
+  const double expected[4][5] = {{3.1910672978251213, 4.059104041332268, 9.95, 0.3, 0.05},
+                                 {3.3821345956502427, 4.118208082664536, 9.9, 0.305, 0.03},
+                                 {3.572903986163788, 4.178266717706388, 9.85, 0.308, 0.06},
+                                 {3.763492342580858, 4.238897389797664, 9.8, 0.314, 0.11}};
   const float actions[4] = {1.0f, -0.4f, 0.6f, 2.0f};
   for (int t = 0; t < 4; ++t) {
     const StepResult& r = env.step(&actions[t]);
-    for (int k = 0; k < 5; ++k) EXPECT_NEAR(r.obs.observation[k], expected[t][k], 2e-6) << "step " << t << " k " << k;
+    for (int k = 0; k < 5; ++k)
+      EXPECT_NEAR(r.obs.observation[k], expected[t][k], 2e-6) << "step " << t << " k " << k;
     EXPECT_FLOAT_EQ(r.obs.achieved_goal[0], r.obs.observation[0]);
     EXPECT_FLOAT_EQ(r.obs.achieved_goal[1], r.obs.observation[1]);
     EXPECT_FALSE(r.terminated);
@@ -226,7 +226,8 @@ TEST(UavEpisode, ReplacedGoalRewardAndTerminalAgreeWithStep) {
     float reward = 0;
     uint8_t terminated = 0;
     env.compute_reward(next_obs[t].data(), achieved[t].data(), relabelled_goal.data(), 1, &reward);
-    env.compute_terminated(next_obs[t].data(), achieved[t].data(), relabelled_goal.data(), 1, &terminated);
+    env.compute_terminated(next_obs[t].data(), achieved[t].data(), relabelled_goal.data(), 1,
+                           &terminated);
     const auto& r = replay.step(&actions[t]);
     EXPECT_EQ(r.reward, reward) << t;
     EXPECT_EQ(r.terminated, terminated != 0) << t;
@@ -319,8 +320,9 @@ TEST(UavConfigKeys, DefaultsAreThePapersAndErrorsNameTheKey) {
     config_with("success_mode: hover");
     FAIL();
   } catch (const core::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("success_mode: expected one of {arrival, touchdown}, got hover"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("success_mode: expected one of {arrival, touchdown}, got hover"),
+        std::string::npos)
         << e.what();
   }
 }
@@ -446,7 +448,13 @@ TEST(UavReferenceControllers, PursuitTurnsTowardTheGoalByHand) {
   pursuit(in2, &a);
   EXPECT_NEAR(a, (std::atan2(-1.0, 10.0) - 0.05) / 0.5, 1e-6);
   // The bearing error wraps: heading 3 rad, goal behind at bearing -3 rad -> e = -6 + 2 pi = 0.283.
-  float in3[7] = {0, 0, 10, 3.0f, 0, static_cast<float>(10 * std::cos(-3.0)), static_cast<float>(10 * std::sin(-3.0))};
+  float in3[7] = {0,
+                  0,
+                  10,
+                  3.0f,
+                  0,
+                  static_cast<float>(10 * std::cos(-3.0)),
+                  static_cast<float>(10 * std::sin(-3.0))};
   pursuit(in3, &a);
   EXPECT_NEAR(a, (2 * M_PI - 6.0) / 0.5, 1e-4);
   float zero = 1;

@@ -21,7 +21,8 @@ std::string error_of(const std::string& yaml, const std::vector<std::string>& ov
   return "(no error)";
 }
 
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
 
 const char* kMinimal = "name: t\nalgorithms:\n  - name: sacher\n  - name: sac\n  - name: ddpg\n";
 
@@ -52,7 +53,8 @@ TEST(ExperimentConfig, PresetsGiveThePapersThreeAlgorithmsWithTable1Defaults) {
 }
 
 TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
-  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"train.epochs=3", "env.goal_radius=0.5"});
+  const ExperimentConfig e =
+      parse_experiment(kMinimal, "exp.yaml", {"train.epochs=3", "env.goal_radius=0.5"});
   const ExperimentConfig again = parse_experiment(e.resolved_yaml, "config.yaml");
   EXPECT_EQ(again.resolved_yaml, e.resolved_yaml);
   EXPECT_EQ(again.train.epochs, 3);
@@ -123,16 +125,22 @@ TEST(ExperimentConfig, TunedSacherIsTheStudysRoundFour) {
 }
 
 TEST(ExperimentConfig, BadInputNamesTheKey) {
-  EXPECT_CONTAINS(error_of("algorithms:\n  - name: sac\n"), "exp.yaml:1: name: this key is required");
+  EXPECT_CONTAINS(error_of("algorithms:\n  - name: sac\n"),
+                  "exp.yaml:1: name: this key is required");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sacc\n"),
-                  "exp.yaml:3: algorithms[0].preset: expected one of {sacher, sac, ddpg, ddpg_her, td3, td3_her}, got sacc");
+                  "exp.yaml:3: algorithms[0].preset: expected one of {sacher, sac, ddpg, ddpg_her, "
+                  "td3, td3_her}, got sacc");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\n    agent: {tua: 0.1}\n"),
                   "algorithms[0].agent.tua: unknown key");
-  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\n  - name: sac\n"), "appears twice");
-  EXPECT_CONTAINS(error_of("name: t\nalgorithms: []\n"), "algorithms: expected a list of at least one algorithm");
-  EXPECT_CONTAINS(error_of(kMinimal, {"train.epochs=zero"}), "(--set train.epochs): train.epochs: expected an integer");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\n  - name: sac\n"),
+                  "appears twice");
+  EXPECT_CONTAINS(error_of("name: t\nalgorithms: []\n"),
+                  "algorithms: expected a list of at least one algorithm");
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.epochs=zero"}),
+                  "(--set train.epochs): train.epochs: expected an integer");
   EXPECT_CONTAINS(error_of(kMinimal, {"train.epocs=3"}), "train.epocs: unknown key");
-  EXPECT_CONTAINS(error_of(kMinimal, {"env.name=cartpole"}), "env.name: expected one of {uav, point}");
+  EXPECT_CONTAINS(error_of(kMinimal, {"env.name=cartpole"}),
+                  "env.name: expected one of {uav, point}");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\nreport: {best_algorithm: x}\n"),
                   "no algorithm is named 'x'");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - {name: sac\n"), "malformed YAML");
@@ -201,7 +209,8 @@ TEST(Variants, TrialsAreAlgorithmsTimesVariantsTimesSeeds) {
                                               "ddpg+exploration_noise=0.1,updates_per_episode=50",
                                               "ddpg+exploration_noise=0.1,updates_per_episode=100",
                                               "ddpg+exploration_noise=0.3,updates_per_episode=50",
-                                              "ddpg+exploration_noise=0.3,updates_per_episode=100", "sacher"}));
+                                              "ddpg+exploration_noise=0.3,updates_per_episode=100",
+                                              "sacher"}));
   EXPECT_EQ(e.trials().size(), 14u);
   EXPECT_EQ(e.trials()[2].dir_name(), "sac+entropy_-3/seed_0");
   EXPECT_FALSE(e.algorithms[0].agent.sac.learn_alpha);
@@ -227,34 +236,47 @@ TEST(Variants, BadVariantsNameTheKey) {
   const std::string head = "name: s\nalgorithms:\n  - name: sac\n  - name: ddpg\nvariants:\n";
   // A key one algorithm lacks: scope it.
   EXPECT_CONTAINS(error_of(head + "  - grid: {agent.exploration_noise: [0.1, 0.2]}\n"),
-                  "agent.exploration_noise: algorithm 'sac' (sac) has no such key; it is ddpg, td3's: scope the "
+                  "agent.exploration_noise: algorithm 'sac' (sac) has no such key; it is ddpg, "
+                  "td3's: scope the "
                   "variant");
-  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.exploration_noise: [0.1, 0.2]}\n    algorithms: [ddpg]\n"),
-                  "(no error)");
-  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {agent.lr_acter: 1}}\n"), "exp.yaml:6: variants[0].set: "
-                                                                                 "agent.lr_acter: unknown agent key");
+  EXPECT_CONTAINS(
+      error_of(head + "  - grid: {agent.exploration_noise: [0.1, 0.2]}\n    algorithms: [ddpg]\n"),
+      "(no error)");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {agent.lr_acter: 1}}\n"),
+                  "exp.yaml:6: variants[0].set: "
+                  "agent.lr_acter: unknown agent key");
   EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {env.goal_radius: 1}}\n"),
                   "expected a key path inside an algorithm entry");
-  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {train.epochs: 3}}\n"), "train.epochs is the experiment's");
-  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {replay.her_kk: 3}}\n"), "unknown replay key");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {train.epochs: 3}}\n"),
+                  "train.epochs is the experiment's");
+  EXPECT_CONTAINS(error_of(head + "  - {label: x, set: {replay.her_kk: 3}}\n"),
+                  "unknown replay key");
   EXPECT_CONTAINS(error_of(head + "  - grid: {agent.gamma: []}\n"),
                   "variants[0].grid: agent.gamma: expected a non-empty list of values, got []");
-  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.gamma: 0.9}\n"), "expected a non-empty list of values, got 0.9");
-  EXPECT_CONTAINS(error_of(head + "  - {label: a, set: {agent.gamma: 0.9}}\n  - {label: a, set: {agent.tau: 0.1}}\n"),
-                  "two variants of 'sac' have the label 'a'");
+  EXPECT_CONTAINS(error_of(head + "  - grid: {agent.gamma: 0.9}\n"),
+                  "expected a non-empty list of values, got 0.9");
+  EXPECT_CONTAINS(
+      error_of(head +
+               "  - {label: a, set: {agent.gamma: 0.9}}\n  - {label: a, set: {agent.tau: 0.1}}\n"),
+      "two variants of 'sac' have the label 'a'");
   EXPECT_CONTAINS(error_of(head + "  - {label: a, algorithms: [td3], set: {agent.gamma: 0.9}}\n"),
                   "variants[0].algorithms: no algorithm is named 'td3'");
-  EXPECT_CONTAINS(error_of(head + "  - {label: a}\n"), "expected either `set` (with a `label`) or `grid`");
-  EXPECT_CONTAINS(error_of(head + "  - {set: {agent.gamma: 0.9}}\n"), "variants[0].label: this key is required");
-  EXPECT_CONTAINS(error_of(head + "  - {label: a, sett: 1, set: {agent.gamma: 0.9}}\n"), "unknown key");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a}\n"),
+                  "expected either `set` (with a `label`) or `grid`");
+  EXPECT_CONTAINS(error_of(head + "  - {set: {agent.gamma: 0.9}}\n"),
+                  "variants[0].label: this key is required");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, sett: 1, set: {agent.gamma: 0.9}}\n"),
+                  "unknown key");
   // Values are checked by the entry's own rules.
-  EXPECT_CONTAINS(error_of(head + "  - {label: a, set: {agent.gamma: 2}}\n"), "agent.gamma: expected a value in [0, 1]");
+  EXPECT_CONTAINS(error_of(head + "  - {label: a, set: {agent.gamma: 2}}\n"),
+                  "agent.gamma: expected a value in [0, 1]");
 }
 
 TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnlyItsOwn) {
   const std::string sac = "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 3}\n";
-  EXPECT_CONTAINS(error_of(sac), "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is "
-                                 "td3's); the keys of sac are: algorithm, input_features");
+  EXPECT_CONTAINS(error_of(sac),
+                  "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is "
+                  "td3's); the keys of sac are: algorithm, input_features");
   EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.1.agent.exploration_noise=0.3"}),
                   "algorithm sac has no key exploration_noise");
   const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
@@ -266,13 +288,15 @@ TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnly
   EXPECT_FALSE(resolved["algorithms"][2]["agent"]["target_entropy"]);
   // Run folders written before the key sets list every key with its default: still read.
   const ExperimentConfig old = parse_experiment(
-      "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 2, exploration_noise: 0.1, implementation: fast}\n",
+      "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 2, exploration_noise: 0.1, "
+      "implementation: fast}\n",
       "config.yaml");
   EXPECT_EQ(old.resolved_yaml.find("policy_delay"), std::string::npos);
   EXPECT_EQ(old.resolved_yaml.find("implementation"), std::string::npos);
   // An entry's own train keys; the shared ones stay the experiment's.
   const ExperimentConfig own = parse_experiment(
-      "name: k\nalgorithms:\n  - name: sac\n    train: {updates_per_episode: 7}\n  - name: ddpg\n", "exp.yaml");
+      "name: k\nalgorithms:\n  - name: sac\n    train: {updates_per_episode: 7}\n  - name: ddpg\n",
+      "exp.yaml");
   EXPECT_EQ(own.algorithms[0].train.updates_per_episode, 7);
   EXPECT_EQ(own.algorithms[1].train.updates_per_episode, 50);
   EXPECT_CONTAINS(error_of("name: k\nalgorithms:\n  - name: sac\n    train: {epochs: 7}\n"),
@@ -280,8 +304,9 @@ TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnly
 }
 
 TEST(Modes, ParsedWhenLoadedWithTheAcceptedNamesInTheError) {
-  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"train.schedule=per_step", "runner.launcher=slurm",
-                                                                     "algorithms.0.replay.her_variant=sampled"});
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml",
+                                              {"train.schedule=per_step", "runner.launcher=slurm",
+                                               "algorithms.0.replay.her_variant=sampled"});
   EXPECT_EQ(e.train.schedule, Schedule::kPerStep);
   EXPECT_EQ(e.runner.launcher, Launcher::kSlurm);
   EXPECT_EQ(e.algorithms[0].replay.her_variant, HerVariant::kSampled);
@@ -290,8 +315,10 @@ TEST(Modes, ParsedWhenLoadedWithTheAcceptedNamesInTheError) {
   EXPECT_CONTAINS(e.resolved_yaml, "schedule: per_step");
   EXPECT_CONTAINS(error_of(kMinimal, {"train.schedule=sometimes"}),
                   "train.schedule: expected one of {per_episode, per_step}, got sometimes");
-  EXPECT_CONTAINS(error_of(kMinimal, {"runner.launcher=pbs"}), "expected one of {local, slurm}, got pbs");
-  EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.0.replay.sampler=per"}), "expected one of {uniform, her}, got per");
+  EXPECT_CONTAINS(error_of(kMinimal, {"runner.launcher=pbs"}),
+                  "expected one of {local, slurm}, got pbs");
+  EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.0.replay.sampler=per"}),
+                  "expected one of {uniform, her}, got per");
   EXPECT_THROW(parse_launcher("pbs"), core::Error);
   EXPECT_EQ(parse_launcher("slurm"), Launcher::kSlurm);
 }
@@ -313,13 +340,15 @@ namespace sacher::experiments {
 namespace {
 
 TEST(ResolvedConfig, NumbersAreWrittenInTheirShortestForm) {
-  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml", {"algorithms.0.agent.lr_alpha=1e-6"});
-  for (const char* text : {"lr_actor: 0.0003", "gamma: 0.99", "tau: 0.005", "log_std_min: -20", "lr_alpha: 1e-06",
-                           "exploration_noise: 0.1"})
+  const ExperimentConfig e =
+      parse_experiment(kMinimal, "exp.yaml", {"algorithms.0.agent.lr_alpha=1e-6"});
+  for (const char* text : {"lr_actor: 0.0003", "gamma: 0.99", "tau: 0.005", "log_std_min: -20",
+                           "lr_alpha: 1e-06", "exploration_noise: 0.1"})
     EXPECT_CONTAINS(e.resolved_yaml, text);
   EXPECT_EQ(e.resolved_yaml.find("0.00029999"), std::string::npos);
   EXPECT_EQ(e.resolved_yaml.find("0.98999"), std::string::npos);
-  EXPECT_EQ(core::rule_number(0.1 + 0.2), "0.30000000000000004");  // a number that needs them keeps them
+  EXPECT_EQ(core::rule_number(0.1 + 0.2),
+            "0.30000000000000004");  // a number that needs them keeps them
 }
 
 }  // namespace

@@ -17,16 +17,24 @@ struct Learned {
 
 // Evaluation success of `preset` on the point env within `epochs` epochs of 20 episodes and
 // 30 updates each (600 updates per epoch).
-Learned learn(const std::string& preset, const std::string& reward, int epochs, const std::string& agent_extra = "",
-              double goal_radius = 0.1) {
+Learned learn(const std::string& preset, const std::string& reward, int epochs,
+              const std::string& agent_extra = "", double goal_radius = 0.1) {
   const std::string yaml =
       "name: learn\n"
-      "env: {name: point, reward: " + reward + ", max_steps: 30, goal_radius: " + std::to_string(goal_radius) + "}\n"
+      "env: {name: point, reward: " +
+      reward + ", max_steps: 30, goal_radius: " + std::to_string(goal_radius) +
+      "}\n"
       "algorithms:\n"
-      "  - name: " + preset + "\n"
-      "    agent: {hidden: [64, 64], batch_size: 128" + agent_extra + "}\n"
+      "  - name: " +
+      preset +
+      "\n"
+      "    agent: {hidden: [64, 64], batch_size: 128" +
+      agent_extra +
+      "}\n"
       "seeds: [0]\n"
-      "train: {epochs: " + std::to_string(epochs) + ", episodes_per_epoch: 20, updates_per_episode: 30,\n"
+      "train: {epochs: " +
+      std::to_string(epochs) +
+      ", episodes_per_epoch: 20, updates_per_episode: 30,\n"
       "        random_steps: 300, learning_starts: 300, checkpoint_every: 100}\n"
       "evaluation: {episodes: 100}\n";
   const ExperimentConfig e = parse_experiment(yaml, "learn.yaml");
@@ -35,10 +43,11 @@ Learned learn(const std::string& preset, const std::string& reward, int epochs, 
   Trainer(e, e.trials()[0], dir, core::make_logger("learn", dir + "/train.log", false)).run();
   const auto table = core::read_csv(dir + "/progress.csv");
   Learned out{0, 0};
-  for (const auto& row : table.rows) out.best_success = std::max(out.best_success, row[table.column("eval_success")]);
+  for (const auto& row : table.rows)
+    out.best_success = std::max(out.best_success, row[table.column("eval_success")]);
   out.final_success = table.rows.back()[table.column("eval_success")];
-  std::printf("%s, %s reward, %d epochs: eval success final %.2f, best %.2f\n", preset.c_str(), reward.c_str(),
-              epochs, out.final_success, out.best_success);
+  std::printf("%s, %s reward, %d epochs: eval success final %.2f, best %.2f\n", preset.c_str(),
+              reward.c_str(), epochs, out.final_success, out.best_success);
   return out;
 }
 
@@ -48,7 +57,9 @@ TEST(Learning, SacherSolvesTheSparseTaskThatPlainSacDoesNot) {
   EXPECT_LT(learn("sac", "sparse", 12).best_success, 0.5);
 }
 
-TEST(Learning, DdpgWithHerSolvesTheSparseTask) { EXPECT_GE(learn("ddpg_her", "sparse", 8).final_success, 0.9); }
+TEST(Learning, DdpgWithHerSolvesTheSparseTask) {
+  EXPECT_GE(learn("ddpg_her", "sparse", 8).final_success, 0.9);
+}
 
 TEST(Learning, SacSolvesTheDenseTask) {
   EXPECT_GE(learn("sac", "dense", 12, ", initial_alpha: 0.1").final_success, 0.9);

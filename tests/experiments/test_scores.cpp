@@ -36,9 +36,9 @@ TrialScores trial(const std::string& group, uint64_t seed, double clean, int n =
 }
 
 TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
-  const std::vector<TrialScores> trials = {trial("a", 0, 0.90), trial("a", 1, 0.80), trial("a", 2, 0.85),
-                                           trial("a", 3, 0.95), trial("b", 0, 0.50), trial("b", 1, 0.60),
-                                           trial("b", 2, 0.85), trial("b", 3, 0.70)};
+  const std::vector<TrialScores> trials = {
+      trial("a", 0, 0.90), trial("a", 1, 0.80), trial("a", 2, 0.85), trial("a", 3, 0.95),
+      trial("b", 0, 0.50), trial("b", 1, 0.60), trial("b", 2, 0.85), trial("b", 3, 0.70)};
   const ComparisonStats s = compare_groups(trials, {4000, 3, 0.95});
   ASSERT_EQ(s.groups.size(), 2u);
   const GroupStats& a = s.groups[0];
@@ -87,18 +87,22 @@ TEST(Scores, TrialsWithoutHeldOutKeepTheirCurves) {
   EXPECT_TRUE(std::isnan(s.groups[0].clean_iqm.value));
   EXPECT_DOUBLE_EQ(s.groups[0].final_clean_mean, 0.6);
   EXPECT_TRUE(s.improvements.empty());
-  EXPECT_NE(headline_table_md(s).find("| c | 0 of 1 | - |"), std::string::npos) << headline_table_md(s);
+  EXPECT_NE(headline_table_md(s).find("| c | 0 of 1 | - |"), std::string::npos)
+      << headline_table_md(s);
 }
 
 TEST(Scores, ReadsATrialFolder) {
   const std::string dir = testing::fresh_dir("scores_trial");
-  core::write_file_atomic(dir + "/progress.csv",
-                          "epoch,env_steps,updates,wall_time_s,eval_success,eval_collision,eval_clean_success\n"
-                          "1,100,10,1.5,0.2,0.5,0.1\n2,200,20,3,0.4,0.3,0.3\n3,300,30,4.5,0.8,0.2,0.7\n");
+  core::write_file_atomic(
+      dir + "/progress.csv",
+      "epoch,env_steps,updates,wall_time_s,eval_success,eval_collision,eval_clean_success\n"
+      "1,100,10,1.5,0.2,0.5,0.1\n2,200,20,3,0.4,0.3,0.3\n3,300,30,4.5,0.8,0.2,0.7\n");
   HeldOut h;
   h.epoch = 3;
   h.seed = 7;
-  h.tasks = {{true, false, false, 50, -1}, {true, true, true, 60, -2}, {false, false, std::nullopt, 200, -3}};
+  h.tasks = {{true, false, false, 50, -1},
+             {true, true, true, 60, -2},
+             {false, false, std::nullopt, 200, -3}};
   write_held_out(dir, h);
   const TrialScores t = read_trial_scores(dir, "g", 2, 0.5);
   EXPECT_EQ(t.epochs, 3);

@@ -10,16 +10,16 @@
 #include <cmath>
 #include <thread>
 
+#include "sacher/agents/agent.h"
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
 #include "sacher/core/tensorboard.h"
-#include "sacher/agents/agent.h"
 #include "sacher/envs/point_env.h"
 #include "sacher/envs/uav_env.h"
+#include "sacher/experiments/heldout.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/runner.h"
-#include "sacher/experiments/heldout.h"
 #include "sacher/experiments/trainer.h"
 #include "test_helpers.h"
 
@@ -114,7 +114,8 @@ const char* kUavLeversExperiment =
     "evaluation: {episodes: 5}\n";
 
 // `name` keeps each test's folders apart (ctest runs the suites in parallel).
-void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e, const std::string& name) {
+void expect_killed_and_resumed_matches_straight(const ExperimentConfig& e,
+                                                const std::string& name) {
   for (int trial : {0, 1}) {
     const std::string straight = testing::fresh_dir(name + "_straight");
     train(e, trial, straight);
@@ -171,8 +172,9 @@ TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
 }
 
 TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
-  const ExperimentConfig e = parse_experiment(kUavLeversExperiment, "levers.yaml",
-                                              {"evaluation.test_episodes=60", "evaluation.test_seed=9"});
+  const ExperimentConfig e =
+      parse_experiment(kUavLeversExperiment, "levers.yaml",
+                       {"evaluation.test_episodes=60", "evaluation.test_seed=9"});
   const std::string dir = testing::fresh_dir("trainer_heldout");
   train(e, 1, dir);
   const auto held = read_held_out(dir);
@@ -245,7 +247,8 @@ TEST(TrackingPipeline, ASmallExportedPolicyIsRolledOutAndFlown) {
   agent->export_policy(dir + "/policy.pt", info);
   // WHEN its path is rolled out from the file and flown by the hexarotor
   std::vector<RolloutPath> paths;
-  evaluate(env, evaluation_tasks(env, 0, 1), load_policy_fn(dir + "/policy.pt", env.spec()), &paths);
+  evaluate(env, evaluation_tasks(env, 0, 1), load_policy_fn(dir + "/policy.pt", env.spec()),
+           &paths);
   ASSERT_EQ(paths.size(), 1u);
   ASSERT_GE(paths[0].states.size(), 2u);
   const std::string md = run_tracking(paths[0], env.config().dt, "{}", dir + "/tracking", false);

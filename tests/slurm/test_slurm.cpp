@@ -172,15 +172,20 @@ TEST(SlurmScriptTest, LinesForDefaultOptions) {
   // Slurm warns 120 s before the limit; the task requeues itself while under the cap.
   EXPECT_TRUE(has_line(s, "#SBATCH --signal=B:USR1@120"));
   EXPECT_TRUE(has_line(s, "#SBATCH --requeue"));
-  EXPECT_TRUE(has_line(s, "'/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\" &"));
-  EXPECT_TRUE(has_line(s, "if [ \"$rc\" -eq 75 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt 20 ]; then"));
+  EXPECT_TRUE(has_line(
+      s,
+      "'/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\" &"));
+  EXPECT_TRUE(
+      has_line(s, "if [ \"$rc\" -eq 75 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt 20 ]; then"));
   EXPECT_EQ(lines.back(), "exit \"$rc\"");
   // Without the warning signal the trial is the batch shell itself, as before.
   SlurmOptions plain;
   plain.signal_lead = 0;
-  const std::string p = make_batch_script(plain, "/opt/sacher/bin/sacher", "/data/runs/fig2", 12, 1);
-  EXPECT_EQ(lines_of(p).back(),
-            "exec '/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\"");
+  const std::string p =
+      make_batch_script(plain, "/opt/sacher/bin/sacher", "/data/runs/fig2", 12, 1);
+  EXPECT_EQ(
+      lines_of(p).back(),
+      "exec '/opt/sacher/bin/sacher' run-trial '/data/runs/fig2' --trial \"$SLURM_ARRAY_TASK_ID\"");
   EXPECT_EQ(p.find("--signal"), std::string::npos);
   EXPECT_EQ(p.find("--requeue"), std::string::npos);
   EXPECT_EQ(s.find("--partition"), std::string::npos);
@@ -273,10 +278,13 @@ std::string requeue_calls(const std::string& trial_body, int restart_count, int*
   o.max_requeues = 3;
   const std::string script = tmp.path() + "/job.sh";
   core::write_file_atomic(script, make_batch_script(o, exe, tmp.path() + "/run", 4, 1));
-  std::string command = "PATH=" + shell_quote(tmp.path() + "/bin") + ":$PATH SLURM_ARRAY_JOB_ID=77 " +
-                        "SLURM_ARRAY_TASK_ID=2 SLURM_RESTART_COUNT=" + std::to_string(restart_count) + " bash " +
-                        shell_quote(script) + " > /dev/null";
-  if (send_usr1) command = "(" + command + ") & job=$!; sleep 0.5; pkill -USR1 -f " + shell_quote("^bash " + script) + "; wait $job";
+  std::string command =
+      "PATH=" + shell_quote(tmp.path() + "/bin") + ":$PATH SLURM_ARRAY_JOB_ID=77 " +
+      "SLURM_ARRAY_TASK_ID=2 SLURM_RESTART_COUNT=" + std::to_string(restart_count) + " bash " +
+      shell_quote(script) + " > /dev/null";
+  if (send_usr1)
+    command = "(" + command + ") & job=$!; sleep 0.5; pkill -USR1 -f " +
+              shell_quote("^bash " + script) + "; wait $job";
   const int rc = std::system(command.c_str());
   *exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   return fs::exists(log) ? core::read_file(log) : "";
@@ -289,10 +297,11 @@ TEST(SlurmScriptTest, AStoppedTrialRequeuesItsTaskUpToTheCap) {
   EXPECT_EQ(requeue_calls("exit 75\n", 3, &rc), "");  // the cap
   EXPECT_EQ(requeue_calls("exit 0\n", 0, &rc), "");   // done
   EXPECT_EQ(rc, 0);
-  EXPECT_EQ(requeue_calls("exit 1\n", 0, &rc), "");   // failed: not retried
+  EXPECT_EQ(requeue_calls("exit 1\n", 0, &rc), "");  // failed: not retried
   EXPECT_EQ(rc, 1);
   // Slurm's warning reaches the trial, which stops with its checkpoint (75): requeued.
-  EXPECT_EQ(requeue_calls("trap 'exit 75' USR1\nfor i in $(seq 100); do sleep 0.05; done\nexit 0\n", 1, &rc, true),
+  EXPECT_EQ(requeue_calls("trap 'exit 75' USR1\nfor i in $(seq 100); do sleep 0.05; done\nexit 0\n",
+                          1, &rc, true),
             "requeue 77_2\n");
   EXPECT_EQ(rc, 75);
 }
@@ -304,13 +313,16 @@ TEST(SlurmOptionsTest, SignalLeadAndRequeueCap) {
   EXPECT_EQ(slurm_time_seconds("2-12"), 216000);
   EXPECT_EQ(slurm_time_seconds("1-0:01:05"), 86465);
   EXPECT_EQ(slurm_time_seconds("INFINITE"), std::nullopt);
-  const SlurmOptions o = load("launcher: {slurm: {time: '10', signal_lead: 60, max_requeues: 2}}\n");
+  const SlurmOptions o =
+      load("launcher: {slurm: {time: '10', signal_lead: 60, max_requeues: 2}}\n");
   EXPECT_EQ(o.signal_lead, 60);
   EXPECT_EQ(o.max_requeues, 2);
   std::string e = error_of([] { load("launcher: {slurm: {max_requeues: -1}}\n"); });
-  EXPECT_NE(e.find("launcher.slurm.max_requeues: expected a value >= 0, got -1"), std::string::npos) << e;
+  EXPECT_NE(e.find("launcher.slurm.max_requeues: expected a value >= 0, got -1"), std::string::npos)
+      << e;
   e = error_of([] { load("launcher: {slurm: {time: '1', signal_lead: 90}}\n"); });
-  EXPECT_NE(e.find("launcher.slurm.signal_lead: expected fewer seconds than the time limit (1 = 60 s), got 90"),
+  EXPECT_NE(e.find("launcher.slurm.signal_lead: expected fewer seconds than the time limit (1 = 60 "
+                   "s), got 90"),
             std::string::npos)
       << e;
 }

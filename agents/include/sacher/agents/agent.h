@@ -49,10 +49,12 @@ struct UpdateStats {
     double UpdateStats::*value;
   };
   static const std::vector<Field>& fields() {
-    static const std::vector<Field> list = {
-        {"critic_loss", &UpdateStats::critic_loss}, {"actor_loss", &UpdateStats::actor_loss},
-        {"alpha", &UpdateStats::alpha},             {"alpha_loss", &UpdateStats::alpha_loss},
-        {"entropy", &UpdateStats::entropy},         {"q_mean", &UpdateStats::q_mean}};
+    static const std::vector<Field> list = {{"critic_loss", &UpdateStats::critic_loss},
+                                            {"actor_loss", &UpdateStats::actor_loss},
+                                            {"alpha", &UpdateStats::alpha},
+                                            {"alpha_loss", &UpdateStats::alpha_loss},
+                                            {"entropy", &UpdateStats::entropy},
+                                            {"q_mean", &UpdateStats::q_mean}};
     return list;
   }
 };
@@ -60,8 +62,9 @@ struct UpdateStats {
 /// The policy's action distribution on a set of inputs (SAC: the Gaussian before tanh), for
 /// diagnostics; NaN where the algorithm has no such distribution (DDPG, TD3).
 struct PolicyStats {
-  double mean_abs_mu = std::numeric_limits<double>::quiet_NaN();  ///< mean |mu| over rows and actions
-  double mean_sigma = std::numeric_limits<double>::quiet_NaN();   ///< mean exp(clamped log_std)
+  double mean_abs_mu =
+      std::numeric_limits<double>::quiet_NaN();  ///< mean |mu| over rows and actions
+  double mean_sigma = std::numeric_limits<double>::quiet_NaN();  ///< mean exp(clamped log_std)
 };
 
 /// What the exported policy needs from the environment.
@@ -90,12 +93,12 @@ std::string device_name(Device device);
 
 /// SAC's own keys (of the `agent` mapping, flat in YAML like every other key).
 struct SacConfig {
-  double lr_alpha = 3e-4;         ///< Adam learning rate of log alpha (lambda)
-  double target_entropy = -1.0;   ///< target entropy H_bar (Table 1: -1 = -action_dim)
-  double initial_alpha = 1.0;     ///< temperature at the start (SB3 "auto": 1.0)
-  bool learn_alpha = true;        ///< learn log alpha with eq. (6); else alpha fixed
-  double log_std_min = -20.0;     ///< log-std clamp, lower bound (SB3)
-  double log_std_max = 2.0;       ///< log-std clamp, upper bound (SB3)
+  double lr_alpha = 3e-4;        ///< Adam learning rate of log alpha (lambda)
+  double target_entropy = -1.0;  ///< target entropy H_bar (Table 1: -1 = -action_dim)
+  double initial_alpha = 1.0;    ///< temperature at the start (SB3 "auto": 1.0)
+  bool learn_alpha = true;       ///< learn log alpha with eq. (6); else alpha fixed
+  double log_std_min = -20.0;    ///< log-std clamp, lower bound (SB3)
+  double log_std_max = 2.0;      ///< log-std clamp, upper bound (SB3)
 };
 
 /// TD3's own keys.
@@ -112,17 +115,17 @@ struct AgentConfig {
   /// Feature set the networks see, one the environment offers (core/input_features.h);
   /// "raw" = [observation, desired_goal] as the environment gives them (the paper).
   std::string input_features = "raw";
-  std::vector<int> hidden = {256, 256};  ///< hidden layer widths of actor and critics
+  std::vector<int> hidden = {256, 256};       ///< hidden layer widths of actor and critics
   Activation activation = Activation::kRelu;  ///< between hidden layers (parsed when loaded)
-  double lr_actor = 3e-4;                ///< Adam learning rate of the actor (lambda_pi)
-  double lr_critic = 3e-4;               ///< Adam learning rate of the critics (lambda_Q)
-  double gamma = 0.99;                   ///< discount factor
-  double tau = 0.005;                    ///< Polyak target smoothing coefficient (delta), in (0, 1]
-  int batch_size = 256;                  ///< minibatch size the trainer samples
-  bool normalize_observations = false;   ///< running mean/std normaliser on network inputs
-  double normalizer_clip = 5.0;  ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
-  double normalizer_eps = 0.01;  ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
-  Device device = Device::kCpu;  ///< where the networks live (parsed when loaded)
+  double lr_actor = 3e-4;                     ///< Adam learning rate of the actor (lambda_pi)
+  double lr_critic = 3e-4;                    ///< Adam learning rate of the critics (lambda_Q)
+  double gamma = 0.99;                        ///< discount factor
+  double tau = 0.005;                   ///< Polyak target smoothing coefficient (delta), in (0, 1]
+  int batch_size = 256;                 ///< minibatch size the trainer samples
+  bool normalize_observations = false;  ///< running mean/std normaliser on network inputs
+  double normalizer_clip = 5.0;         ///< normalised inputs clipped to [-clip, clip] (OpenAI HER)
+  double normalizer_eps = 0.01;         ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
+  Device device = Device::kCpu;         ///< where the networks live (parsed when loaded)
 
   int actor_update_interval = 1;   ///< SAC, DDPG: actor (and alpha) step every n updates
   int target_update_interval = 1;  ///< SAC, DDPG: Polyak step every n updates
@@ -188,7 +191,8 @@ class Agent {
 struct AlgorithmEntry {
   std::string name;         ///< the value of agent.algorithm
   std::string description;  ///< one line: what it is, where it comes from
-  std::function<std::unique_ptr<Agent>(const AgentConfig&, const AgentDims&, uint64_t trial_seed)> make;
+  std::function<std::unique_ptr<Agent>(const AgentConfig&, const AgentDims&, uint64_t trial_seed)>
+      make;
 };
 
 /// The registration table: every algorithm declared once, in one place (agents/src/common.cpp).

@@ -80,7 +80,8 @@ class SacAgent final : public Agent {
 class DeterministicAgent final : public Agent {
  public:
   enum class Kind { kDdpg, kTd3 };
-  DeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  DeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims,
+                     uint64_t trial_seed);
   ~DeterministicAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the

@@ -181,8 +181,8 @@ class StackedMlps {
 /// by the constructor). CPU only.
 class SacUpdate {
  public:
-  SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
-                Mlp q1, Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha);
+  SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor, Mlp q1,
+            Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha);
 
   /// Update number `update_index` (1-based, as SacAgent counts) on `batch`; `stats` holds the
   /// previous update's figures (kept where this update has no actor step). The same random
@@ -233,8 +233,8 @@ class SacUpdate {
   std::vector<float> d_action_;                      // [2, B, A]
   // The actor's head rows [n, 2A] (mean, log-std) for raw inputs: act() and policy_stats().
   const float* actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer);
-  std::vector<float> act_in_;                        // act(): [n, D]
-  torch::Tensor act_noise_;                          // act(): [n, A]
+  std::vector<float> act_in_;  // act(): [n, D]
+  torch::Tensor act_noise_;    // act(): [n, A]
 };
 
 /// DeterministicAgent::update and act: DDPG (one critic) and TD3 (twin critics, target
@@ -243,8 +243,8 @@ class DeterministicUpdate {
  public:
   /// `critics` and `target_critics`: one (DDPG) or two (TD3) networks; `td3` selects the rule.
   DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, bool td3, Mlp actor,
-                          Mlp target_actor, const std::vector<Mlp>& critics,
-                          const std::vector<Mlp>& target_critics);
+                      Mlp target_actor, const std::vector<Mlp>& critics,
+                      const std::vector<Mlp>& target_critics);
 
   /// Update number `update_index` (1-based) on `batch`; `stats` as SacUpdate::update. TD3
   /// draws target smoothing noise [B, A] from `generator`, as the reference.

@@ -5,13 +5,13 @@
 // code (use agent.h there).
 #include <torch/torch.h>
 
-#include "sacher/agents/agent.h"
-
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "sacher/agents/agent.h"
 
 namespace sacher::agents {
 

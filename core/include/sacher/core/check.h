@@ -24,22 +24,22 @@ namespace detail {
 
 /// Throws sacher::core::Error("<message> [at file:line]") when `cond` is false; `msg` is a
 /// stream expression, e.g. SACHER_CHECK(n > 0, "batch size must be > 0, got " << n).
-#define SACHER_CHECK(cond, msg)                                                     \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::ostringstream sacher_check_stream_;                                      \
-      sacher_check_stream_ << msg;                                                  \
+#define SACHER_CHECK(cond, msg)                                                            \
+  do {                                                                                     \
+    if (!(cond)) {                                                                         \
+      std::ostringstream sacher_check_stream_;                                             \
+      sacher_check_stream_ << msg;                                                         \
       ::sacher::core::detail::throw_error(__FILE__, __LINE__, sacher_check_stream_.str()); \
-    }                                                                               \
+    }                                                                                      \
   } while (false)
 
 /// Aborts with a message when an internal invariant is broken (a bug, not bad input).
-#define SACHER_DEMAND(cond, msg)                                                    \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::ostringstream sacher_check_stream_;                                      \
-      sacher_check_stream_ << msg;                                                  \
-      ::sacher::core::detail::abort_invariant(__FILE__, __LINE__, #cond,            \
-                                              sacher_check_stream_.str());          \
-    }                                                                               \
+#define SACHER_DEMAND(cond, msg)                                           \
+  do {                                                                     \
+    if (!(cond)) {                                                         \
+      std::ostringstream sacher_check_stream_;                             \
+      sacher_check_stream_ << msg;                                         \
+      ::sacher::core::detail::abort_invariant(__FILE__, __LINE__, #cond,   \
+                                              sacher_check_stream_.str()); \
+    }                                                                      \
   } while (false)

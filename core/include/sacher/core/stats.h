@@ -58,8 +58,8 @@ struct BootstrapOptions {
 /// in task order) with its stratified percentile bootstrap interval: each resample draws, for
 /// every task, as many runs as it has, with replacement, from that task's runs. With one task
 /// this is the ordinary bootstrap over runs (seeds).
-Estimate stratified_bootstrap(const std::vector<std::vector<double>>& runs_by_task, const Statistic& statistic,
-                              const BootstrapOptions& options);
+Estimate stratified_bootstrap(const std::vector<std::vector<double>>& runs_by_task,
+                              const Statistic& statistic, const BootstrapOptions& options);
 
 /// The statistic over runs of each run's mean over tasks, with the interval given the runs:
 /// each resample draws the tasks (columns of `scores`, scores[run][task]) with replacement,
@@ -80,13 +80,15 @@ struct ProfilePoint {
 };
 /// The performance profile of `runs` at each threshold, with bootstrap bands over runs (the
 /// same resamples for every threshold).
-std::vector<ProfilePoint> performance_profile(const std::vector<double>& runs, const std::vector<double>& taus,
+std::vector<ProfilePoint> performance_profile(const std::vector<double>& runs,
+                                              const std::vector<double>& taus,
                                               const BootstrapOptions& options);
 
 /// The first steps[i] (i >= window - 1) at which the trailing mean of values[i - window + 1 .. i]
 /// reaches `level`; nullopt when it never does. Only full windows count, so one lucky
 /// evaluation is not a milestone.
-std::optional<double> sustained_milestone(const std::vector<double>& steps, const std::vector<double>& values,
-                                          double level, int window);
+std::optional<double> sustained_milestone(const std::vector<double>& steps,
+                                          const std::vector<double>& values, double level,
+                                          int window);
 
 }  // namespace sacher::core

@@ -8,8 +8,8 @@
 // goals: the step reward always equals compute_reward for the state the step reached.
 // Agents act in [-1, 1]^action_dim; the environment scales and clips.
 #include <array>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,11 +23,11 @@ namespace sacher::envs {
 
 /// Sizes and limits of an environment.
 struct EnvSpec {
-  std::string id;        ///< e.g. "uav-landing-v0"
-  int obs_dim = 0;       ///< size of `observation`
-  int goal_dim = 0;      ///< size of achieved and desired goals
-  int action_dim = 0;    ///< agent actions lie in [-1, 1]^action_dim
-  int max_steps = 0;     ///< steps before truncation (or the terminal step)
+  std::string id;                   ///< e.g. "uav-landing-v0"
+  int obs_dim = 0;                  ///< size of `observation`
+  int goal_dim = 0;                 ///< size of achieved and desired goals
+  int action_dim = 0;               ///< agent actions lie in [-1, 1]^action_dim
+  int max_steps = 0;                ///< steps before truncation (or the terminal step)
   std::vector<float> action_scale;  ///< env action = clip(a, -1, 1) * action_scale
 };
 
@@ -40,14 +40,14 @@ struct GoalObs {
 
 /// Per-step facts, for metrics (not seen by the agent).
 struct StepInfo {
-  bool success = false;     ///< the goal is achieved (landing area reached)
-  bool collision = false;   ///< the reached state lies inside an obstacle
-  double distance = 0.0;    ///< goal-space distance from achieved to desired goal
+  bool success = false;    ///< the goal is achieved (landing area reached)
+  bool collision = false;  ///< the reached state lies inside an obstacle
+  double distance = 0.0;   ///< goal-space distance from achieved to desired goal
 };
 
 /// The result of one step.
 struct StepResult {
-  GoalObs obs;              ///< the state reached
+  GoalObs obs;  ///< the state reached
   float reward = 0.0f;
   bool terminated = false;  ///< a true terminal: no bootstrapping past it
   bool truncated = false;   ///< a time limit: bootstrapping continues

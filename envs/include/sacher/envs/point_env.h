@@ -14,10 +14,10 @@ namespace sacher::envs {
 
 /// Parameters of the point environment.
 struct PointConfig {
-  double half_width = 1.0;    ///< starts and goals uniform in [-half_width, half_width]^2
-  double step_size = 0.1;     ///< displacement per step at |a| = 1
-  double goal_radius = 0.1;   ///< arrival distance
-  int max_steps = 30;         ///< truncation
+  double half_width = 1.0;        ///< starts and goals uniform in [-half_width, half_width]^2
+  double step_size = 0.1;         ///< displacement per step at |a| = 1
+  double goal_radius = 0.1;       ///< arrival distance
+  int max_steps = 30;             ///< truncation
   std::string reward = "sparse";  ///< "sparse" or "dense"
 };
 

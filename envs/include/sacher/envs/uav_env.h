@@ -22,20 +22,21 @@ struct Obstacle {
 
 /// Every parameter of the UAV environment (defaults: paper values and uav-env.md choices).
 struct UavConfig {
-  double v1 = 2.0;           ///< forward speed [m/s]
-  double v2 = 0.5;           ///< descent speed [m/s]
-  double dt = 0.1;           ///< sampling time [s]
-  double tau_max = 0.5;      ///< yaw torque bound: tau in [-tau_max, tau_max]
-  int max_steps = 200;       ///< steps per episode
-  double z0 = 10.0;          ///< start altitude [m]: z reaches 0 exactly at step 200
-  double psi_dot0 = 0.0;     ///< start yaw rate [rad/s]
+  double v1 = 2.0;                  ///< forward speed [m/s]
+  double v2 = 0.5;                  ///< descent speed [m/s]
+  double dt = 0.1;                  ///< sampling time [s]
+  double tau_max = 0.5;             ///< yaw torque bound: tau in [-tau_max, tau_max]
+  int max_steps = 200;              ///< steps per episode
+  double z0 = 10.0;                 ///< start altitude [m]: z reaches 0 exactly at step 200
+  double psi_dot0 = 0.0;            ///< start yaw rate [rad/s]
   std::vector<Obstacle> obstacles;  ///< eq. (8): 9 unit cylinders on {5,10,15}^2
-  double k1 = 1e-3, k2 = 1e-4, c1 = 10.0, c2 = 0.2;  ///< eq. (9) weights
+  double k1 = 1e-3, k2 = 1e-4, c1 = 10.0, c2 = 0.2;             ///< eq. (9) weights
   double x_min = 0.0, x_max = 20.0, y_min = 0.0, y_max = 20.0;  ///< sampling arena [m]
   double obstacle_clearance = 0.5;  ///< starts/goals closer than r + this to a centre are redrawn
   double min_start_goal_distance = 2.0;  ///< start-goal pairs closer than this are redrawn
-  double goal_radius = 1.0;  ///< landing area radius [m]
-  std::string success_mode = "arrival";  ///< "arrival" (reach the area, episode ends) or "touchdown"
+  double goal_radius = 1.0;              ///< landing area radius [m]
+  std::string success_mode =
+      "arrival";  ///< "arrival" (reach the area, episode ends) or "touchdown"
 
   UavConfig();
 };

@@ -20,8 +20,8 @@ struct EvalStats {
   double collision = 0;      ///< episodes with any collision
   double clean_success = 0;  ///< success without any collision
   double mean_return = 0;
-  double final_distance = 0; ///< goal distance at the episode's end
-  double length = 0;         ///< steps
+  double final_distance = 0;  ///< goal distance at the episode's end
+  double length = 0;          ///< steps
 };
 
 /// One flown episode, for Fig. 3 and the tracking stage.
@@ -31,8 +31,8 @@ struct RolloutPath {
   std::vector<float> goal;
   bool success = false;
   bool collision = false;
-  int length = 0;              ///< steps flown
-  double episode_return = 0;   ///< sum of the env's rewards
+  int length = 0;             ///< steps flown
+  double episode_return = 0;  ///< sum of the env's rewards
 };
 
 /// `n` tasks drawn from `seed` with the environment's own rules (the fixed evaluation set).

@@ -5,7 +5,8 @@
 //
 // Sweeps: a `variants` list turns each algorithm entry into one entry per variant that applies
 // to it (trials = algorithms x variants x seeds). A variant is named overrides
-//   {label: alpha_0.01, algorithms: [sac], set: {agent.learn_alpha: false, agent.initial_alpha: 0.01}}
+//   {label: alpha_0.01, algorithms: [sac], set: {agent.learn_alpha: false, agent.initial_alpha:
+//   0.01}}
 // or a grid, one variant per combination, labelled key=value[,key=value]
 //   {grid: {agent.exploration_noise: [0.1, 0.2, 0.3]}, algorithms: [ddpg]}
 // Keys are paths inside an algorithm entry (agent.*, replay.*, train.*); `algorithms` scopes
@@ -26,10 +27,10 @@ namespace sacher::experiments {
 
 /// The run modes, parsed from their YAML names when the file is loaded (an unknown name is an
 /// error listing the accepted ones).
-enum class SamplerKind { kUniform, kHer };        ///< replay.sampler: uniform | her
-enum class HerVariant { kStored, kSampled };      ///< replay.her_variant: stored | sampled
-enum class Schedule { kPerEpisode, kPerStep };    ///< train.schedule: per_episode | per_step
-enum class Launcher { kLocal, kSlurm };           ///< runner.launcher: local | slurm
+enum class SamplerKind { kUniform, kHer };      ///< replay.sampler: uniform | her
+enum class HerVariant { kStored, kSampled };    ///< replay.her_variant: stored | sampled
+enum class Schedule { kPerEpisode, kPerStep };  ///< train.schedule: per_episode | per_step
+enum class Launcher { kLocal, kSlurm };         ///< runner.launcher: local | slurm
 
 /// A mode's YAML name, and the accepted names of its type, in the enum's order.
 const char* mode_name(SamplerKind mode);
@@ -42,10 +43,11 @@ Launcher parse_launcher(const std::string& name);
 /// How the trainer stores and samples experience.
 struct ReplayConfig {
   SamplerKind sampler = SamplerKind::kUniform;
-  core::HerConfig her;              ///< strategy (episode | future | final) and k
-  HerVariant her_variant = HerVariant::kStored;  ///< stored (Algorithm 1: copies at episode end) or sampled
-  int64_t capacity = 1000000;       ///< transitions (stored copies count)
-  int n_step = 1;                   ///< n-step returns (samplers.h), 1 = one-step (the paper)
+  core::HerConfig her;  ///< strategy (episode | future | final) and k
+  HerVariant her_variant =
+      HerVariant::kStored;     ///< stored (Algorithm 1: copies at episode end) or sampled
+  int64_t capacity = 1000000;  ///< transitions (stored copies count)
+  int n_step = 1;              ///< n-step returns (samplers.h), 1 = one-step (the paper)
 };
 
 /// The training schedule (paper: 1000 epochs x 50 episodes x 200 steps).
@@ -53,13 +55,13 @@ struct TrainConfig {
   int epochs = 1000;
   int episodes_per_epoch = 50;
   Schedule schedule = Schedule::kPerEpisode;  ///< per_episode (Algorithm 1) or per_step
-  int updates_per_episode = 50;   ///< gradient steps after each episode (per_episode)
-  int updates_per_step = 1;       ///< gradient steps after each env step (per_step)
-  int64_t random_steps = 1000;    ///< first env steps act uniformly at random
-  int64_t learning_starts = 1000; ///< no updates before this many env steps
-  int checkpoint_every = 10;      ///< epochs between checkpoints (and at the end)
-  int threads = 1;                ///< torch intra-op threads per trial
-  bool tensorboard = true;        ///< TensorBoard event files in <trial>/tb, written every epoch
+  int updates_per_episode = 50;               ///< gradient steps after each episode (per_episode)
+  int updates_per_step = 1;                   ///< gradient steps after each env step (per_step)
+  int64_t random_steps = 1000;                ///< first env steps act uniformly at random
+  int64_t learning_starts = 1000;             ///< no updates before this many env steps
+  int checkpoint_every = 10;                  ///< epochs between checkpoints (and at the end)
+  int threads = 1;                            ///< torch intra-op threads per trial
+  bool tensorboard = true;  ///< TensorBoard event files in <trial>/tb, written every epoch
 };
 
 /// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol), and
@@ -67,32 +69,32 @@ struct TrainConfig {
 /// the curve on the fixed tasks; reported results read the test set.
 struct EvalConfig {
   int episodes = 100;
-  uint64_t seed = 20220614;       ///< draws the fixed tasks; the same for every trial
-  double final_fraction = 0.1;    ///< "final" success = mean over the last fraction of epochs
-  int test_episodes = 1000;       ///< held-out test tasks, one episode each, at the trial's end
-  uint64_t test_seed = 1;         ///< draws the test tasks (evaluation_tasks), != seed
+  uint64_t seed = 20220614;     ///< draws the fixed tasks; the same for every trial
+  double final_fraction = 0.1;  ///< "final" success = mean over the last fraction of epochs
+  int test_episodes = 1000;     ///< held-out test tasks, one episode each, at the trial's end
+  uint64_t test_seed = 1;       ///< draws the test tasks (evaluation_tasks), != seed
 };
 
 /// Local and cluster execution.
 struct RunnerConfig {
-  int workers = 0;                ///< parallel local trials; 0 = one per core
+  int workers = 0;  ///< parallel local trials; 0 = one per core
   Launcher launcher = Launcher::kLocal;
 };
 
 /// What the report draws and hands on.
 struct ReportConfig {
-  std::string best_algorithm;     ///< label whose best trial gives best_policy.pt (default: first)
-  int paths = 4;                  ///< start/goal pairs in Fig. 3
-  bool plots = true;              ///< draw the figures with scripts/plot_*.py
+  std::string best_algorithm;  ///< label whose best trial gives best_policy.pt (default: first)
+  int paths = 4;               ///< start/goal pairs in Fig. 3
+  bool plots = true;           ///< draw the figures with scripts/plot_*.py
 };
 
 /// One algorithm of the experiment (a variant of an entry counts as an algorithm of its own).
 struct AlgorithmSpec {
-  std::string label;              ///< folder and legend name, e.g. "sacher" or "sac+alpha_0.01"
-  std::string preset;             ///< sacher | sac | ddpg | ddpg_her | td3 | td3_her
+  std::string label;   ///< folder and legend name, e.g. "sacher" or "sac+alpha_0.01"
+  std::string preset;  ///< sacher | sac | ddpg | ddpg_her | td3 | td3_her
   agents::AgentConfig agent;
   ReplayConfig replay;
-  TrainConfig train;              ///< the experiment's train keys with the entry's own `train` keys
+  TrainConfig train;  ///< the experiment's train keys with the entry's own `train` keys
 };
 
 /// One trial: an algorithm and a seed.
@@ -100,14 +102,14 @@ struct TrialSpec {
   int index = 0;
   const AlgorithmSpec* algorithm = nullptr;
   uint64_t seed = 0;
-  std::string dir_name() const;   ///< "<label>/seed_<seed>"
+  std::string dir_name() const;  ///< "<label>/seed_<seed>"
 };
 
 /// A parsed, validated experiment.
 struct ExperimentConfig {
   std::string name;
-  std::string source;             ///< the file it came from
-  std::string env_yaml;           ///< resolved `env` mapping, to rebuild the env anywhere
+  std::string source;    ///< the file it came from
+  std::string env_yaml;  ///< resolved `env` mapping, to rebuild the env anywhere
   std::vector<AlgorithmSpec> algorithms;
   std::vector<uint64_t> seeds;
   TrainConfig train;
@@ -115,10 +117,10 @@ struct ExperimentConfig {
   RunnerConfig runner;
   ReportConfig report;
   bool tracking_enabled = false;
-  int tracking_path = 0;          ///< which Fig. 3 path the tracking stage flies
-  std::string tracking_yaml;      ///< resolved `tracking` mapping
-  std::string slurm_yaml;         ///< resolved `runner.slurm` mapping
-  std::string resolved_yaml;      ///< the whole resolved experiment
+  int tracking_path = 0;      ///< which Fig. 3 path the tracking stage flies
+  std::string tracking_yaml;  ///< resolved `tracking` mapping
+  std::string slurm_yaml;     ///< resolved `runner.slurm` mapping
+  std::string resolved_yaml;  ///< the whole resolved experiment
 
   /// A fresh environment as configured.
   std::unique_ptr<envs::GoalEnv> make_env() const;
@@ -135,7 +137,8 @@ inline constexpr char kVariantSeparator = '+';
 
 /// Reads and validates an experiment file with "key.path=value" overrides; throws Error
 /// naming the file, line and key for anything wrong (unknown keys included).
-ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+ExperimentConfig load_experiment(const std::string& path,
+                                 const std::vector<std::string>& overrides = {});
 /// Same from YAML text (`source` names it in messages).
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source,
                                   const std::vector<std::string>& overrides = {});

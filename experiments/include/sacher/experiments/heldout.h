@@ -19,7 +19,8 @@ namespace sacher::experiments {
 struct TaskOutcome {
   bool success = false;
   bool collision = false;
-  std::optional<bool> collision_forced;  ///< GoalEnv::collision_forced; nullopt where the env cannot tell
+  std::optional<bool>
+      collision_forced;  ///< GoalEnv::collision_forced; nullopt where the env cannot tell
   int length = 0;
   double episode_return = 0;
   bool clean() const { return success && !collision; }
@@ -27,8 +28,8 @@ struct TaskOutcome {
 
 /// The outcomes on a task set and what they add up to.
 struct HeldOut {
-  int epoch = 0;        ///< the epochs the policy had trained when it was evaluated
-  uint64_t seed = 0;    ///< the task seed
+  int epoch = 0;      ///< the epochs the policy had trained when it was evaluated
+  uint64_t seed = 0;  ///< the task seed
   std::vector<TaskOutcome> tasks;
 
   double share(bool (*pick)(const TaskOutcome&)) const;
@@ -42,14 +43,16 @@ struct HeldOut {
 };
 
 /// Flies `policy` once on each task and asks the env which tasks force a collision.
-HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, const PolicyFn& policy,
-                          int epoch, uint64_t seed);
+HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks,
+                          const PolicyFn& policy, int epoch, uint64_t seed);
 
 /// Writes <name>.csv and <name>.yaml into `trial_dir` atomically ("heldout": the final
 /// policy.pt; "heldout_stochastic": SAC's stochastic policy, sampled).
-void write_held_out(const std::string& trial_dir, const HeldOut& result, const std::string& name = "heldout");
+void write_held_out(const std::string& trial_dir, const HeldOut& result,
+                    const std::string& name = "heldout");
 /// Reads them back; nullopt when the trial has none. Throws Error naming a malformed file.
-std::optional<HeldOut> read_held_out(const std::string& trial_dir, const std::string& name = "heldout");
+std::optional<HeldOut> read_held_out(const std::string& trial_dir,
+                                     const std::string& name = "heldout");
 
 /// A reference controller (GoalEnv::reference_controllers) on the held-out test tasks and on
 /// the fixed evaluation tasks of the curve.
@@ -61,8 +64,10 @@ struct ReferenceResult {
 
 /// Every reference controller the env offers, each made with seed 0, on the test tasks and on
 /// the fixed tasks. `forced` (optional, one per test task) saves the forced-collision search.
-std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env, const std::vector<envs::Task>& test_tasks,
-                                                 uint64_t test_seed, const std::vector<envs::Task>& fixed_tasks);
+std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env,
+                                                 const std::vector<envs::Task>& test_tasks,
+                                                 uint64_t test_seed,
+                                                 const std::vector<envs::Task>& fixed_tasks);
 
 /// reference.csv: controller,tasks (test | fixed),episodes,success,collision,clean_success,
 /// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced.

@@ -18,8 +18,8 @@ using TrialSummary = TrialScores;
 
 /// What the report should do beyond the tables.
 struct ReportOptions {
-  bool plots = true;       ///< draw the figures (when the experiment enables them)
-  std::string out_dir;     ///< folder of everything the report writes (default: the run folder)
+  bool plots = true;    ///< draw the figures (when the experiment enables them)
+  std::string out_dir;  ///< folder of everything the report writes (default: the run folder)
 };
 
 /// Reads every trial of the run folder (first evaluating, on the held-out test set, the final

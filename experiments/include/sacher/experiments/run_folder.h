@@ -42,6 +42,8 @@ inline std::string arena_csv(const std::string& out_dir) { return out_dir + "/ar
 inline std::string tracking_prefix(const std::string& out_dir) { return out_dir + "/tracking"; }
 
 inline std::string slurm_dir(const std::string& run_dir) { return run_dir + "/slurm"; }
-inline std::string slurm_job_id(const std::string& run_dir) { return slurm_dir(run_dir) + "/job_id"; }
+inline std::string slurm_job_id(const std::string& run_dir) {
+  return slurm_dir(run_dir) + "/job_id";
+}
 
 }  // namespace sacher::experiments::run_folder

@@ -23,11 +23,11 @@ namespace sacher::experiments {
 
 /// What the statistics read of one trial.
 struct TrialScores {
-  std::string group;      ///< the label it is compared under
+  std::string group;  ///< the label it is compared under
   uint64_t seed = 0;
-  std::string state;      ///< from status.yaml
+  std::string state;  ///< from status.yaml
   std::string error, heldout_error;
-  int epochs = 0;         ///< rows in progress.csv
+  int epochs = 0;                                                   ///< rows in progress.csv
   std::vector<double> env_steps, eval_success, eval_clean_success;  ///< the curve
   double final_success = 0, final_collision = 0, final_clean_success = 0;
   double wall_time_s = 0, env_steps_total = 0, updates = 0;
@@ -48,11 +48,12 @@ struct GroupStats {
   std::string group;
   int trials = 0, failed = 0, with_curve = 0, with_heldout = 0;
   int epochs = 0;
-  core::Estimate clean_iqm, success_iqm;   ///< held-out, over seeds
-  core::Estimate clean_iqm_tasks;          ///< held-out, the interval given the seeds
+  core::Estimate clean_iqm, success_iqm;  ///< held-out, over seeds
+  core::Estimate clean_iqm_tasks;         ///< held-out, the interval given the seeds
   double collision_mean = 0, clean_unforced_mean = 0;
   double final_clean_mean = 0, final_clean_min = 0, final_clean_max = 0;
-  double final_success_mean = 0, final_success_min = 0, final_success_max = 0, final_collision_mean = 0;
+  double final_success_mean = 0, final_success_min = 0, final_success_max = 0,
+         final_collision_mean = 0;
   /// Per level of kMilestoneLevels: the trials' env steps where reached, and how many did.
   std::vector<std::vector<double>> milestones;
   double max_env_steps = 0;
@@ -81,10 +82,12 @@ inline core::BootstrapOptions report_bootstrap() { return {10000, 20211206, 0.95
 struct ExperimentConfig;
 /// Where the run was submitted to Slurm and its job has left the queue, marks the trials that
 /// did not finish as failed (a task killed by Slurm cannot write its own status).
-void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e, std::vector<TrialScores>& trials);
+void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e,
+                          std::vector<TrialScores>& trials);
 
 /// Groups are the distinct TrialScores::group values in order of first appearance.
-ComparisonStats compare_groups(const std::vector<TrialScores>& trials, const core::BootstrapOptions& bootstrap);
+ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
+                               const core::BootstrapOptions& bootstrap);
 
 /// "83.9 [82.3, 85.6]"-style cells (percent) and the tables: the headline table and the
 /// probability of improvement, in markdown.

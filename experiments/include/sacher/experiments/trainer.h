@@ -8,8 +8,8 @@
 
 #include <csignal>
 #include <functional>
-#include <stdexcept>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
