@@ -499,9 +499,7 @@ TrainingFigures measure_training(const std::string& preset, const std::string& s
 // Parallel trials: the same fixed work in one process, then in two at once.
 
 agents::AgentConfig table1(const std::string& algorithm) {
-  agents::AgentConfig c;
-  c.algorithm = algorithm;
-  return c;
+  return agents::default_agent_config(algorithm);
 }
 
 std::vector<core::Batch> fake_batches(const ReplayData& data, int count, int batch_size) {

@@ -181,8 +181,7 @@ const std::vector<Field>& fields() {
   using core::in_open_closed;
   using core::in_range;
   using C = AgentConfig;
-  const std::vector<std::string> sac = {"sac"}, sac_ddpg = {"sac", "ddpg"},
-                                 ddpg_td3 = {"ddpg", "td3"}, td3 = {"td3"};
+  const std::vector<std::string> sac = {"sac"}, ddpg_td3 = {"ddpg", "td3"}, td3 = {"td3"};
   static const std::vector<Field> table = {
       field("algorithm", &C::algorithm, core::one_of(algorithm_names())),
       field("input_features", &C::input_features,
@@ -202,12 +201,11 @@ const std::vector<Field>& fields() {
       field("log_std_min", &C::sac, &SacConfig::log_std_min).only(sac),
       field("log_std_max", &C::sac, &SacConfig::log_std_max).only(sac),
       log_std_order_field().only(sac),
-      field("actor_update_interval", &C::actor_update_interval, at_least(1)).only(sac_ddpg),
-      field("target_update_interval", &C::target_update_interval, at_least(1)).only(sac_ddpg),
+      field("actor_update_interval", &C::actor_update_interval, at_least(1)),
+      field("target_update_interval", &C::target_update_interval, at_least(1)),
       field("exploration_noise", &C::exploration_noise, at_least(0.0)).only(ddpg_td3),
       field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)).only(td3),
       field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)).only(td3),
-      field("policy_delay", &C::td3, &Td3Config::policy_delay, at_least(1)).only(td3),
       field("normalize_observations", &C::normalize_observations),
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),
@@ -234,6 +232,48 @@ std::vector<std::string> algorithms_with_key(const std::string& key) {
   return names;
 }
 
+AgentConfig default_agent_config(const std::string& algorithm) {
+  AgentConfig c;
+  c.algorithm = algorithm;
+  if (algorithm == "td3") c.actor_update_interval = c.target_update_interval = 2;
+  return c;
+}
+
+namespace {
+
+// TD3's delay had its own key, `policy_delay` (actor and targets every n updates), before it
+// became actor_update_interval and target_update_interval: it reads as both. On the other
+// algorithms, run folders from before the key sets list it with its default (2), dropped.
+void read_old_policy_delay(core::Config& node, AgentConfig& c) {
+  if (!node.has("policy_delay")) return;
+  if (c.algorithm != "td3") {
+    YAML::Node value = node.take("policy_delay");
+    if (!value.IsScalar() || value.Scalar() != "2")
+      node.fail("policy_delay", "algorithm " + c.algorithm +
+                                    " has no key policy_delay (TD3's old name of "
+                                    "actor_update_interval); use actor_update_interval");
+    return;
+  }
+  for (const char* key : {"actor_update_interval", "target_update_interval"})
+    if (node.has(key))
+      node.fail("policy_delay", std::string("the old name of actor_update_interval and "
+                                            "target_update_interval: give those, not both (") +
+                                    key + " is given)");
+  const YAML::Node value = node.take("policy_delay");  // not listed in the resolved config
+  int delay = 0;
+  try {
+    delay = value.as<int>();
+  } catch (const YAML::Exception&) {
+  }
+  if (delay < 1)
+    node.fail("policy_delay", "expected an integer >= 1, got '" +
+                                  (value.IsScalar() ? value.Scalar() : core::to_yaml_text(value)) +
+                                  "'");
+  c.actor_update_interval = c.target_update_interval = delay;
+}
+
+}  // namespace
+
 AgentConfig load_agent_config(core::Config& node) {
   // Run folders written while there were two update paths list this key: "fast" is the update
   // that is now the only one (such folders still report, and resume), anything else is gone.
@@ -246,7 +286,9 @@ AgentConfig load_agent_config(core::Config& node) {
   }
   AgentConfig c;
   const auto& table = fields();
-  table.front().load(node, c);  // the algorithm decides which keys follow
+  table.front().load(node, c);  // the algorithm decides which keys and defaults follow
+  c = default_agent_config(c.algorithm);
+  read_old_policy_delay(node, c);
   for (size_t i = 1; i < table.size(); ++i) {
     const Field& f = table[i];
     if (f.applies_to(c.algorithm)) {

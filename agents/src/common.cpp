@@ -586,15 +586,15 @@ const std::vector<AlgorithmEntry>& algorithm_registry() {
          return std::make_unique<SacAgent>(c, d, seed);
        }},
       {"ddpg",
-       "deep deterministic policy gradient (Lillicrap et al. 2016), one critic, Gaussian "
-       "exploration",
+       "deep deterministic policy gradient (Lillicrap et al. 2016): TD3 with one critic and no "
+       "target smoothing",
        [](const AgentConfig& c, const AgentDims& d, uint64_t seed) {
-         return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kDdpg, c, d, seed);
+         return std::make_unique<DeterministicAgent>(DeterministicRule::ddpg(), c, d, seed);
        }},
       {"td3",
        "twin delayed DDPG (Fujimoto et al. 2018): twin critics, target smoothing, delayed actor",
        [](const AgentConfig& c, const AgentDims& d, uint64_t seed) {
-         return std::make_unique<DeterministicAgent>(DeterministicAgent::Kind::kTd3, c, d, seed);
+         return std::make_unique<DeterministicAgent>(DeterministicRule::td3(), c, d, seed);
        }},
   };
   return table;

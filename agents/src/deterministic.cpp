@@ -11,9 +11,9 @@
 
 namespace sacher::agents {
 
-DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims,
-                                       uint64_t trial_seed)
-    : kind_(kind),
+DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig& config,
+                                       const AgentDims& dims, uint64_t trial_seed)
+    : rule_(rule),
       config_(detail::checked(config, dims)),
       dims_(dims),
       device_(detail::torch_device(config.device)),
@@ -25,7 +25,7 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> actor_sizes = detail::mlp_sizes(in, config_.hidden, a);
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
-  const size_t count = kind_ == Kind::kTd3 ? 2 : 1;
+  const size_t count = static_cast<size_t>(rule_.critics);
   actor_ = Mlp(actor_sizes, activation, false);
   for (size_t i = 0; i < count; ++i) critics_.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
@@ -47,8 +47,8 @@ DeterministicAgent::DeterministicAgent(Kind kind, const AgentConfig& config, con
 
   // The update (deterministic_update.cpp) binds the networks to its flat buffers and keeps the
   // Adam states.
-  update_ = std::make_unique<DeterministicUpdate>(config_, dims_, kind_ == Kind::kTd3, actor_,
-                                                  actor_target_, critics_, target_critics_);
+  update_ = std::make_unique<DeterministicUpdate>(config_, dims_, rule_, actor_, actor_target_,
+                                                  critics_, target_critics_);
 }
 
 DeterministicAgent::~DeterministicAgent() = default;
@@ -69,13 +69,13 @@ UpdateStats DeterministicAgent::update(const core::Batch& batch) {
   return last_;
 }
 
-// The checkpoint's parts, in order: save() and load() both walk this one list. DDPG's critic
-// is "critic", TD3's "critic1" and "critic2" (and their targets).
+// The checkpoint's parts, in order: save() and load() both walk this one list. One critic is
+// "critic", twin critics "critic1" and "critic2" (and their targets).
 template <class Archive>
 void DeterministicAgent::checkpoint_parts(Archive& archive) {
-  const bool td3 = kind_ == Kind::kTd3;
-  const auto name = [td3](const std::string& base, size_t j) {
-    return td3 ? base + std::to_string(j + 1) : base;
+  const bool twin = critics_.size() == 2;
+  const auto name = [twin](const std::string& base, size_t j) {
+    return twin ? base + std::to_string(j + 1) : base;
   };
   archive.module("actor", *actor_);
   for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);

@@ -23,18 +23,20 @@ std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
 
 }  // namespace
 
-DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, bool td3,
-                                         Mlp actor, Mlp target_actor,
+DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
+                                         DeterministicRule rule, Mlp actor, Mlp target_actor,
                                          const std::vector<Mlp>& critics,
                                          const std::vector<Mlp>& target_critics)
     : config_(config),
       dims_(dims),
-      td3_(td3),
+      rule_(rule),
       in_dim_(detail::input_dim(dims)),
       action_dim_(dims.action_dim),
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
-  SACHER_DEMAND(critics.size() == (td3 ? 2u : 1u) && target_critics.size() == critics.size(),
-                "DDPG has one critic, TD3 two");
+  SACHER_DEMAND((rule.critics == 1 || rule.critics == 2) &&
+                    critics.size() == static_cast<size_t>(rule.critics) &&
+                    target_critics.size() == critics.size(),
+                "the rule's critic count (1 or 2) and the networks given");
   const torch::Device device = actor->layers().front()->weight.device();
   SACHER_CHECK(device.is_cpu(), "the DDPG/TD3 update runs on the CPU only");
   const Activation activation = config.activation;
@@ -82,14 +84,15 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   const int n_critics = critics_.count();
   detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
 
-  // Critic target. DDPG: y = r + gamma (1 - done) Q_target(s', tanh(mu_target(s'))). TD3: target
-  // policy smoothing a' = clip(tanh(mu_target(s')) + clip(policy_noise N(0, 1), -c, c), -1, 1)
-  // and clipped double Q, y = r + gamma (1 - done) min_j Q_target_j(s', a').
+  // Critic target, TD3: target policy smoothing a' = clip(tanh(mu_target(s')) + clip(policy_noise
+  // N(0, 1), -c, c), -1, 1) and clipped double Q, y = r + gamma (1 - done) min_j Q_target_j(s',
+  // a'). DDPG (one critic, no smoothing): y = r + gamma (1 - done) Q_target(s',
+  // tanh(mu_target(s'))).
   target_actor_.forward(0, ptr(next_in_), C, target_actor_ws_);
   {
     const float* mu = target_actor_.output(0, target_actor_ws_);
     float* next_action = ptr(next_in_) + D;
-    if (td3_) {
+    if (rule_.target_smoothing) {
       noise_.normal_(0.0, 1.0, generator);
       const float* noise = ptr(noise_);
       const float scale = static_cast<float>(config_.td3.policy_noise);
@@ -108,7 +111,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   {
     const float gamma = static_cast<float>(config_.gamma);
     const float* q1 = target_critics_.output(0, target_ws_);
-    const float* q2 = td3_ ? target_critics_.output(1, target_ws_) : q1;
+    const float* q2 = n_critics == 2 ? target_critics_.output(1, target_ws_) : q1;
     for (int64_t i = 0; i < B; ++i)
       y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) *
                                     std::min(q1[i], q2[i]);
@@ -137,11 +140,9 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   }
   critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
 
-  // Actor step (DDPG every actor_update_interval, TD3 every policy_delay updates):
+  // Actor step every actor_update_interval updates (TD3's policy delay):
   // J_mu = -mean Q_1(s, tanh(mu(s))) through the updated first critic, to its action only.
-  const bool actor_step =
-      update_index % (td3_ ? config_.td3.policy_delay : config_.actor_update_interval) == 0;
-  if (actor_step) {
+  if (update_index % config_.actor_update_interval == 0) {
     const float* obs = ptr(in_);
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
@@ -170,10 +171,9 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     stats.actor_loss = -q_sum / static_cast<double>(B);
   }
 
-  // Targets: theta_target <- (1 - tau) theta_target + tau theta, for the critics and the actor
-  // (TD3: with the delayed actor step).
-  const bool target_step = td3_ ? actor_step : update_index % config_.target_update_interval == 0;
-  if (target_step) {
+  // Targets every target_update_interval updates (TD3: with its delayed actor step, both 2):
+  // theta_target <- (1 - tau) theta_target + tau theta, for the critics and the actor.
+  if (update_index % config_.target_update_interval == 0) {
     polyak_average(target_critics_.parameters(), critics_.parameters(), config_.tau);
     polyak_average(target_actor_.parameters(), actor_.parameters(), config_.tau);
   }

@@ -19,11 +19,9 @@ namespace sacher::agents::testing {
 /// UAV sizes: [x, y, z, psi, psi_dot] + [gx, gy] -> yaw torque.
 inline AgentDims uav_dims() { return {5, 2, 1}; }
 
-/// Table 1 defaults for `algorithm`.
+/// Table 1 defaults for `algorithm` (default_agent_config).
 inline AgentConfig table1_config(const std::string& algorithm) {
-  AgentConfig c;
-  c.algorithm = algorithm;
-  return c;
+  return default_agent_config(algorithm);
 }
 
 /// Small networks for fast tests.

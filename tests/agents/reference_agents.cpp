@@ -306,10 +306,10 @@ UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
   stats.q_mean = q1.detach().mean().item<double>();
 
   // Actor step: J_mu = -E[Q_1(s, mu(s))]; the critic is frozen (only its action gradient is
-  // used). TD3 delays it, and the targets, to every policy_delay updates.
-  const int actor_every = td3 ? config_.td3.policy_delay : config_.actor_update_interval;
-  const int targets_every = td3 ? config_.td3.policy_delay : config_.target_update_interval;
-  if (updates_ % actor_every == 0) {
+  // used). Every actor_update_interval updates (TD3's policy delay), the targets every
+  // target_update_interval.
+  const int targets_every = config_.target_update_interval;
+  if (updates_ % config_.actor_update_interval == 0) {
     FrozenParameters frozen_critic(critics_[0]->parameters());
     const torch::Tensor pi_action = torch::tanh(actor_->forward(obs));
     const torch::Tensor actor_loss = -critics_[0]->forward(torch::cat({obs, pi_action}, 1)).mean();

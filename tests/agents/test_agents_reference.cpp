@@ -154,7 +154,7 @@ struct Pair {
 /// Table 1 settings for `algorithm`; TD3's actor and targets step in every update so that one
 /// update exercises all of it.
 AgentConfig one_step_config(AgentConfig config) {
-  config.td3.policy_delay = 1;
+  config.actor_update_interval = config.target_update_interval = 1;
   return config;
 }
 
@@ -221,7 +221,6 @@ TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {
   AgentConfig config = testing::small_config(GetParam());
   config.actor_update_interval = 2;
   config.target_update_interval = 3;
-  config.td3.policy_delay = 3;
   Pair pair(config, uav_dims(), 8);
   for (int step = 0; step < 12; ++step) {
     const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());

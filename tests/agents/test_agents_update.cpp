@@ -99,7 +99,7 @@ TEST(AgentConfig, DefaultsFollowTable1) {
                           "normalize_observations", "normalizer_eps", "device"})
     EXPECT_TRUE(resolved[key].IsDefined()) << key;
   // Only SAC's own keys: none of DDPG's or TD3's.
-  for (const char* key : {"exploration_noise", "policy_noise", "noise_clip", "policy_delay"})
+  for (const char* key : {"exploration_noise", "policy_noise", "noise_clip"})
     EXPECT_FALSE(resolved[key].IsDefined()) << key;
   EXPECT_EQ(agent_keys("sac").size(), resolved.size());
 }
@@ -109,7 +109,9 @@ TEST(AgentConfig, ReadsEveryKey) {
   const std::string yaml =
       "agent:\n  algorithm: td3\n  hidden: [64, 32, 16]\n  activation: tanh\n  lr_actor: 1e-3\n"
       "  lr_critic: 2e-3\n  gamma: 0.95\n  tau: 0.01\n  batch_size: 128\n"
-      "  exploration_noise: 0.3\n  policy_noise: 0.1\n  noise_clip: 0.4\n  policy_delay: 4\n"
+      "  exploration_noise: 0.3\n  policy_noise: 0.1\n  noise_clip: 0.4\n  actor_update_interval: "
+      "4\n"
+      "  target_update_interval: 3\n"
       "  normalize_observations: true\n  normalizer_clip: 3\n  normalizer_eps: 0.05\n"
       "  device: cpu\n";
   core::Config sac_root = core::Config::from_string(
@@ -143,7 +145,8 @@ TEST(AgentConfig, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(c.exploration_noise, 0.3);
   EXPECT_DOUBLE_EQ(c.td3.policy_noise, 0.1);
   EXPECT_DOUBLE_EQ(c.td3.noise_clip, 0.4);
-  EXPECT_EQ(c.td3.policy_delay, 4);
+  EXPECT_EQ(c.actor_update_interval, 4);
+  EXPECT_EQ(c.target_update_interval, 3);
   EXPECT_TRUE(c.normalize_observations);
   EXPECT_DOUBLE_EQ(c.normalizer_clip, 3.0);
   EXPECT_DOUBLE_EQ(c.normalizer_eps, 0.05);
@@ -159,6 +162,43 @@ std::string config_error(const std::string& yaml) {
     return e.what();
   }
   return "";
+}
+
+// TD3's delay is actor_update_interval (and target_update_interval), defaults 2; its old key
+// policy_delay reads as both and is not listed in the resolved config.
+TEST(AgentConfig, TheActorDelayIsOneKeyAndTd3sOldNameStillReads) {
+  const auto load = [](const std::string& yaml) {
+    core::Config root = core::Config::from_string(yaml, "delay.yaml");
+    core::Config node = root.child("agent");
+    const AgentConfig c = load_agent_config(node);
+    root.finish();
+    return std::make_pair(c, root.resolved()["agent"]);
+  };
+  const auto [td3, td3_resolved] = load("agent:\n  algorithm: td3\n");
+  EXPECT_EQ(td3.actor_update_interval, 2);
+  EXPECT_EQ(td3.target_update_interval, 2);
+  EXPECT_EQ(td3_resolved["actor_update_interval"].as<int>(), 2);
+  const auto [ddpg, ddpg_resolved] = load("agent:\n  algorithm: ddpg\n");
+  EXPECT_EQ(ddpg.actor_update_interval, 1);
+  EXPECT_EQ(ddpg.target_update_interval, 1);
+  const auto [old, old_resolved] = load("agent:\n  algorithm: td3\n  policy_delay: 3\n");
+  EXPECT_EQ(old.actor_update_interval, 3);
+  EXPECT_EQ(old.target_update_interval, 3);
+  EXPECT_FALSE(old_resolved["policy_delay"].IsDefined());
+  EXPECT_EQ(old_resolved["target_update_interval"].as<int>(), 3);
+  // Run folders from before the key sets list policy_delay: 2 for every algorithm.
+  EXPECT_EQ(load("agent:\n  algorithm: sac\n  policy_delay: 2\n").first.actor_update_interval, 1);
+  EXPECT_NE(config_error("agent:\n  algorithm: sac\n  policy_delay: 3\n")
+                .find("agent.policy_delay: algorithm sac has no key policy_delay (TD3's old name "
+                      "of actor_update_interval)"),
+            std::string::npos);
+  EXPECT_NE(
+      config_error("agent:\n  algorithm: td3\n  policy_delay: 3\n  actor_update_interval: 2\n")
+          .find("agent.policy_delay: the old name of"),
+      std::string::npos);
+  EXPECT_NE(config_error("agent:\n  algorithm: td3\n  policy_delay: 0\n")
+                .find("agent.policy_delay: expected an integer >= 1, got '0'"),
+            std::string::npos);
 }
 
 TEST(AgentConfig, RejectsBadValuesNamingTheKey) {
@@ -194,7 +234,8 @@ TEST(AgentConfig, LoaderAndCodeCheckSayTheSameForEachRule) {
       {"gamma: -0.1", [](AgentConfig& c) { c.gamma = -0.1; }},
       {"lr_actor: 0", [](AgentConfig& c) { c.lr_actor = 0; }},
       {"batch_size: 0", [](AgentConfig& c) { c.batch_size = 0; }},
-      {"algorithm: td3\n  policy_delay: 0", [](AgentConfig& c) { c.td3.policy_delay = 0; }},
+      {"algorithm: td3\n  actor_update_interval: 0",
+       [](AgentConfig& c) { c.actor_update_interval = 0; }},
       {"algorithm: td3\n  noise_clip: -1", [](AgentConfig& c) { c.td3.noise_clip = -1; }},
       {"algorithm: ppo", [](AgentConfig& c) { c.algorithm = "ppo"; }},
       {"hidden: [256, 0]",
@@ -311,10 +352,9 @@ TEST_P(AlgorithmTest, TargetsMoveByThePolyakRuleExactly) {
     agent->update(batch_for_step(step, config.batch_size, uav_dims()));
     const auto sources_after = snapshot(nets.target_sources);
     const auto targets_after = snapshot(nets.targets);
-    const bool target_step =
-        GetParam() != "td3" || agent->update_count() % config.td3.policy_delay == 0;
+    const bool target_step = agent->update_count() % config.target_update_interval == 0;
     if (!target_step) {
-      EXPECT_TRUE(identical(targets_after, targets_before)) << "TD3 targets moved off-delay";
+      EXPECT_TRUE(identical(targets_after, targets_before)) << "targets moved off their interval";
       continue;
     }
     for (size_t i = 0; i < targets_after.size(); ++i) {
@@ -635,12 +675,12 @@ TEST_F(AgentTest, NormaliserFollowsRunningMeanAndStdWithClipping) {
 TEST_F(AgentTest, ObserveFeedsTheAgentNormaliserOnlyWhenEnabled) {
   AgentConfig config = small_config("ddpg");
   config.normalize_observations = true;
-  DeterministicAgent on(DeterministicAgent::Kind::kDdpg, config, uav_dims(), 1);
+  DeterministicAgent on(DeterministicRule::ddpg(), config, uav_dims(), 1);
   const core::Batch batch = batch_for_step(0, 16, uav_dims());
   on.observe(batch.obs_goal.data(), 16);
   EXPECT_EQ(on.normalizer().count(), 16);
   config.normalize_observations = false;
-  DeterministicAgent off(DeterministicAgent::Kind::kDdpg, config, uav_dims(), 1);
+  DeterministicAgent off(DeterministicRule::ddpg(), config, uav_dims(), 1);
   off.observe(batch.obs_goal.data(), 16);
   EXPECT_EQ(off.normalizer().count(), 0);
 }

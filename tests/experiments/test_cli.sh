@@ -217,8 +217,8 @@ else
 fi
 expect_error "variants[0].grid: agent.exploration_noise: algorithm 'sac' (sac) has no such key" run "$tmp/sweep.yaml" \
   --set 'variants=[{grid: {agent.exploration_noise: [0.1]}}]' --out "$tmp/sweep_bad"
-expect_error "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is td3's)" \
-  run "$tmp/tiny.yaml" --out "$tmp/key_sets" --set algorithms.0.agent.policy_delay=3
+expect_error "algorithms[0].agent.policy_noise: algorithm sac has no key policy_noise (it is td3's)" \
+  run "$tmp/tiny.yaml" --out "$tmp/key_sets" --set algorithms.0.agent.policy_noise=0.3
 
 # Resume compares configs by meaning: a run folder whose config.yaml lacks the keys added since
 # (here the held-out test set) and lists every algorithm's keys (as builds before the key sets

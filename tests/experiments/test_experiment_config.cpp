@@ -273,10 +273,14 @@ TEST(Variants, BadVariantsNameTheKey) {
 }
 
 TEST(AlgorithmKeys, AKeyOfAnotherAlgorithmIsAnErrorAndTheResolvedConfigListsOnlyItsOwn) {
-  const std::string sac = "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 3}\n";
+  const std::string sac = "name: k\nalgorithms:\n  - name: sac\n    agent: {policy_noise: 0.3}\n";
   EXPECT_CONTAINS(error_of(sac),
-                  "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (it is "
+                  "algorithms[0].agent.policy_noise: algorithm sac has no key policy_noise (it is "
                   "td3's); the keys of sac are: algorithm, input_features");
+  // TD3's old delay key names the key that replaced it.
+  EXPECT_CONTAINS(error_of("name: k\nalgorithms:\n  - name: sac\n    agent: {policy_delay: 3}\n"),
+                  "algorithms[0].agent.policy_delay: algorithm sac has no key policy_delay (TD3's "
+                  "old name of actor_update_interval)");
   EXPECT_CONTAINS(error_of(kMinimal, {"algorithms.1.agent.exploration_noise=0.3"}),
                   "algorithm sac has no key exploration_noise");
   const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");

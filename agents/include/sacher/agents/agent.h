@@ -101,11 +101,19 @@ struct SacConfig {
   double log_std_max = 2.0;      ///< log-std clamp, upper bound (SB3)
 };
 
-/// TD3's own keys.
+/// TD3's own keys (its actor delay is actor_update_interval, which every algorithm has).
 struct Td3Config {
   double policy_noise = 0.2;  ///< target policy smoothing noise std
   double noise_clip = 0.5;    ///< smoothing noise clip
-  int policy_delay = 2;       ///< actor and target step every n updates
+};
+
+/// What sets TD3 apart from DDPG (Stable-Baselines3 makes DDPG a TD3 configuration the same way);
+/// the delays are keys of both (actor_update_interval, target_update_interval).
+struct DeterministicRule {
+  int critics = 2;               ///< 2: clipped double Q in the target (TD3); 1 (DDPG)
+  bool target_smoothing = true;  ///< TD3's clipped noise on the target action
+  static DeterministicRule td3() { return {2, true}; }
+  static DeterministicRule ddpg() { return {1, false}; }
 };
 
 /// Every agent hyperparameter; each one is a key of the `agent` mapping (defaults: Table 1):
@@ -127,20 +135,25 @@ struct AgentConfig {
   double normalizer_eps = 0.01;         ///< std floor: std = sqrt(max(eps^2, var)) (OpenAI HER)
   Device device = Device::kCpu;         ///< where the networks live (parsed when loaded)
 
-  int actor_update_interval = 1;   ///< SAC, DDPG: actor (and alpha) step every n updates
-  int target_update_interval = 1;  ///< SAC, DDPG: Polyak step every n updates
+  /// The actor (SAC: and alpha) steps every n updates: TD3's policy delay (TD3 default 2).
+  int actor_update_interval = 1;
+  int target_update_interval = 1;  ///< the Polyak step every n updates (TD3 default 2)
   double exploration_noise = 0.1;  ///< DDPG, TD3: Gaussian action noise std (action units)
 
   SacConfig sac;  ///< SAC only
   Td3Config td3;  ///< TD3 only
 };
 
+/// The defaults of `algorithm`: Table 1, and for TD3 the actor and targets every 2 updates
+/// (Fujimoto et al. 2018). Start a config built in code from these.
+AgentConfig default_agent_config(const std::string& algorithm);
+
 /// Reads the `agent` mapping `node` (e.g. root.child("agent")): `algorithm`, then the keys
 /// that algorithm has (agent_keys); a key of another algorithm is an error naming the keys it
 /// does have, except with its default value (run folders from before the key sets list every
 /// key), which is dropped. Reads every AgentConfig field of the algorithm,
-/// Table 1 defaults for absent keys; throws Error naming the YAML path for a bad value. The
-/// caller calls finish() on the root.
+/// default_agent_config for absent keys (TD3's old `policy_delay: n` reads as both intervals n);
+/// throws Error naming the YAML path for a bad value. The caller calls finish() on the root.
 AgentConfig load_agent_config(core::Config& node);
 
 /// The keys of the `agent` mapping that `algorithm` has (every algorithm's, then its own), in

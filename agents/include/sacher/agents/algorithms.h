@@ -73,14 +73,15 @@ class SacAgent final : public Agent {
 /// DDPG (Lillicrap et al. 2016) and TD3 (Fujimoto et al. 2018), one class as Stable-Baselines3
 /// derives DDPG from TD3: a deterministic tanh actor with Gaussian exploration noise and Polyak
 /// target copies of actor and critics.
-/// - DDPG: one critic; the actor steps every actor_update_interval updates and the targets
-///   every target_update_interval updates.
 /// - TD3: twin critics (clipped double Q in the target), target policy smoothing, the actor
-///   (on critic 1) and the targets every policy_delay updates.
+///   (on critic 1) every actor_update_interval and the targets every target_update_interval
+///   updates (both 2 by default).
+/// - DDPG: TD3 with one critic and no target smoothing (DeterministicRule::ddpg()), both
+///   intervals 1 by default.
 class DeterministicAgent final : public Agent {
  public:
-  enum class Kind { kDdpg, kTd3 };
-  DeterministicAgent(Kind kind, const AgentConfig& config, const AgentDims& dims,
+  /// config.algorithm ("ddpg" or "td3") names the agent; `rule` is what its update does.
+  DeterministicAgent(DeterministicRule rule, const AgentConfig& config, const AgentDims& dims,
                      uint64_t trial_seed);
   ~DeterministicAgent() override;
 
@@ -94,14 +95,14 @@ class DeterministicAgent final : public Agent {
   void load(const std::string& path) override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
   int64_t update_count() const override { return updates_; }
-  std::string algorithm() const override { return kind_ == Kind::kTd3 ? "td3" : "ddpg"; }
+  std::string algorithm() const override { return config_.algorithm; }
   AgentDims dims() const override { return dims_; }
   const AgentConfig& config() const override { return config_; }
 
   /// The actor MLP; the policy is tanh(actor(s)).
   Mlp& actor() { return actor_; }
   Mlp& target_actor() { return actor_target_; }
-  /// Critic i (DDPG: 0; TD3: 0 and 1) and its target copy.
+  /// Critic i (0, and 1 with twin critics) and its target copy.
   Mlp& critic(size_t i = 0) { return critics_.at(i); }
   Mlp& target_critic(size_t i = 0) { return target_critics_.at(i); }
   size_t critic_count() const { return critics_.size(); }
@@ -114,7 +115,7 @@ class DeterministicAgent final : public Agent {
   template <class Archive>
   void checkpoint_parts(Archive& archive);  // as SacAgent's
 
-  Kind kind_;
+  DeterministicRule rule_;
   AgentConfig config_;
   AgentDims dims_;
   torch::Device device_;

@@ -237,17 +237,18 @@ class SacUpdate {
   torch::Tensor act_noise_;    // act(): [n, A]
 };
 
-/// DeterministicAgent::update and act: DDPG (one critic) and TD3 (twin critics, target
-/// smoothing, delayed actor and targets) update and act on the agent's own networks. CPU only.
+/// DeterministicAgent::update and act: TD3's update (twin critics, target smoothing, the actor
+/// and targets every actor_update_interval / target_update_interval updates) and DDPG as its
+/// configuration (DeterministicRule::ddpg()), on the agent's own networks. CPU only.
 class DeterministicUpdate {
  public:
-  /// `critics` and `target_critics`: one (DDPG) or two (TD3) networks; `td3` selects the rule.
-  DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, bool td3, Mlp actor,
-                      Mlp target_actor, const std::vector<Mlp>& critics,
+  /// `critics` and `target_critics`: rule.critics networks each.
+  DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, DeterministicRule rule,
+                      Mlp actor, Mlp target_actor, const std::vector<Mlp>& critics,
                       const std::vector<Mlp>& target_critics);
 
-  /// Update number `update_index` (1-based) on `batch`; `stats` as SacUpdate::update. TD3
-  /// draws target smoothing noise [B, A] from `generator`, as the reference.
+  /// Update number `update_index` (1-based) on `batch`; `stats` as SacUpdate::update. Target
+  /// smoothing draws noise [B, A] from `generator`, as the reference.
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                      const ObsNormalizer& normalizer, at::Generator& generator);
   /// The deterministic action tanh(mu(s)) for raw inputs obs_goal [n, D] into action [n, A].
@@ -268,7 +269,7 @@ class DeterministicUpdate {
 
   AgentConfig config_;
   AgentDims dims_;
-  bool td3_;
+  DeterministicRule rule_;
   int64_t in_dim_, action_dim_, critic_in_;
   StackedMlps actor_, target_actor_, critics_, target_critics_;
   FlatAdam actor_adam_, critic_adam_;
@@ -277,7 +278,7 @@ class DeterministicUpdate {
   int64_t batch_ = 0;
   StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;
   torch::Tensor in_, next_in_, pi_in_;  // [B, D + A]
-  torch::Tensor noise_;                 // [B, A], TD3
+  torch::Tensor noise_;                 // [B, A], target smoothing
   std::vector<float> y_, d_action_;     // [B], [B, A]
   std::vector<float> act_in_;           // act(): [n, D]
 };
