@@ -12,6 +12,26 @@
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
+
+Activation parse_activation(const std::string& name) {
+  if (name == "relu") return Activation::kRelu;
+  if (name == "tanh") return Activation::kTanh;
+  SACHER_CHECK(false, "unknown activation '" << name << "' (expected relu or tanh)");
+}
+
+std::string activation_name(Activation activation) {
+  return activation == Activation::kRelu ? "relu" : "tanh";
+}
+
+Device parse_device(const std::string& name) {
+  if (name == "cpu") return Device::kCpu;
+  SACHER_CHECK(false, "unknown device '"
+                          << name
+                          << "' (expected cpu: the updates are explicit products on the CPU)");
+}
+
+std::string device_name(Device) { return "cpu"; }
+
 namespace {
 
 template <class T>

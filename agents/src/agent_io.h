@@ -1,6 +1,6 @@
 #pragma once
-// Plumbing shared by the agent implementations (private to the library): batches and raw
-// arrays to tensors, exploration noise, checkpoint archives, TorchScript export.
+// Plumbing shared by the agent implementations (private to the library): the device, config,
+// dims and batch checks, exploration noise, TorchScript export. Checkpoints: checkpoint.h.
 #include <torch/torch.h>
 
 #include <string>
@@ -25,98 +25,16 @@ const AgentConfig& checked(const AgentConfig& config, const AgentDims& dims);
 /// Layer sizes {in, hidden..., out}.
 std::vector<int64_t> mlp_sizes(int64_t in, const std::vector<int>& hidden, int64_t out);
 
-/// A core::Batch as tensors on the agent's device (CPU: views of the batch's arrays).
-struct BatchTensors {
-  torch::Tensor obs_goal;       ///< [B, D]
-  torch::Tensor action;         ///< [B, A]
-  torch::Tensor reward;         ///< [B, 1]
-  torch::Tensor next_obs_goal;  ///< [B, D]
-  torch::Tensor done;           ///< [B, 1]
-  torch::Tensor discount;       ///< [B, 1]: batch.discount, or gamma in every row when empty
-};
-/// Checks the batch's sizes against `dims` (Error naming the mismatch) and wraps it.
-BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, torch::Device device,
-                           double gamma);
+/// Throws Error naming the mismatch unless the batch's dims are the agent's and its arrays are
+/// sized for batch.size rows (discount: none or one per row).
+void check_batch(const core::Batch& batch, const AgentDims& dims);
 /// The bootstrap discount of each row: batch.discount[i], or gamma when the batch has none.
 inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
   return batch.discount.empty() ? gamma : batch.discount[i];
 }
 
-/// Raw inputs obs_goal: [n, D] as a tensor on `device` (CPU: a view, not a copy).
-torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims,
-                           torch::Device device);
-/// Copies action: [n, A] into out (row-major float32).
-void write_actions(const torch::Tensor& action, float* out);
 /// action[i] = clip(action[i] + std * normal01(rng), -1, 1) for i in [0, count).
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);
-
-/// The state of a torch optimiser (one parameter group) as checkpoints store it; throws Error
-/// naming `source` when its parameters have different step counts.
-AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source);
-
-/// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
-/// the agent's entries; write() stores it atomically. Each agent lists its parts once, in a
-/// checkpoint_parts(archive) template that save() runs on a writer and load() on a reader.
-/// Format version 2 stores each optimiser as its steps and per-parameter moments (AdamMoments);
-/// version 1 stored torch::optim::Adam's own archive, which the reader still reads.
-class CheckpointWriter {
- public:
-  CheckpointWriter(const std::string& algorithm, const AgentDims& dims, const AgentConfig& config);
-  void module(const std::string& key, const torch::nn::Module& module);
-  /// An update's optimiser (its moments in the slot's parameter order).
-  void adam(const std::string& key, const AdamSlot& slot);
-  /// Adam moments as they are (for optimisers that are not an update's, e.g. the tests').
-  void adam_moments(const std::string& key, const AdamMoments& moments);
-  void tensor(const std::string& key, const torch::Tensor& tensor);
-  void generator(const std::string& key, const at::Generator& generator);
-  void integer(const std::string& key, int64_t value);
-  void number(const std::string& key, double value);
-  void text(const std::string& key, const std::string& value);
-  void stats(const std::string& key, const UpdateStats& stats);
-  void rng(const std::string& key, const core::Rng& rng) { text(key, core::rng_state(rng)); }
-  void normalizer(const ObsNormalizer& normalizer) { normalizer.save(archive_); }
-  torch::serialize::OutputArchive& archive() { return archive_; }
-  /// Serialises to memory, then core::write_file_atomic(path); throws Error naming the path.
-  void write(const std::string& path);
-
- private:
-  torch::serialize::OutputArchive archive_;
-};
-
-/// A checkpoint being read: the constructor opens `path` and checks its header against the
-/// agent (Error naming the file for an unreadable file, another algorithm, other dims or
-/// other network sizes); every read throws Error naming the file and the entry.
-class CheckpointReader {
- public:
-  CheckpointReader(const std::string& path, const std::string& algorithm, const AgentDims& dims,
-                   const AgentConfig& config);
-  void module(const std::string& key, torch::nn::Module& module);
-  /// Reads an update's optimiser into the slot's Adam (Error naming the file and the entry).
-  void adam(const std::string& key, const AdamSlot& slot);
-  /// The Adam moments stored under `key` for `params` (in the order they were written).
-  AdamMoments adam_moments(const std::string& key, const std::vector<torch::Tensor>& params);
-  /// Reads a tensor with the shape and dtype of `into` and copies it in (NoGradGuard).
-  void tensor(const std::string& key, const torch::Tensor& into);
-  void generator(const std::string& key, at::Generator& generator);
-  int64_t integer(const std::string& key);
-  double number(const std::string& key);
-  std::string text(const std::string& key);
-  UpdateStats stats(const std::string& key);
-  // The same reads as the writer's calls, so one list of parts serves save and load.
-  void integer(const std::string& key, int64_t& into) { into = integer(key); }
-  void stats(const std::string& key, UpdateStats& into) { into = stats(key); }
-  void rng(const std::string& key, core::Rng& into) { core::set_rng_state(into, text(key)); }
-  void normalizer(ObsNormalizer& normalizer) { normalizer.load(archive_, path_); }
-  torch::serialize::InputArchive& archive() { return archive_; }
-  const std::string& path() const { return path_; }
-
- private:
-  c10::IValue value(const std::string& key);
-
-  std::string path_;
-  int64_t version_ = 0;
-  torch::serialize::InputArchive archive_;
-};
 
 /// A deterministic policy as a chain of linear layers: the activation after every layer but
 /// the last, tanh after the last (the agent's action in [-1, 1]).

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "agent_io.h"
+#include "checkpoint.h"
 #include "sacher/agents/algorithms.h"
 #include "sacher/agents/flat_update.h"
 

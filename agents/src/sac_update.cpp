@@ -115,7 +115,7 @@ void SacUpdate::sample_policy(at::Generator& generator, float* action_out, int64
 UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                               const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
-  detail::batch_tensors(batch, dims_, torch::kCPU, config_.gamma);  // checks the batch's sizes
+  detail::check_batch(batch, dims_);
   ensure_bound();
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;

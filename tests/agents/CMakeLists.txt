@@ -1,6 +1,6 @@
 # Agent suites on fake batches (no environment). Four torch translation units: each costs ~30 s.
 # reference_agents.cpp holds the autograd updates the production updates are checked against;
-# it uses the library's private checkpoint plumbing (agents/src/agent_io.h).
+# it uses the library's private checkpoint and plumbing headers (agents/src/checkpoint.h, agent_io.h).
 sacher_add_test(test_agents SOURCES test_agents_update.cpp test_agents_export.cpp
                 test_agents_reference.cpp reference_agents.cpp
                 LIBS sacher::agents sacher::envs)

@@ -7,10 +7,66 @@
 #include "reference_agents.h"
 
 #include <cmath>
+#include <cstring>
 
 #include "agent_io.h"
+#include "checkpoint.h"
+#include "sacher/core/check.h"
 
 namespace sacher::agents::testing {
+
+void polyak_update(const std::vector<torch::Tensor>& target,
+                   const std::vector<torch::Tensor>& source, double tau) {
+  SACHER_DEMAND(target.size() == source.size(), "parameter lists differ in length");
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < target.size(); ++i) target[i].mul_(1.0 - tau).add_(source[i], tau);
+}
+
+std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr) {
+  return std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr));
+}
+
+void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss) {
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+}
+
+FrozenParameters::FrozenParameters(std::vector<torch::Tensor> params) : params_(std::move(params)) {
+  for (auto& p : params_) p.requires_grad_(false);
+}
+
+FrozenParameters::~FrozenParameters() {
+  for (auto& p : params_) p.requires_grad_(true);
+}
+
+namespace {
+torch::Tensor wrap(const float* data, std::vector<int64_t> shape) {
+  // from_blob neither copies nor owns: the tensor is only read while the caller's data lives.
+  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32);
+}
+}  // namespace
+
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, double gamma) {
+  detail::check_batch(batch, dims);
+  const int64_t b = batch.size, d = detail::input_dim(dims), a = dims.action_dim;
+  const torch::Tensor discount = batch.discount.empty()
+                                     ? torch::full({b, 1}, static_cast<float>(gamma))
+                                     : wrap(batch.discount.data(), {b, 1});
+  return {wrap(batch.obs_goal.data(), {b, d}), wrap(batch.action.data(), {b, a}),
+          wrap(batch.reward.data(), {b, 1}),   wrap(batch.next_obs_goal.data(), {b, d}),
+          wrap(batch.done.data(), {b, 1}),     discount};
+}
+
+torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims) {
+  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
+  return wrap(obs_goal, {n, detail::input_dim(dims)});
+}
+
+void write_actions(const torch::Tensor& action, float* out) {
+  const torch::Tensor cpu = action.to(torch::kCPU).to(torch::kFloat32).contiguous();
+  std::memcpy(out, cpu.data_ptr<float>(), sizeof(float) * cpu.numel());
+}
 
 namespace {
 
@@ -81,17 +137,17 @@ double ReferenceSacAgent::alpha() const { return std::exp(log_alpha_.item<double
 
 void ReferenceSacAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
   c10::InferenceMode inference;
-  const torch::Tensor x = normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
+  const torch::Tensor x = normalizer_.normalize(input_tensor(obs_goal, n, dims_));
   const auto [mean, log_std] = actor_->forward(x);
-  detail::write_actions(deterministic ? torch::tanh(mean)
-                                      : sample_squashed_gaussian(mean, log_std, generator_).action,
-                        action);
+  write_actions(deterministic ? torch::tanh(mean)
+                              : sample_squashed_gaussian(mean, log_std, generator_).action,
+                action);
 }
 
 void ReferenceSacAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats ReferenceSacAgent::update(const core::Batch& batch) {
-  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_, config_.gamma);
+  const BatchTensors b = batch_tensors(batch, dims_, config_.gamma);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
   ++updates_;
@@ -248,9 +304,8 @@ void ReferenceDeterministicAgent::act(const float* obs_goal, int n, bool determi
                                       float* action) {
   {
     c10::InferenceMode inference;
-    const torch::Tensor x =
-        normalizer_.normalize(detail::input_tensor(obs_goal, n, dims_, device_));
-    detail::write_actions(torch::tanh(actor_->forward(x)), action);
+    const torch::Tensor x = normalizer_.normalize(input_tensor(obs_goal, n, dims_));
+    write_actions(torch::tanh(actor_->forward(x)), action);
   }
   if (!deterministic) {
     detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim,
@@ -264,7 +319,7 @@ void ReferenceDeterministicAgent::observe(const float* obs_goal, int n) {
 
 UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
   const bool td3 = kind_ == Kind::kTd3;
-  const detail::BatchTensors b = detail::batch_tensors(batch, dims_, device_, config_.gamma);
+  const BatchTensors b = batch_tensors(batch, dims_, config_.gamma);
   const torch::Tensor obs = normalizer_.normalize(b.obs_goal);
   const torch::Tensor next_obs = normalizer_.normalize(b.next_obs_goal);
   ++updates_;

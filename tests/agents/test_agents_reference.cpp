@@ -9,6 +9,7 @@
 
 #include "agent_io.h"
 #include "agent_test_util.h"
+#include "checkpoint.h"
 #include "reference_agents.h"
 #include "sacher/agents/algorithms.h"
 #include "sacher/agents/flat_update.h"
@@ -340,7 +341,7 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
   torch::manual_seed(5);
   const torch::Tensor a0 = torch::randn({37}), b0 = torch::randn({5, 3});
   torch::Tensor a = a0.clone().requires_grad_(true), b = b0.clone().requires_grad_(true);
-  auto torch_adam = make_adam({a, b}, 1e-2);
+  auto torch_adam = testing::make_adam({a, b}, 1e-2);
   torch::Tensor fa = a0.clone(), fb = b0.clone();
   FlatParameters flat({fa, fb}, /*with_grads=*/true);
   FlatAdam adam(flat.size(), 1e-2, torch::kCPU);

@@ -208,7 +208,7 @@ struct AlgorithmEntry {
       make;
 };
 
-/// The registration table: every algorithm declared once, in one place (agents/src/common.cpp).
+/// The registration table: every algorithm declared once, in one place (agents/src/registry.cpp).
 /// The config loader's list of names and make_agent both read it.
 const std::vector<AlgorithmEntry>& algorithm_registry();
 /// The names in the registration table, in its order.

@@ -81,32 +81,8 @@ void init_linear_layers(torch::nn::Module& module, at::Generator& generator);
 void copy_parameters(const std::vector<torch::Tensor>& target,
                      const std::vector<torch::Tensor>& source);
 
-/// Polyak averaging under NoGradGuard: target = (1 - tau) * target + tau * source, computed
-/// as target.mul_(1 - tau).add_(source, tau).
-void polyak_update(const std::vector<torch::Tensor>& target,
-                   const std::vector<torch::Tensor>& source, double tau);
-
 /// The parameters of several modules, concatenated in order.
 std::vector<torch::Tensor> parameters_of(const std::vector<torch::nn::Module*>& modules);
-
-/// Adam with torch's defaults (betas 0.9, 0.999, eps 1e-8) and learning rate `lr`.
-std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr);
-
-/// One optimiser step on `loss`: zero_grad, backward, step.
-void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss);
-
-/// Turns requires_grad off for `params` while alive (e.g. critics while the actor loss
-/// back-propagates through them: only the action gradient is needed).
-class FrozenParameters {
- public:
-  explicit FrozenParameters(std::vector<torch::Tensor> params);
-  ~FrozenParameters();
-  FrozenParameters(const FrozenParameters&) = delete;
-  FrozenParameters& operator=(const FrozenParameters&) = delete;
-
- private:
-  std::vector<torch::Tensor> params_;
-};
 
 /// Running mean/std of network inputs, as OpenAI HER's Normalizer: statistics from all
 /// observed rows (sums in double), std = sqrt(max(eps^2, E[x^2] - E[x]^2)), normalised inputs
