@@ -164,13 +164,40 @@ c10::IValue CheckpointReader::value(const std::string& key) {
   return out;
 }
 
+namespace {
+// Reads what Module::save wrote into `module`'s own tensors, by copying: torch's Module::load
+// would give them new storage (set_), and the agents' parameters are views of the updates'
+// flat buffers. `where` names the entry in errors.
+void copy_module_from(torch::serialize::InputArchive& archive, torch::nn::Module& module,
+                      const std::string& where) {
+  torch::NoGradGuard no_grad;
+  const auto copy_into = [&](const std::string& name, torch::Tensor& into, bool is_buffer) {
+    torch::Tensor read;
+    SACHER_CHECK(archive.try_read(name, read, is_buffer),
+                 "no tensor '" << where << "." << name << "'");
+    SACHER_CHECK(read.sizes() == into.sizes(), "'" << where << "." << name << "' has shape "
+                                                   << read.sizes() << ", expected "
+                                                   << into.sizes());
+    into.copy_(read);
+  };
+  for (auto& p : module.named_parameters(/*recurse=*/false)) copy_into(p.key(), p.value(), false);
+  for (auto& b : module.named_buffers(/*recurse=*/false)) copy_into(b.key(), b.value(), true);
+  for (const auto& child : module.named_children()) {
+    torch::serialize::InputArchive nested;
+    SACHER_CHECK(archive.try_read(child.key(), nested),
+                 "no module '" << where << "." << child.key() << "'");
+    copy_module_from(nested, *child.value(), where + "." + child.key());
+  }
+}
+}  // namespace
+
 void CheckpointReader::module(const std::string& key, torch::nn::Module& module) {
   try {
     torch::serialize::InputArchive nested;
-    archive_.read(key, nested);
-    // Module::load copies into the existing parameters, so optimisers keep pointing at them;
-    // the header check above guarantees equal shapes.
-    module.load(nested);
+    SACHER_CHECK(archive_.try_read(key, nested), "no network '" << key << "'");
+    copy_module_from(nested, module, key);
+  } catch (const core::Error& e) {
+    SACHER_CHECK(false, path_ << ": cannot read network '" << key << "' (" << e.what() << ")");
   } catch (const c10::Error& e) {
     SACHER_CHECK(false, path_ << ": cannot read network '" << key << "' ("
                               << e.what_without_backtrace() << ")");

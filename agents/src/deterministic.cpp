@@ -101,9 +101,7 @@ void DeterministicAgent::save(const std::string& path) const {
 
 void DeterministicAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);
-  // Module::load gave the parameters new storage: bind them to the flat buffers again.
-  update_->rebind();
+  checkpoint_parts(in);  // copies into the parameters, the views of the update's buffers
 }
 
 void DeterministicAgent::export_policy(const std::string& path, const ExportInfo& info) const {

@@ -40,21 +40,20 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
   const torch::Device device = actor->layers().front()->weight.device();
   SACHER_CHECK(device.is_cpu(), "the DDPG/TD3 update runs on the CPU only");
   const Activation activation = config.activation;
-  actor_order_ = actor->parameters();
-  for (const Mlp& q : critics)
-    for (const auto& p : q->parameters()) critic_order_.push_back(p);
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
   critics_ = StackedMlps(networks(critics), /*with_grads=*/true, activation);
   target_critics_ = StackedMlps(networks(target_critics), /*with_grads=*/false, activation);
+  // From here on the modules' parameters are the views of the buffers.
+  actor_.parameters().place_into(*actor);
+  target_actor_.parameters().place_into(*target_actor);
+  for (Mlp q : critics) critics_.parameters().place_into(*q);  // holders share the module
+  for (Mlp q : target_critics) target_critics_.parameters().place_into(*q);
+  actor_order_ = actor->parameters();
+  for (const Mlp& q : critics)
+    for (const auto& p : q->parameters()) critic_order_.push_back(p);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
-}
-
-void DeterministicUpdate::ensure_bound() {
-  for (FlatParameters* flat : {&actor_.parameters(), &target_actor_.parameters(),
-                               &critics_.parameters(), &target_critics_.parameters()})
-    if (!flat->bound()) flat->rebind();
 }
 
 void DeterministicUpdate::ensure_workspace(int64_t batch) {
@@ -78,7 +77,6 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
                                         at::Generator& generator) {
   torch::NoGradGuard no_grad;
   detail::check_batch(batch, dims_);
-  ensure_bound();
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
   const int n_critics = critics_.count();
@@ -183,7 +181,6 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
 void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
                               float* action) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
-  ensure_bound();
   const int64_t D = in_dim_, A = action_dim_;
   act_in_.resize(static_cast<size_t>(n) * D);
   detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);

@@ -113,20 +113,40 @@ void critic_inputs(const core::Batch& batch, const ObsNormalizer& normalizer, fl
 // ---------------------------------------------------------------------------------------------
 // FlatParameters
 
-FlatParameters::FlatParameters(std::vector<torch::Tensor> params, bool with_grads)
-    : params_(std::move(params)) {
-  SACHER_DEMAND(!params_.empty(), "FlatParameters needs at least one parameter");
+FlatParameters::FlatParameters(const std::vector<torch::Tensor>& originals, bool with_grads) {
+  SACHER_DEMAND(!originals.empty(), "FlatParameters needs at least one parameter");
   int64_t total = 0;
-  for (const auto& p : params_) {
-    SACHER_CHECK(p.scalar_type() == torch::kFloat32 && p.device() == params_[0].device(),
+  for (const auto& p : originals) {
+    SACHER_CHECK(p.scalar_type() == torch::kFloat32 && p.device() == originals[0].device(),
                  "FlatParameters: expected float32 parameters on one device");
     offsets_.push_back(total);
     total += p.numel();
   }
-  const auto options = torch::TensorOptions().dtype(torch::kFloat32).device(params_[0].device());
+  const auto options = torch::TensorOptions().dtype(torch::kFloat32).device(originals[0].device());
   values_ = torch::empty({total}, options);
   if (with_grads) grads_ = torch::zeros({total}, options);
-  for (size_t i = 0; i < params_.size(); ++i) bind(i);
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < originals.size(); ++i) {
+    const torch::Tensor& p = originals[i];
+    torch::Tensor view = values_at(i, p.sizes());
+    view.copy_(p);
+    if (p.requires_grad()) view.requires_grad_(true);
+    if (with_grads) view.mutable_grad() = grads_at(i, p.sizes());
+    params_.push_back(view);
+    originals_.push_back(p.unsafeGetTensorImpl());
+  }
+}
+
+void FlatParameters::place_into(torch::nn::Module& module) const {
+  for (const auto& child : module.modules(/*include_self=*/true)) {
+    auto* dense = child->as<Dense>();
+    if (!dense) continue;
+    for (const char* name : {"weight", "bias"}) {
+      const torch::Tensor& held = std::string(name) == "weight" ? dense->weight : dense->bias;
+      const auto it = std::find(originals_.begin(), originals_.end(), held.unsafeGetTensorImpl());
+      if (it != originals_.end()) dense->replace_parameter(name, params_[it - originals_.begin()]);
+    }
+  }
 }
 
 torch::Tensor FlatParameters::values_at(size_t index, at::IntArrayRef shape) const {
@@ -137,33 +157,6 @@ torch::Tensor FlatParameters::values_at(size_t index, at::IntArrayRef shape) con
 torch::Tensor FlatParameters::grads_at(size_t index, at::IntArrayRef shape) const {
   const int64_t n = c10::multiply_integers(shape);
   return grads_.narrow(0, offsets_.at(index), n).view(shape);
-}
-
-void FlatParameters::bind(size_t index) {
-  torch::NoGradGuard no_grad;
-  torch::Tensor& p = params_[index];
-  const torch::Tensor slot = values_at(index, p.sizes());
-  if (p.data_ptr() != slot.data_ptr()) slot.copy_(p);
-  // set_data keeps the parameter's TensorImpl (optimiser keys, module registration) and
-  // points it at the slot.
-  p.set_data(slot);
-  if (grads_.defined()) p.mutable_grad() = grads_at(index, p.sizes());
-}
-
-bool FlatParameters::bound() const {
-  for (size_t i = 0; i < params_.size(); ++i) {
-    const torch::Tensor& p = params_[i];
-    if (p.data_ptr() != static_cast<void*>(ptr(values_) + offsets_[i]) || !p.is_contiguous())
-      return false;
-    if (grads_.defined() && (!p.grad().defined() ||
-                             p.grad().data_ptr() != static_cast<void*>(ptr(grads_) + offsets_[i])))
-      return false;
-  }
-  return true;
-}
-
-void FlatParameters::rebind() {
-  for (size_t i = 0; i < params_.size(); ++i) bind(i);
 }
 
 void polyak_average(FlatParameters& target, const FlatParameters& source, double tau) {

@@ -1,11 +1,12 @@
 // The torch networks and their pieces (networks.h): MLPs, the squashed-Gaussian actor,
 // initialisation, parameter copies and the observation normaliser.
+#include "sacher/agents/networks.h"
+
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "sacher/agents/networks.h"
 #include "sacher/core/check.h"
 #include "sacher/core/rng.h"
 
@@ -15,12 +16,28 @@ torch::Tensor activate(const torch::Tensor& x, Activation activation) {
   return activation == Activation::kRelu ? torch::relu(x) : torch::tanh(x);
 }
 
+DenseImpl::DenseImpl(int64_t in, int64_t out) {
+  weight = register_parameter("weight", torch::zeros({out, in}));
+  bias = register_parameter("bias", torch::zeros({out}));
+}
+
+torch::Tensor DenseImpl::forward(const torch::Tensor& x) {
+  return torch::nn::functional::linear(x, weight, bias);
+}
+
+void DenseImpl::replace_parameter(const std::string& name, const torch::Tensor& value) {
+  SACHER_DEMAND(name == "weight" || name == "bias", "a Dense layer has weight and bias");
+  torch::Tensor& held = name == "weight" ? weight : bias;
+  SACHER_DEMAND(value.sizes() == held.sizes(), "replace_parameter: another shape");
+  parameters_[name] = value;
+  held = value;
+}
+
 MlpImpl::MlpImpl(const std::vector<int64_t>& sizes, Activation activation, bool activate_last)
     : activation_(activation), activate_last_(activate_last) {
   SACHER_DEMAND(sizes.size() >= 2, "an MLP needs an input and an output size");
   for (size_t i = 0; i + 1 < sizes.size(); ++i) {
-    layers_.push_back(
-        register_module("layer" + std::to_string(i), torch::nn::Linear(sizes[i], sizes[i + 1])));
+    layers_.push_back(register_module("layer" + std::to_string(i), Dense(sizes[i], sizes[i + 1])));
   }
 }
 
@@ -39,8 +56,8 @@ SquashedGaussianActorImpl::SquashedGaussianActorImpl(int64_t in, const std::vect
   std::vector<int64_t> sizes = {in};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   trunk_ = register_module("trunk", Mlp(sizes, activation, /*activate_last=*/true));
-  mean_ = register_module("mean", torch::nn::Linear(sizes.back(), action_dim));
-  log_std_ = register_module("log_std", torch::nn::Linear(sizes.back(), action_dim));
+  mean_ = register_module("mean", Dense(sizes.back(), action_dim));
+  log_std_ = register_module("log_std", Dense(sizes.back(), action_dim));
 }
 
 std::pair<torch::Tensor, torch::Tensor> SquashedGaussianActorImpl::forward(torch::Tensor x) {
@@ -69,7 +86,7 @@ at::Generator make_torch_generator(uint64_t trial_seed) {
 void init_linear_layers(torch::nn::Module& module, at::Generator& generator) {
   torch::NoGradGuard no_grad;
   for (const auto& child : module.modules(/*include_self=*/true)) {
-    auto* linear = child->as<torch::nn::Linear>();
+    auto* linear = child->as<Dense>();
     if (!linear) continue;
     const double bound = 1.0 / std::sqrt(static_cast<double>(linear->weight.size(1)));
     linear->weight.uniform_(-bound, bound, generator);

@@ -45,6 +45,7 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   // states.
   update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_,
                                         log_alpha_);
+  log_alpha_ = update_->log_alpha();
 }
 
 SacAgent::~SacAgent() = default;
@@ -94,9 +95,7 @@ void SacAgent::save(const std::string& path) const {
 
 void SacAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);
-  // Module::load gave the parameters new storage: bind them to the flat buffers again.
-  update_->rebind();
+  checkpoint_parts(in);  // copies into the parameters, the views of the update's buffers
 }
 
 void SacAgent::export_policy(const std::string& path, const ExportInfo& info) const {

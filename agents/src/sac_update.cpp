@@ -40,24 +40,22 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedG
   const torch::Device device = log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   const Activation activation = config.activation;
-  actor_order_ = actor->parameters();
-  critic_order_ = q1->parameters();
-  for (const auto& p : q2->parameters()) critic_order_.push_back(p);
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
                          activation);
   targets_ = StackedMlps({network_parameters(q1_target), network_parameters(q2_target)},
                          /*with_grads=*/false, activation);
-  log_alpha_ = FlatParameters({std::move(log_alpha)}, /*with_grads=*/true);
+  log_alpha_ = FlatParameters({log_alpha}, /*with_grads=*/true);
+  // From here on the modules' parameters are the views of the buffers.
+  actor_.parameters().place_into(*actor);
+  for (Mlp* q : {&q1, &q2}) critics_.parameters().place_into(**q);
+  for (Mlp* q : {&q1_target, &q2_target}) targets_.parameters().place_into(**q);
+  actor_order_ = actor->parameters();
+  critic_order_ = q1->parameters();
+  for (const auto& p : q2->parameters()) critic_order_.push_back(p);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
   alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
-}
-
-void SacUpdate::ensure_bound() {
-  for (FlatParameters* flat :
-       {&actor_.parameters(), &critics_.parameters(), &targets_.parameters(), &log_alpha_})
-    if (!flat->bound()) flat->rebind();
 }
 
 void SacUpdate::ensure_workspace(int64_t batch) {
@@ -116,7 +114,6 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
                               const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
   detail::check_batch(batch, dims_);
-  ensure_bound();
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
   detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
@@ -235,7 +232,6 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
 
 const float* SacUpdate::actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
-  ensure_bound();
   const int64_t D = in_dim_;
   act_in_.resize(static_cast<size_t>(n) * D);
   detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);

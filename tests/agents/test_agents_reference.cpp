@@ -316,7 +316,6 @@ TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
     agent.critic2()->layers()[0]->bias.fill_(0.25f);
   }
   const FlatParameters& critics = fast.critic_parameters();
-  EXPECT_TRUE(critics.bound());
   // Stacked layout: layer 0 is [W(Q1), W(Q2), b(Q1), b(Q2)].
   const int64_t w = agent.critic1()->layers()[0]->weight.numel(), b = 16;
   EXPECT_TRUE(torch::equal(critics.values().narrow(0, 2 * w + b, b), torch::full({b}, 0.25f)));
@@ -327,14 +326,43 @@ TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
   const auto before = snapshot(agent.critic1()->parameters());
   agent.update(batch_for_step(0, 32, uav_dims()));
   EXPECT_TRUE(testing::all_moved(before, snapshot(agent.critic1()->parameters())));
-  // Replacing a parameter's storage (as Module::load does) is repaired at the next update.
-  {
-    torch::NoGradGuard no_grad;
-    agent.actor()->mean_head()->weight.set_(agent.actor()->mean_head()->weight.clone());
+  // The modules' parameters are the buffers' views themselves, log alpha too.
+  const std::vector<torch::Tensor> actor_params = agent.actor()->parameters();
+  ASSERT_EQ(actor_params.size(), fast.actor_parameters().params().size());
+  for (const torch::Tensor& p : actor_params) {
+    bool found = false;
+    for (const torch::Tensor& v : fast.actor_parameters().params()) found = found || p.is_same(v);
+    EXPECT_TRUE(found);
   }
-  EXPECT_FALSE(fast.actor_parameters().bound());
-  agent.update(batch_for_step(1, 32, uav_dims()));
-  EXPECT_TRUE(fast.actor_parameters().bound());
+  EXPECT_TRUE(agent.log_alpha().is_same(fast.log_alpha()));
+}
+
+// A checkpoint loads by copying into the parameters: they keep their storage (the update's
+// buffers), so nothing has to bind them again, and the next update starts from the file's values.
+TEST_P(AgainstReference, LoadWritesIntoTheSameStorage) {
+  const AgentConfig config = testing::small_config(GetParam());
+  auto saved = make_agent(config, uav_dims(), 3);
+  for (int step = 0; step < 3; ++step)
+    saved->update(batch_for_step(step, config.batch_size, uav_dims()));
+  testing::TempDir dir("same_storage_" + GetParam());
+  saved->save(dir.file("agent.ckpt"));
+  auto loaded = make_agent(config, uav_dims(), 4);  // another seed: other values
+  const std::vector<torch::Tensor> before = trained_actor(*loaded);
+  std::vector<const void*> storage;
+  for (const torch::Tensor& p : before) storage.push_back(p.data_ptr());
+  loaded->load(dir.file("agent.ckpt"));
+  const std::vector<torch::Tensor> after = trained_actor(*loaded);
+  const std::vector<torch::Tensor> expected = trained_actor(*saved);
+  ASSERT_EQ(after.size(), storage.size());
+  for (size_t i = 0; i < after.size(); ++i) {
+    EXPECT_TRUE(after[i].is_same(before[i])) << i;
+    EXPECT_EQ(after[i].data_ptr(), storage[i]) << i;
+    EXPECT_TRUE(torch::equal(after[i], expected[i])) << i;
+  }
+  const core::Batch b = batch_for_step(3, config.batch_size, uav_dims());
+  const UpdateStats s1 = saved->update(b), s2 = loaded->update(b);
+  EXPECT_EQ(s1.critic_loss, s2.critic_loss);
+  EXPECT_EQ(s1.actor_loss, s2.actor_loss);
 }
 
 TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
@@ -342,8 +370,8 @@ TEST_F(AgentTest, FlatAdamFollowsTorchAdam) {
   const torch::Tensor a0 = torch::randn({37}), b0 = torch::randn({5, 3});
   torch::Tensor a = a0.clone().requires_grad_(true), b = b0.clone().requires_grad_(true);
   auto torch_adam = testing::make_adam({a, b}, 1e-2);
-  torch::Tensor fa = a0.clone(), fb = b0.clone();
-  FlatParameters flat({fa, fb}, /*with_grads=*/true);
+  FlatParameters flat({a0.clone(), b0.clone()}, /*with_grads=*/true);
+  const torch::Tensor fa = flat.params()[0], fb = flat.params()[1];  // the views
   FlatAdam adam(flat.size(), 1e-2, torch::kCPU);
   for (int step = 0; step < 20; ++step) {
     const torch::Tensor ga = torch::randn({37}) * (step + 1), gb = torch::randn({5, 3}) * 1e-3;

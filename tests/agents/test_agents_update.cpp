@@ -547,7 +547,7 @@ void set_known_weights(torch::nn::Module& module, double offset) {
 }
 
 /// Linear layer in double precision from a module's weights.
-torch::Tensor linear64(const torch::Tensor& x, const torch::nn::Linear& layer) {
+torch::Tensor linear64(const torch::Tensor& x, const Dense& layer) {
   return x.matmul(layer->weight.detach().to(torch::kFloat64).t()) +
          layer->bias.detach().to(torch::kFloat64);
 }

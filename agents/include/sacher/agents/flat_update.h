@@ -35,14 +35,20 @@
 
 namespace sacher::agents {
 
-/// Parameters bound to one contiguous float32 buffer, in the given order: each parameter keeps
-/// its TensorImpl but its data (and its gradient, when kept) become views of the buffers.
+/// One contiguous float32 buffer holding a list of parameters, in the given order, and a view of
+/// it per parameter: the views are the parameters from then on. place_into() puts them in the
+/// modules in place of the originals, once, when the networks are built; checkpoints load by
+/// copying into them (CheckpointReader::module), so nothing rebinds later.
 class FlatParameters {
  public:
   FlatParameters() = default;
-  /// Copies `params` (float32, one device) into new buffers and binds them; with
-  /// `with_grads` each parameter's grad() becomes a view of a zeroed gradient buffer.
-  FlatParameters(std::vector<torch::Tensor> params, bool with_grads);
+  /// Copies `originals` (float32, one device) into a new buffer and makes the views (with the
+  /// originals' requires_grad); with `with_grads` each view's grad() is a view of a zeroed
+  /// gradient buffer.
+  FlatParameters(const std::vector<torch::Tensor>& originals, bool with_grads);
+  /// Puts each view in place of its original among the Dense layers of `module` (its own and
+  /// its submodules'). Call it right after construction, while the modules hold the originals.
+  void place_into(torch::nn::Module& module) const;
 
   /// values: [size] float32 (written through by the parameters).
   const torch::Tensor& values() const { return values_; }
@@ -56,15 +62,10 @@ class FlatParameters {
   torch::Tensor values_at(size_t index, at::IntArrayRef shape) const;
   /// A view of the gradients starting at parameter `index`, shaped `shape`.
   torch::Tensor grads_at(size_t index, at::IntArrayRef shape) const;
-  /// Whether every parameter still aliases its slot (Module::load replaces storages).
-  bool bound() const;
-  /// Copies every parameter's current values into its slot and binds it again.
-  void rebind();
 
  private:
-  void bind(size_t index);
-
-  std::vector<torch::Tensor> params_;
+  std::vector<torch::Tensor> params_;              // the views
+  std::vector<const c10::TensorImpl*> originals_;  // identities only, for place_into
   std::vector<int64_t> offsets_;
   torch::Tensor values_, grads_;
 };
@@ -202,15 +203,14 @@ class SacUpdate {
   AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
   AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
   AdamSlot alpha_adam() { return {&alpha_adam_, &log_alpha_, log_alpha_.params()}; }
-  /// Binds the networks to the flat buffers again (after Module::load gave them new storage).
-  void rebind() { ensure_bound(); }
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
   const FlatParameters& target_parameters() const { return targets_.parameters(); }
+  /// log alpha [1]: the view that replaces the tensor given to the constructor.
+  const torch::Tensor& log_alpha() const { return log_alpha_.params().front(); }
 
  private:
-  void ensure_bound();
   void ensure_workspace(int64_t batch);
   // Samples the squashed Gaussian from the actor's outputs [B, 2A] in actor_ws_.
   void sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
@@ -257,14 +257,11 @@ class DeterministicUpdate {
   /// The optimisers for checkpoints: the actor's and the critics' (in the critics' order).
   AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
   AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
-  /// Binds the networks to the flat buffers again (after Module::load gave them new storage).
-  void rebind() { ensure_bound(); }
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
 
  private:
-  void ensure_bound();
   void ensure_workspace(int64_t batch);
 
   AgentConfig config_;

@@ -18,6 +18,23 @@ namespace sacher::agents {
 /// Applies `activation` elementwise.
 torch::Tensor activate(const torch::Tensor& x, Activation activation);
 
+/// A fully connected layer y = x W^T + b: torch::nn::Linear's parameters, names and product
+/// (functional::linear), zero until initialised (init_linear_layers). Its parameters can be
+/// replaced once, when the networks are built, by views of a flat buffer
+/// (FlatParameters::place_into, flat_update.h).
+class DenseImpl : public torch::nn::Module {
+ public:
+  DenseImpl(int64_t in, int64_t out);
+  /// x: [B, in] -> [B, out].
+  torch::Tensor forward(const torch::Tensor& x);
+  /// Makes `value` (same shape) the parameter `name` ("weight" or "bias").
+  void replace_parameter(const std::string& name, const torch::Tensor& value);
+
+  torch::Tensor weight;  ///< [out, in]
+  torch::Tensor bias;    ///< [out]
+};
+TORCH_MODULE(Dense);
+
 /// Fully connected layers sizes[0] -> sizes[1] -> ... -> sizes.back(), the activation after
 /// every layer except the last one (and after the last one too when `activate_last`).
 class MlpImpl : public torch::nn::Module {
@@ -26,11 +43,11 @@ class MlpImpl : public torch::nn::Module {
   /// x: [B, sizes[0]] -> [B, sizes.back()].
   torch::Tensor forward(torch::Tensor x);
   /// The linear layers in order (registered as "layer0", "layer1", ...).
-  const std::vector<torch::nn::Linear>& layers() const { return layers_; }
+  const std::vector<Dense>& layers() const { return layers_; }
   Activation activation() const { return activation_; }
 
  private:
-  std::vector<torch::nn::Linear> layers_;
+  std::vector<Dense> layers_;
   Activation activation_;
   bool activate_last_;
 };
@@ -45,13 +62,13 @@ class SquashedGaussianActorImpl : public torch::nn::Module {
   /// x: [B, in] -> (mean [B, A], log_std [B, A]).
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor x);
   Mlp trunk() const { return trunk_; }
-  torch::nn::Linear mean_head() const { return mean_; }
-  torch::nn::Linear log_std_head() const { return log_std_; }
+  Dense mean_head() const { return mean_; }
+  Dense log_std_head() const { return log_std_; }
 
  private:
   Mlp trunk_{nullptr};
-  torch::nn::Linear mean_{nullptr};
-  torch::nn::Linear log_std_{nullptr};
+  Dense mean_{nullptr};
+  Dense log_std_{nullptr};
   double log_std_min_;
   double log_std_max_;
 };
@@ -73,7 +90,7 @@ SquashedSample sample_squashed_gaussian(const torch::Tensor& mean, const torch::
 /// keeps the low 32 bits of that seed, as torch's mt19937 does).
 at::Generator make_torch_generator(uint64_t trial_seed);
 
-/// Re-initialises every Linear of `module` from `generator` as torch's default does:
+/// Re-initialises every Dense layer of `module` from `generator` as torch's default does:
 /// weight and bias ~ U(-1/sqrt(fan_in), 1/sqrt(fan_in)), layers in registration order.
 void init_linear_layers(torch::nn::Module& module, at::Generator& generator);
 
