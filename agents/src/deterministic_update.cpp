@@ -119,6 +119,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   {
     double sum_sq = 0.0;
     const float two_over_b = 2.0f / static_cast<float>(B);
+    critics_.parameters().zero_grads();  // the backward passes add into the gradients
     for (int c = 0; c < n_critics; ++c) {
       critics_.forward(c, ptr(in_), C, critic_ws_);
       const float* q = critics_.output(c, critic_ws_);
@@ -164,6 +165,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
         const float a = action[i * C + j];
         d_mu[i * A + j] = d_action_[i * A + j] * (1.0f - a * a);  // through tanh
       }
+    actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
     stats.actor_loss = -q_sum / static_cast<double>(B);

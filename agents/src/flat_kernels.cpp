@@ -78,7 +78,6 @@ SACHER_ELEMENTWISE_KERNEL void add_bias(float* z, const float* b, int64_t rows, 
 
 SACHER_ELEMENTWISE_KERNEL void relu_backward(float* g, const float* h, int64_t rows, int64_t cols,
                                              float* gb) {
-  if (gb) std::fill(gb, gb + cols, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
     float* gr = g + r * cols;
     const float* hr = h + r * cols;
@@ -90,7 +89,6 @@ SACHER_ELEMENTWISE_KERNEL void relu_backward(float* g, const float* h, int64_t r
 
 SACHER_ELEMENTWISE_KERNEL void tanh_backward(float* g, const float* h, int64_t rows, int64_t cols,
                                              float* gb) {
-  if (gb) std::fill(gb, gb + cols, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
     float* gr = g + r * cols;
     const float* hr = h + r * cols;
@@ -101,7 +99,6 @@ SACHER_ELEMENTWISE_KERNEL void tanh_backward(float* g, const float* h, int64_t r
 }
 
 SACHER_ELEMENTWISE_KERNEL void column_sums(const float* g, int64_t rows, int64_t cols, float* gb) {
-  std::fill(gb, gb + cols, 0.0f);
   for (int64_t r = 0; r < rows; ++r)
     for (int64_t c = 0; c < cols; ++c) gb[c] += g[r * cols + c];
 }
@@ -143,13 +140,11 @@ SACHER_KERNEL void narrow_forward(const float* h, int64_t h_stride, int64_t rows
 SACHER_KERNEL void narrow_weight_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
                                       const float* h, int64_t h_stride, int64_t k, float* gw,
                                       float* gb) {
-  std::fill(gw, gw + n_out * k, 0.0f);
-  std::fill(gb, gb + n_out, 0.0f);
   for (int64_t r = 0; r < rows; ++r) {
     const float* hr = h + r * h_stride;
     for (int64_t o = 0; o < n_out; ++o) {
       const float gro = g[r * g_stride + o];
-      gb[o] += gro;
+      if (gb) gb[o] += gro;
       float* gwo = gw + o * k;
       for (int64_t j = 0; j < k; ++j) gwo[j] += gro * hr[j];
     }
@@ -159,7 +154,6 @@ SACHER_KERNEL void narrow_weight_grad(const float* g, int64_t g_stride, int64_t 
 SACHER_KERNEL void narrow_input_grad(const float* g, int64_t g_stride, int64_t rows, int64_t n_out,
                                      const float* w, int64_t k, float* dh, const float* relu_out,
                                      float* gb) {
-  if (gb) std::fill(gb, gb + k, 0.0f);
   const int64_t full = k - k % kLanes;
   const Lanes zero = {};
   for (int64_t r = 0; r < rows; ++r) {

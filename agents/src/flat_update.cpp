@@ -34,19 +34,20 @@ SgemmFn find_sgemm() {
   return sgemm;
 }
 
-// Row-major c[m, n] = op(a)[m, k] op(b)[k, n], op a transpose where asked; lda, ldb, ldc are the
-// row strides. BLAS directly: a torch::mm_out call costs ~7 us of dispatch here, and an update
-// makes about twenty of them.
+// Row-major c[m, n] = op(a)[m, k] op(b)[k, n] (c += ... with `accumulate`), op a transpose where
+// asked; lda, ldb, ldc are the row strides. BLAS directly: a torch::mm_out call costs ~7 us of
+// dispatch here, and an update makes about twenty of them. Added into zero, a product has the
+// bits of the written one (BLAS sums each block into c either way).
 void gemm(bool trans_a, bool trans_b, int64_t m, int64_t n, int64_t k, const float* a, int64_t lda,
-          const float* b, int64_t ldb, float* c, int64_t ldc) {
+          const float* b, int64_t ldb, float* c, int64_t ldc, bool accumulate = false) {
   if (const SgemmFn sgemm = find_sgemm()) {
     // Row-major C = op(A) op(B) is column-major C^T = op(B)^T op(A)^T.
     const int mi = static_cast<int>(n), ni = static_cast<int>(m), ki = static_cast<int>(k);
     const int lda_i = static_cast<int>(ldb), ldb_i = static_cast<int>(lda);
     const int ldc_i = static_cast<int>(ldc);
-    const float one = 1.0f, zero = 0.0f;
+    const float one = 1.0f, beta = accumulate ? 1.0f : 0.0f;
     sgemm(trans_b ? "T" : "N", trans_a ? "T" : "N", &mi, &ni, &ki, &one, b, &lda_i, a, &ldb_i,
-          &zero, c, &ldc_i);
+          &beta, c, &ldc_i);
     return;
   }
   const auto matrix = [](const float* p, int64_t rows, int64_t cols, int64_t ld, bool trans) {
@@ -56,7 +57,10 @@ void gemm(bool trans_a, bool trans_b, int64_t m, int64_t n, int64_t k, const flo
     return trans ? t.t() : t;
   };
   torch::Tensor out = torch::from_blob(c, {m, n}, {ldc, 1}, torch::kFloat32);
-  at::mm_out(out, matrix(a, m, k, lda, trans_a), matrix(b, k, n, ldb, trans_b));
+  if (accumulate)
+    out.addmm_(matrix(a, m, k, lda, trans_a), matrix(b, k, n, ldb, trans_b));
+  else
+    at::mm_out(out, matrix(a, m, k, lda, trans_a), matrix(b, k, n, ldb, trans_b));
 }
 
 // The hidden layer activation after a product without bias: z = act(z + b); z: [rows, cols].
@@ -157,6 +161,10 @@ torch::Tensor FlatParameters::values_at(size_t index, at::IntArrayRef shape) con
 torch::Tensor FlatParameters::grads_at(size_t index, at::IntArrayRef shape) const {
   const int64_t n = c10::multiply_integers(shape);
   return grads_.narrow(0, offsets_.at(index), n).view(shape);
+}
+
+void FlatParameters::zero_grads() {
+  if (grads_.defined()) std::fill(ptr(grads_), ptr(grads_) + grads_.numel(), 0.0f);
 }
 
 void polyak_average(FlatParameters& target, const FlatParameters& source, double tau) {
@@ -355,9 +363,12 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
     if (weights) {
       float* gw = ptr(layer.gw) + net * layer.out * layer.in;
       if (layer.out <= kNarrow) {
-        kernels::narrow_weight_grad(g, layer.out, rows, layer.out, in, in_stride, layer.in, gw, gb);
+        // A hidden layer's bias gradient came with its activation's backward (above).
+        kernels::narrow_weight_grad(g, layer.out, rows, layer.out, in, in_stride, layer.in, gw,
+                                    l == last ? gb : nullptr);
       } else {
-        gemm(true, false, layer.out, layer.in, rows, g, layer.out, in, in_stride, gw, layer.in);
+        gemm(true, false, layer.out, layer.in, rows, g, layer.out, in, in_stride, gw, layer.in,
+             /*accumulate=*/true);
         if (l == last) kernels::column_sums(g, rows, layer.out, gb);
       }
     }

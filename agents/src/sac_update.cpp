@@ -140,6 +140,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   {
     double sum_sq[2] = {0.0, 0.0};
     const float inv_b = 1.0f / static_cast<float>(B);
+    critics_.parameters().zero_grads();  // the backward passes add into the gradients
     for (int c = 0; c < 2; ++c) {
       critics_.forward(c, ptr(in_), C, critic_ws_);
       const float* q = critics_.output(c, critic_ws_);
@@ -207,6 +208,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
           dhead[i * 2 * A + A + j] = (raw >= lo && raw <= hi) ? d_log_std : 0.0f;
         }
     }
+    actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
     stats.actor_loss = loss_sum / static_cast<double>(B);

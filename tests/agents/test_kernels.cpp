@@ -74,7 +74,7 @@ TEST(Kernels, FusedInputGradientAndReluBackwardEqualTheTwoKernels) {
   std::vector<float> two_step(rows * k), two_step_gb(k, 5.0f);
   narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, two_step.data());
   relu_backward(two_step.data(), h.data(), rows, k, two_step_gb.data());
-  std::vector<float> fused(rows * k, 3.0f), fused_gb(k, -2.0f);
+  std::vector<float> fused(rows * k, 3.0f), fused_gb(k, 5.0f);  // both add onto 5
   narrow_input_grad(g.data(), g_stride, rows, n_out, w.data(), k, fused.data(), h.data(),
                     fused_gb.data());
   EXPECT_EQ(fused, two_step);
@@ -102,6 +102,9 @@ TEST(Kernels, BiasReluAndItsBackwardByHand) {
   relu_backward(g.data(), z.data(), 2, 3, gb.data());
   EXPECT_EQ(g, (std::vector<float>{1.0f, 0.0f, 0.0f, 4.0f, 5.0f, 0.0f}));
   EXPECT_EQ(gb, (std::vector<float>{5.0f, 5.0f, 0.0f}));
+  // Parameter gradients are added into: a second pass doubles them.
+  relu_backward(g.data(), z.data(), 2, 3, gb.data());
+  EXPECT_EQ(gb, (std::vector<float>{10.0f, 10.0f, 0.0f}));
 }
 
 TEST(Kernels, PolyakIsTwoProductsAndASum) {

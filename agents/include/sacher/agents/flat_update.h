@@ -50,6 +50,9 @@ class FlatParameters {
   /// its submodules'). Call it right after construction, while the modules hold the originals.
   void place_into(torch::nn::Module& module) const;
 
+  /// Sets the gradient buffer to zero: backward passes add into it (one zero step per loss, or
+  /// per sum of losses).
+  void zero_grads();
   /// values: [size] float32 (written through by the parameters).
   const torch::Tensor& values() const { return values_; }
   /// grads: [size] float32; undefined without gradients.
@@ -161,7 +164,7 @@ class StackedMlps {
   /// Where the caller puts dLoss/d(outputs of `net`) before backward: [rows, out_dim].
   float* output_grad(int net, Workspace& ws) const;
   /// Back-propagates `net`'s output gradient (after its forward on the same x): with
-  /// `weights`, writes the net's weight and bias gradients into the gradient buffer; with
+  /// `weights`, adds the net's weight and bias gradients into the gradient buffer; with
   /// `d_input`, writes the input gradient's columns [first, first + n) into d_input [rows, n].
   void backward(int net, const float* x, int64_t x_stride, bool weights, Workspace& ws,
                 float* d_input = nullptr, int64_t first = 0, int64_t n = 0) const;
