@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -62,10 +63,19 @@ inline core::Batch fake_batch(core::Rng& rng, int size, const AgentDims& dims) {
   return batch;
 }
 
-/// The batch of step `step`: the same for every agent and run.
+/// The batch of step `step`: the same for every agent and run. Odd steps carry a per-row
+/// discount gamma^m (m in 1..3, gamma 0.99), as the n-step sampler writes it, so the updates'
+/// n-step targets meet the oracles too.
 inline core::Batch batch_for_step(int step, int size, const AgentDims& dims) {
   core::Rng rng = core::make_rng(1234, "batch-" + std::to_string(step));
-  return fake_batch(rng, size, dims);
+  core::Batch batch = fake_batch(rng, size, dims);
+  if (step % 2 == 1) {
+    batch.discount.resize(static_cast<size_t>(size));
+    for (int i = 0; i < size; ++i)
+      batch.discount[i] =
+          static_cast<float>(std::pow(0.99, 1 + static_cast<int>(core::uniform01(rng) * 3)));
+  }
+  return batch;
 }
 
 /// `n` rows of raw inputs from `rng`.

@@ -61,6 +61,10 @@ TEST(Learning, DdpgWithHerSolvesTheSparseTask) {
   EXPECT_GE(learn("ddpg_her", "sparse", 8).final_success, 0.9);
 }
 
+TEST(Learning, Td3WithHerSolvesTheSparseTask) {
+  EXPECT_GE(learn("td3_her", "sparse", 8).final_success, 0.9);
+}
+
 TEST(Learning, SacSolvesTheDenseTask) {
   EXPECT_GE(learn("sac", "dense", 12, ", initial_alpha: 0.1").final_success, 0.9);
 }
