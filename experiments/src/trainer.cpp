@@ -12,7 +12,6 @@
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
-#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/rng.h"
@@ -23,6 +22,7 @@
 #include "sacher/experiments/metrics.h"
 #include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/status.h"
+#include "sacher/experiments/trial_checkpoint.h"
 
 namespace sacher::experiments {
 
@@ -220,34 +220,21 @@ struct Trainer::State {
   }
 
   void save_checkpoint() {
-    char name[32];
-    std::snprintf(name, sizeof name, "epoch_%06d", epoch);
-    const std::string root = checkpoint_root();
-    const std::string final_dir = root + "/" + name;
-    const std::string tmp_dir = final_dir + ".tmp";
-    fs::remove_all(tmp_dir);
-    core::make_dirs(tmp_dir);
-    agent->save(tmp_dir + "/agent.pt");
-    storage->save(tmp_dir + "/replay.bin");
-    YAML::Node t;
-    t["epoch"] = epoch;
-    t["env_steps"] = env_steps;
-    t["episodes"] = episodes;
-    t["updates"] = agent->update_count();
-    t["wall_time_s"] = wall_time;
-    t["epochs_planned"] = train.epochs;
-    t["progress_rows"] = progress ? progress->rows() : progress_rows;
-    t["env_rng"] = env->rng_state();
-    t["sampler_rng"] = core::rng_state(sampler_rng);
-    t["warmup_rng"] = core::rng_state(warmup_rng);
-    core::write_file_atomic(tmp_dir + "/trainer.yaml", core::to_yaml_text(t));
-    fs::remove_all(final_dir);
-    fs::rename(tmp_dir, final_dir);
-    core::failpoint("checkpoint_commit");
-    // The pointer file is the commit point: until it is replaced the old checkpoint stands.
-    core::write_file_atomic(root + "/latest", std::string(name) + "\n");
-    for (const auto& entry : fs::directory_iterator(root))
-      if (entry.is_directory() && entry.path().filename() != name) fs::remove_all(entry.path());
+    TrialCounters c;
+    c.epoch = epoch;
+    c.env_steps = env_steps;
+    c.episodes = episodes;
+    c.updates = agent->update_count();
+    c.wall_time_s = wall_time;
+    c.epochs_planned = train.epochs;
+    c.progress_rows = progress ? progress->rows() : progress_rows;
+    c.env_rng = env->rng_state();
+    c.sampler_rng = core::rng_state(sampler_rng);
+    c.warmup_rng = core::rng_state(warmup_rng);
+    TrialCheckpoints(checkpoint_root()).save(c, [&](const std::string& folder) {
+      agent->save(folder + "/agent.pt");
+      storage->save(folder + "/replay.bin");
+    });
   }
 
   // A new event file in <trial>/tb. Resumed: earlier files are cut back to the checkpoint's
@@ -283,39 +270,22 @@ struct Trainer::State {
     progress->append(r.values());
   }
 
-  // Folders a kill left half-written (epoch_N.tmp); the committed checkpoint is untouched.
-  void remove_stale_checkpoints() {
-    if (!core::path_exists(checkpoint_root())) return;
-    for (const auto& entry : fs::directory_iterator(checkpoint_root()))
-      if (entry.is_directory() && entry.path().extension() == ".tmp") fs::remove_all(entry.path());
-  }
-
   bool load_checkpoint() {
-    remove_stale_checkpoints();
-    const std::string latest = checkpoint_root() + "/latest";
-    if (!core::path_exists(latest)) return false;
-    std::string name = core::read_file(latest);
-    while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
-    const std::string cdir = checkpoint_root() + "/" + name;
-    agent->load(cdir + "/agent.pt");
-    storage->load(cdir + "/replay.bin");
-    const std::string trainer_file = cdir + "/trainer.yaml";
-    YAML::Node t;
-    try {
-      t = YAML::Load(core::read_file(trainer_file));
-      epoch = t["epoch"].as<int>();
-      env_steps = t["env_steps"].as<int64_t>();
-      episodes = t["episodes"].as<int64_t>();
-      wall_time = t["wall_time_s"].as<double>();
-      env->set_rng_state(t["env_rng"].as<std::string>());
-      core::set_rng_state(sampler_rng, t["sampler_rng"].as<std::string>());
-      core::set_rng_state(warmup_rng, t["warmup_rng"].as<std::string>());
-      progress_rows = t["progress_rows"].as<size_t>();
-      if (t["epochs_planned"]) epochs_planned = t["epochs_planned"].as<int>();
-    } catch (const YAML::Exception& e) {
-      SACHER_CHECK(false, trainer_file << ": malformed checkpoint (" << e.what() << ")");
-    }
-    log->info("resumed from {} (epoch {}, {} env steps, {} updates)", cdir, epoch, env_steps,
+    const std::string folder = TrialCheckpoints(checkpoint_root()).latest();
+    if (folder.empty()) return false;
+    agent->load(folder + "/agent.pt");
+    storage->load(folder + "/replay.bin");
+    const TrialCounters c = TrialCheckpoints::read_counters(folder);
+    epoch = c.epoch;
+    env_steps = c.env_steps;
+    episodes = c.episodes;
+    wall_time = c.wall_time_s;
+    env->set_rng_state(c.env_rng);
+    core::set_rng_state(sampler_rng, c.sampler_rng);
+    core::set_rng_state(warmup_rng, c.warmup_rng);
+    progress_rows = c.progress_rows;
+    if (c.epochs_planned > 0) epochs_planned = c.epochs_planned;
+    log->info("resumed from {} (epoch {}, {} env steps, {} updates)", folder, epoch, env_steps,
               agent->update_count());
     return true;
   }
