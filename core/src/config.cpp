@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "sacher/core/check.h"
@@ -375,11 +376,40 @@ YAML::Node Config::resolved() const { return shared_->resolved_root; }
 std::string Config::resolved_yaml() const { return to_yaml_text(shared_->resolved_root); }
 const std::string& Config::source() const { return shared_->source; }
 
+namespace {
+// yaml-cpp writes a double with 17 significant digits (0.064 as 0.064000000000000001): each
+// scalar written as a decimal fraction is rewritten in the shortest form that reads back to
+// the same double (rule_number). Integers and other text are left as they are.
+bool is_decimal_fraction(const std::string& s) {
+  static const std::regex pattern(R"(-?[0-9]+\.[0-9]+([eE][-+]?[0-9]+)?|-?[0-9]+[eE][-+]?[0-9]+)");
+  return std::regex_match(s, pattern);
+}
+YAML::Node shortest_numbers(const YAML::Node& node) {
+  if (node.IsScalar()) {
+    if (node.Tag() == "!" || !is_decimal_fraction(node.Scalar())) return node;  // "!": quoted
+    return YAML::Node(rule_number(std::strtod(node.Scalar().c_str(), nullptr)));
+  }
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(shortest_numbers(item));
+    if (node.Style() == YAML::EmitterStyle::Flow) out.SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
+  if (node.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : node) out[kv.first] = shortest_numbers(kv.second);
+    if (node.Style() == YAML::EmitterStyle::Flow) out.SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
+  return node;
+}
+}  // namespace
+
 std::string to_yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
   out.SetIndent(2);
   out.SetSeqFormat(YAML::Flow);
-  out << node;
+  out << shortest_numbers(node);
   return std::string(out.c_str()) + "\n";
 }
 

@@ -161,3 +161,31 @@ TEST(Config, LoadsFromFile) {
 
 }  // namespace
 }  // namespace sacher::core
+
+namespace sacher::core {
+namespace {
+// What sacher writes (held-out results, status, checkpoints' counters) prints each decimal
+// fraction in its shortest form that reads back the same; integers and text stay as they are.
+TEST(Config, WrittenYamlPrintsNumbersInTheirShortestForm) {
+  YAML::Node y;
+  y["share"] = 0.064;
+  y["sum"] = 0.1 + 0.2;  // needs all 17 digits
+  y["small"] = 1e-6;
+  y["interval"].push_back(0.049549663211729086);
+  y["seed"] = uint64_t{18446744073709551615u};
+  y["label"] = "ddpg+exploration_noise=0.1";
+  y["quoted"] = YAML::Load("'0.10'");
+  const std::string text = to_yaml_text(y);
+  EXPECT_NE(text.find("share: 0.064\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("sum: 0.30000000000000004\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("small: 1e-06\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("seed: 18446744073709551615\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("label: ddpg+exploration_noise=0.1\n"), std::string::npos) << text;
+  const YAML::Node back = YAML::Load(text);
+  EXPECT_EQ(back["share"].as<double>(), 0.064);
+  EXPECT_EQ(back["sum"].as<double>(), 0.1 + 0.2);
+  EXPECT_EQ(back["interval"][0].as<double>(), 0.049549663211729086);
+  EXPECT_EQ(back["quoted"].as<std::string>(), "0.10");
+}
+}  // namespace
+}  // namespace sacher::core

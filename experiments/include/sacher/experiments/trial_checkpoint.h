@@ -11,12 +11,12 @@ namespace sacher::experiments {
 
 /// The trainer's counters and random states as a checkpoint stores them (trainer.yaml).
 struct TrialCounters {
-  int epoch = 0;           ///< epochs completed
-  int64_t env_steps = 0;   ///< env steps taken
-  int64_t episodes = 0;    ///< training episodes run
-  int64_t updates = 0;     ///< the agent's update count (for reading; the agent stores its own)
-  double wall_time_s = 0;  ///< training seconds so far
-  int epochs_planned = 0;  ///< train.epochs when written (0: a checkpoint from before the key)
+  int epoch = 0;             ///< epochs completed
+  int64_t env_steps = 0;     ///< env steps taken
+  int64_t episodes = 0;      ///< training episodes run
+  int64_t updates = 0;       ///< the agent's update count (for reading; the agent stores its own)
+  double wall_time_s = 0;    ///< training seconds so far
+  int epochs_planned = 0;    ///< train.epochs when written (0: a checkpoint from before the key)
   size_t progress_rows = 0;  ///< rows of progress.csv that belong to this checkpoint
   std::string env_rng, sampler_rng, warmup_rng;  ///< the random streams' states
 };
