@@ -1,0 +1,7 @@
+state: done
+epoch: 60
+epochs: 60
+eval_success: 0.080000000000000002
+wall_time_s: 1768.9318571429999
+eta_s: 0
+error: ""
