@@ -179,10 +179,21 @@ YAML
 requeue_run=$work/requeue_slurm
 "$sacher" run "$work/requeue.yaml" --launcher slurm --out "$requeue_run" || fail "sacher run (requeue) exited with status $?"
 requeue_job=$(<"$requeue_run/slurm/job_id")
+requeue_status=$requeue_run/sacher/seed_0/status.yaml
 start=$SECONDS
+empty_since=""
 while :; do
+  # The trial's own status decides the end. An empty squeue answer alone does not: between a
+  # requeue and the job's return to PENDING, or when squeue fails, the job can be missing from
+  # it for a moment. Only a job absent for 30 s in a row counts as gone.
+  grep -Eq '^state:[[:space:]]*(done|failed)' "$requeue_status" 2>/dev/null && break
   queue=$(squeue -h -r --jobs="$requeue_job" -o '%i %T %r' 2>/dev/null || true)
-  [[ -z $queue ]] && break
+  if [[ -z $queue ]]; then
+    empty_since=${empty_since:-$SECONDS}
+    ((SECONDS - empty_since >= 30)) && break
+  else
+    empty_since=""
+  fi
   # Slurm holds a requeued job about two minutes (reason BeginTime) before it may start again;
   # the test lifts the hold so that it runs in minutes. Nothing else is changed.
   while read -r task state reason; do
@@ -191,11 +202,24 @@ while :; do
   ((SECONDS - start > 900)) && fail "requeue job $requeue_job still queued after 900 s ($queue)"
   sleep 2
 done
+# A trial that has written `done` may still be finishing its batch script: wait for it to leave.
+for _ in $(seq 60); do
+  [[ -z $(squeue -h -r --jobs="$requeue_job" -o '%i' 2>/dev/null || true) ]] && break
+  sleep 1
+done
 log=$requeue_run/slurm/${requeue_job}_0.out
+requeue_fail() {
+  echo "--- the task's log:" >&2
+  tail -n 30 "$log" >&2
+  echo "--- the trial's status.yaml:" >&2
+  cat "$requeue_status" >&2 || true
+  echo "--- slurmctld on job $requeue_job:" >&2
+  grep -E "JobId=$requeue_job[^0-9]|JobId=${requeue_job}_|job_id=$requeue_job[^0-9]" "$state_dir/log/slurmctld.log" | tail -n 30 >&2 || true
+  fail "$@"
+}
 requeues=$(grep -c "requeueing" "$log" || true)
-grep -q "state: done" "$requeue_run/sacher/seed_0/status.yaml" || {
-  tail -n 30 "$log" >&2; fail "the time-limited trial did not finish through requeues"; }
-((requeues >= 2)) || { tail -n 30 "$log" >&2; fail "the time-limited trial was requeued $requeues times, expected >= 2"; }
+grep -q "state: done" "$requeue_status" || requeue_fail "the time-limited trial did not finish through requeues"
+((requeues >= 2)) || requeue_fail "the time-limited trial was requeued $requeues times, expected >= 2"
 "$sacher" run "$work/requeue.yaml" --out "$work/requeue_local" >/dev/null || fail "the local requeue run failed"
 diff <(strip_wall_time "$requeue_run/sacher/seed_0/progress.csv") <(strip_wall_time "$work/requeue_local/sacher/seed_0/progress.csv") >/dev/null ||
   fail "the requeued trial's progress.csv differs from the local run"
