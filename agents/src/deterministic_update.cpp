@@ -6,6 +6,7 @@
 
 #include "agent_io.h"
 #include "flat_internal.h"
+#include "losses.h"
 #include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
@@ -65,6 +66,7 @@ void DeterministicUpdate::ensure_workspace(int64_t batch) {
   pi_in_ = torch::zeros({batch, critic_in_}, f32);
   noise_ = torch::zeros({batch, action_dim_}, f32);
   y_.assign(batch, 0.0f);
+  min_q_.assign(batch, 0.0f);
   d_action_.assign(batch * action_dim_, 0.0f);
   actor_.prepare(actor_ws_, batch);
   target_actor_.prepare(target_actor_ws_, batch);
@@ -87,88 +89,57 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   // a'). DDPG (one critic, no smoothing): y = r + gamma (1 - done) Q_target(s',
   // tanh(mu_target(s'))).
   target_actor_.forward(0, ptr(next_in_), C, target_actor_ws_);
-  {
-    const float* mu = target_actor_.output(0, target_actor_ws_);
-    float* next_action = ptr(next_in_) + D;
-    if (rule_.target_smoothing) {
-      noise_.normal_(0.0, 1.0, generator);
-      const float* noise = ptr(noise_);
-      const float scale = static_cast<float>(config_.td3.policy_noise);
-      const float clip = static_cast<float>(config_.td3.noise_clip);
-      for (int64_t i = 0; i < B; ++i)
-        for (int64_t j = 0; j < A; ++j) {
-          const float eps = std::min(std::max(noise[i * A + j] * scale, -clip), clip);
-          next_action[i * C + j] = std::min(std::max(std::tanh(mu[i * A + j]) + eps, -1.0f), 1.0f);
-        }
-    } else {
-      for (int64_t i = 0; i < B; ++i)
-        for (int64_t j = 0; j < A; ++j) next_action[i * C + j] = std::tanh(mu[i * A + j]);
-    }
+  const float* target_mu = target_actor_.output(0, target_actor_ws_);
+  if (rule_.target_smoothing) {
+    noise_.normal_(0.0, 1.0, generator);
+    losses::smoothed_action(target_mu, ptr(noise_), B, A,
+                            static_cast<float>(config_.td3.policy_noise),
+                            static_cast<float>(config_.td3.noise_clip), ptr(next_in_) + D, C);
+  } else {
+    losses::squash(target_mu, B, A, ptr(next_in_) + D, C);
   }
   for (int c = 0; c < n_critics; ++c) target_critics_.forward(c, ptr(next_in_), C, target_ws_);
-  {
-    const float gamma = static_cast<float>(config_.gamma);
-    const float* q1 = target_critics_.output(0, target_ws_);
-    const float* q2 = n_critics == 2 ? target_critics_.output(1, target_ws_) : q1;
-    for (int64_t i = 0; i < B; ++i)
-      y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) *
-                                    std::min(q1[i], q2[i]);
+  const float* next_q = target_critics_.output(0, target_ws_);
+  if (n_critics == 2) {
+    losses::twin_min(next_q, target_critics_.output(1, target_ws_), B, min_q_.data());
+    next_q = min_q_.data();
   }
+  losses::td_target(batch, static_cast<float>(config_.gamma), next_q, y_.data());
 
-  // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG); dJ/dQ_j = 2 (Q_j - y)/B.
-  {
-    double sum_sq = 0.0;
-    const float two_over_b = 2.0f / static_cast<float>(B);
-    critics_.parameters().zero_grads();  // the backward passes add into the gradients
-    for (int c = 0; c < n_critics; ++c) {
-      critics_.forward(c, ptr(in_), C, critic_ws_);
-      const float* q = critics_.output(c, critic_ws_);
-      float* dq = critics_.output_grad(c, critic_ws_);
-      for (int64_t i = 0; i < B; ++i) {
-        const float e = q[i] - y_[i];
-        sum_sq += static_cast<double>(e) * e;
-        dq[i] = e * two_over_b;
-      }
-      critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
-    }
-    double sum_q1 = 0.0;
-    const float* q1 = critics_.output(0, critic_ws_);
-    for (int64_t i = 0; i < B; ++i) sum_q1 += q1[i];
-    stats.critic_loss = sum_sq / static_cast<double>(B);
-    stats.q_mean = sum_q1 / static_cast<double>(B);
+  // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG).
+  critics_.parameters().zero_grads();  // the backward passes add into the gradients
+  double sum_sq = 0.0;
+  for (int c = 0; c < n_critics; ++c) {
+    critics_.forward(c, ptr(in_), C, critic_ws_);
+    sum_sq += losses::squared_error(critics_.output(c, critic_ws_), y_.data(), B, 1.0f,
+                                    critics_.output_grad(c, critic_ws_));
+    critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
   }
+  stats.critic_loss = sum_sq / static_cast<double>(B);
+  stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
   critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
 
-  // Actor step every actor_update_interval updates (TD3's policy delay):
-  // J_mu = -mean Q_1(s, tanh(mu(s))) through the updated first critic, to its action only.
+  // Actor step every actor_update_interval updates (TD3's policy delay): J_mu = -mean Q_1(s,
+  // tanh(mu(s))) through the updated first critic, to its action only (+ the action penalty).
   if (update_index % config_.actor_update_interval == 0) {
     const float* obs = ptr(in_);
+    float* action = ptr(pi_in_) + D;
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
-    const float* mu = actor_.output(0, actor_ws_);
-    float* action = ptr(pi_in_) + D;
-    for (int64_t i = 0; i < B; ++i)
-      for (int64_t j = 0; j < A; ++j) action[i * C + j] = std::tanh(mu[i * A + j]);
+    losses::squash(actor_.output(0, actor_ws_), B, A, action, C);
     critics_.forward(0, ptr(pi_in_), C, critic_ws_);
-    const float* q = critics_.output(0, critic_ws_);
     float* dq = critics_.output_grad(0, critic_ws_);
-    const float inv_b = 1.0f / static_cast<float>(B);
-    double q_sum = 0.0;
-    for (int64_t i = 0; i < B; ++i) {
-      q_sum += q[i];
-      dq[i] = -inv_b;
-    }
+    std::fill(dq, dq + B, -1.0f / static_cast<float>(B));
     critics_.backward(0, ptr(pi_in_), C, /*weights=*/false, critic_ws_, d_action_.data(), D, A);
-    float* d_mu = actor_.output_grad(0, actor_ws_);
-    for (int64_t i = 0; i < B; ++i)
-      for (int64_t j = 0; j < A; ++j) {
-        const float a = action[i * C + j];
-        d_mu[i * A + j] = d_action_[i * A + j] * (1.0f - a * a);  // through tanh
-      }
+    const float penalty = static_cast<float>(config_.action_penalty);
+    const double penalty_sum =
+        penalty > 0 ? losses::action_penalty(action, C, B, A, penalty, d_action_.data()) : 0.0;
+    losses::squash_backward(action, C, d_action_.data(), B, A, actor_.output_grad(0, actor_ws_));
     actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
-    stats.actor_loss = -q_sum / static_cast<double>(B);
+    stats.actor_loss = -losses::mean(critics_.output(0, critic_ws_), B);
+    if (penalty > 0) stats.actor_loss += penalty * penalty_sum / static_cast<double>(B);
   }
 
   // Targets every target_update_interval updates (TD3: with its delayed actor step, both 2):

@@ -8,6 +8,7 @@
 
 #include "agent_io.h"
 #include "flat_internal.h"
+#include "losses.h"
 #include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
@@ -17,15 +18,17 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-// torch's softplus with beta 1 and threshold 20.
-float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
-
 // The actor as one network: trunk layers, then the mean and log-std heads side by side.
 NetworkParameters actor_network(const SquashedGaussianActor& actor) {
   NetworkParameters net = network_parameters(actor->trunk());
   net.push_back({{actor->mean_head()->weight, actor->log_std_head()->weight},
                  {actor->mean_head()->bias, actor->log_std_head()->bias}});
   return net;
+}
+
+losses::SquashedGaussian squashed_gaussian(const AgentConfig& config, int64_t action_dim) {
+  return {action_dim, static_cast<float>(config.sac.log_std_min),
+          static_cast<float>(config.sac.log_std_max)};
 }
 
 }  // namespace
@@ -66,48 +69,30 @@ void SacUpdate::ensure_workspace(int64_t batch) {
   next_in_ = torch::zeros({batch, critic_in_}, f32);
   pi_in_ = torch::zeros({batch, critic_in_}, f32);
   noise_ = torch::zeros({batch, action_dim_}, f32);
-  pre_tanh_ = torch::zeros({batch, action_dim_}, f32);
   std_ = torch::zeros({batch, action_dim_}, f32);
   log_prob_.assign(batch, 0.0f);
   next_log_prob_.assign(batch, 0.0f);
   y_.assign(batch, 0.0f);
-  d_action_.assign(2 * batch * action_dim_, 0.0f);
+  min_q_.assign(batch, 0.0f);
+  d_critic_action_.assign(2 * batch * action_dim_, 0.0f);
+  d_action_.assign(batch * action_dim_, 0.0f);
   actor_.prepare(actor_ws_, batch);
   critics_.prepare(critic_ws_, batch);
   targets_.prepare(target_ws_, batch);
+  if (config_.sac.cql_weight > 0) {
+    const int64_t rows = config_.sac.cql_actions * batch;
+    cql_actions_ = torch::zeros({rows, action_dim_}, f32);
+    cql_in_.assign(rows * critic_in_, 0.0f);
+    critics_.prepare(cql_ws_, rows);
+  }
 }
 
 void SacUpdate::sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
                               float* log_prob) {
-  // sample_squashed_gaussian: u = mean + exp(log_std) noise, a = tanh(u), log pi = sum_j
-  // [-noise^2 / 2 - log_std - log(2 pi) / 2 - 2 (log 2 - u - softplus(-2 u))].
   noise_.normal_(0.0, 1.0, generator);
-  const int64_t a_dim = action_dim_;
-  const float lo = static_cast<float>(config_.sac.log_std_min);
-  const float hi = static_cast<float>(config_.sac.log_std_max);
-  const float half_log_2pi = static_cast<float>(0.5 * std::log(2 * M_PI));
-  const float log2 = static_cast<float>(std::log(2.0));
-  const float* head = actor_.output(0, actor_ws_);
-  const float* noise = ptr(noise_);
-  float* pre = ptr(pre_tanh_);
-  float* sd = ptr(std_);
-  for (int64_t i = 0; i < batch_; ++i) {
-    float lp = 0.0f;
-    for (int64_t j = 0; j < a_dim; ++j) {
-      const float mean = head[i * 2 * a_dim + j];
-      const float log_std = std::min(std::max(head[i * 2 * a_dim + a_dim + j], lo), hi);
-      const float s = std::exp(log_std);
-      const float n = noise[i * a_dim + j];
-      const float u = mean + s * n;
-      pre[i * a_dim + j] = u;
-      sd[i * a_dim + j] = s;
-      action_out[i * action_stride + j] = std::tanh(u);
-      const float gaussian = -0.5f * (n * n) - log_std - half_log_2pi;
-      const float log_det_tanh = 2.0f * (log2 - u - softplus(-2.0f * u));
-      lp += gaussian - log_det_tanh;
-    }
-    log_prob[i] = lp;
-  }
+  squashed_gaussian(config_, action_dim_)
+      .sample(actor_.output(0, actor_ws_), ptr(noise_), batch_, action_out, action_stride,
+              ptr(std_), log_prob);
 }
 
 UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
@@ -116,8 +101,10 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   detail::check_batch(batch, dims_);
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
+  const float inv_b = 1.0f / static_cast<float>(B);
   detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
   const float* obs = ptr(in_);  // [B, D] with row stride C
+  float* pi_action = ptr(pi_in_) + D;
   const float alpha = std::exp(ptr(log_alpha_.values())[0]);
   stats.alpha = alpha;
 
@@ -126,100 +113,65 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   actor_.forward(0, ptr(next_in_), C, actor_ws_);
   sample_policy(generator, ptr(next_in_) + D, C, next_log_prob_.data());
   for (int c = 0; c < 2; ++c) targets_.forward(c, ptr(next_in_), C, target_ws_);
-  {
-    const float gamma = static_cast<float>(config_.gamma);
-    const float *q1 = targets_.output(0, target_ws_), *q2 = targets_.output(1, target_ws_);
-    for (int64_t i = 0; i < B; ++i) {
-      const float min_q = std::min(q1[i], q2[i]);
-      y_[i] = batch.reward[i] + detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) *
-                                    (min_q - alpha * next_log_prob_[i]);
-    }
-  }
+  losses::twin_min(targets_.output(0, target_ws_), targets_.output(1, target_ws_), B,
+                   min_q_.data());
+  for (int64_t i = 0; i < B; ++i) min_q_[i] -= alpha * next_log_prob_[i];
+  losses::td_target(batch, static_cast<float>(config_.gamma), min_q_.data(), y_.data());
 
-  // Critic step, eq. (4): J_Q = 1/2 sum_j mean (Q_j(s, a) - y)^2; dJ/dQ_j = (Q_j - y) / B.
-  {
-    double sum_sq[2] = {0.0, 0.0};
-    const float inv_b = 1.0f / static_cast<float>(B);
-    critics_.parameters().zero_grads();  // the backward passes add into the gradients
-    for (int c = 0; c < 2; ++c) {
-      critics_.forward(c, ptr(in_), C, critic_ws_);
-      const float* q = critics_.output(c, critic_ws_);
-      float* dq = critics_.output_grad(c, critic_ws_);
-      for (int64_t i = 0; i < B; ++i) {
-        const float e = q[i] - y_[i];
-        sum_sq[c] += static_cast<double>(e) * e;
-        dq[i] = e * inv_b;
-      }
-      critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
-    }
-    double sum_q1 = 0.0;
-    const float* q1 = critics_.output(0, critic_ws_);
-    for (int64_t i = 0; i < B; ++i) sum_q1 += q1[i];
-    stats.critic_loss = 0.5 * (sum_sq[0] + sum_sq[1]) / static_cast<double>(B);
-    stats.q_mean = sum_q1 / static_cast<double>(B);
+  // Critic step, eq. (4): J_Q = 1/2 sum_j mean (Q_j(s, a) - y)^2, and CQL's penalty when set.
+  critics_.parameters().zero_grads();  // the backward passes add into the gradients
+  const float cql_weight = static_cast<float>(config_.sac.cql_weight);
+  double sum_sq = 0.0;
+  for (int c = 0; c < 2; ++c) {
+    critics_.forward(c, ptr(in_), C, critic_ws_);
+    float* dq = critics_.output_grad(c, critic_ws_);
+    sum_sq += losses::squared_error(critics_.output(c, critic_ws_), y_.data(), B, 0.5f, dq);
+    if (cql_weight > 0)  // CQL's data term, -cql_weight mean_i Q_j(s_i, a_i)
+      for (int64_t i = 0; i < B; ++i) dq[i] -= cql_weight * inv_b;
+    critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
   }
+  if (cql_weight > 0) add_cql_gradients(generator);
+  stats.critic_loss = 0.5 * sum_sq / static_cast<double>(B);
+  stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
   critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
 
   if (update_index % config_.actor_update_interval == 0) {
     // Actor step, eq. (5): J_pi = mean(alpha log pi(a | s) - min_j Q_j(s, a)) through the
-    // updated critics, a reparameterised; back-propagated to the action only in the critics.
+    // updated critics, a reparameterised; back-propagated to the action only in the critics
+    // (+ the action penalty).
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
-    sample_policy(generator, ptr(pi_in_) + D, C, log_prob_.data());
+    sample_policy(generator, pi_action, C, log_prob_.data());
     for (int c = 0; c < 2; ++c) critics_.forward(c, ptr(pi_in_), C, critic_ws_);
-    const float inv_b = 1.0f / static_cast<float>(B);
-    double loss_sum = 0.0, log_prob_sum = 0.0;
-    {
-      const float *q1 = critics_.output(0, critic_ws_), *q2 = critics_.output(1, critic_ws_);
-      float* dq1 = critics_.output_grad(0, critic_ws_);
-      float* dq2 = critics_.output_grad(1, critic_ws_);
-      for (int64_t i = 0; i < B; ++i) {
-        // torch::min's gradient: to the smaller input, split in half on a tie.
-        const float w1 = q1[i] < q2[i] ? 1.0f : (q1[i] > q2[i] ? 0.0f : 0.5f);
-        dq1[i] = -w1 * inv_b;
-        dq2[i] = -(1.0f - w1) * inv_b;
-        loss_sum += alpha * log_prob_[i] - std::min(q1[i], q2[i]);
-        log_prob_sum += log_prob_[i];
-      }
-    }
+    const float *q1 = critics_.output(0, critic_ws_), *q2 = critics_.output(1, critic_ws_);
+    losses::twin_min(q1, q2, B, min_q_.data());
+    losses::twin_min_backward(q1, q2, B, -inv_b, critics_.output_grad(0, critic_ws_),
+                              critics_.output_grad(1, critic_ws_));
     for (int c = 0; c < 2; ++c)
       critics_.backward(c, ptr(pi_in_), C, /*weights=*/false, critic_ws_,
-                        d_action_.data() + c * B * A, D, A);
-    {
-      // Through a = tanh(u), u = mean + exp(log_std) noise and log pi: dlog pi/du = 2 tanh(u),
-      // dlog pi/dlog_std = -1 (direct), the log-std clamp passing gradient inside its bounds.
-      const float coef = alpha * inv_b;  // dJ/dlog pi_i
-      const float lo = static_cast<float>(config_.sac.log_std_min);
-      const float hi = static_cast<float>(config_.sac.log_std_max);
-      const float* da = d_action_.data();
-      const float* action = ptr(pi_in_) + D;
-      const float* head = actor_.output(0, actor_ws_);
-      const float* noise = ptr(noise_);
-      const float* sd = ptr(std_);
-      float* dhead = actor_.output_grad(0, actor_ws_);
-      for (int64_t i = 0; i < B; ++i)
-        for (int64_t j = 0; j < A; ++j) {
-          const float a = action[i * C + j];
-          const float d_action = da[i * A + j] + da[B * A + i * A + j];
-          const float du = d_action * (1.0f - a * a) + coef * 2.0f * a;
-          const float raw = head[i * 2 * A + A + j];
-          const float d_log_std = du * sd[i * A + j] * noise[i * A + j] - coef;
-          dhead[i * 2 * A + j] = du;
-          dhead[i * 2 * A + A + j] = (raw >= lo && raw <= hi) ? d_log_std : 0.0f;
-        }
-    }
+                        d_critic_action_.data() + c * B * A, D, A);
+    for (int64_t k = 0; k < B * A; ++k)
+      d_action_[k] = d_critic_action_[k] + d_critic_action_[B * A + k];
+    const float penalty = static_cast<float>(config_.action_penalty);
+    const double penalty_sum =
+        penalty > 0 ? losses::action_penalty(pi_action, C, B, A, penalty, d_action_.data()) : 0.0;
+    squashed_gaussian(config_, A)
+        .backward(actor_.output(0, actor_ws_), ptr(noise_), ptr(std_), pi_action, C,
+                  d_action_.data(), /*d_log_prob=*/alpha * inv_b, B,
+                  actor_.output_grad(0, actor_ws_));
     actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
+    double loss_sum = 0.0;
+    for (int64_t i = 0; i < B; ++i) loss_sum += alpha * log_prob_[i] - min_q_[i];
     stats.actor_loss = loss_sum / static_cast<double>(B);
-    stats.entropy = -log_prob_sum / static_cast<double>(B);
+    if (penalty > 0) stats.actor_loss += penalty * penalty_sum / static_cast<double>(B);
+    stats.entropy = -losses::mean(log_prob_.data(), B);
 
-    // Temperature step, eq. (6): J(alpha) = -mean(exp(log_alpha) (log pi + H_target)), whose
-    // derivative with respect to log alpha is J itself.
+    // Temperature step, eq. (6), on log alpha.
     if (config_.sac.learn_alpha) {
-      double sum = 0.0;
-      for (int64_t i = 0; i < B; ++i) sum += log_prob_[i] + config_.sac.target_entropy;
-      const float alpha_loss = static_cast<float>(-(alpha * sum) / static_cast<double>(B));
+      const float alpha_loss =
+          losses::temperature_loss(log_prob_.data(), B, alpha, config_.sac.target_entropy);
       ptr(log_alpha_.grads())[0] = alpha_loss;
       alpha_adam_.step(log_alpha_.values(), log_alpha_.grads());
       stats.alpha_loss = alpha_loss;
@@ -230,6 +182,26 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   if (update_index % config_.target_update_interval == 0)
     polyak_average(targets_.parameters(), critics_.parameters(), config_.tau);
   return stats;
+}
+
+void SacUpdate::add_cql_gradients(at::Generator& generator) {
+  // CQL's penalty at actions the batch does not hold: cql_weight sum_j mean_i logsumexp_k
+  // Q_j(s_i, u_ik), u_ik ~ U(-1, 1)^A drawn as [K * B, A] (row k * B + i).
+  const int64_t B = batch_, K = config_.sac.cql_actions, D = in_dim_, A = action_dim_;
+  const int64_t C = critic_in_;
+  cql_actions_.uniform_(-1.0, 1.0, generator);
+  const float* u = ptr(cql_actions_);
+  for (int64_t r = 0; r < K * B; ++r) {
+    std::copy_n(ptr(in_) + (r % B) * C, D, cql_in_.data() + r * C);
+    std::copy_n(u + r * A, A, cql_in_.data() + r * C + D);
+  }
+  for (int c = 0; c < 2; ++c) {
+    critics_.forward(c, cql_in_.data(), C, cql_ws_);
+    losses::logsumexp_penalty(critics_.output(c, cql_ws_), K, B,
+                              static_cast<float>(config_.sac.cql_weight),
+                              critics_.output_grad(c, cql_ws_));
+    critics_.backward(c, cql_in_.data(), C, /*weights=*/true, cql_ws_);
+  }
 }
 
 const float* SacUpdate::actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer) {

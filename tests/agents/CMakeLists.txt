@@ -5,6 +5,6 @@ sacher_add_test(test_agents SOURCES test_agents_update.cpp test_agents_export.cp
                 test_agents_reference.cpp reference_agents.cpp
                 LIBS sacher::agents sacher::envs)
 target_include_directories(test_agents PRIVATE ${PROJECT_SOURCE_DIR}/agents/src)
-# The update kernels alone (torch-free: builds in seconds).
-sacher_add_test(test_kernels SOURCES test_kernels.cpp LIBS sacher::agents)
+# The update kernels and the loss operations alone (torch-free: builds in seconds).
+sacher_add_test(test_kernels SOURCES test_kernels.cpp test_losses.cpp LIBS sacher::agents)
 target_include_directories(test_kernels PRIVATE ${PROJECT_SOURCE_DIR}/agents/src)

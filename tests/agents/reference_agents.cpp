@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "agent_io.h"
 #include "checkpoint.h"
@@ -172,10 +173,23 @@ UpdateStats ReferenceSacAgent::update(const core::Batch& batch) {
   const torch::Tensor critic_in = torch::cat({obs, b.action}, 1);
   const torch::Tensor q1 = q1_->forward(critic_in);
   const torch::Tensor q2 = q2_->forward(critic_in);
-  const torch::Tensor critic_loss =
+  const torch::Tensor bellman_loss =
       0.5 * (torch::mse_loss(q1, target_q) + torch::mse_loss(q2, target_q));
+  torch::Tensor critic_loss = bellman_loss;
+  if (config_.sac.cql_weight > 0) {
+    // CQL's penalty with uniform actions: w sum_j mean_i [logsumexp_k Q_j(s_i, u_ik) - Q_j(s_i,
+    // a_i)], u drawn as [K * B, A] (row k * B + i).
+    const int64_t k = config_.sac.cql_actions, rows = obs.size(0);
+    const torch::Tensor u =
+        torch::empty({k * rows, b.action.size(1)}).uniform_(-1.0, 1.0, generator_);
+    const torch::Tensor cql_in = torch::cat({obs.repeat({k, 1}), u}, 1);
+    for (const auto& [q, net] : {std::pair{q1, q1_.get()}, std::pair{q2, q2_.get()}}) {
+      const torch::Tensor lse = torch::logsumexp(net->forward(cql_in).view({k, rows}), 0);
+      critic_loss = critic_loss + config_.sac.cql_weight * (lse - q.squeeze(1)).mean();
+    }
+  }
   adam_step(*critic_optimizer_, critic_loss);
-  stats.critic_loss = critic_loss.item<double>();
+  stats.critic_loss = bellman_loss.item<double>();
   stats.q_mean = q1.detach().mean().item<double>();
 
   if (updates_ % config_.actor_update_interval == 0) {
@@ -188,7 +202,9 @@ UpdateStats ReferenceSacAgent::update(const core::Batch& batch) {
       const SquashedSample pi = sample_squashed_gaussian(mean, log_std, generator_);
       const torch::Tensor pi_in = torch::cat({obs, pi.action}, 1);
       const torch::Tensor min_q_pi = torch::min(q1_->forward(pi_in), q2_->forward(pi_in));
-      const torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
+      torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
+      if (config_.action_penalty > 0)
+        actor_loss = actor_loss + config_.action_penalty * pi.action.pow(2).sum(1).mean();
       adam_step(*actor_optimizer_, actor_loss);
       log_prob = pi.log_prob.detach();
       stats.actor_loss = actor_loss.item<double>();
@@ -367,7 +383,9 @@ UpdateStats ReferenceDeterministicAgent::update(const core::Batch& batch) {
   if (updates_ % config_.actor_update_interval == 0) {
     FrozenParameters frozen_critic(critics_[0]->parameters());
     const torch::Tensor pi_action = torch::tanh(actor_->forward(obs));
-    const torch::Tensor actor_loss = -critics_[0]->forward(torch::cat({obs, pi_action}, 1)).mean();
+    torch::Tensor actor_loss = -critics_[0]->forward(torch::cat({obs, pi_action}, 1)).mean();
+    if (config_.action_penalty > 0)
+      actor_loss = actor_loss + config_.action_penalty * pi_action.pow(2).sum(1).mean();
     adam_step(*actor_optimizer_, actor_loss);
     stats.actor_loss = actor_loss.item<double>();
   }

@@ -186,7 +186,9 @@ void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims,
   // One Adam step each: the parameter changes agree (they are about lr in size).
   const auto fast_step = deltas(before, snapshot(trained(*pair.fast)));
   const auto ref_step = deltas(before, snapshot(trained(*pair.ref)));
-  if (adam_step) EXPECT_LT(max_relative_difference(fast_step, ref_step), 2e-3);
+  if (adam_step) {
+    EXPECT_LT(max_relative_difference(fast_step, ref_step), 2e-3);
+  }
   // The Polyak step moved the targets alike.
   EXPECT_FALSE(testing::identical(snapshot(targets(*pair.ref)), targets_before));
   EXPECT_LT(max_relative_difference(snapshot(targets(*pair.fast)), snapshot(targets(*pair.ref))),
@@ -228,6 +230,37 @@ TEST_P(AgainstReference, OneUpdateMatchesTheReferenceForOtherShapes) {
   config.sac.learn_alpha = false;
   config.batch_size = 5;  // fewer rows than the narrow-product threshold
   expect_one_update_matches(config, {3, 0, 1}, false);
+}
+
+// The two worked extensions of docs/extending.md against their oracles: the actor-side action
+// penalty (every algorithm) and the critic-side CQL penalty (SAC), alone and together.
+TEST_P(AgainstReference, OneUpdateWithTheActionPenaltyMatchesTheReference) {
+  AgentConfig config = one_step_config(testing::small_config(GetParam()));
+  config.action_penalty = 0.7;
+  expect_one_update_matches(config, uav_dims(), true);
+  expect_one_update_matches(config, uav_dims(), false, /*step=*/3);
+}
+
+TEST(AgainstReferenceSac, OneUpdateWithTheCqlPenaltyMatchesTheReference) {
+  AgentConfig config = one_step_config(testing::small_config("sac"));
+  config.sac.cql_weight = 2.0;
+  config.sac.cql_actions = 3;
+  {
+    SCOPED_TRACE("small, 3 actions");
+    expect_one_update_matches(config, uav_dims(), true);
+  }
+  config.sac.cql_actions = 1;
+  config.action_penalty = 0.3;
+  {
+    SCOPED_TRACE("small, 1 action, action penalty");
+    expect_one_update_matches(config, uav_dims(), false, /*step=*/3);
+  }
+  config = one_step_config(testing::table1_config("sac"));
+  config.sac.cql_weight = 0.5;
+  {
+    SCOPED_TRACE("Table 1 sizes");  // gradients of the order of Adam's eps: steps left out
+    expect_one_update_matches(config, uav_dims(), false, /*step=*/2, /*adam_step=*/false);
+  }
 }
 
 TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {

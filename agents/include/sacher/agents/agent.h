@@ -99,6 +99,11 @@ struct SacConfig {
   bool learn_alpha = true;       ///< learn log alpha with eq. (6); else alpha fixed
   double log_std_min = -20.0;    ///< log-std clamp, lower bound (SB3)
   double log_std_max = 2.0;      ///< log-std clamp, upper bound (SB3)
+  /// Critic-side term, CQL's penalty with uniform actions (Kumar et al. 2020): each critic's
+  /// loss adds cql_weight * mean_i [logsumexp_k Q(s_i, u_ik) - Q(s_i, a_i)], u_ik ~ U(-1, 1)^A,
+  /// k < cql_actions (0: none; docs/extending.md).
+  double cql_weight = 0.0;
+  int cql_actions = 10;
 };
 
 /// TD3's own keys (its actor delay is actor_update_interval, which every algorithm has).
@@ -139,6 +144,9 @@ struct AgentConfig {
   int actor_update_interval = 1;
   int target_update_interval = 1;  ///< the Polyak step every n updates (TD3 default 2)
   double exploration_noise = 0.1;  ///< DDPG, TD3: Gaussian action noise std (action units)
+  /// Actor-side term: the actor loss adds action_penalty * mean_i |a_i|^2 of the policy's
+  /// actions a in [-1, 1]^A (0: none; docs/extending.md).
+  double action_penalty = 0.0;
 
   SacConfig sac;  ///< SAC only
   Td3Config td3;  ///< TD3 only

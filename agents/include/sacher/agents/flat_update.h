@@ -230,10 +230,16 @@ class SacUpdate {
   // Workspace for batch size batch_ (see ensure_workspace).
   int64_t batch_ = 0;
   StackedMlps::Workspace actor_ws_, critic_ws_, target_ws_, act_ws_;
-  torch::Tensor in_, next_in_, pi_in_;               // [B, D + A]: [normalised s (or s'), a]
-  torch::Tensor noise_, pre_tanh_, std_;             // [B, A]
-  std::vector<float> log_prob_, next_log_prob_, y_;  // [B]
-  std::vector<float> d_action_;                      // [2, B, A]
+  torch::Tensor in_, next_in_, pi_in_;  // [B, D + A]: [normalised s (or s'), a]
+  torch::Tensor noise_, std_;           // [B, A]
+  std::vector<float> log_prob_, next_log_prob_, min_q_, y_;  // [B]
+  std::vector<float> d_critic_action_;                       // [2, B, A]: per critic
+  std::vector<float> d_action_;                              // [B, A]: their sum
+  // CQL's penalty (cql_weight > 0): critic inputs at K = cql_actions uniform actions per row.
+  void add_cql_gradients(at::Generator& generator);
+  torch::Tensor cql_actions_;  // [K * B, A]
+  std::vector<float> cql_in_;  // [K * B, C]
+  StackedMlps::Workspace cql_ws_;
   // The actor's head rows [n, 2A] (mean, log-std) for raw inputs: act() and policy_stats().
   const float* actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer);
   std::vector<float> act_in_;  // act(): [n, D]
@@ -277,10 +283,10 @@ class DeterministicUpdate {
 
   int64_t batch_ = 0;
   StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;
-  torch::Tensor in_, next_in_, pi_in_;  // [B, D + A]
-  torch::Tensor noise_;                 // [B, A], target smoothing
-  std::vector<float> y_, d_action_;     // [B], [B, A]
-  std::vector<float> act_in_;           // act(): [n, D]
+  torch::Tensor in_, next_in_, pi_in_;       // [B, D + A]
+  torch::Tensor noise_;                      // [B, A], target smoothing
+  std::vector<float> y_, min_q_, d_action_;  // [B], [B], [B, A]
+  std::vector<float> act_in_;                // act(): [n, D]
 };
 
 }  // namespace sacher::agents

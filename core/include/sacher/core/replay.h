@@ -1,5 +1,6 @@
 #pragma once
 // Replay storage and minibatches (torch-free). See replay_storage.h and samplers.h.
+#include <cstddef>
 #include <vector>
 
 namespace sacher::core {
