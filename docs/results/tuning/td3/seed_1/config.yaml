@@ -1,6 +1,6 @@
 experiment: tuning
 trial: 7
-algorithm: {name: td3, preset: td3, agent: {algorithm: td3, input_features: goal_obstacles2, hidden: [256, 256], activation: relu, lr_actor: 0.0003, lr_critic: 0.0003, gamma: 0.99, tau: 0.005, batch_size: 256, exploration_noise: 0.1, policy_noise: 0.2, noise_clip: 0.5, policy_delay: 2, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: uniform, her_strategy: episode, her_k: 4, her_variant: stored, capacity: 1000000, n_step: 1}}
+algorithm: {name: td3, preset: td3, agent: {algorithm: td3, input_features: goal_obstacles2, hidden: [256, 256], activation: relu, lr_actor: 0.0003, lr_critic: 0.0003, gamma: 0.99, tau: 0.005, batch_size: 256, actor_update_interval: 2, target_update_interval: 2, exploration_noise: 0.1, policy_noise: 0.2, noise_clip: 0.5, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: uniform, her_strategy: episode, her_k: 4, her_variant: stored, capacity: 1000000, n_step: 1}}
 seed: 1
 env:
   name: uav

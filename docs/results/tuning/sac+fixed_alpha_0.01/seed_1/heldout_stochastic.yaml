@@ -1,0 +1,10 @@
+epoch: 60
+seed: 1
+episodes: 1000
+success: 0.079
+success_ci95: [0.06384721576082919, 0.09737491488400823]
+collision: 0.264
+clean_success: 0.054
+clean_success_ci95: [0.04162131372306273, 0.06979215484605245]
+collision_forced: 0.088
+clean_success_unforced: 0.05921052631578947
