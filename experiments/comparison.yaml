@@ -4,12 +4,16 @@
 # seeds, 400 epochs x 20 episodes (~1M env steps). Reported on the held-out test set.
 #   SACHER: SAC + HER with `future` goals and initial temperature 0.1, the study's round 4
 #     (docs/learning.md), fixed before the comparison.
-# The baselines (SAC, DDPG, DDPG+HER) join with the setting experiments/comparison/tuning.yaml
-# picks for them on the fixed tasks.
+# The baselines take the setting experiments/comparison/tuning.yaml picked for them on the fixed
+# tasks (docs/results.md, "Baseline tuning"):
+#   SAC: temperature fixed at 0.003 (7.9 % curve clean success, against 4.9 % learned).
+#   DDPG and DDPG+HER (the original HER pairing): exploration noise 0.2 (19.3 %, against 17.9 %
+#     for 0.1 and 17.7 % for 0.3, inside the seed spread).
 # Replay: capacity counts rows, and SACHER stores k = 4 relabelled copies of every step, so its
 # 1M rows hold the last ~200k env steps while the baselines keep their whole history.
-# Run in halves on two cores:
-#   sacher run experiments/comparison.yaml --set 'seeds=[0,1]' --out runs/comparison_01
+# Run in parts on two cores, by seeds and by algorithms (--only), each part its own folder:
+#   sacher run experiments/comparison.yaml --set 'seeds=[0,1]' --only sacher --out runs/comparison_sacher_01
+#   sacher run experiments/comparison.yaml --set 'seeds=[0,1]' --only sac,ddpg,ddpg_her --out runs/comparison_baselines_01
 name: comparison
 env:
   name: uav
@@ -17,6 +21,13 @@ env:
 algorithms:
   - name: sacher
     agent: {input_features: goal_obstacles2, initial_alpha: 0.1}
+    replay: {her_strategy: future}
+  - name: sac
+    agent: {input_features: goal_obstacles2, learn_alpha: false, initial_alpha: 0.003}
+  - name: ddpg
+    agent: {input_features: goal_obstacles2, exploration_noise: 0.2}
+  - name: ddpg_her
+    agent: {input_features: goal_obstacles2, exploration_noise: 0.2}
     replay: {her_strategy: future}
 seeds: [0, 1, 2, 3]
 train:

@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--launcher", run.launcher, "local or slurm (default: runner.launcher)")
       ->check(CLI::IsMember({"local", "slurm"}));
   run_cmd->add_flag("--dry-run", run.dry_run, "with --launcher slurm: print the batch script only");
+  run_cmd
+      ->add_option("--only", run.only,
+                   "run only these algorithms' trials (labels, comma-separated); the others wait")
+      ->delimiter(',');
 
   std::string config_file;
   std::vector<std::string> config_overrides;

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -230,6 +231,14 @@ RunOutcome run_experiment(const RunOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment, o.overrides);
   const std::string run_dir = o.out.empty() ? "runs/" + e.name : o.out;
   const Launcher launcher = o.launcher.empty() ? e.runner.launcher : parse_launcher(o.launcher);
+  std::string labels;  // --only names labels of the file: checked before anything is written
+  for (const auto& a : e.algorithms) labels += (labels.empty() ? "" : ", ") + a.label;
+  for (const auto& name : o.only) {
+    const bool known = std::any_of(e.algorithms.begin(), e.algorithms.end(),
+                                   [&](const AlgorithmSpec& a) { return a.label == name; });
+    SACHER_CHECK(known, "--only " << name << ": " << e.source << " has no algorithm of that label"
+                                  << " (its algorithms: " << labels << ")");
+  }
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
     // Compared by meaning: the saved config is read again by this build (keys added since take
@@ -270,6 +279,9 @@ RunOutcome run_experiment(const RunOptions& o) {
   }
   std::vector<int> pending_trials;
   for (const auto& t : e.trials()) {
+    if (!o.only.empty() &&
+        std::find(o.only.begin(), o.only.end(), t.algorithm->label) == o.only.end())
+      continue;
     // A done trial with fewer epochs than asked for is extended from its last checkpoint.
     const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));
     if (st.state != "done" || st.epoch < e.train.epochs) pending_trials.push_back(t.index);

@@ -87,6 +87,21 @@ sed -i 's/device: cpu}/device: cpu, implementation: reference}/g' "$tmp/old_run/
 expect_error "does not read with this build of sacher" run "$tmp/tiny.yaml" --out "$tmp/old_run" --resume --set train.epochs=2
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" --force > /dev/null 2>&1 || { echo "FAIL: --force"; fails=$((fails + 1)); }
 
+# --only runs the named algorithms' trials; the others wait, and a later --resume runs them to
+# the rows of a run that had them from the start.
+expect_error "--only sacc: $tmp/tiny.yaml has no algorithm of that label (its algorithms: sac, ddpg)" \
+  run "$tmp/tiny.yaml" --out "$tmp/only_bad" --only sac,sacc
+[ ! -e "$tmp/only_bad" ] || { echo "FAIL: a bad --only wrote $tmp/only_bad"; fails=$((fails + 1)); }
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/only" --only ddpg > /dev/null 2>&1
+if grep -q "state: done" "$tmp/only/ddpg/seed_0/status.yaml" 2>/dev/null &&
+   ! grep -q "state: done" "$tmp/only/sac/seed_0/status.yaml" 2>/dev/null &&
+   "$sacher" run "$tmp/tiny.yaml" --out "$tmp/only" --resume > /dev/null 2>&1 &&
+   cmp -s <(cut -d, -f1-3,5- "$tmp/only/sac/seed_0/progress.csv") <(cut -d, -f1-3,5- "$tmp/run/sac/seed_0/progress.csv"); then
+  echo "ok: --only ddpg runs ddpg's trial alone; --resume then runs sac's to the rows of a full run"
+else
+  echo "FAIL: --only"; fails=$((fails + 1))
+fi
+
 # A trial whose checkpoint is corrupt fails with its error; the other one still runs.
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/broken" --set train.epochs=1 > /dev/null 2>&1
 sed -i 's/epochs: 1$/epochs: 2/' "$tmp/broken/config.yaml"

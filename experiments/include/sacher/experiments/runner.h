@@ -18,7 +18,10 @@ struct RunOptions {
   int workers = -1;                    ///< parallel local trials; -1: from the file
   std::string launcher;                ///< "local" or "slurm"; empty: from the file
   bool dry_run = false;                ///< slurm: print the batch script, submit nothing
-  std::string sacher_exe;              ///< this program, for the trial processes
+  /// Run only these algorithms' trials (labels, e.g. "sac" or "sac+alpha_0.01"); empty: all.
+  /// The run folder still holds every trial; the others wait for a later run.
+  std::vector<std::string> only;
+  std::string sacher_exe;  ///< this program, for the trial processes
 };
 
 /// What run_experiment did.
