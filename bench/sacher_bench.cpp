@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "reference_agents.h"  // the autograd oracle, from tests/agents
 #include "sacher/agents/agent.h"
 #include "sacher/control/reference.h"
 #include "sacher/control/tracking.h"
@@ -640,6 +641,16 @@ int run(const Options& o) {
         "GEMM " + std::to_string(static_cast<int>(std::lround(u.gemm))) + " GFLOP/s alongside");
   }
   const double sac_ups = updates["sac_fast"].updates_per_s;
+  {
+    // The autograd oracle (tests/agents/reference_agents.cpp) on the same batches: what the
+    // explicit-gradient update buys.
+    auto oracle = agents::testing::make_reference_agent(sac_config, dims, 1);
+    const UpdateFigures u = measure_updates(*oracle, batches, repeats, per_repeat, flop.sac);
+    res.number("updates", "sac_autograd_updates_per_s", u.updates_per_s, "updates/s",
+               "the autograd oracle");
+    res.number("updates", "sac_autograd_fraction_of_ceiling", u.fraction, "");
+    res.number("updates", "sac_speedup_over_autograd", sac_ups / u.updates_per_s, "x");
+  }
   if (default_openblas_threads > 1) {
     // What a process gets that leaves OpenBLAS at its default thread count.
     set_openblas_threads(default_openblas_threads);

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "flat_update.h"
+#include "networks.h"
 #include "sacher/agents/agent.h"
-#include "sacher/agents/flat_update.h"
-#include "sacher/agents/networks.h"
 #include "sacher/core/rng.h"
 
 namespace sacher::agents::detail {

@@ -6,9 +6,9 @@
 // networks, initialisation, checkpoints and export live here; the update is
 // deterministic_update.cpp's (checked against tests/agents/reference_agents.cpp).
 #include "agent_io.h"
+#include "algorithms.h"
 #include "checkpoint.h"
-#include "sacher/agents/algorithms.h"
-#include "sacher/agents/flat_update.h"
+#include "flat_update.h"
 
 namespace sacher::agents {
 

@@ -2,7 +2,7 @@
 // Input preparation shared by the updates (flat_update.h); private to the library.
 #include <cstdint>
 
-#include "sacher/agents/networks.h"
+#include "networks.h"
 #include "sacher/core/replay.h"
 
 namespace sacher::agents::detail {

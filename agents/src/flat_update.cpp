@@ -1,6 +1,6 @@
 // Shared pieces of the updates (flat_update.h): flat parameter buffers, Adam on them,
 // stacked networks with written-out passes, and the BLAS product they use.
-#include "sacher/agents/flat_update.h"
+#include "flat_update.h"
 
 #include <dlfcn.h>
 

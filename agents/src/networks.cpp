@@ -1,6 +1,6 @@
 // The torch networks and their pieces (networks.h): MLPs, the squashed-Gaussian actor,
 // initialisation, parameter copies and the observation normaliser.
-#include "sacher/agents/networks.h"
+#include "networks.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 

@@ -1,6 +1,6 @@
 // The algorithms' registration table and make_agent (agent.h): one entry per algorithm.
 #include "agent_io.h"
-#include "sacher/agents/algorithms.h"
+#include "algorithms.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "agent_io.h"
+#include "algorithms.h"
 #include "checkpoint.h"
-#include "sacher/agents/algorithms.h"
-#include "sacher/agents/flat_update.h"
+#include "flat_update.h"
 
 namespace sacher::agents {
 

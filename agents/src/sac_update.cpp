@@ -8,8 +8,8 @@
 
 #include "agent_io.h"
 #include "flat_internal.h"
+#include "flat_update.h"
 #include "losses.h"
-#include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {

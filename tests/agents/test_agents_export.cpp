@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "agent_test_util.h"
-#include "sacher/agents/algorithms.h"
+#include "algorithms.h"
 #include "sacher/agents/policy_file.h"
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"

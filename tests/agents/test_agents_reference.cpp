@@ -2,17 +2,20 @@
 // autograd, torch::optim::Adam) for SAC, DDPG and TD3: same losses, gradients and Adam steps
 // from identical weights, batch and noise; the same actions; flat buffers aliasing the module
 // parameters; checkpoints readable by either; Adam on flat buffers; the retired config key.
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "agent_io.h"
 #include "agent_test_util.h"
+#include "algorithms.h"
 #include "checkpoint.h"
+#include "flat_update.h"
 #include "reference_agents.h"
-#include "sacher/agents/algorithms.h"
-#include "sacher/agents/flat_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -198,70 +201,126 @@ void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims,
                            torch::randn({4}, generator_of(*pair.ref))));
 }
 
-TEST_P(AgainstReference, OneUpdateMatchesTheReferenceAtTable1Sizes) {
-  expect_one_update_matches(one_step_config(testing::table1_config(GetParam())), uav_dims(), false);
+// Every one-update equivalence case, in one list: how its configuration differs from Table 1
+// or the small networks (actor and targets in every update), the sizes, the normaliser, the
+// batch (odd steps carry a per-row discount, the n-step target) and whether the Adam steps are
+// compared (Adam's first step g / (|g| + eps) amplifies float rounding where a gradient is of
+// the order of eps, which Table 1 sizes with a discount or the CQL penalty reach). Each case
+// runs for every algorithm it names (empty: all), as its own test.
+struct UpdateCase {
+  const char* name;
+  std::vector<std::string> algorithms;
+  std::function<void(AgentConfig&)> change;
+  bool table1 = false;
+  AgentDims dims = uav_dims();
+  bool normalize = false;
+  int step = 2;
+  bool adam_step = true;
+};
+
+const std::vector<UpdateCase>& update_cases() {
+  static const std::vector<UpdateCase> cases = {
+      {"Table1Sizes", {}, [](AgentConfig&) {}, true},
+      // The n-step target r + discount_i (1 - done) V(s') with a per-row discount.
+      {"PerRowDiscountAtTable1Sizes", {}, [](AgentConfig&) {}, true, uav_dims(), false, 3, false},
+      {"PerRowDiscountWithNormaliser", {}, [](AgentConfig&) {}, false, uav_dims(), true, 5},
+      {"NormaliserAndTanh",
+       {},
+       [](AgentConfig& c) {
+         c.activation = Activation::kTanh;
+         c.normalize_observations = true;
+         c.sac.initial_alpha = 0.3;
+       },
+       false,
+       uav_dims(),
+       true},
+      {"ThreeHiddenLayersAndClampedLogStds",
+       {},
+       [](AgentConfig& c) {
+         c.hidden = {12, 20, 8};  // three hidden layers of different widths
+         c.batch_size = 17;
+         c.sac.log_std_min = -1.0;  // SAC: clamps some log-stds, whose gradient stops
+         c.sac.log_std_max = -0.5;
+       },
+       false,
+       {4, 3, 2}},
+      {"FewerRowsThanTheNarrowThreshold",
+       {},
+       [](AgentConfig& c) {
+         c.hidden = {6};
+         c.sac.learn_alpha = false;
+         c.batch_size = 5;
+       },
+       false,
+       {3, 0, 1}},
+      // The two worked extensions of docs/extending.md: the actor-side action penalty (every
+      // algorithm) and the critic-side CQL penalty (SAC), alone and together.
+      {"ActionPenaltyWithNormaliser",
+       {},
+       [](AgentConfig& c) { c.action_penalty = 0.7; },
+       false,
+       uav_dims(),
+       true},
+      {"ActionPenaltyWithPerRowDiscount",
+       {},
+       [](AgentConfig& c) { c.action_penalty = 0.7; },
+       false,
+       uav_dims(),
+       false,
+       3},
+      {"CqlThreeActions",
+       {"sac"},
+       [](AgentConfig& c) {
+         c.sac.cql_weight = 2.0;
+         c.sac.cql_actions = 3;
+       },
+       false,
+       uav_dims(),
+       true},
+      {"CqlOneActionWithActionPenalty",
+       {"sac"},
+       [](AgentConfig& c) {
+         c.sac.cql_weight = 2.0;
+         c.sac.cql_actions = 1;
+         c.action_penalty = 0.3;
+       },
+       false,
+       uav_dims(),
+       false,
+       3},
+      {"CqlAtTable1Sizes",
+       {"sac"},
+       [](AgentConfig& c) { c.sac.cql_weight = 0.5; },
+       true,
+       uav_dims(),
+       false,
+       2,
+       false},
+  };
+  return cases;
 }
 
-// The n-step target r + discount_i (1 - done) V(s') with a per-row discount, as the n-step
-// sampler writes it: losses, gradients and targets against the oracle.
-TEST_P(AgainstReference, OneUpdateWithAPerRowDiscountMatchesTheReference) {
-  expect_one_update_matches(one_step_config(testing::table1_config(GetParam())), uav_dims(), false,
-                            /*step=*/3, /*adam_step=*/false);
-  expect_one_update_matches(one_step_config(testing::small_config(GetParam())), uav_dims(), true,
-                            /*step=*/5);
+class OneUpdate : public ::testing::TestWithParam<std::tuple<std::string, size_t>> {};
+
+TEST_P(OneUpdate, MatchesTheReference) {
+  const std::string& algorithm = std::get<0>(GetParam());
+  const UpdateCase& c = update_cases().at(std::get<1>(GetParam()));
+  if (!c.algorithms.empty() &&
+      std::find(c.algorithms.begin(), c.algorithms.end(), algorithm) == c.algorithms.end())
+    GTEST_SKIP() << c.name << " is a case of " << c.algorithms.front() << " only";
+  AgentConfig config =
+      c.table1 ? testing::table1_config(algorithm) : testing::small_config(algorithm);
+  c.change(config);
+  expect_one_update_matches(one_step_config(config), c.dims, c.normalize, c.step, c.adam_step);
 }
 
-TEST_P(AgainstReference, OneUpdateMatchesTheReferenceWithNormaliserAndTanh) {
-  AgentConfig config = one_step_config(testing::small_config(GetParam()));
-  config.activation = Activation::kTanh;
-  config.normalize_observations = true;
-  config.sac.initial_alpha = 0.3;
-  expect_one_update_matches(config, uav_dims(), true);
-}
-
-TEST_P(AgainstReference, OneUpdateMatchesTheReferenceForOtherShapes) {
-  AgentConfig config = one_step_config(testing::small_config(GetParam()));
-  config.hidden = {12, 20, 8};  // three hidden layers of different widths
-  config.batch_size = 17;
-  config.sac.log_std_min = -1.0;  // SAC: clamps some log-stds, whose gradient stops
-  config.sac.log_std_max = -0.5;
-  expect_one_update_matches(config, {4, 3, 2}, false);
-  config.hidden = {6};
-  config.sac.learn_alpha = false;
-  config.batch_size = 5;  // fewer rows than the narrow-product threshold
-  expect_one_update_matches(config, {3, 0, 1}, false);
-}
-
-// The two worked extensions of docs/extending.md against their oracles: the actor-side action
-// penalty (every algorithm) and the critic-side CQL penalty (SAC), alone and together.
-TEST_P(AgainstReference, OneUpdateWithTheActionPenaltyMatchesTheReference) {
-  AgentConfig config = one_step_config(testing::small_config(GetParam()));
-  config.action_penalty = 0.7;
-  expect_one_update_matches(config, uav_dims(), true);
-  expect_one_update_matches(config, uav_dims(), false, /*step=*/3);
-}
-
-TEST(AgainstReferenceSac, OneUpdateWithTheCqlPenaltyMatchesTheReference) {
-  AgentConfig config = one_step_config(testing::small_config("sac"));
-  config.sac.cql_weight = 2.0;
-  config.sac.cql_actions = 3;
-  {
-    SCOPED_TRACE("small, 3 actions");
-    expect_one_update_matches(config, uav_dims(), true);
-  }
-  config.sac.cql_actions = 1;
-  config.action_penalty = 0.3;
-  {
-    SCOPED_TRACE("small, 1 action, action penalty");
-    expect_one_update_matches(config, uav_dims(), false, /*step=*/3);
-  }
-  config = one_step_config(testing::table1_config("sac"));
-  config.sac.cql_weight = 0.5;
-  {
-    SCOPED_TRACE("Table 1 sizes");  // gradients of the order of Adam's eps: steps left out
-    expect_one_update_matches(config, uav_dims(), false, /*step=*/2, /*adam_step=*/false);
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Agents, OneUpdate,
+                         ::testing::Combine(::testing::Values("sac", "ddpg", "td3"),
+                                            ::testing::Range<size_t>(0, update_cases().size())),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" +
+                                  update_cases().at(std::get<1>(info.param)).name;
+                         });
 
 TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {
   AgentConfig config = testing::small_config(GetParam());

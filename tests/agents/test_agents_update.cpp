@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "agent_test_util.h"
-#include "sacher/agents/algorithms.h"
+#include "algorithms.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {

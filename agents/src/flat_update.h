@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "networks.h"
 #include "sacher/agents/agent.h"
-#include "sacher/agents/networks.h"
 #include "sacher/core/replay.h"
 
 namespace sacher::agents {

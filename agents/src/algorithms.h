@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "networks.h"
 #include "sacher/agents/agent.h"
-#include "sacher/agents/networks.h"
 #include "sacher/core/rng.h"
 
 namespace sacher::agents {
