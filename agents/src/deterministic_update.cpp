@@ -2,7 +2,6 @@
 // versions they are checked against are tests/agents/reference_agents.cpp. Notation as
 // sac_update.cpp; the critics are stacked networks 0 (Q or Q1) and 1 (Q2, TD3 only).
 #include <algorithm>
-#include <cmath>
 
 #include "agent_io.h"
 #include "flat_internal.h"
@@ -159,8 +158,7 @@ void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer&
   detail::normalized_rows(obs_goal, n, D, normalizer, act_in_.data(), D);
   actor_.prepare(act_ws_, n);
   actor_.forward(0, act_in_.data(), D, act_ws_);
-  const float* mu = actor_.output(0, act_ws_);
-  for (int64_t i = 0; i < n * A; ++i) action[i] = std::tanh(mu[i]);
+  losses::squash(actor_.output(0, act_ws_), n, A, action, A);
 }
 
 }  // namespace sacher::agents
