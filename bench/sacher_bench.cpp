@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "reference_agents.h"  // the autograd oracle, from tests/agents
+#include "autograd_learners.h"  // the autograd oracle, from tests/agents
 #include "sacher/agents/agent.h"
 #include "sacher/control/reference.h"
 #include "sacher/control/tracking.h"
@@ -642,7 +642,7 @@ int run(const Options& o) {
   }
   const double sac_ups = updates["sac_fast"].updates_per_s;
   {
-    // The autograd oracle (tests/agents/reference_agents.cpp) on the same batches: what the
+    // The autograd learner (tests/agents/autograd_learners.cpp) on the same batches: what the
     // explicit-gradient update buys.
     auto oracle = agents::testing::make_reference_agent(sac_config, dims, 1);
     const UpdateFigures u = measure_updates(*oracle, batches, repeats, per_repeat, flop.sac);

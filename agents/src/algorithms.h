@@ -1,33 +1,34 @@
 #pragma once
-// The agents behind make_agent() (SAC; DDPG and TD3 as one class), with torch-level access to
-// their networks for tests and tools. Each has one update (flat_update.h: sac_update.cpp,
-// deterministic_update.cpp) that reads top to bottom: critic target, critic step, actor step,
-// temperature step (SAC), Polyak averaging, each loss with its derivative written beside it.
+// The agents behind make_agent(), one shell per algorithm family (SAC; DDPG and TD3), with
+// torch-level access to their networks for tests and tools. A shell builds and initialises the
+// networks, keeps the normaliser, generators and update count, and walks the checkpoint; its
+// learner (learner.h) does the update. The library's learners (flat_update.h: sac_update.cpp,
+// deterministic_update.cpp) read top to bottom: critic target, critic step, actor step,
+// temperature step (SAC), Polyak averaging, each loss a named operation (losses.h).
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "learner.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/rng.h"
 
 namespace sacher::agents {
 
-class SacUpdate;
-class DeterministicUpdate;
-
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
 /// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
 class SacAgent final : public Agent {
  public:
-  SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  /// The networks from `trial_seed`, stepped by the learner `make_learner` makes over them.
+  SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed,
+           SacLearnerMaker make_learner = flat_sac_learner);
   ~SacAgent() override;
 
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
   PolicyStats policy_stats(const float* obs_goal, int n) override;
   void observe(const float* obs_goal, int n) override;
   /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
-  /// The update is SacUpdate's (flat_update.h).
   UpdateStats update(const core::Batch& batch) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
@@ -37,19 +38,19 @@ class SacAgent final : public Agent {
   AgentDims dims() const override { return dims_; }
   const AgentConfig& config() const override { return config_; }
 
-  SquashedGaussianActor& actor() { return actor_; }
-  Mlp& critic1() { return q1_; }
-  Mlp& critic2() { return q2_; }
-  Mlp& target_critic1() { return q1_target_; }
-  Mlp& target_critic2() { return q2_target_; }
+  SquashedGaussianActor& actor() { return nets_.actor; }
+  Mlp& critic1() { return nets_.q1; }
+  Mlp& critic2() { return nets_.q2; }
+  Mlp& target_critic1() { return nets_.q1_target; }
+  Mlp& target_critic2() { return nets_.q2_target; }
   /// log alpha: [1] float32, a leaf that requires grad.
-  const torch::Tensor& log_alpha() const { return log_alpha_; }
+  const torch::Tensor& log_alpha() const { return nets_.log_alpha; }
   /// The current temperature exp(log_alpha).
   double alpha() const;
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
-  /// The update: flat buffers, explicit gradients (flat_update.h).
-  const SacUpdate& flat_update() const { return *update_; }
+  /// The learner stepping the networks.
+  const Learner& learner() const { return *learner_; }
 
  private:
   AgentConfig config_;
@@ -57,11 +58,8 @@ class SacAgent final : public Agent {
   torch::Device device_;
   at::Generator generator_;
   ObsNormalizer normalizer_;
-  SquashedGaussianActor actor_{nullptr};
-  Mlp q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
-  torch::Tensor log_alpha_;
-  // The update binds the networks above to flat buffers and keeps the Adam states.
-  std::unique_ptr<SacUpdate> update_;
+  SacNetworks nets_;
+  std::unique_ptr<Learner> learner_;  // keeps the optimiser states
   int64_t updates_ = 0;
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
 
@@ -82,7 +80,8 @@ class DeterministicAgent final : public Agent {
  public:
   /// config.algorithm ("ddpg" or "td3") names the agent; `rule` is what its update does.
   DeterministicAgent(DeterministicRule rule, const AgentConfig& config, const AgentDims& dims,
-                     uint64_t trial_seed);
+                     uint64_t trial_seed,
+                     DeterministicLearnerMaker make_learner = flat_deterministic_learner);
   ~DeterministicAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
@@ -100,16 +99,16 @@ class DeterministicAgent final : public Agent {
   const AgentConfig& config() const override { return config_; }
 
   /// The actor MLP; the policy is tanh(actor(s)).
-  Mlp& actor() { return actor_; }
-  Mlp& target_actor() { return actor_target_; }
+  Mlp& actor() { return nets_.actor; }
+  Mlp& target_actor() { return nets_.target_actor; }
   /// Critic i (0, and 1 with twin critics) and its target copy.
-  Mlp& critic(size_t i = 0) { return critics_.at(i); }
-  Mlp& target_critic(size_t i = 0) { return target_critics_.at(i); }
-  size_t critic_count() const { return critics_.size(); }
+  Mlp& critic(size_t i = 0) { return nets_.critics.at(i); }
+  Mlp& target_critic(size_t i = 0) { return nets_.target_critics.at(i); }
+  size_t critic_count() const { return nets_.critics.size(); }
   at::Generator& generator() { return generator_; }
   ObsNormalizer& normalizer() { return normalizer_; }
-  /// The update: flat buffers, explicit gradients (flat_update.h).
-  const DeterministicUpdate& flat_update() const { return *update_; }
+  /// The learner stepping the networks.
+  const Learner& learner() const { return *learner_; }
 
  private:
   template <class Archive>
@@ -122,9 +121,8 @@ class DeterministicAgent final : public Agent {
   at::Generator generator_;
   core::Rng exploration_;
   ObsNormalizer normalizer_;
-  Mlp actor_{nullptr}, actor_target_{nullptr};
-  std::vector<Mlp> critics_, target_critics_;
-  std::unique_ptr<DeterministicUpdate> update_;  // as SacAgent's
+  DeterministicNetworks nets_;
+  std::unique_ptr<Learner> learner_;  // as SacAgent's
   int64_t updates_ = 0;
   UpdateStats last_;
 };

@@ -3,17 +3,17 @@
 // ("Addressing function approximation error in actor-critic methods"): clipped double
 // Q-learning, target policy smoothing, delayed actor and target updates. Losses, Gaussian
 // action noise and defaults as Stable-Baselines3 DDPG / TD3 and the authors' TD3.py. The
-// networks, initialisation, checkpoints and export live here; the update is
-// deterministic_update.cpp's (checked against tests/agents/reference_agents.cpp).
+// shell: networks, initialisation, checkpoints and export; the update is the learner's
+// (deterministic_update.cpp, checked against tests/agents/autograd_learners.cpp).
 #include "agent_io.h"
 #include "algorithms.h"
 #include "checkpoint.h"
-#include "flat_update.h"
 
 namespace sacher::agents {
 
 DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig& config,
-                                       const AgentDims& dims, uint64_t trial_seed)
+                                       const AgentDims& dims, uint64_t trial_seed,
+                                       DeterministicLearnerMaker make_learner)
     : rule_(rule),
       config_(detail::checked(config, dims)),
       dims_(dims),
@@ -27,35 +27,32 @@ DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig
   const std::vector<int64_t> actor_sizes = detail::mlp_sizes(in, config_.hidden, a);
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
   const size_t count = static_cast<size_t>(rule_.critics);
-  actor_ = Mlp(actor_sizes, activation, false);
-  for (size_t i = 0; i < count; ++i) critics_.push_back(Mlp(critic_sizes, activation, false));
+  DeterministicNetworks& n = nets_;
+  n.actor = Mlp(actor_sizes, activation, false);
+  for (size_t i = 0; i < count; ++i) n.critics.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
-  actor_target_ = Mlp(actor_sizes, activation, false);
+  n.target_actor = Mlp(actor_sizes, activation, false);
   for (size_t i = 0; i < count; ++i)
-    target_critics_.push_back(Mlp(critic_sizes, activation, false));
-  init_linear_layers(*actor_, generator_);
-  for (Mlp& q : critics_) init_linear_layers(*q, generator_);
-  copy_parameters(actor_target_->parameters(), actor_->parameters());
+    n.target_critics.push_back(Mlp(critic_sizes, activation, false));
+  init_linear_layers(*n.actor, generator_);
+  for (Mlp& q : n.critics) init_linear_layers(*q, generator_);
+  copy_parameters(n.target_actor->parameters(), n.actor->parameters());
   for (size_t i = 0; i < count; ++i)
-    copy_parameters(target_critics_[i]->parameters(), critics_[i]->parameters());
-  for (auto& p : actor_target_->parameters()) p.requires_grad_(false);
-  for (Mlp& q : target_critics_)
+    copy_parameters(n.target_critics[i]->parameters(), n.critics[i]->parameters());
+  for (auto& p : n.target_actor->parameters()) p.requires_grad_(false);
+  for (Mlp& q : n.target_critics)
     for (auto& p : q->parameters()) p.requires_grad_(false);
-  actor_->to(device_);
-  actor_target_->to(device_);
-  for (Mlp& q : critics_) q->to(device_);
-  for (Mlp& q : target_critics_) q->to(device_);
-
-  // The update (deterministic_update.cpp) binds the networks to its flat buffers and keeps the
-  // Adam states.
-  update_ = std::make_unique<DeterministicUpdate>(config_, dims_, rule_, actor_, actor_target_,
-                                                  critics_, target_critics_);
+  n.actor->to(device_);
+  n.target_actor->to(device_);
+  for (Mlp& q : n.critics) q->to(device_);
+  for (Mlp& q : n.target_critics) q->to(device_);
+  learner_ = make_learner(config_, dims_, rule_, nets_);
 }
 
 DeterministicAgent::~DeterministicAgent() = default;
 
 void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
-  update_->act(obs_goal, n, normalizer_, action);
+  learner_->act(obs_goal, n, /*deterministic=*/true, action, normalizer_, generator_);
   if (!deterministic) {
     detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim,
                                   config_.exploration_noise, exploration_);
@@ -65,7 +62,7 @@ void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, f
 void DeterministicAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats DeterministicAgent::update(const core::Batch& batch) {
-  last_ = update_->update(batch, updates_ + 1, last_, normalizer_, generator_);
+  last_ = learner_->update(batch, updates_ + 1, last_, normalizer_, generator_);
   ++updates_;
   return last_;
 }
@@ -74,17 +71,17 @@ UpdateStats DeterministicAgent::update(const core::Batch& batch) {
 // "critic", twin critics "critic1" and "critic2" (and their targets).
 template <class Archive>
 void DeterministicAgent::checkpoint_parts(Archive& archive) {
-  const bool twin = critics_.size() == 2;
+  const bool twin = nets_.critics.size() == 2;
   const auto name = [twin](const std::string& base, size_t j) {
     return twin ? base + std::to_string(j + 1) : base;
   };
-  archive.module("actor", *actor_);
-  for (size_t j = 0; j < critics_.size(); ++j) archive.module(name("critic", j), *critics_[j]);
-  archive.module("target_actor", *actor_target_);
-  for (size_t j = 0; j < critics_.size(); ++j)
-    archive.module(name("target_critic", j), *target_critics_[j]);
-  archive.adam("actor_optimizer", update_->actor_adam());
-  archive.adam("critic_optimizer", update_->critic_adam());
+  archive.module("actor", *nets_.actor);
+  for (size_t j = 0; j < nets_.critics.size(); ++j)
+    archive.module(name("critic", j), *nets_.critics[j]);
+  archive.module("target_actor", *nets_.target_actor);
+  for (size_t j = 0; j < nets_.critics.size(); ++j)
+    archive.module(name("target_critic", j), *nets_.target_critics[j]);
+  for (const char* key : {"actor_optimizer", "critic_optimizer"}) learner_->optimizer(key, archive);
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);
@@ -101,13 +98,13 @@ void DeterministicAgent::save(const std::string& path) const {
 
 void DeterministicAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);  // copies into the parameters, the views of the update's buffers
+  checkpoint_parts(in);  // copies into the parameters: they keep their storage
 }
 
 void DeterministicAgent::export_policy(const std::string& path, const ExportInfo& info) const {
   detail::PolicyChain chain;
-  chain.activation = actor_->activation();
-  for (const auto& layer : actor_->layers()) {
+  chain.activation = nets_.actor->activation();
+  for (const auto& layer : nets_.actor->layers()) {
     chain.weights.push_back(layer->weight);
     chain.biases.push_back(layer->bias);
   }

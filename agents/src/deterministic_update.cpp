@@ -1,9 +1,10 @@
-// The DDPG and TD3 updates (flat_update.h) with the backward passes written out; the autograd
-// versions they are checked against are tests/agents/reference_agents.cpp. Notation as
+// The DDPG and TD3 learner (flat_update.h) with the backward passes written out; the autograd
+// learner it is checked against is tests/agents/autograd_learners.cpp. Notation as
 // sac_update.cpp; the critics are stacked networks 0 (Q or Q1) and 1 (Q2, TD3 only).
 #include <algorithm>
 
 #include "agent_io.h"
+#include "checkpoint.h"
 #include "flat_internal.h"
 #include "flat_update.h"
 #include "losses.h"
@@ -15,7 +16,7 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
+std::vector<NetworkParameters> network_list(const std::vector<Mlp>& mlps) {
   std::vector<NetworkParameters> out;
   for (const Mlp& m : mlps) out.push_back(network_parameters(m));
   return out;
@@ -24,15 +25,15 @@ std::vector<NetworkParameters> networks(const std::vector<Mlp>& mlps) {
 }  // namespace
 
 DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
-                                         DeterministicRule rule, Mlp actor, Mlp target_actor,
-                                         const std::vector<Mlp>& critics,
-                                         const std::vector<Mlp>& target_critics)
+                                         DeterministicRule rule, DeterministicNetworks& networks)
     : config_(config),
       dims_(dims),
       rule_(rule),
       in_dim_(detail::input_dim(dims)),
       action_dim_(dims.action_dim),
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
+  Mlp &actor = networks.actor, &target_actor = networks.target_actor;
+  const std::vector<Mlp>&critics = networks.critics, &target_critics = networks.target_critics;
   SACHER_DEMAND((rule.critics == 1 || rule.critics == 2) &&
                     critics.size() == static_cast<size_t>(rule.critics) &&
                     target_critics.size() == critics.size(),
@@ -42,8 +43,8 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
   const Activation activation = config.activation;
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
-  critics_ = StackedMlps(networks(critics), /*with_grads=*/true, activation);
-  target_critics_ = StackedMlps(networks(target_critics), /*with_grads=*/false, activation);
+  critics_ = StackedMlps(network_list(critics), /*with_grads=*/true, activation);
+  target_critics_ = StackedMlps(network_list(target_critics), /*with_grads=*/false, activation);
   // From here on the modules' parameters are the views of the buffers.
   actor_.parameters().place_into(*actor);
   target_actor_.parameters().place_into(*target_actor);
@@ -54,6 +55,26 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
     for (const auto& p : q->parameters()) critic_order_.push_back(p);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
+}
+
+AdamSlot DeterministicUpdate::adam_slot(const std::string& key) {
+  if (key == "actor_optimizer") return {&actor_adam_, &actor_.parameters(), actor_order_};
+  SACHER_DEMAND(key == "critic_optimizer", "a DDPG/TD3 optimiser key");
+  return {&critic_adam_, &critics_.parameters(), critic_order_};
+}
+
+void DeterministicUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
+  out.adam(key, adam_slot(key));
+}
+
+void DeterministicUpdate::optimizer(const std::string& key, detail::CheckpointReader& in) {
+  in.adam(key, adam_slot(key));
+}
+
+std::unique_ptr<Learner> flat_deterministic_learner(const AgentConfig& config,
+                                                    const AgentDims& dims, DeterministicRule rule,
+                                                    DeterministicNetworks& networks) {
+  return std::make_unique<DeterministicUpdate>(config, dims, rule, networks);
 }
 
 void DeterministicUpdate::ensure_workspace(int64_t batch) {
@@ -150,8 +171,8 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   return stats;
 }
 
-void DeterministicUpdate::act(const float* obs_goal, int n, const ObsNormalizer& normalizer,
-                              float* action) {
+void DeterministicUpdate::act(const float* obs_goal, int n, bool /*deterministic*/, float* action,
+                              const ObsNormalizer& normalizer, at::Generator& /*generator*/) {
   SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
   const int64_t D = in_dim_, A = action_dim_;
   act_in_.resize(static_cast<size_t>(n) * D);

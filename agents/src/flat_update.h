@@ -1,7 +1,7 @@
 #pragma once
-// The updates of SacAgent and DeterministicAgent (DDPG, TD3), the only ones: explicit matrix
-// products instead of autograd, on parameters kept in flat buffers. The autograd versions they
-// are tested against are tests/agents/reference_agents.cpp.
+// The library's learners (learner.h) for SacAgent and DeterministicAgent (DDPG, TD3): explicit
+// matrix products instead of autograd, on parameters kept in flat buffers. The autograd
+// learners they are tested against are tests/agents/autograd_learners.cpp.
 //
 // - Each group of networks (the actor; the critics; the target critics; the target actor;
 //   log alpha) lives in one contiguous buffer of values and one of gradients. The module
@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "learner.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/replay.h"
@@ -181,39 +182,34 @@ class StackedMlps {
   mutable std::vector<float> columns_;  // backward's gathered input columns of layer 0
 };
 
-/// SacAgent::update and act on the agent's own networks (bound to flat buffers
-/// by the constructor). CPU only.
-class SacUpdate {
+/// SAC's learner: the update and the policy on the agent's own networks, bound to flat buffers
+/// by the constructor. CPU only.
+class SacUpdate final : public Learner {
  public:
-  SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor, Mlp q1,
-            Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha);
+  /// Binds `networks` to the buffers: from then on the modules' parameters and
+  /// networks.log_alpha are views of them.
+  SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks);
 
-  /// Update number `update_index` (1-based, as SacAgent counts) on `batch`; `stats` holds the
-  /// previous update's figures (kept where this update has no actor step). The same random
-  /// draws as the reference: next-action noise [B, A], then policy noise [B, A].
+  /// The same random draws as the autograd learner: next-action noise [B, A], then policy
+  /// noise [B, A] (actor step).
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
-                     const ObsNormalizer& normalizer, at::Generator& generator);
-
-  /// SacAgent::act on the same networks without torch dispatch: obs_goal [n, D] raw inputs,
-  /// action [n, A]; the stochastic action draws noise [n, A] from `generator` as the reference.
-  /// Mean |mu| and mean sigma of the actor's Gaussian on `n` raw inputs (no random draws).
-  PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer);
+                     const ObsNormalizer& normalizer, at::Generator& generator) override;
+  /// Without torch dispatch; the stochastic action draws noise [n, A] from `generator`.
   void act(const float* obs_goal, int n, bool deterministic, float* action,
-           const ObsNormalizer& normalizer, at::Generator& generator);
-
-  /// The optimisers for checkpoints: the actor's, both critics' (Q1's parameters, then Q2's)
-  /// and log alpha's.
-  AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
-  AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
-  AdamSlot alpha_adam() { return {&alpha_adam_, &log_alpha_, log_alpha_.params()}; }
+           const ObsNormalizer& normalizer, at::Generator& generator) override;
+  PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override;
+  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's), alpha_optimizer.
+  void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
+  void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
   const FlatParameters& target_parameters() const { return targets_.parameters(); }
-  /// log alpha [1]: the view that replaces the tensor given to the constructor.
+  /// log alpha [1]: the view that replaces networks.log_alpha.
   const torch::Tensor& log_alpha() const { return log_alpha_.params().front(); }
 
  private:
+  AdamSlot adam_slot(const std::string& key);
   void ensure_workspace(int64_t batch);
   // Samples the squashed Gaussian from the actor's outputs [B, 2A] in actor_ws_.
   void sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
@@ -246,31 +242,31 @@ class SacUpdate {
   torch::Tensor act_noise_;    // act(): [n, A]
 };
 
-/// DeterministicAgent::update and act: TD3's update (twin critics, target smoothing, the actor
-/// and targets every actor_update_interval / target_update_interval updates) and DDPG as its
+/// DDPG's and TD3's learner: TD3's update (twin critics, target smoothing, the actor and
+/// targets every actor_update_interval / target_update_interval updates) with DDPG as its
 /// configuration (DeterministicRule::ddpg()), on the agent's own networks. CPU only.
-class DeterministicUpdate {
+class DeterministicUpdate final : public Learner {
  public:
-  /// `critics` and `target_critics`: rule.critics networks each.
+  /// `networks`: rule.critics critics and target critics; binds them to the buffers.
   DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, DeterministicRule rule,
-                      Mlp actor, Mlp target_actor, const std::vector<Mlp>& critics,
-                      const std::vector<Mlp>& target_critics);
+                      DeterministicNetworks& networks);
 
-  /// Update number `update_index` (1-based) on `batch`; `stats` as SacUpdate::update. Target
-  /// smoothing draws noise [B, A] from `generator`, as the reference.
+  /// Target smoothing draws noise [B, A] from `generator`, as the autograd learner.
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
-                     const ObsNormalizer& normalizer, at::Generator& generator);
-  /// The deterministic action tanh(mu(s)) for raw inputs obs_goal [n, D] into action [n, A].
-  void act(const float* obs_goal, int n, const ObsNormalizer& normalizer, float* action);
-
-  /// The optimisers for checkpoints: the actor's and the critics' (in the critics' order).
-  AdamSlot actor_adam() { return {&actor_adam_, &actor_.parameters(), actor_order_}; }
-  AdamSlot critic_adam() { return {&critic_adam_, &critics_.parameters(), critic_order_}; }
+                     const ObsNormalizer& normalizer, at::Generator& generator) override;
+  /// The deterministic action tanh(mu(s)) whether `deterministic` or not (the shell adds the
+  /// exploration noise); draws nothing.
+  void act(const float* obs_goal, int n, bool deterministic, float* action,
+           const ObsNormalizer& normalizer, at::Generator& generator) override;
+  /// actor_optimizer, critic_optimizer (in the critics' order).
+  void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
+  void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
   const FlatParameters& actor_parameters() const { return actor_.parameters(); }
   const FlatParameters& critic_parameters() const { return critics_.parameters(); }
 
  private:
+  AdamSlot adam_slot(const std::string& key);
   void ensure_workspace(int64_t batch);
 
   AgentConfig config_;

@@ -2,7 +2,7 @@
 // The loss operations of the updates (flat_update.h), each with its value and its gradient, on
 // row-major float arrays; private to the library. An update is one block of these calls per
 // equation, between the networks' forward and backward passes. Each computes what the autograd
-// reference (tests/agents/reference_agents.cpp) computes, in the same float operations.
+// learner (tests/agents/autograd_learners.cpp) computes, in the same float operations.
 #include <cstdint>
 
 #include "sacher/core/replay.h"

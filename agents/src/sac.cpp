@@ -1,18 +1,18 @@
 // Soft actor-critic, paper Sec. 2.1 (eqs. 2-6) and Algorithm 1; Haarnoja et al. 2018 with the
 // learned temperature of "Soft Actor-Critic Algorithms and Applications". Structure and
-// defaults as CleanRL sac_continuous_action.py and Stable-Baselines3 SAC. The networks, their
-// initialisation, checkpoints and export live here; the update is sac_update.cpp's (the
-// autograd version it is checked against is tests/agents/reference_agents.cpp).
+// defaults as CleanRL sac_continuous_action.py and Stable-Baselines3 SAC. The shell: networks,
+// their initialisation, checkpoints and export; the update is the learner's (sac_update.cpp,
+// checked against the autograd learner of tests/agents/autograd_learners.cpp).
 #include <cmath>
 
 #include "agent_io.h"
 #include "algorithms.h"
 #include "checkpoint.h"
-#include "flat_update.h"
 
 namespace sacher::agents {
 
-SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed)
+SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed,
+                   SacLearnerMaker make_learner)
     : config_(detail::checked(config, dims)),
       dims_(dims),
       device_(detail::torch_device(config.device)),
@@ -22,48 +22,44 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
-  actor_ = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
-                                 config_.sac.log_std_max);
-  q1_ = Mlp(critic_sizes, activation, false);
-  q2_ = Mlp(critic_sizes, activation, false);
+  nets_.actor = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
+                                      config_.sac.log_std_max);
+  nets_.q1 = Mlp(critic_sizes, activation, false);
+  nets_.q2 = Mlp(critic_sizes, activation, false);
   // Targets are separate instances holding copies (a holder copy would alias the network).
-  q1_target_ = Mlp(critic_sizes, activation, false);
-  q2_target_ = Mlp(critic_sizes, activation, false);
-  init_linear_layers(*actor_, generator_);
-  init_linear_layers(*q1_, generator_);
-  init_linear_layers(*q2_, generator_);
-  copy_parameters(q1_target_->parameters(), q1_->parameters());
-  copy_parameters(q2_target_->parameters(), q2_->parameters());
-  for (auto& p : parameters_of({q1_target_.get(), q2_target_.get()})) p.requires_grad_(false);
-  actor_->to(device_);
-  for (Mlp* m : {&q1_, &q2_, &q1_target_, &q2_target_}) (*m)->to(device_);
-
-  log_alpha_ =
+  nets_.q1_target = Mlp(critic_sizes, activation, false);
+  nets_.q2_target = Mlp(critic_sizes, activation, false);
+  init_linear_layers(*nets_.actor, generator_);
+  init_linear_layers(*nets_.q1, generator_);
+  init_linear_layers(*nets_.q2, generator_);
+  copy_parameters(nets_.q1_target->parameters(), nets_.q1->parameters());
+  copy_parameters(nets_.q2_target->parameters(), nets_.q2->parameters());
+  for (auto& p : parameters_of({nets_.q1_target.get(), nets_.q2_target.get()}))
+    p.requires_grad_(false);
+  nets_.actor->to(device_);
+  for (Mlp* m : {&nets_.q1, &nets_.q2, &nets_.q1_target, &nets_.q2_target}) (*m)->to(device_);
+  nets_.log_alpha =
       torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
-  // The update (sac_update.cpp) binds the networks to its flat buffers and keeps the Adam
-  // states.
-  update_ = std::make_unique<SacUpdate>(config_, dims_, actor_, q1_, q2_, q1_target_, q2_target_,
-                                        log_alpha_);
-  log_alpha_ = update_->log_alpha();
+  learner_ = make_learner(config_, dims_, nets_);
 }
 
 SacAgent::~SacAgent() = default;
 
-double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
+double SacAgent::alpha() const { return std::exp(nets_.log_alpha.item<double>()); }
 
 void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
-  update_->act(obs_goal, n, deterministic, action, normalizer_, generator_);
+  learner_->act(obs_goal, n, deterministic, action, normalizer_, generator_);
 }
 
 PolicyStats SacAgent::policy_stats(const float* obs_goal, int n) {
-  return update_->policy_stats(obs_goal, n, normalizer_);
+  return learner_->policy_stats(obs_goal, n, normalizer_);
 }
 
 void SacAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
 
 UpdateStats SacAgent::update(const core::Batch& batch) {
-  last_ = update_->update(batch, updates_ + 1, last_, normalizer_, generator_);
+  last_ = learner_->update(batch, updates_ + 1, last_, normalizer_, generator_);
   ++updates_;
   return last_;
 }
@@ -71,15 +67,14 @@ UpdateStats SacAgent::update(const core::Batch& batch) {
 // The checkpoint's parts, in order: save() and load() both walk this one list.
 template <class Archive>
 void SacAgent::checkpoint_parts(Archive& archive) {
-  archive.module("actor", *actor_);
-  archive.module("critic1", *q1_);
-  archive.module("critic2", *q2_);
-  archive.module("target_critic1", *q1_target_);
-  archive.module("target_critic2", *q2_target_);
-  archive.tensor("log_alpha", log_alpha_);
-  archive.adam("actor_optimizer", update_->actor_adam());
-  archive.adam("critic_optimizer", update_->critic_adam());
-  archive.adam("alpha_optimizer", update_->alpha_adam());
+  archive.module("actor", *nets_.actor);
+  archive.module("critic1", *nets_.q1);
+  archive.module("critic2", *nets_.q2);
+  archive.module("target_critic1", *nets_.q1_target);
+  archive.module("target_critic2", *nets_.q2_target);
+  archive.tensor("log_alpha", nets_.log_alpha);
+  for (const char* key : {"actor_optimizer", "critic_optimizer", "alpha_optimizer"})
+    learner_->optimizer(key, archive);
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);
@@ -95,19 +90,20 @@ void SacAgent::save(const std::string& path) const {
 
 void SacAgent::load(const std::string& path) {
   detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);  // copies into the parameters, the views of the update's buffers
+  checkpoint_parts(in);  // copies into the parameters: they keep their storage
 }
 
 void SacAgent::export_policy(const std::string& path, const ExportInfo& info) const {
   // The deterministic policy is tanh(mean head(trunk(s))).
   detail::PolicyChain chain;
-  chain.activation = actor_->trunk()->activation();
-  for (const auto& layer : actor_->trunk()->layers()) {
+  const SquashedGaussianActor& actor = nets_.actor;
+  chain.activation = actor->trunk()->activation();
+  for (const auto& layer : actor->trunk()->layers()) {
     chain.weights.push_back(layer->weight);
     chain.biases.push_back(layer->bias);
   }
-  chain.weights.push_back(actor_->mean_head()->weight);
-  chain.biases.push_back(actor_->mean_head()->bias);
+  chain.weights.push_back(actor->mean_head()->weight);
+  chain.biases.push_back(actor->mean_head()->bias);
   detail::export_tanh_policy(path, info, algorithm(), dims_, chain, normalizer_);
 }
 

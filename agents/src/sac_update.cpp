@@ -1,5 +1,5 @@
-// The SAC update (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
-// autograd version it is checked against is tests/agents/reference_agents.cpp. Notation: B batch
+// The SAC learner (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
+// autograd learner it is checked against is tests/agents/autograd_learners.cpp. Notation: B batch
 // rows, D = obs_dim + goal_dim, A = action_dim, C = D + A critic inputs; the critics are stacked
 // networks 0 (Q1) and 1 (Q2).
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "agent_io.h"
+#include "checkpoint.h"
 #include "flat_internal.h"
 #include "flat_update.h"
 #include "losses.h"
@@ -33,32 +34,55 @@ losses::SquashedGaussian squashed_gaussian(const AgentConfig& config, int64_t ac
 
 }  // namespace
 
-SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SquashedGaussianActor actor,
-                     Mlp q1, Mlp q2, Mlp q1_target, Mlp q2_target, torch::Tensor log_alpha)
+SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
     : config_(config),
       dims_(dims),
       in_dim_(detail::input_dim(dims)),
       action_dim_(dims.action_dim),
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
-  const torch::Device device = log_alpha.device();
+  SquashedGaussianActor& actor = networks.actor;
+  Mlp &q1 = networks.q1, &q2 = networks.q2;
+  const torch::Device device = networks.log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   const Activation activation = config.activation;
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
                          activation);
-  targets_ = StackedMlps({network_parameters(q1_target), network_parameters(q2_target)},
-                         /*with_grads=*/false, activation);
-  log_alpha_ = FlatParameters({log_alpha}, /*with_grads=*/true);
-  // From here on the modules' parameters are the views of the buffers.
+  targets_ =
+      StackedMlps({network_parameters(networks.q1_target), network_parameters(networks.q2_target)},
+                  /*with_grads=*/false, activation);
+  log_alpha_ = FlatParameters({networks.log_alpha}, /*with_grads=*/true);
+  // From here on the modules' parameters and log alpha are the views of the buffers.
   actor_.parameters().place_into(*actor);
   for (Mlp* q : {&q1, &q2}) critics_.parameters().place_into(**q);
-  for (Mlp* q : {&q1_target, &q2_target}) targets_.parameters().place_into(**q);
+  for (Mlp* q : {&networks.q1_target, &networks.q2_target}) targets_.parameters().place_into(**q);
+  networks.log_alpha = log_alpha();
   actor_order_ = actor->parameters();
   critic_order_ = q1->parameters();
   for (const auto& p : q2->parameters()) critic_order_.push_back(p);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
   alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
+}
+
+AdamSlot SacUpdate::adam_slot(const std::string& key) {
+  if (key == "actor_optimizer") return {&actor_adam_, &actor_.parameters(), actor_order_};
+  if (key == "critic_optimizer") return {&critic_adam_, &critics_.parameters(), critic_order_};
+  SACHER_DEMAND(key == "alpha_optimizer", "a SAC optimiser key");
+  return {&alpha_adam_, &log_alpha_, log_alpha_.params()};
+}
+
+void SacUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
+  out.adam(key, adam_slot(key));
+}
+
+void SacUpdate::optimizer(const std::string& key, detail::CheckpointReader& in) {
+  in.adam(key, adam_slot(key));
+}
+
+std::unique_ptr<Learner> flat_sac_learner(const AgentConfig& config, const AgentDims& dims,
+                                          SacNetworks& networks) {
+  return std::make_unique<SacUpdate>(config, dims, networks);
 }
 
 void SacUpdate::ensure_workspace(int64_t batch) {

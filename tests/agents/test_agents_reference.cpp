@@ -1,7 +1,8 @@
-// The production updates (flat_update.h) against the reference updates (reference_agents.h:
-// autograd, torch::optim::Adam) for SAC, DDPG and TD3: same losses, gradients and Adam steps
-// from identical weights, batch and noise; the same actions; flat buffers aliasing the module
-// parameters; checkpoints readable by either; Adam on flat buffers; the retired config key.
+// The library's learners (flat_update.h) against the autograd learners (autograd_learners.h:
+// torch autograd, torch::optim::Adam) in the same agent shells, for SAC, DDPG and TD3: same
+// losses, gradients and Adam steps from identical weights, batch and noise; the same actions;
+// flat buffers aliasing the module parameters; checkpoints readable by either; Adam on flat
+// buffers; the retired config key.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -11,11 +12,12 @@
 #include <vector>
 
 #include "agent_io.h"
+#include "agent_parts.h"
 #include "agent_test_util.h"
 #include "algorithms.h"
+#include "autograd_learners.h"
 #include "checkpoint.h"
 #include "flat_update.h"
-#include "reference_agents.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {
@@ -30,81 +32,16 @@ using testing::uav_dims;
 class AgainstReference : public testing::AlgorithmTest {};
 
 using testing::make_reference_agent;
-using testing::ReferenceDeterministicAgent;
-using testing::ReferenceSacAgent;
+using testing::parts_of;
 
-std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
-  std::vector<torch::Tensor> out;
-  for (auto& l : lists) out.insert(out.end(), l.begin(), l.end());
-  return out;
-}
-
-// The production agents and the reference ones have the same accessors.
-bool is_reference(Agent& agent) {
-  return dynamic_cast<ReferenceSacAgent*>(&agent) ||
-         dynamic_cast<ReferenceDeterministicAgent*>(&agent);
-}
-
-/// Every trained tensor of an agent in a fixed order: actor, critics (SAC: log alpha last).
-template <class Sac, class Det>
-std::vector<torch::Tensor> trained_of(Agent& agent) {
-  if (auto* sac = dynamic_cast<Sac*>(&agent)) {
-    return cat({sac->actor()->parameters(),
-                sac->critic1()->parameters(),
-                sac->critic2()->parameters(),
-                {sac->log_alpha()}});
-  }
-  auto& det = dynamic_cast<Det&>(agent);
-  std::vector<std::vector<torch::Tensor>> parts = {det.actor()->parameters()};
-  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.critic(j)->parameters());
-  return cat(parts);
-}
-
-std::vector<torch::Tensor> trained(Agent& agent) {
-  return is_reference(agent) ? trained_of<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
-                             : trained_of<SacAgent, DeterministicAgent>(agent);
-}
-
-/// A production agent's actor parameters, and its critics' (in the optimisers' orders).
-std::vector<torch::Tensor> trained_actor(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) return sac->actor()->parameters();
-  return dynamic_cast<DeterministicAgent&>(agent).actor()->parameters();
-}
-std::vector<torch::Tensor> trained_critics(Agent& agent) {
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent))
-    return cat({sac->critic1()->parameters(), sac->critic2()->parameters()});
-  auto& det = dynamic_cast<DeterministicAgent&>(agent);
-  std::vector<std::vector<torch::Tensor>> parts;
-  for (size_t j = 0; j < det.critic_count(); ++j) parts.push_back(det.critic(j)->parameters());
-  return cat(parts);
-}
-
-/// Every target tensor of an agent.
-template <class Sac, class Det>
-std::vector<torch::Tensor> targets_of(Agent& agent) {
-  if (auto* sac = dynamic_cast<Sac*>(&agent))
-    return cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
-  auto& det = dynamic_cast<Det&>(agent);
-  std::vector<std::vector<torch::Tensor>> parts = {det.target_actor()->parameters()};
-  for (size_t j = 0; j < det.critic_count(); ++j)
-    parts.push_back(det.target_critic(j)->parameters());
-  return cat(parts);
-}
-
-std::vector<torch::Tensor> targets(Agent& agent) {
-  return is_reference(agent) ? targets_of<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
-                             : targets_of<SacAgent, DeterministicAgent>(agent);
-}
-
-template <class Sac, class Det>
-at::Generator& generator_in(Agent& agent) {
-  if (auto* sac = dynamic_cast<Sac*>(&agent)) return sac->generator();
-  return dynamic_cast<Det&>(agent).generator();
-}
-
-at::Generator& generator_of(Agent& agent) {
-  return is_reference(agent) ? generator_in<ReferenceSacAgent, ReferenceDeterministicAgent>(agent)
-                             : generator_in<SacAgent, DeterministicAgent>(agent);
+std::vector<torch::Tensor> trained(Agent& agent) { return parts_of(agent).trained; }
+std::vector<torch::Tensor> targets(Agent& agent) { return parts_of(agent).targets; }
+at::Generator generator_of(Agent& agent) { return parts_of(agent).generator; }
+/// Whether the agent's learner is the library's (explicit gradients on flat buffers).
+bool is_flat(Agent& agent) {
+  const Learner* learner = parts_of(agent).learner;
+  return dynamic_cast<const SacUpdate*>(learner) ||
+         dynamic_cast<const DeterministicUpdate*>(learner);
 }
 
 std::vector<torch::Tensor> gradients(Agent& agent) {
@@ -148,7 +85,8 @@ void expect_close_stats(const UpdateStats& fast, const UpdateStats& ref, double 
   EXPECT_TRUE(near(fast.q_mean, ref.q_mean)) << fast.q_mean << " vs " << ref.q_mean;
 }
 
-/// A production and a reference agent made alike (same seed: same weights and generators).
+/// An agent with the library's learner and one with the autograd learner, made alike (same
+/// seed: same weights and generators).
 struct Pair {
   std::unique_ptr<Agent> fast, ref;
   Pair(const AgentConfig& config, const AgentDims& dims, uint64_t seed)
@@ -169,8 +107,8 @@ AgentConfig one_step_config(AgentConfig config) {
 void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims, bool normalize,
                                int step = 2, bool adam_step = true) {
   Pair pair(config, dims, 31);
-  ASSERT_FALSE(is_reference(*pair.fast));
-  ASSERT_TRUE(is_reference(*pair.ref));
+  ASSERT_TRUE(is_flat(*pair.fast));
+  ASSERT_FALSE(is_flat(*pair.ref));
   const core::Batch batch = batch_for_step(step, config.batch_size, dims);
   if (normalize) {
     pair.fast->observe(batch.obs_goal.data(), batch.size);
@@ -413,7 +351,7 @@ INSTANTIATE_TEST_SUITE_P(Agents, AgainstReference, ::testing::Values("sac", "ddp
 
 TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
   SacAgent agent(testing::small_config("sac"), uav_dims(), 2);
-  const SacUpdate& fast = agent.flat_update();
+  const auto& fast = dynamic_cast<const SacUpdate&>(agent.learner());
   // Module parameters are views of the buffers: a write through either shows in the other.
   {
     torch::NoGradGuard no_grad;
@@ -451,12 +389,12 @@ TEST_P(AgainstReference, LoadWritesIntoTheSameStorage) {
   testing::TempDir dir("same_storage_" + GetParam());
   saved->save(dir.file("agent.ckpt"));
   auto loaded = make_agent(config, uav_dims(), 4);  // another seed: other values
-  const std::vector<torch::Tensor> before = trained_actor(*loaded);
+  const std::vector<torch::Tensor> before = parts_of(*loaded).actor;
   std::vector<const void*> storage;
   for (const torch::Tensor& p : before) storage.push_back(p.data_ptr());
   loaded->load(dir.file("agent.ckpt"));
-  const std::vector<torch::Tensor> after = trained_actor(*loaded);
-  const std::vector<torch::Tensor> expected = trained_actor(*saved);
+  const std::vector<torch::Tensor> after = parts_of(*loaded).actor;
+  const std::vector<torch::Tensor> expected = parts_of(*saved).actor;
   ASSERT_EQ(after.size(), storage.size());
   for (size_t i = 0; i < after.size(); ++i) {
     EXPECT_TRUE(after[i].is_same(before[i])) << i;
@@ -540,7 +478,7 @@ TEST(Checkpoints, FormatVersionOneStillLoads) {
     for (const std::string key : {"actor_optimizer", "critic_optimizer"}) {
       // Only the count and device of the parameters matter to the reader.
       const std::vector<torch::Tensor> params =
-          key == "actor_optimizer" ? trained_actor(*agent) : trained_critics(*agent);
+          key == "actor_optimizer" ? parts_of(*agent).actor : parts_of(*agent).critics;
       const AdamMoments before = old_file.adam_moments(key, params);
       const AdamMoments after = new_file.adam_moments(key, params);
       EXPECT_EQ(before.steps, 375) << key;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "agent_parts.h"
 #include "agent_test_util.h"
 #include "algorithms.h"
 #include "sacher/core/check.h"
@@ -11,59 +12,15 @@
 namespace sacher::agents {
 namespace {
 
+using testing::AgentParts;
 using testing::AgentTest;
 using testing::AlgorithmTest;
 using testing::batch_for_step;
 using testing::identical;
+using testing::parts_of;
 using testing::small_config;
 using testing::snapshot;
 using testing::uav_dims;
-
-/// The networks of any agent: online groups, and the target list with its online sources in
-/// matching order.
-struct Networks {
-  std::vector<torch::Tensor> actor;
-  std::vector<torch::Tensor> critics;
-  std::vector<torch::Tensor> targets;
-  std::vector<torch::Tensor> target_sources;
-  std::vector<torch::Tensor> all() const {
-    std::vector<torch::Tensor> out = actor;
-    out.insert(out.end(), critics.begin(), critics.end());
-    out.insert(out.end(), targets.begin(), targets.end());
-    return out;
-  }
-};
-
-std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> lists) {
-  std::vector<torch::Tensor> out;
-  for (auto& l : lists) out.insert(out.end(), l.begin(), l.end());
-  return out;
-}
-
-Networks networks_of(Agent& agent) {
-  Networks n;
-  if (auto* sac = dynamic_cast<SacAgent*>(&agent)) {
-    n.actor = sac->actor()->parameters();
-    n.critics = cat({sac->critic1()->parameters(), sac->critic2()->parameters()});
-    n.targets = cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
-    n.target_sources = n.critics;
-    n.actor.push_back(sac->log_alpha());
-  } else {
-    auto* det = dynamic_cast<DeterministicAgent*>(&agent);
-    EXPECT_NE(det, nullptr);
-    n.actor = det->actor()->parameters();
-    std::vector<std::vector<torch::Tensor>> critics, targets;
-    for (size_t j = 0; j < det->critic_count(); ++j) {
-      critics.push_back(det->critic(j)->parameters());
-      targets.push_back(det->target_critic(j)->parameters());
-    }
-    targets.push_back(det->target_actor()->parameters());
-    n.critics = cat(critics);
-    n.targets = cat(targets);
-    n.target_sources = cat({n.critics, n.actor});
-  }
-  return n;
-}
 
 bool same_stats(const UpdateStats& a, const UpdateStats& b) {
   return a.critic_loss == b.critic_loss && a.actor_loss == b.actor_loss && a.alpha == b.alpha &&
@@ -316,7 +273,7 @@ TEST_F(AgentTest, FactoryMakesTheNamedAlgorithm) {
 TEST_P(AlgorithmTest, UpdateGivesFiniteLossesAndMovesEveryNetwork) {
   AgentConfig config = small_config(GetParam());
   auto agent = make_agent(config, uav_dims(), 11);
-  const Networks nets = networks_of(*agent);
+  const AgentParts nets = parts_of(*agent);
   const auto before = snapshot(nets.all());
   // Two updates: TD3's delayed actor and targets move on the second.
   for (int step = 0; step < 2; ++step) {
@@ -341,7 +298,7 @@ TEST_P(AlgorithmTest, TargetsMoveByThePolyakRuleExactly) {
   AgentConfig config = small_config(GetParam());
   config.tau = 0.2;
   auto agent = make_agent(config, uav_dims(), 5);
-  const Networks nets = networks_of(*agent);
+  const AgentParts nets = parts_of(*agent);
   // Targets start as exact copies of their online networks (separate tensors, not aliases).
   EXPECT_TRUE(identical(snapshot(nets.targets), snapshot(nets.target_sources)));
   for (size_t i = 0; i < nets.targets.size(); ++i)
@@ -394,7 +351,7 @@ TEST_P(AlgorithmTest, SameSeedGivesIdenticalLossesAndActions) {
     ASSERT_TRUE(same_stats(sa, sb)) << "step " << step;
     other->update(batch);
   }
-  EXPECT_TRUE(identical(snapshot(networks_of(*a).all()), snapshot(networks_of(*b).all())));
+  EXPECT_TRUE(identical(snapshot(parts_of(*a).all()), snapshot(parts_of(*b).all())));
   EXPECT_TRUE(other_differs) << "another seed should give other actions";
 }
 
@@ -411,7 +368,7 @@ TEST_P(AlgorithmTest, SameSeedIsDeterministicAtTable1Sizes) {
   a->act(batch.obs_goal.data(), 256, false, act_a.data());
   b->act(batch.obs_goal.data(), 256, false, act_b.data());
   EXPECT_EQ(act_a, act_b);
-  EXPECT_TRUE(identical(snapshot(networks_of(*a).all()), snapshot(networks_of(*b).all())));
+  EXPECT_TRUE(identical(snapshot(parts_of(*a).all()), snapshot(parts_of(*b).all())));
 }
 
 /// Runs `steps` training steps starting at `first`: observe, act (stochastic and deterministic),
@@ -462,8 +419,7 @@ TEST_P(AlgorithmTest, SaveLoadContinueEqualsRunningStraightThrough) {
   ASSERT_EQ(straight_trace.size(), resumed_trace.size());
   for (size_t i = 0; i < straight_trace.size(); ++i)
     ASSERT_EQ(straight_trace[i], resumed_trace[i]) << "trace entry " << i;
-  EXPECT_TRUE(
-      identical(snapshot(networks_of(*straight).all()), snapshot(networks_of(*resumed).all())));
+  EXPECT_TRUE(identical(snapshot(parts_of(*straight).all()), snapshot(parts_of(*resumed).all())));
   // Nothing but the checkpoint is left in the folder (the write went through a renamed temp).
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {

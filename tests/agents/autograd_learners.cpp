@@ -1,0 +1,351 @@
+// The autograd learners (autograd_learners.h): SAC's and DDPG/TD3's updates with autograd and
+// torch::optim::Adam over the networks of the library's agent shells, the oracles of the
+// library's explicit-gradient learners.
+#include "autograd_learners.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <utility>
+
+#include "agent_io.h"
+#include "algorithms.h"
+#include "checkpoint.h"
+#include "sacher/core/check.h"
+
+namespace sacher::agents::testing {
+
+void polyak_update(const std::vector<torch::Tensor>& target,
+                   const std::vector<torch::Tensor>& source, double tau) {
+  SACHER_DEMAND(target.size() == source.size(), "parameter lists differ in length");
+  torch::NoGradGuard no_grad;
+  for (size_t i = 0; i < target.size(); ++i) target[i].mul_(1.0 - tau).add_(source[i], tau);
+}
+
+std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr) {
+  return std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr));
+}
+
+void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss) {
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+}
+
+FrozenParameters::FrozenParameters(std::vector<torch::Tensor> params) : params_(std::move(params)) {
+  for (auto& p : params_) p.requires_grad_(false);
+}
+
+FrozenParameters::~FrozenParameters() {
+  for (auto& p : params_) p.requires_grad_(true);
+}
+
+namespace {
+torch::Tensor wrap(const float* data, std::vector<int64_t> shape) {
+  // from_blob neither copies nor owns: the tensor is only read while the caller's data lives.
+  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32);
+}
+}  // namespace
+
+BatchTensors batch_tensors(const core::Batch& batch, const AgentDims& dims, double gamma) {
+  detail::check_batch(batch, dims);
+  const int64_t b = batch.size, d = detail::input_dim(dims), a = dims.action_dim;
+  const torch::Tensor discount = batch.discount.empty()
+                                     ? torch::full({b, 1}, static_cast<float>(gamma))
+                                     : wrap(batch.discount.data(), {b, 1});
+  return {wrap(batch.obs_goal.data(), {b, d}), wrap(batch.action.data(), {b, a}),
+          wrap(batch.reward.data(), {b, 1}),   wrap(batch.next_obs_goal.data(), {b, d}),
+          wrap(batch.done.data(), {b, 1}),     discount};
+}
+
+torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims) {
+  SACHER_CHECK(n >= 1, "act: expected n >= 1 rows, got " << n);
+  return wrap(obs_goal, {n, detail::input_dim(dims)});
+}
+
+void write_actions(const torch::Tensor& action, float* out) {
+  const torch::Tensor cpu = action.to(torch::kCPU).to(torch::kFloat32).contiguous();
+  std::memcpy(out, cpu.data_ptr<float>(), sizeof(float) * cpu.numel());
+}
+
+namespace {
+
+// A torch optimiser's state set from moments as checkpoints store them (its parameter order).
+void set_torch_moments(torch::optim::Adam& optimizer, const AdamMoments& moments) {
+  const auto& params = optimizer.param_groups().at(0).params();
+  optimizer.state().clear();
+  if (moments.steps == 0) return;
+  for (size_t i = 0; i < params.size(); ++i) {
+    auto state = std::make_unique<torch::optim::AdamParamState>();
+    state->step(moments.steps);
+    state->exp_avg(moments.exp_avg.at(i).clone());
+    state->exp_avg_sq(moments.exp_avg_sq.at(i).clone());
+    optimizer.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(state);
+  }
+}
+
+// One optimiser as a checkpoint part: written from, or read into, the torch optimiser.
+void adam_part(detail::CheckpointWriter& out, const std::string& key,
+               torch::optim::Adam& optimizer) {
+  out.adam_moments(key, detail::torch_adam_moments(optimizer, key));
+}
+void adam_part(detail::CheckpointReader& in, const std::string& key,
+               torch::optim::Adam& optimizer) {
+  set_torch_moments(optimizer, in.adam_moments(key, optimizer.param_groups().at(0).params()));
+}
+
+// What both autograd learners share: a torch::optim::Adam per checkpoint key.
+class AutogradLearner : public Learner {
+ public:
+  void optimizer(const std::string& key, detail::CheckpointWriter& out) override {
+    adam_part(out, key, adam(key));
+  }
+  void optimizer(const std::string& key, detail::CheckpointReader& in) override {
+    adam_part(in, key, adam(key));
+  }
+
+ protected:
+  void add_adam(const std::string& key, const std::vector<torch::Tensor>& params, double lr) {
+    optimizers_[key] = make_adam(params, lr);
+  }
+  torch::optim::Adam& adam(const std::string& key) {
+    const auto found = optimizers_.find(key);
+    SACHER_DEMAND(found != optimizers_.end(), "an optimiser key of the learner");
+    return *found->second;
+  }
+
+ private:
+  std::map<std::string, std::unique_ptr<torch::optim::Adam>> optimizers_;
+};
+
+// SAC with autograd (paper Sec. 2.1, eqs. 2-6; SB3 / CleanRL): twin critics with Polyak target
+// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
+class AutogradSacLearner final : public AutogradLearner {
+ public:
+  AutogradSacLearner(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
+      : config_(config), dims_(dims), n_(networks) {
+    add_adam("actor_optimizer", n_.actor->parameters(), config.lr_actor);
+    add_adam("critic_optimizer", parameters_of({n_.q1.get(), n_.q2.get()}), config.lr_critic);
+    add_adam("alpha_optimizer", {n_.log_alpha}, config.sac.lr_alpha);
+  }
+
+  void act(const float* obs_goal, int n, bool deterministic, float* action,
+           const ObsNormalizer& normalizer, at::Generator& generator) override {
+    c10::InferenceMode inference;
+    const torch::Tensor x = normalizer.normalize(input_tensor(obs_goal, n, dims_));
+    const auto [mean, log_std] = n_.actor->forward(x);
+    write_actions(deterministic ? torch::tanh(mean)
+                                : sample_squashed_gaussian(mean, log_std, generator).action,
+                  action);
+  }
+
+  PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override {
+    c10::InferenceMode inference;
+    const auto [mean, log_std] =
+        n_.actor->forward(normalizer.normalize(input_tensor(obs_goal, n, dims_)));
+    return {mean.abs().mean().item<double>(), log_std.exp().mean().item<double>()};
+  }
+
+  UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+                     const ObsNormalizer& normalizer, at::Generator& generator) override {
+    const BatchTensors b = batch_tensors(batch, dims_, config_.gamma);
+    const torch::Tensor obs = normalizer.normalize(b.obs_goal);
+    const torch::Tensor next_obs = normalizer.normalize(b.next_obs_goal);
+    const torch::Tensor alpha = n_.log_alpha.detach().exp();
+    stats.alpha = alpha.item<double>();
+
+    // Critic target, eqs. (2) and (4): y = r + gamma_i (1 - done) V_target(s'), with the soft
+    // value V_target(s') = min_j Q_target_j(s', a') - alpha log pi(a' | s'), a' ~ pi(. | s').
+    torch::Tensor target_q;
+    {
+      torch::NoGradGuard no_grad;
+      const auto [next_mean, next_log_std] = n_.actor->forward(next_obs);
+      const SquashedSample next = sample_squashed_gaussian(next_mean, next_log_std, generator);
+      const torch::Tensor next_in = torch::cat({next_obs, next.action}, 1);
+      const torch::Tensor min_next_q =
+          torch::min(n_.q1_target->forward(next_in), n_.q2_target->forward(next_in));
+      target_q = b.reward + b.discount * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
+    }
+
+    // Critic step, eq. (4): J_Q = 1/2 E[(Q_j(s, a) - y)^2] for both critics (one optimiser).
+    const torch::Tensor critic_in = torch::cat({obs, b.action}, 1);
+    const torch::Tensor q1 = n_.q1->forward(critic_in);
+    const torch::Tensor q2 = n_.q2->forward(critic_in);
+    const torch::Tensor bellman_loss =
+        0.5 * (torch::mse_loss(q1, target_q) + torch::mse_loss(q2, target_q));
+    torch::Tensor critic_loss = bellman_loss;
+    if (config_.sac.cql_weight > 0) {
+      // CQL's penalty with uniform actions: w sum_j mean_i [logsumexp_k Q_j(s_i, u_ik) -
+      // Q_j(s_i, a_i)], u drawn as [K * B, A] (row k * B + i).
+      const int64_t k = config_.sac.cql_actions, rows = obs.size(0);
+      const torch::Tensor u =
+          torch::empty({k * rows, b.action.size(1)}).uniform_(-1.0, 1.0, generator);
+      const torch::Tensor cql_in = torch::cat({obs.repeat({k, 1}), u}, 1);
+      for (const auto& [q, net] : {std::pair{q1, n_.q1.get()}, std::pair{q2, n_.q2.get()}}) {
+        const torch::Tensor lse = torch::logsumexp(net->forward(cql_in).view({k, rows}), 0);
+        critic_loss = critic_loss + config_.sac.cql_weight * (lse - q.squeeze(1)).mean();
+      }
+    }
+    adam_step(adam("critic_optimizer"), critic_loss);
+    stats.critic_loss = bellman_loss.item<double>();
+    stats.q_mean = q1.detach().mean().item<double>();
+
+    if (update_index % config_.actor_update_interval == 0) {
+      // Actor step, eq. (5): J_pi = E[alpha log pi(a | s) - min_j Q_j(s, a)], a
+      // reparameterised. The critics are frozen: only their gradient in the action is needed.
+      torch::Tensor log_prob;
+      {
+        FrozenParameters frozen_critics(parameters_of({n_.q1.get(), n_.q2.get()}));
+        const auto [mean, log_std] = n_.actor->forward(obs);
+        const SquashedSample pi = sample_squashed_gaussian(mean, log_std, generator);
+        const torch::Tensor pi_in = torch::cat({obs, pi.action}, 1);
+        const torch::Tensor min_q_pi = torch::min(n_.q1->forward(pi_in), n_.q2->forward(pi_in));
+        torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
+        if (config_.action_penalty > 0)
+          actor_loss = actor_loss + config_.action_penalty * pi.action.pow(2).sum(1).mean();
+        adam_step(adam("actor_optimizer"), actor_loss);
+        log_prob = pi.log_prob.detach();
+        stats.actor_loss = actor_loss.item<double>();
+        stats.entropy = -log_prob.mean().item<double>();
+      }
+
+      // Temperature step, eq. (6): J(alpha) = E[-alpha (log pi(a | s) + H_target)]; its gradient
+      // (entropy - H_target) lowers alpha while the entropy exceeds the target.
+      if (config_.sac.learn_alpha) {
+        const torch::Tensor alpha_loss =
+            -(n_.log_alpha.exp() * (log_prob + config_.sac.target_entropy)).mean();
+        adam_step(adam("alpha_optimizer"), alpha_loss);
+        stats.alpha_loss = alpha_loss.item<double>();
+      }
+    }
+
+    // Target critics, Algorithm 1: theta_target <- (1 - tau) theta_target + tau theta.
+    if (update_index % config_.target_update_interval == 0) {
+      polyak_update(n_.q1_target->parameters(), n_.q1->parameters(), config_.tau);
+      polyak_update(n_.q2_target->parameters(), n_.q2->parameters(), config_.tau);
+    }
+    return stats;
+  }
+
+ private:
+  AgentConfig config_;
+  AgentDims dims_;
+  SacNetworks n_;  // holders: the shell's modules and log alpha themselves
+};
+
+// DDPG and TD3 with autograd, one learner as SB3 derives DDPG from TD3: rule.critics critics
+// (clipped double Q in the target with two), target policy smoothing when rule.target_smoothing,
+// the actor (on critic 1) every actor_update_interval and the targets every
+// target_update_interval updates.
+class AutogradDeterministicLearner final : public AutogradLearner {
+ public:
+  AutogradDeterministicLearner(const AgentConfig& config, const AgentDims& dims,
+                               DeterministicRule rule, DeterministicNetworks& networks)
+      : config_(config), dims_(dims), rule_(rule), n_(networks) {
+    std::vector<torch::Tensor> critic_parameters;
+    for (Mlp& q : n_.critics)
+      for (const auto& p : q->parameters()) critic_parameters.push_back(p);
+    add_adam("actor_optimizer", n_.actor->parameters(), config_.lr_actor);
+    add_adam("critic_optimizer", critic_parameters, config_.lr_critic);
+  }
+
+  void act(const float* obs_goal, int n, bool /*deterministic*/, float* action,
+           const ObsNormalizer& normalizer, at::Generator& /*generator*/) override {
+    c10::InferenceMode inference;
+    const torch::Tensor x = normalizer.normalize(input_tensor(obs_goal, n, dims_));
+    write_actions(torch::tanh(n_.actor->forward(x)), action);
+  }
+
+  UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+                     const ObsNormalizer& normalizer, at::Generator& generator) override {
+    const BatchTensors b = batch_tensors(batch, dims_, config_.gamma);
+    const torch::Tensor obs = normalizer.normalize(b.obs_goal);
+    const torch::Tensor next_obs = normalizer.normalize(b.next_obs_goal);
+
+    // Critic target: y = r + gamma_i (1 - done) min_j Q_target_j(s', a'), a' = mu_target(s')
+    // (one critic: no min); target smoothing:
+    // a' = clip(mu_target(s') + clip(N(0, policy_noise), -c, c), -1, 1).
+    torch::Tensor target_q;
+    {
+      torch::NoGradGuard no_grad;
+      torch::Tensor next_action = torch::tanh(n_.target_actor->forward(next_obs));
+      if (rule_.target_smoothing) {
+        const torch::Tensor noise =
+            (torch::randn({b.action.size(0), b.action.size(1)}, generator, torch::kFloat32) *
+             config_.td3.policy_noise)
+                .clamp(-config_.td3.noise_clip, config_.td3.noise_clip);
+        next_action = (next_action + noise).clamp(-1.0, 1.0);
+      }
+      const torch::Tensor next_in = torch::cat({next_obs, next_action}, 1);
+      torch::Tensor next_q = n_.target_critics[0]->forward(next_in);
+      for (size_t j = 1; j < n_.target_critics.size(); ++j)
+        next_q = torch::min(next_q, n_.target_critics[j]->forward(next_in));
+      target_q = b.reward + b.discount * (1.0 - b.done) * next_q;
+    }
+
+    // Critic step: J_Q = sum_j E[(Q_j(s, a) - y)^2] (one optimiser for every critic).
+    const torch::Tensor critic_in = torch::cat({obs, b.action}, 1);
+    torch::Tensor critic_loss, q1;
+    for (size_t j = 0; j < n_.critics.size(); ++j) {
+      const torch::Tensor q = n_.critics[j]->forward(critic_in);
+      const torch::Tensor loss = torch::mse_loss(q, target_q);
+      critic_loss = j == 0 ? loss : critic_loss + loss;
+      if (j == 0) q1 = q;
+    }
+    adam_step(adam("critic_optimizer"), critic_loss);
+    stats.critic_loss = critic_loss.item<double>();
+    stats.q_mean = q1.detach().mean().item<double>();
+
+    // Actor step: J_mu = -E[Q_1(s, mu(s))]; the critic is frozen (only its action gradient is
+    // used).
+    if (update_index % config_.actor_update_interval == 0) {
+      FrozenParameters frozen_critic(n_.critics[0]->parameters());
+      const torch::Tensor pi_action = torch::tanh(n_.actor->forward(obs));
+      torch::Tensor actor_loss = -n_.critics[0]->forward(torch::cat({obs, pi_action}, 1)).mean();
+      if (config_.action_penalty > 0)
+        actor_loss = actor_loss + config_.action_penalty * pi_action.pow(2).sum(1).mean();
+      adam_step(adam("actor_optimizer"), actor_loss);
+      stats.actor_loss = actor_loss.item<double>();
+    }
+
+    // Targets: theta_target <- (1 - tau) theta_target + tau theta, critics and actor.
+    if (update_index % config_.target_update_interval == 0) {
+      for (size_t j = 0; j < n_.critics.size(); ++j)
+        polyak_update(n_.target_critics[j]->parameters(), n_.critics[j]->parameters(), config_.tau);
+      polyak_update(n_.target_actor->parameters(), n_.actor->parameters(), config_.tau);
+    }
+    return stats;
+  }
+
+ private:
+  AgentConfig config_;
+  AgentDims dims_;
+  DeterministicRule rule_;
+  DeterministicNetworks n_;  // holders: the shell's modules themselves
+};
+
+}  // namespace
+
+std::unique_ptr<Learner> autograd_sac_learner(const AgentConfig& config, const AgentDims& dims,
+                                              SacNetworks& networks) {
+  return std::make_unique<AutogradSacLearner>(config, dims, networks);
+}
+
+std::unique_ptr<Learner> autograd_deterministic_learner(const AgentConfig& config,
+                                                        const AgentDims& dims,
+                                                        DeterministicRule rule,
+                                                        DeterministicNetworks& networks) {
+  return std::make_unique<AutogradDeterministicLearner>(config, dims, rule, networks);
+}
+
+std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims,
+                                            uint64_t seed) {
+  if (config.algorithm == "sac")
+    return std::make_unique<SacAgent>(config, dims, seed, autograd_sac_learner);
+  const DeterministicRule rule =
+      config.algorithm == "td3" ? DeterministicRule::td3() : DeterministicRule::ddpg();
+  return std::make_unique<DeterministicAgent>(rule, config, dims, seed,
+                                              autograd_deterministic_learner);
+}
+
+}  // namespace sacher::agents::testing
