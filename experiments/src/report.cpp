@@ -176,10 +176,13 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
       held = pct(t.heldout->clean_success()) + " [" + pct(ci.lo) + ", " + pct(ci.hi) + "]";
       held_success = pct(t.heldout->success());
     }
+    // A trial without an evaluation yet (pending) has no curve figures.
+    const auto curve = [&t](double value) { return t.epochs == 0 ? std::string("-") : pct(value); };
     md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
-       << held << " | " << held_success << " | " << pct(t.final_clean_success) << " | "
-       << pct(t.final_success) << " | " << pct(t.final_collision) << " | "
-       << core::format_number(std::round(t.wall_time_s)) << " |\n";
+       << held << " | " << held_success << " | " << curve(t.final_clean_success) << " | "
+       << curve(t.final_success) << " | " << curve(t.final_collision) << " | "
+       << (t.epochs == 0 ? std::string("-") : core::format_number(std::round(t.wall_time_s)))
+       << " |\n";
   }
   bool any_failed = false;
   for (const auto& t : trials)
