@@ -1,8 +1,9 @@
 #pragma once
 // The agents behind make_agent(), one shell per algorithm family (SAC; DDPG and TD3), with
-// torch-level access to their networks for tests and tools. A shell builds and initialises the
-// networks, keeps the normaliser, generators and update count, and walks the checkpoint; its
-// learner (learner.h) does the update. The library's learners (flat_update.h: sac_update.cpp,
+// torch-level access to their networks for tests and tools. A family's shell builds and
+// initialises its networks and lists its checkpoint parts; what the families share (normaliser,
+// generator, update count, the checkpoint walk) is AgentShell's; the learner (learner.h) does
+// the update. The library's learners (flat_update.h: sac_update.cpp,
 // deterministic_update.cpp) read top to bottom: critic target, critic step, actor step,
 // temperature step (SAC), Polyak averaging, each loss a named operation (losses.h).
 #include <memory>
@@ -16,27 +17,70 @@
 
 namespace sacher::agents {
 
+namespace detail {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace detail
+
+/// What both families' shells share: the checked config and dims, the device, the torch
+/// generator (from the trial seed), the observation normaliser, the learner, the update count
+/// and the last update's figures. It runs the policy and the update through the learner and
+/// writes and reads the checkpoint: the family's parts (checkpoint_parts), then its own.
+class AgentShell : public Agent {
+ public:
+  ~AgentShell() override;
+
+  /// The learner's policy (DDPG and TD3 add their exploration noise).
+  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  PolicyStats policy_stats(const float* obs_goal, int n) override;
+  void observe(const float* obs_goal, int n) override;
+  UpdateStats update(const core::Batch& batch) override;
+  void save(const std::string& path) const override;
+  void load(const std::string& path) override;
+  int64_t update_count() const override { return updates_; }
+  AgentDims dims() const override { return dims_; }
+  const AgentConfig& config() const override { return config_; }
+
+  at::Generator& generator() { return generator_; }
+  ObsNormalizer& normalizer() { return normalizer_; }
+  /// The learner stepping the networks.
+  const Learner& learner() const { return *learner_; }
+
+ protected:
+  AgentShell(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
+  /// The family's checkpoint parts (networks, optimisers, its own generators), written out
+  /// and read in by one list: each family's checkpoint_parts(archive) template.
+  virtual void family_parts(detail::CheckpointWriter& out) = 0;
+  virtual void family_parts(detail::CheckpointReader& in) = 0;
+
+  const AgentConfig config_;
+  const AgentDims dims_;
+  const torch::Device device_;
+  at::Generator generator_;
+  ObsNormalizer normalizer_;
+  std::unique_ptr<Learner> learner_;  // keeps the optimiser states; set by the family
+
+ private:
+  template <class Archive>
+  void shell_parts(Archive& archive);
+
+  int64_t updates_ = 0;
+  UpdateStats last_;  // actor-step figures kept across updates without an actor step
+};
+
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
 /// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
-class SacAgent final : public Agent {
+/// Random draws of an update, in order: next-action noise [B, A], then policy noise [B, A]
+/// (actor step).
+class SacAgent final : public AgentShell {
  public:
   /// The networks from `trial_seed`, stepped by the learner `make_learner` makes over them.
   SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed,
            SacLearnerMaker make_learner = flat_sac_learner);
   ~SacAgent() override;
 
-  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
-  PolicyStats policy_stats(const float* obs_goal, int n) override;
-  void observe(const float* obs_goal, int n) override;
-  /// Random draws, in order: next-action noise [B, A], then policy noise [B, A] (actor step).
-  UpdateStats update(const core::Batch& batch) override;
-  void save(const std::string& path) const override;
-  void load(const std::string& path) override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
-  int64_t update_count() const override { return updates_; }
   std::string algorithm() const override { return "sac"; }
-  AgentDims dims() const override { return dims_; }
-  const AgentConfig& config() const override { return config_; }
 
   SquashedGaussianActor& actor() { return nets_.actor; }
   Mlp& critic1() { return nets_.q1; }
@@ -47,25 +91,14 @@ class SacAgent final : public Agent {
   const torch::Tensor& log_alpha() const { return nets_.log_alpha; }
   /// The current temperature exp(log_alpha).
   double alpha() const;
-  at::Generator& generator() { return generator_; }
-  ObsNormalizer& normalizer() { return normalizer_; }
-  /// The learner stepping the networks.
-  const Learner& learner() const { return *learner_; }
 
  private:
-  AgentConfig config_;
-  AgentDims dims_;
-  torch::Device device_;
-  at::Generator generator_;
-  ObsNormalizer normalizer_;
-  SacNetworks nets_;
-  std::unique_ptr<Learner> learner_;  // keeps the optimiser states
-  int64_t updates_ = 0;
-  UpdateStats last_;  // actor-step figures kept across updates without an actor step
-
-  // The checkpoint's parts in order, walked by save() (a writer) and load() (a reader).
+  void family_parts(detail::CheckpointWriter& out) override;
+  void family_parts(detail::CheckpointReader& in) override;
   template <class Archive>
   void checkpoint_parts(Archive& archive);
+
+  SacNetworks nets_;
 };
 
 /// DDPG (Lillicrap et al. 2016) and TD3 (Fujimoto et al. 2018), one class as Stable-Baselines3
@@ -76,7 +109,9 @@ class SacAgent final : public Agent {
 ///   updates (both 2 by default).
 /// - DDPG: TD3 with one critic and no target smoothing (DeterministicRule::ddpg()), both
 ///   intervals 1 by default.
-class DeterministicAgent final : public Agent {
+/// Random draws of an update: TD3's target smoothing noise [B, A] from the torch generator;
+/// DDPG none.
+class DeterministicAgent final : public AgentShell {
  public:
   /// config.algorithm ("ddpg" or "td3") names the agent; `rule` is what its update does.
   DeterministicAgent(DeterministicRule rule, const AgentConfig& config, const AgentDims& dims,
@@ -87,16 +122,8 @@ class DeterministicAgent final : public Agent {
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
   /// "exploration" stream (core::normal01, row-major order).
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
-  void observe(const float* obs_goal, int n) override;
-  /// Random draws: TD3's target smoothing noise [B, A] from the torch generator; DDPG none.
-  UpdateStats update(const core::Batch& batch) override;
-  void save(const std::string& path) const override;
-  void load(const std::string& path) override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
-  int64_t update_count() const override { return updates_; }
   std::string algorithm() const override { return config_.algorithm; }
-  AgentDims dims() const override { return dims_; }
-  const AgentConfig& config() const override { return config_; }
 
   /// The actor MLP; the policy is tanh(actor(s)).
   Mlp& actor() { return nets_.actor; }
@@ -105,26 +132,16 @@ class DeterministicAgent final : public Agent {
   Mlp& critic(size_t i = 0) { return nets_.critics.at(i); }
   Mlp& target_critic(size_t i = 0) { return nets_.target_critics.at(i); }
   size_t critic_count() const { return nets_.critics.size(); }
-  at::Generator& generator() { return generator_; }
-  ObsNormalizer& normalizer() { return normalizer_; }
-  /// The learner stepping the networks.
-  const Learner& learner() const { return *learner_; }
 
  private:
+  void family_parts(detail::CheckpointWriter& out) override;
+  void family_parts(detail::CheckpointReader& in) override;
   template <class Archive>
-  void checkpoint_parts(Archive& archive);  // as SacAgent's
+  void checkpoint_parts(Archive& archive);
 
   DeterministicRule rule_;
-  AgentConfig config_;
-  AgentDims dims_;
-  torch::Device device_;
-  at::Generator generator_;
   core::Rng exploration_;
-  ObsNormalizer normalizer_;
   DeterministicNetworks nets_;
-  std::unique_ptr<Learner> learner_;  // as SacAgent's
-  int64_t updates_ = 0;
-  UpdateStats last_;
 };
 
 }  // namespace sacher::agents

@@ -14,14 +14,9 @@ namespace sacher::agents {
 DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig& config,
                                        const AgentDims& dims, uint64_t trial_seed,
                                        DeterministicLearnerMaker make_learner)
-    : rule_(rule),
-      config_(detail::checked(config, dims)),
-      dims_(dims),
-      device_(detail::torch_device(config.device)),
-      generator_(make_torch_generator(trial_seed)),
-      exploration_(core::make_rng(trial_seed, "exploration")),
-      normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
-                  config.normalizer_clip, config.normalizer_eps, device_) {
+    : AgentShell(config, dims, trial_seed),
+      rule_(rule),
+      exploration_(core::make_rng(trial_seed, "exploration")) {
   const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> actor_sizes = detail::mlp_sizes(in, config_.hidden, a);
@@ -59,16 +54,9 @@ void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, f
   }
 }
 
-void DeterministicAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
-
-UpdateStats DeterministicAgent::update(const core::Batch& batch) {
-  last_ = learner_->update(batch, updates_ + 1, last_, normalizer_, generator_);
-  ++updates_;
-  return last_;
-}
-
-// The checkpoint's parts, in order: save() and load() both walk this one list. One critic is
-// "critic", twin critics "critic1" and "critic2" (and their targets).
+// The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
+// walk this one list. One critic is "critic", twin critics "critic1" and "critic2" (and their
+// targets).
 template <class Archive>
 void DeterministicAgent::checkpoint_parts(Archive& archive) {
   const bool twin = nets_.critics.size() == 2;
@@ -82,24 +70,11 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
   for (size_t j = 0; j < nets_.critics.size(); ++j)
     archive.module(name("target_critic", j), *nets_.target_critics[j]);
   for (const char* key : {"actor_optimizer", "critic_optimizer"}) learner_->optimizer(key, archive);
-  archive.integer("updates", updates_);
-  archive.stats("last_stats", last_);
-  archive.generator("torch_generator", generator_);
   archive.rng("exploration_rng", exploration_);
-  archive.normalizer(normalizer_);
 }
 
-void DeterministicAgent::save(const std::string& path) const {
-  detail::CheckpointWriter out(algorithm(), dims_, config_);
-  // A writer only reads the parts; the walk is shared with load(), which writes them.
-  const_cast<DeterministicAgent*>(this)->checkpoint_parts(out);
-  out.write(path);
-}
-
-void DeterministicAgent::load(const std::string& path) {
-  detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);  // copies into the parameters: they keep their storage
-}
+void DeterministicAgent::family_parts(detail::CheckpointWriter& out) { checkpoint_parts(out); }
+void DeterministicAgent::family_parts(detail::CheckpointReader& in) { checkpoint_parts(in); }
 
 void DeterministicAgent::export_policy(const std::string& path, const ExportInfo& info) const {
   detail::PolicyChain chain;

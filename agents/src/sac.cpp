@@ -13,12 +13,7 @@ namespace sacher::agents {
 
 SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed,
                    SacLearnerMaker make_learner)
-    : config_(detail::checked(config, dims)),
-      dims_(dims),
-      device_(detail::torch_device(config.device)),
-      generator_(make_torch_generator(trial_seed)),
-      normalizer_(static_cast<int>(detail::input_dim(dims)), config.normalize_observations,
-                  config.normalizer_clip, config.normalizer_eps, device_) {
+    : AgentShell(config, dims, trial_seed) {
   const Activation activation = config_.activation;
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
@@ -48,23 +43,8 @@ SacAgent::~SacAgent() = default;
 
 double SacAgent::alpha() const { return std::exp(nets_.log_alpha.item<double>()); }
 
-void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
-  learner_->act(obs_goal, n, deterministic, action, normalizer_, generator_);
-}
-
-PolicyStats SacAgent::policy_stats(const float* obs_goal, int n) {
-  return learner_->policy_stats(obs_goal, n, normalizer_);
-}
-
-void SacAgent::observe(const float* obs_goal, int n) { normalizer_.update(obs_goal, n); }
-
-UpdateStats SacAgent::update(const core::Batch& batch) {
-  last_ = learner_->update(batch, updates_ + 1, last_, normalizer_, generator_);
-  ++updates_;
-  return last_;
-}
-
-// The checkpoint's parts, in order: save() and load() both walk this one list.
+// The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
+// walk this one list.
 template <class Archive>
 void SacAgent::checkpoint_parts(Archive& archive) {
   archive.module("actor", *nets_.actor);
@@ -75,23 +55,10 @@ void SacAgent::checkpoint_parts(Archive& archive) {
   archive.tensor("log_alpha", nets_.log_alpha);
   for (const char* key : {"actor_optimizer", "critic_optimizer", "alpha_optimizer"})
     learner_->optimizer(key, archive);
-  archive.integer("updates", updates_);
-  archive.stats("last_stats", last_);
-  archive.generator("torch_generator", generator_);
-  archive.normalizer(normalizer_);
 }
 
-void SacAgent::save(const std::string& path) const {
-  detail::CheckpointWriter out(algorithm(), dims_, config_);
-  // A writer only reads the parts; the walk is shared with load(), which writes them.
-  const_cast<SacAgent*>(this)->checkpoint_parts(out);
-  out.write(path);
-}
-
-void SacAgent::load(const std::string& path) {
-  detail::CheckpointReader in(path, algorithm(), dims_, config_);
-  checkpoint_parts(in);  // copies into the parameters: they keep their storage
-}
+void SacAgent::family_parts(detail::CheckpointWriter& out) { checkpoint_parts(out); }
+void SacAgent::family_parts(detail::CheckpointReader& in) { checkpoint_parts(in); }
 
 void SacAgent::export_policy(const std::string& path, const ExportInfo& info) const {
   // The deterministic policy is tanh(mean head(trunk(s))).

@@ -28,14 +28,15 @@ struct AgentParts {
 
 inline AgentParts parts_of(Agent& agent) {
   AgentParts p;
+  auto& shell = dynamic_cast<AgentShell&>(agent);
+  p.generator = shell.generator();
+  p.learner = &shell.learner();
   if (auto* sac = dynamic_cast<SacAgent*>(&agent)) {
     p.actor = sac->actor()->parameters();
     p.critics = cat({sac->critic1()->parameters(), sac->critic2()->parameters()});
     p.targets = cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
     p.target_sources = p.critics;
     p.trained = cat({p.actor, p.critics, {sac->log_alpha()}});
-    p.generator = sac->generator();
-    p.learner = &sac->learner();
     return p;
   }
   auto& det = dynamic_cast<DeterministicAgent&>(agent);
@@ -47,8 +48,6 @@ inline AgentParts parts_of(Agent& agent) {
   p.targets = cat({p.targets, det.target_actor()->parameters()});
   p.target_sources = cat({p.critics, p.actor});
   p.trained = cat({p.actor, p.critics});
-  p.generator = det.generator();
-  p.learner = &det.learner();
   return p;
 }
 
