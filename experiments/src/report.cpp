@@ -119,7 +119,9 @@ std::string test_set_note(const ExperimentConfig& e,
       << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
       << " fixed tasks of the curves (seed " << e.evaluation.seed
       << "), which tuning decisions read.";
-  if (!references.empty() && std::isfinite(references.front().test.forced())) {
+  // Only an env with obstacles has the forced-collision search and the obstacle-blind pursuit.
+  const bool obstacles = !references.empty() && std::isfinite(references.front().test.forced());
+  if (obstacles) {
     const double forced = references.front().test.forced();
     out << " A collision is forced from the start in " << pct(forced)
         << " % of the test tasks (the UAV starts too close to an obstacle, heading for it, to turn "
@@ -127,9 +129,11 @@ std::string test_set_note(const ExperimentConfig& e,
            "clean success can reach at most "
         << pct(1.0 - forced) << " % there.";
   }
-  out << forced_collision_note(e)
-      << " Success with collisions allowed comes second: a controller that ignores "
-         "the obstacles reaches most goals.\n";
+  out << forced_collision_note(e);
+  if (obstacles)
+    out << " Success with collisions allowed comes second: a controller that ignores "
+           "the obstacles reaches most goals.";
+  out << "\n";
   return out.str();
 }
 

@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.071
+success_ci95: [0.056669695350451466, 0.08861366343015481]
+collision: 0
+clean_success: 0.071
+clean_success_ci95: [0.056669695350451466, 0.08861366343015481]

@@ -1,0 +1,7 @@
+state: done
+epoch: 12
+epochs: 12
+eval_success: 0.06
+wall_time_s: 3.321196209
+eta_s: 0
+error: ""

@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.088
+success_ci95: [0.07198099794232085, 0.10717225104977657]
+collision: 0
+clean_success: 0.088
+clean_success_ci95: [0.07198099794232085, 0.10717225104977657]

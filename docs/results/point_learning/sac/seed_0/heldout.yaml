@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.022
+success_ci95: [0.014572707764791058, 0.03308567334739963]
+collision: 0
+clean_success: 0.022
+clean_success_ci95: [0.014572707764791058, 0.03308567334739963]

@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.026
+success_ci95: [0.017803938201616326, 0.03782382884268993]
+collision: 0
+clean_success: 0.026
+clean_success_ci95: [0.017803938201616326, 0.03782382884268993]

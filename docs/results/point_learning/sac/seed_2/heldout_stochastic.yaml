@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.054
+success_ci95: [0.04162131372306273, 0.06979215484605245]
+collision: 0
+clean_success: 0.054
+clean_success_ci95: [0.04162131372306273, 0.06979215484605245]

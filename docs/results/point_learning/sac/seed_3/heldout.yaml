@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.038
+success_ci95: [0.02780900450930263, 0.05172692033135032]
+collision: 0
+clean_success: 0.038
+clean_success_ci95: [0.02780900450930263, 0.05172692033135032]

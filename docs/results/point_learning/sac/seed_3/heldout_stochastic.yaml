@@ -1,0 +1,8 @@
+epoch: 12
+seed: 1
+episodes: 1000
+success: 0.077
+success_ci95: [0.062047907060605895, 0.09518953061817373]
+collision: 0
+clean_success: 0.077
+clean_success_ci95: [0.062047907060605895, 0.09518953061817373]
