@@ -210,16 +210,21 @@ std::string headline_table_md(const ComparisonStats& s) {
   return md.str();
 }
 
+namespace {
+// The runs with held-out clean success of `group` (0 for a group not in `s`).
+size_t group_clean_runs(const ComparisonStats& s, const std::string& group) {
+  for (const auto& g : s.groups)
+    if (g.group == group) return g.clean_scores.size();
+  return 0;
+}
+}  // namespace
+
 std::string improvement_table_md(const ComparisonStats& s) {
   if (s.improvements.empty()) return "";
   std::ostringstream md;
   md << "| X | Y | P(X > Y) on held-out clean success [95 % CI] | runs |\n|---|---|---|---|\n";
   for (const auto& imp : s.improvements) {
-    size_t nx = 0, ny = 0;
-    for (const auto& g : s.groups) {
-      if (g.group == imp.x) nx = g.clean_scores.size();
-      if (g.group == imp.y) ny = g.clean_scores.size();
-    }
+    const size_t nx = group_clean_runs(s, imp.x), ny = group_clean_runs(s, imp.y);
     char p[96];
     std::snprintf(p, sizeof p, "%.3f [%.3f, %.3f]%s", imp.p.value, imp.p.ci.lo, imp.p.ci.hi,
                   imp.p.degenerate() ? " (point)" : "");
@@ -247,10 +252,21 @@ std::string interval_notes_md(const ComparisonStats& s) {
     for (size_t k = 1; k <= fewest; ++k) distinct = distinct * (fewest - 1 + k) / k;
     md << " With " << fewest << (fewest == 1 ? " seed" : " seeds")
        << " a bootstrap over seeds has only " << core::format_number(std::round(distinct))
-       << " distinct resamples and P(X > Y) over " << fewest << " x " << fewest
-       << " runs takes at most " << 2 * fewest * fewest + 1 << " values (" << fewest * fewest + 1
-       << " without ties), so these intervals are coarse; \"(point)\" marks one that collapsed to "
-          "a point.";
+       << " distinct resamples";
+    // P(X > Y) over n x m runs is a multiple of 1/(2nm): the smallest pair compared says how
+    // coarse the probabilities of improvement are.
+    size_t pair_x = 0, pair_y = 0;
+    for (const auto& imp : s.improvements) {
+      const size_t nx = group_clean_runs(s, imp.x), ny = group_clean_runs(s, imp.y);
+      if (nx > 0 && ny > 0 && (pair_x == 0 || nx * ny < pair_x * pair_y)) {
+        pair_x = nx;
+        pair_y = ny;
+      }
+    }
+    if (pair_x > 0)
+      md << " and P(X > Y) over " << pair_x << " x " << pair_y << " runs takes at most "
+         << 2 * pair_x * pair_y + 1 << " values (" << pair_x * pair_y + 1 << " without ties)";
+    md << ", so these intervals are coarse; \"(point)\" marks one that collapsed to a point.";
   }
   md << "\n";
   return md.str();

@@ -35,6 +35,19 @@ TrialScores trial(const std::string& group, uint64_t seed, double clean, int n =
   return t;
 }
 
+// With 4 seeds against 2, the note counts the bootstrap's resamples for the fewest seeds
+// (C(3, 2) = 3) and P(X > Y)'s values for the pair compared, 4 x 2 runs: 2 * 8 + 1 = 17.
+TEST(Scores, IntervalNoteNamesThePairCompared) {
+  const std::vector<TrialScores> trials = {trial("a", 0, 0.90), trial("a", 1, 0.80),
+                                           trial("a", 2, 0.85), trial("a", 3, 0.95),
+                                           trial("b", 0, 0.50), trial("b", 1, 0.60)};
+  const std::string note = interval_notes_md(compare_groups(trials, {1000, 3, 0.95}));
+  EXPECT_NE(note.find("With 2 seeds a bootstrap over seeds has only 3 distinct resamples and "
+                      "P(X > Y) over 4 x 2 runs takes at most 17 values (9 without ties)"),
+            std::string::npos)
+      << note;
+}
+
 TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   const std::vector<TrialScores> trials = {
       trial("a", 0, 0.90), trial("a", 1, 0.80), trial("a", 2, 0.85), trial("a", 3, 0.95),
@@ -72,7 +85,10 @@ TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   EXPECT_NE(md.find("| a | 4 | 87.5 ["), std::string::npos) << md;
   EXPECT_NE(md.find("| 6k (6k-6k) | not within 6k |"), std::string::npos) << md;
   EXPECT_NE(improvement_table_md(s).find("| a | b | 0.906 ["), std::string::npos);
-  EXPECT_NE(interval_notes_md(s).find("only 35 distinct resamples"), std::string::npos);
+  EXPECT_NE(interval_notes_md(s).find("only 35 distinct resamples and P(X > Y) over 4 x 4 runs "
+                                     "takes at most 33 values (17 without ties)"),
+            std::string::npos)
+      << interval_notes_md(s);
   // Seeded: the same numbers again.
   const ComparisonStats again = compare_groups(trials, {4000, 3, 0.95});
   EXPECT_EQ(again.groups[0].clean_iqm.ci.lo, a.clean_iqm.ci.lo);
