@@ -86,7 +86,7 @@ TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   EXPECT_NE(md.find("| 6k (6k-6k) | not within 6k |"), std::string::npos) << md;
   EXPECT_NE(improvement_table_md(s).find("| a | b | 0.906 ["), std::string::npos);
   EXPECT_NE(interval_notes_md(s).find("only 35 distinct resamples and P(X > Y) over 4 x 4 runs "
-                                     "takes at most 33 values (17 without ties)"),
+                                      "takes at most 33 values (17 without ties)"),
             std::string::npos)
       << interval_notes_md(s);
   // Seeded: the same numbers again.
