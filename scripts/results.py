@@ -5,7 +5,8 @@
     scripts/results.py regenerate [--check] [--sacher BIN]
 
 collect: copies the small files of each finished trial of a run folder (config.yaml,
-status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint, no policy) into
+status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt only for the trials of
+the report's best algorithm, whose best one draws the paths and flies the tracking stage) into
 docs/results/NAME/<algorithm>/seed_<k>/, after checking with `sacher config` that the trial's
 settings are those of the experiment file, and writes NAME/config.yaml (the experiment
 resolved, with the seeds of every trial collected). Trials of one experiment run in several
@@ -13,7 +14,7 @@ pieces (seeds 0-1, then 2-3) land in one folder.
 
 regenerate: for every docs/results/NAME/config.yaml, `sacher report` writes its tables and
 figures into docs/results/NAME/report/ (held-out statistics, reference controllers, curves,
-performance profile); then every block of README.md and docs/*.md between
+performance profile, and with a best policy its paths and the tracking stage); then every block of README.md and docs/*.md between
     <!-- results: NAME/report/FILE.md -->   and   <!-- end results -->
 is replaced by that file (its title line left out). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
@@ -66,6 +67,9 @@ def collect(args):
     if not same_settings(experiment, source):
         raise ResultsError(f"{args.run_dir}: env, train or evaluation differ from {args.experiment}")
     entries = {a["name"]: a for a in experiment["algorithms"]}
+    # The report's best algorithm keeps its trials' policies (TorchScript, ~0.3 MB each): the
+    # best of them draws the paths (Fig. 3) and flies the tracking stage (Fig. 4).
+    best = experiment.get("report", {}).get("best_algorithm")
     into = args.into
     old_seeds = set()
     if os.path.isfile(os.path.join(into, "config.yaml")):
@@ -92,7 +96,8 @@ def collect(args):
                 continue
             target = os.path.join(into, name, f"seed_{seed}")
             os.makedirs(target, exist_ok=True)
-            for file in TRIAL_FILES:
+            files = TRIAL_FILES + (("policy.pt",) if name == best else ())
+            for file in files:
                 if os.path.isfile(os.path.join(trial, file)):
                     shutil.copy2(os.path.join(trial, file), os.path.join(target, file))
             seeds.add(seed)
@@ -108,7 +113,7 @@ def collect(args):
 
 
 def run_report(sacher, run_dir, out, plots):
-    args = [sacher, "report", run_dir, "--out", out, "--no-tracking"] + ([] if plots else ["--no-plots"])
+    args = [sacher, "report", run_dir, "--out", out] + ([] if plots else ["--no-plots"])
     run = subprocess.run(args, capture_output=True, text=True)
     if run.returncode != 0:
         raise ResultsError(f"sacher report {run_dir}: {run.stderr.strip()}")

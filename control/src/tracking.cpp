@@ -389,8 +389,9 @@ void write_tracking_md(const std::string& path, const TrackingResult& result) {
      << fmt("%.2f", 100.0 * m.saturated_fraction_after_settle) << " % after "
      << fmt("%g", c.settle_time) << " s) |\n";
   md << "| max body tilt | " << fmt("%.3g", m.max_tilt_deg) << " deg |\n";
-  md << "| flown time | " << fmt("%.3f", m.flown_time) << " s |\n";
-  md << "| simulation wall time | " << fmt("%.2f", m.wall_time_s * 1e3) << " ms |\n\n";
+  // The simulation's wall time is a measurement of the machine, not of the flight: the caller
+  // prints it, and the file stays what the path and the config make it.
+  md << "| flown time | " << fmt("%.3f", m.flown_time) << " s |\n\n";
   md << "Vehicle: " << result.rotor_count << " rotors, m = " << c.vehicle.mass
      << " kg, cant = " << c.vehicle.cant_deg << " deg, omega_max = " << c.vehicle.omega_max
      << " rad/s, saturation "

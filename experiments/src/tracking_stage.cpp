@@ -1,4 +1,6 @@
 // The tracking stage (Fig. 4): the best policy's path flown with the tilted hexarotor.
+#include <cstdio>
+
 #include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
@@ -22,6 +24,8 @@ std::string run_tracking(const RolloutPath& path, double dt, const std::string& 
   const control::TrackingResult result = control::track_path(samples, cfg);
   control::write_tracking_csv(out_prefix + ".csv", result);
   control::write_tracking_md(out_prefix + ".md", result);
+  std::printf("tracking: %.3f s flown in %.2f ms of simulation wall time\n",
+              result.metrics.flown_time, result.metrics.wall_time_s * 1e3);
   if (plots) run_figure_script("plot_tracking.py", {out_prefix + ".csv", out_prefix});
   return core::read_file(out_prefix + ".md");
 }
@@ -42,8 +46,12 @@ std::string track_best_policy(const std::string& run_dir, const std::string& out
   evaluate(*env, {tasks[e.tracking_path]}, load_policy_fn(policy, env->spec()), &flown);
   const std::string text = run_tracking(flown.front(), *layout.flight_dt, e.tracking_yaml,
                                         run_folder::tracking_prefix(out), plots && e.report.plots);
-  const std::string section =
-      "\n## Tracking (path " + std::to_string(e.tracking_path) + " of the best policy)\n\n" + text;
+  // tracking.md's own title gives way to the section's.
+  const std::string body = text.rfind("# ", 0) == 0 && text.find('\n') != std::string::npos
+                               ? text.substr(text.find('\n') + 1)
+                               : text;
+  const std::string section = "\n## Tracking (Fig. 4: path " + std::to_string(e.tracking_path) +
+                              " of the best policy)\n" + body;
   const std::string summary = run_folder::summary_md(out);
   if (core::path_exists(summary))
     core::write_file_atomic(summary, core::read_file(summary) + section);

@@ -240,6 +240,8 @@ TEST(Tracking, WritesTheCsvAndMarkdownFiles) {
   const std::string md = core::read_file(dir + "/tracking.md");
   EXPECT_NE(md.find("**Verdict:** feasible"), std::string::npos);
   EXPECT_NE(md.find("| RMS position error |"), std::string::npos);
+  // The file is what the path and the config make it (regenerated docs repeat it): no timings.
+  EXPECT_EQ(md.find("wall time"), std::string::npos) << md;
 }
 
 TEST(Tracking, LogIntervalSetsTheRowCount) {
