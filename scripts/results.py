@@ -18,10 +18,13 @@ performance profile, and with a best policy its paths and the tracking stage); t
     <!-- results: NAME/report/FILE.md -->   and   <!-- end results -->
 is replaced by that file (its title line left out). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
-(figures are not compared: matplotlib's bytes differ between machines).
+(figures are not compared: matplotlib's bytes differ between machines). Either way every
+committed policy.pt is flown again on its held-out tasks (`sacher eval --test-set`), and a task
+that ends otherwise than its trial's heldout.csv says is an error.
 """
 
 import argparse
+import csv
 import difflib
 import os
 import re
@@ -143,6 +146,44 @@ def documents():
     return docs
 
 
+def policy_problems(sacher, name):
+    """Each committed policy.pt of docs/results/NAME flown again by `sacher eval --test-set`: every
+    held-out task must end as its trial's heldout.csv says (success, collision, length, return)."""
+    problems = []
+    for algorithm in sorted(os.listdir(os.path.join(RESULTS, name))):
+        folder = os.path.join(RESULTS, name, algorithm)
+        if not os.path.isdir(folder) or algorithm == "report":
+            continue
+        for trial in sorted(os.listdir(folder)):
+            trial_dir = os.path.join(folder, trial)
+            policy, heldout = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, "heldout.csv")
+            if not (os.path.isfile(policy) and os.path.isfile(heldout)):
+                continue
+            with tempfile.TemporaryDirectory() as tmp:
+                episodes = os.path.join(tmp, "episodes.csv")
+                run = subprocess.run([sacher, "eval", policy, "--test-set", "--config",
+                                      os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes],
+                                     capture_output=True, text=True)
+                if run.returncode != 0:
+                    problems.append(f"sacher eval {os.path.relpath(policy, ROOT)}: {run.stderr.strip()}")
+                    continue
+                with open(episodes) as a, open(heldout) as b:
+                    flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
+            # Outcomes exactly; the return to 1e-5 (its last printed digits may move with the
+            # processor's vector kernels, which the outcomes do not notice).
+            def same(x, y):
+                return all(x[c] == y[c] for c in ("success", "collision", "collision_forced", "length")) \
+                    and abs(float(x["return"]) - float(y["return"])) <= 1e-5 * max(1.0, abs(float(y["return"])))
+            differ = sum(not same(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
+            if differ:
+                problems.append(f"{os.path.relpath(policy, ROOT)}: sacher eval --test-set differs from "
+                                f"heldout.csv on {differ} of {len(stored)} tasks")
+            else:
+                print(f"results: {os.path.relpath(policy, ROOT)}: sacher eval --test-set repeats "
+                      f"heldout.csv ({len(stored)} tasks)")
+    return problems
+
+
 def regenerate(args):
     names = sorted(n for n in os.listdir(RESULTS)
                    if os.path.isfile(os.path.join(RESULTS, n, "config.yaml")))
@@ -159,6 +200,7 @@ def regenerate(args):
                     if not os.path.isfile(old) or open(new).read() != open(old).read():
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
+            problems += policy_problems(args.sacher, name)
         for doc in documents():
             with open(doc) as stream:
                 text = stream.read()
