@@ -146,6 +146,13 @@ def documents():
     return docs
 
 
+def same_episode(flown, stored):
+    """Outcomes exactly; the return to 1e-5 (its last printed digits may move with the
+    processor's vector kernels, which the outcomes do not notice)."""
+    return all(flown[c] == stored[c] for c in ("success", "collision", "collision_forced", "length")) \
+        and abs(float(flown["return"]) - float(stored["return"])) <= 1e-5 * max(1.0, abs(float(stored["return"])))
+
+
 def policy_problems(sacher, name):
     """Each committed policy.pt of docs/results/NAME flown again by `sacher eval --test-set`: every
     held-out task must end as its trial's heldout.csv says (success, collision, length, return)."""
@@ -169,12 +176,7 @@ def policy_problems(sacher, name):
                     continue
                 with open(episodes) as a, open(heldout) as b:
                     flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
-            # Outcomes exactly; the return to 1e-5 (its last printed digits may move with the
-            # processor's vector kernels, which the outcomes do not notice).
-            def same(x, y):
-                return all(x[c] == y[c] for c in ("success", "collision", "collision_forced", "length")) \
-                    and abs(float(x["return"]) - float(y["return"])) <= 1e-5 * max(1.0, abs(float(y["return"])))
-            differ = sum(not same(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
+            differ = sum(not same_episode(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
             if differ:
                 problems.append(f"{os.path.relpath(policy, ROOT)}: sacher eval --test-set differs from "
                                 f"heldout.csv on {differ} of {len(stored)} tasks")
