@@ -16,7 +16,9 @@ regenerate: for every docs/results/NAME/config.yaml, `sacher report` writes its 
 figures into docs/results/NAME/report/ (held-out statistics, reference controllers, curves,
 performance profile, and with a best policy its paths and the tracking stage); then every block of README.md and docs/*.md between
     <!-- results: NAME/report/FILE.md -->   and   <!-- end results -->
-is replaced by that file (its title line left out). With --check nothing is written: the
+is replaced by that file (its title line left out), and every percentage the prose around the
+blocks gives must be one of those tables' figures, as written (prose quoting other sources sits
+between `<!-- not regenerated: SOURCE -->` and `<!-- end not regenerated -->`). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
 (figures are not compared: matplotlib's bytes differ between machines). Either way every
 committed policy.pt is flown again on its held-out tasks (`sacher eval --test-set`), and a task
@@ -44,6 +46,14 @@ TRIAL_FILES = ("config.yaml", "status.yaml", "progress.csv", "heldout.csv", "hel
                "heldout_stochastic.csv", "heldout_stochastic.yaml")
 TABLES = ("summary.md", "summary.csv", "reference.csv", "improvement.csv", "profile.csv")
 BLOCK = re.compile(r"(<!-- results: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end results -->)", re.S)
+# Prose that cites figures not made from docs/results (the paper's, a benchmark's, an appendix
+# whose run folders were not kept) sits between these markers, which say where its figures are from.
+NOT_REGENERATED = re.compile(r"<!-- not regenerated: [^>]*-->.*?<!-- end not regenerated -->", re.S)
+# A percentage in prose: one decimal figure or a list or range of them before "%", and the
+# interval that may follow it ("84.1 % [83.4, 85.7]", "83.4, 85.7 and 83.8 %", "31.1-35.0 %").
+DECIMAL = r"\d+\.\d+"
+PERCENT = re.compile(rf"{DECIMAL}(?:(?:,\s*|\s+and\s+|\s+or\s+|-|\s+to\s+){DECIMAL})*\s?%"
+                     rf"(?:\s*\[{DECIMAL},\s*{DECIMAL}\])?")
 
 
 class ResultsError(Exception):
@@ -146,6 +156,59 @@ def documents():
     return docs
 
 
+def report_figures(report):
+    """Every number of the generated tables in one REPORT folder (markdown as printed, CSV
+    fractions also as percentages)."""
+    figures = set()
+    for table in os.listdir(report) if os.path.isdir(report) else []:
+        if table.endswith((".md", ".csv")) and table != "profile.csv":
+            with open(os.path.join(report, table)) as stream:
+                for number in re.findall(DECIMAL, stream.read()):
+                    figures.add(float(number))
+                    if table.endswith(".csv"):
+                        figures.add(100.0 * float(number))
+    return figures
+
+
+def prose_problems(path, text, base):
+    """Percentages written in PATH's prose that the generated tables do not hold at the precision
+    written: a stale or hand-made figure. Results blocks and not-regenerated sections are left
+    out; the prose of a `## ` section is checked against the reports whose blocks that section
+    holds (all reports under BASE where it holds none)."""
+    text = NOT_REGENERATED.sub("", text)
+    everything = set()
+    for name in os.listdir(base):
+        everything |= report_figures(os.path.join(base, name, "report"))
+    problems = []
+    # Headings inside a block belong to the block; split on the document's own ones.
+    sections, current = [], []
+    for piece in re.split(r"(<!-- results: [^ ]+ -->\n.*?<!-- end results -->)", text, flags=re.S):
+        if BLOCK.fullmatch(piece):
+            current.append(piece)
+            continue
+        for part in re.split(r"(?m)^(?=## )", piece):
+            if part.startswith("## ") and current:
+                sections.append(current)
+                current = []
+            current.append(part)
+    sections.append(current)
+    for section in sections:
+        blocks = [BLOCK.fullmatch(p).group("path") for p in section if BLOCK.fullmatch(p)]
+        figures = set()
+        for block in blocks:
+            figures |= report_figures(os.path.join(base, os.path.dirname(block)))
+        figures = figures or everything
+        heading = next((p.splitlines()[0] for p in section if p.startswith("## ")), "the document's start")
+        for prose in (p for p in section if not BLOCK.fullmatch(p)):
+            for match in PERCENT.finditer(prose):
+                for number in re.findall(DECIMAL, match.group(0)):
+                    tolerance = 0.5 * 10.0 ** -len(number.split(".")[1]) + 1e-9
+                    if not any(abs(value - float(number)) <= tolerance for value in figures):
+                        problems.append(f"{os.path.relpath(path, ROOT)}: \"{match.group(0)}\" under {heading}: "
+                                        f"{number} is in no table of {', '.join(blocks) or 'docs/results'}")
+    return problems
+
+
 def same_episode(flown, stored):
     """Outcomes exactly; the return to 1e-5 (its last printed digits may move with the
     processor's vector kernels, which the outcomes do not notice)."""
@@ -206,6 +269,7 @@ def regenerate(args):
         for doc in documents():
             with open(doc) as stream:
                 text = stream.read()
+            problems += prose_problems(doc, text, base)
             filled = fill_blocks(text, base)
             if filled == text:
                 continue

@@ -13,9 +13,12 @@ add_test(NAME smoke_kill_torture
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/ci_kill_test.sh $<TARGET_FILE:sacher>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bad_input smoke_resume_after_sigkill smoke_kill_torture PROPERTIES TIMEOUT 900)
-# Every table of docs/results/*/report and every results block of README and docs/*.md is what
-# the committed trial data give (scripts/results.py regenerate --check).
+# Every table of docs/results/*/report, every results block of README and docs/*.md and every
+# percentage in their prose is what the committed trial data give (scripts/results.py
+# regenerate --check); results_prose tests that prose check on made-up files.
 add_test(NAME results_regenerate
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --sacher $<TARGET_FILE:sacher> regenerate --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(results_regenerate PROPERTIES TIMEOUT 600)
+add_test(NAME results_prose
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_prose.py)
