@@ -49,10 +49,10 @@ BLOCK = re.compile(r"(<!-- results: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end
 # Prose that cites figures not made from docs/results (the paper's, a benchmark's, an appendix
 # whose run folders were not kept) sits between these markers, which say where its figures are from.
 NOT_REGENERATED = re.compile(r"<!-- not regenerated: [^>]*-->.*?<!-- end not regenerated -->", re.S)
-# A percentage in prose: one decimal figure or a list or range of them before "%", and the
+# A percentage in prose: one decimal figure or a list, range or pair of them before "%", and the
 # interval that may follow it ("84.1 % [83.4, 85.7]", "83.4, 85.7 and 83.8 %", "31.1-35.0 %").
 DECIMAL = r"\d+\.\d+"
-PERCENT = re.compile(rf"{DECIMAL}(?:(?:,\s*|\s+and\s+|\s+or\s+|-|\s+to\s+){DECIMAL})*\s?%"
+PERCENT = re.compile(rf"{DECIMAL}(?:(?:,\s*|\s+and\s+|\s+or\s+|\s+against\s+|-|\s+to\s+){DECIMAL})*\s?%"
                      rf"(?:\s*\[{DECIMAL},\s*{DECIMAL}\])?")
 
 

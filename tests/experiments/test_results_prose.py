@@ -45,6 +45,7 @@ class ProseCheck(unittest.TestCase):
     def test_lists_and_ranges_are_checked_whole(self):
         self.assertEqual(len(self.problems("at 83.4, 85.7 and 99.9 %.\n")), 1)
         self.assertEqual(len(self.problems("at 83.4-99.9 %.\n")), 1)
+        self.assertEqual(len(self.problems("99.9 against 84.1 %.\n")), 1)
 
     def test_not_regenerated_sections_are_left_out(self):
         self.assertEqual(self.problems("<!-- not regenerated: the paper -->\nSACHER 66.08 %.\n"
