@@ -1,6 +1,6 @@
 # The toy point-goal environment with sparse rewards (-1 until the point is within 0.1 of the
-# goal): the paper's comparison in two minutes. With HER (SACHER) the task is solved in a few
-# thousand updates; plain SAC and DDPG without HER rarely see a success in the same budget.
+# goal): the paper's comparison in a minute. With HER (SACHER, DDPG+HER) the task is solved in
+# a few thousand updates; plain SAC and DDPG without HER rarely see a success in the same budget.
 name: point_learning
 env:
   name: point
@@ -15,6 +15,8 @@ algorithms:
   - name: sac
     agent: {hidden: [64, 64], batch_size: 128}
   - name: ddpg
+    agent: {hidden: [64, 64], batch_size: 128}
+  - name: ddpg_her
     agent: {hidden: [64, 64], batch_size: 128}
 seeds: [0, 1, 2, 3]
 train:

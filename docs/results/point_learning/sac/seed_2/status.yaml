@@ -2,6 +2,6 @@ state: done
 epoch: 12
 epochs: 12
 eval_success: 0
-wall_time_s: 5.157699166
+wall_time_s: 4.404256102
 eta_s: 0
 error: ""

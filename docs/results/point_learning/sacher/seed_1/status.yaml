@@ -2,6 +2,6 @@ state: done
 epoch: 12
 epochs: 12
 eval_success: 1
-wall_time_s: 4.388815379
+wall_time_s: 4.523821111
 eta_s: 0
 error: ""

@@ -2,6 +2,6 @@ state: done
 epoch: 12
 epochs: 12
 eval_success: 0.98
-wall_time_s: 4.396575145
+wall_time_s: 4.572731285
 eta_s: 0
 error: ""
