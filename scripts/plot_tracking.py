@@ -101,7 +101,10 @@ def plot(columns, out_prefix):
     fig.suptitle(title, fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     for ext in ("png", "svg"):
-        fig.savefig(f"{out_prefix}.{ext}", dpi=120)
+        # No date and fixed element ids in the SVG: the same tracking.csv gives the same file.
+        with matplotlib.rc_context({"svg.hashsalt": "sacher"}):
+            fig.savefig(f"{out_prefix}.{ext}", dpi=120,
+                        metadata={"Date": None} if ext == "svg" else None)
     plt.close(fig)
 
 
