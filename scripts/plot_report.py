@@ -40,7 +40,8 @@ except ImportError as import_error:
 KNOWN_ALGORITHMS = ("sacher", "sac", "ddpg")
 KNOWN_COLOURS = {"sacher": "#1f77b4", "sac": "#ff7f0e", "ddpg": "#2ca02c"}
 OTHER_COLOURS = ("#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
-DISPLAY_NAMES = {"sacher": "SACHER", "sac": "SAC", "ddpg": "DDPG", "ddpg_her": "DDPG+HER", "td3": "TD3"}
+DISPLAY_NAMES = {"sacher": "SACHER", "sac": "SAC", "ddpg": "DDPG", "ddpg_her": "DDPG+HER",
+                 "td3": "TD3"}
 
 PROGRESS_COLUMNS = ("epoch", "eval_success")
 PATH_COLUMNS = ("path", "step", "x", "y", "goal_x", "goal_y", "goal_radius", "success",

@@ -156,56 +156,58 @@ def documents():
     return docs
 
 
-def report_figures(report):
-    """Every number of the generated tables in one REPORT folder (markdown as printed, CSV
-    fractions also as percentages)."""
-    figures = set()
-    for table in os.listdir(report) if os.path.isdir(report) else []:
-        if table.endswith((".md", ".csv")) and table != "profile.csv":
-            with open(os.path.join(report, table)) as stream:
-                for number in re.findall(DECIMAL, stream.read()):
-                    figures.add(float(number))
-                    if table.endswith(".csv"):
-                        figures.add(100.0 * float(number))
+def report_figures(base):
+    """Every number of the generated tables under BASE, per report folder ("NAME/report"):
+    markdown as printed, CSV fractions also as percentages."""
+    figures = {}
+    for name in os.listdir(base):
+        report, numbers = os.path.join(base, name, "report"), set()
+        for table in os.listdir(report) if os.path.isdir(report) else []:
+            if table.endswith((".md", ".csv")) and table != "profile.csv":
+                with open(os.path.join(report, table)) as stream:
+                    for number in re.findall(DECIMAL, stream.read()):
+                        numbers.add(float(number))
+                        if table.endswith(".csv"):
+                            numbers.add(100.0 * float(number))
+        figures[f"{name}/report"] = numbers
     return figures
 
 
-def prose_problems(path, text, base):
-    """Percentages written in PATH's prose that the generated tables do not hold at the precision
-    written: a stale or hand-made figure. Results blocks and not-regenerated sections are left
-    out; the prose of a `## ` section is checked against the reports whose blocks that section
-    holds (all reports under BASE where it holds none)."""
-    text = NOT_REGENERATED.sub("", text)
-    everything = set()
-    for name in os.listdir(base):
-        everything |= report_figures(os.path.join(base, name, "report"))
+def sections(text):
+    """TEXT's `## ` sections, each a list of (block path or None, text) pieces; the headings
+    inside a results block belong to the block."""
+    pieces, at = [], 0
+    for match in BLOCK.finditer(text):
+        pieces += [(None, text[at:match.start()]), (match.group("path"), match.group(0))]
+        at = match.end()
+    pieces.append((None, text[at:]))
+    result = [[]]
+    for block, piece in pieces:
+        for part in [piece] if block else re.split(r"(?m)^(?=## )", piece):
+            if not block and part.startswith("## ") and result[-1]:
+                result.append([])
+            result[-1].append((block, part))
+    return result
+
+
+def prose_problems(path, text, figures):
+    """Percentages written in PATH's prose that the generated tables (FIGURES, from
+    report_figures) do not hold at the precision written: a stale or hand-made figure. Results
+    blocks and not-regenerated sections are left out; the prose of a `## ` section is checked
+    against the reports whose blocks that section holds (all reports where it holds none)."""
+    everything = set().union(*figures.values())
     problems = []
-    # Headings inside a block belong to the block; split on the document's own ones.
-    sections, current = [], []
-    for piece in re.split(r"(<!-- results: [^ ]+ -->\n.*?<!-- end results -->)", text, flags=re.S):
-        if BLOCK.fullmatch(piece):
-            current.append(piece)
-            continue
-        for part in re.split(r"(?m)^(?=## )", piece):
-            if part.startswith("## ") and current:
-                sections.append(current)
-                current = []
-            current.append(part)
-    sections.append(current)
-    for section in sections:
-        blocks = [BLOCK.fullmatch(p).group("path") for p in section if BLOCK.fullmatch(p)]
-        figures = set()
-        for block in blocks:
-            figures |= report_figures(os.path.join(base, os.path.dirname(block)))
-        figures = figures or everything
-        heading = next((p.splitlines()[0] for p in section if p.startswith("## ")), "the document's start")
-        for prose in (p for p in section if not BLOCK.fullmatch(p)):
-            for match in PERCENT.finditer(prose):
-                for number in re.findall(DECIMAL, match.group(0)):
-                    tolerance = 0.5 * 10.0 ** -len(number.split(".")[1]) + 1e-9
-                    if not any(abs(value - float(number)) <= tolerance for value in figures):
-                        problems.append(f"{os.path.relpath(path, ROOT)}: \"{match.group(0)}\" under {heading}: "
-                                        f"{number} is in no table of {', '.join(blocks) or 'docs/results'}")
+    for section in sections(NOT_REGENERATED.sub("", text)):
+        blocks = [block for block, _ in section if block]
+        known = set().union(*(figures.get(os.path.dirname(b), set()) for b in blocks)) or everything
+        heading = next((p.splitlines()[0] for b, p in section if not b and p.startswith("## ")),
+                       "the document's start")
+        for match in (m for block, prose in section if not block for m in PERCENT.finditer(prose)):
+            for number in re.findall(DECIMAL, match.group(0)):
+                tolerance = 0.5 * 10.0 ** -len(number.split(".")[1]) + 1e-9
+                if not any(abs(value - float(number)) <= tolerance for value in known):
+                    problems.append(f"{os.path.relpath(path, ROOT)}: \"{match.group(0)}\" under {heading}: "
+                                    f"{number} is in no table of {', '.join(blocks) or 'docs/results'}")
     return problems
 
 
@@ -266,10 +268,11 @@ def regenerate(args):
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
             problems += policy_problems(args.sacher, name)
+        figures = report_figures(base)
         for doc in documents():
             with open(doc) as stream:
                 text = stream.read()
-            problems += prose_problems(doc, text, base)
+            problems += prose_problems(doc, text, figures)
             filled = fill_blocks(text, base)
             if filled == text:
                 continue

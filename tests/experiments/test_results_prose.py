@@ -27,7 +27,8 @@ class ProseCheck(unittest.TestCase):
     def problems(self, prose):
         text = ("# doc\n\n## Demo\n\n<!-- results: demo/report/summary.md -->\n" + SUMMARY +
                 "<!-- end results -->\n\n" + prose)
-        return results.prose_problems(os.path.join(results.ROOT, "doc.md"), text, self.tmp.name)
+        return results.prose_problems(os.path.join(results.ROOT, "doc.md"), text,
+                                      results.report_figures(self.tmp.name))
 
     def test_figures_of_the_sections_report_pass(self):
         self.assertEqual(self.problems("a ends at 84.1 % [83.4, 85.7], b at 31.75 %.\n"), [])
