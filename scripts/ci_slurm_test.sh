@@ -46,6 +46,7 @@ work=$(mktemp -d /tmp/sacher-ci-slurm.XXXXXX)
 state_dir=$work/slurm-state
 cleanup() {
   local rc=$?
+  [[ -n ${requeue_local_pid:-} ]] && kill "$requeue_local_pid" 2>/dev/null || true
   "$repo/scripts/slurm_local.sh" stop "$state_dir" || true
   if ((rc == 0)); then
     rm -rf "$work"
@@ -163,6 +164,10 @@ done
 say "${#trials[@]} trials, Slurm and local progress.csv equal (wall_time columns aside)"
 
 # --- 6. a time limit shorter than the trial: warning signal, checkpoint, requeue ---------------
+# Slurm sends the warning signal at its first periodic check (every ~30 s) after the lead time,
+# so one allocation trains for 20 to 50 s. The trial needs about 110 s on an idle 2026 EPYC core,
+# which takes at least three allocations even at 50 s each: two requeues or more on any machine
+# that is not faster than that one by half again.
 cat >"$work/requeue.yaml" <<'YAML'
 name: requeue
 env: {name: uav}
@@ -170,7 +175,7 @@ algorithms:
   - name: sacher
     agent: {hidden: [256, 256], batch_size: 256}
 seeds: [0]
-train: {epochs: 24, episodes_per_epoch: 4, updates_per_episode: 100, random_steps: 400, learning_starts: 400,
+train: {epochs: 48, episodes_per_epoch: 4, updates_per_episode: 100, random_steps: 400, learning_starts: 400,
         checkpoint_every: 4}
 evaluation: {episodes: 10, test_episodes: 100}
 report: {plots: false}
@@ -179,6 +184,9 @@ YAML
 requeue_run=$work/requeue_slurm
 "$sacher" run "$work/requeue.yaml" --launcher slurm --out "$requeue_run" || fail "sacher run (requeue) exited with status $?"
 requeue_job=$(<"$requeue_run/slurm/job_id")
+# The local reference run goes alongside on the second core (the job holds one CPU).
+"$sacher" run "$work/requeue.yaml" --out "$work/requeue_local" >"$work/requeue_local.log" 2>&1 &
+requeue_local_pid=$!
 requeue_status=$requeue_run/sacher/seed_0/status.yaml
 start=$SECONDS
 empty_since=""
@@ -220,7 +228,7 @@ requeue_fail() {
 requeues=$(grep -c "requeueing" "$log" || true)
 grep -q "state: done" "$requeue_status" || requeue_fail "the time-limited trial did not finish through requeues"
 ((requeues >= 2)) || requeue_fail "the time-limited trial was requeued $requeues times, expected >= 2"
-"$sacher" run "$work/requeue.yaml" --out "$work/requeue_local" >/dev/null || fail "the local requeue run failed"
+wait "$requeue_local_pid" || fail "the local requeue run failed (log: $work/requeue_local.log)"
 diff <(strip_wall_time "$requeue_run/sacher/seed_0/progress.csv") <(strip_wall_time "$work/requeue_local/sacher/seed_0/progress.csv") >/dev/null ||
   fail "the requeued trial's progress.csv differs from the local run"
 say "a trial with a 1-minute limit finished through $requeues requeues in $((SECONDS - start)) s, rows equal to the local run"
