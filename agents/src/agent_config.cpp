@@ -212,6 +212,7 @@ const std::vector<Field>& fields() {
       field("lr_actor", &C::lr_actor, greater_than(0.0)),
       field("lr_critic", &C::lr_critic, greater_than(0.0)),
       field("lr_alpha", &C::sac, &SacConfig::lr_alpha, greater_than(0.0)).only(sac),
+      field("critics", &C::sac, &SacConfig::critics, in_range(1, 2)).only(sac),
       field("gamma", &C::gamma, in_range(0.0, 1.0)),
       field("tau", &C::tau, in_open_closed(0.0, 1.0)),
       field("batch_size", &C::batch_size, at_least(1)),

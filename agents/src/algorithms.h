@@ -68,10 +68,10 @@ class AgentShell : public Agent {
   UpdateStats last_;  // actor-step figures kept across updates without an actor step
 };
 
-/// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics with Polyak target
-/// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
-/// Random draws of an update, in order: next-action noise [B, A], then policy noise [B, A]
-/// (actor step).
+/// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics (or one, with
+/// agent.critics: 1) with Polyak target copies, a tanh-squashed Gaussian policy, a learned
+/// temperature alpha = exp(log_alpha). Random draws of an update, in order: next-action noise [B,
+/// A], then policy noise [B, A] (actor step).
 class SacAgent final : public AgentShell {
  public:
   /// The networks from `trial_seed`, stepped by the learner `make_learner` makes over them.
@@ -83,10 +83,10 @@ class SacAgent final : public AgentShell {
   std::string algorithm() const override { return "sac"; }
 
   SquashedGaussianActor& actor() { return nets_.actor; }
-  Mlp& critic1() { return nets_.q1; }
-  Mlp& critic2() { return nets_.q2; }
-  Mlp& target_critic1() { return nets_.q1_target; }
-  Mlp& target_critic2() { return nets_.q2_target; }
+  /// Critic i (0, and 1 with twin critics) and its target copy.
+  Mlp& critic(size_t i = 0) { return nets_.critics.at(i); }
+  Mlp& target_critic(size_t i = 0) { return nets_.target_critics.at(i); }
+  size_t critic_count() const { return nets_.critics.size(); }
   /// log alpha: [1] float32, a leaf that requires grad.
   const torch::Tensor& log_alpha() const { return nets_.log_alpha; }
   /// The current temperature exp(log_alpha).

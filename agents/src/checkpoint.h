@@ -13,6 +13,12 @@
 
 namespace sacher::agents::detail {
 
+/// The entry name of critic j of `count` (SAC, DDPG and TD3 alike): `base` for a single critic,
+/// base1 and base2 for twins ("critic1", "target_critic2").
+inline std::string critic_entry(const std::string& base, size_t j, size_t count) {
+  return count == 1 ? base : base + std::to_string(j + 1);
+}
+
 /// The state of a torch optimiser (one parameter group) as checkpoints store it; throws Error
 /// naming `source` when its parameters have different step counts.
 AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source);

@@ -56,19 +56,16 @@ void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, f
 
 // The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
 // walk this one list. One critic is "critic", twin critics "critic1" and "critic2" (and their
-// targets).
+// targets; detail::critic_entry).
 template <class Archive>
 void DeterministicAgent::checkpoint_parts(Archive& archive) {
-  const bool twin = nets_.critics.size() == 2;
-  const auto name = [twin](const std::string& base, size_t j) {
-    return twin ? base + std::to_string(j + 1) : base;
-  };
+  const size_t n = nets_.critics.size();
   archive.module("actor", *nets_.actor);
-  for (size_t j = 0; j < nets_.critics.size(); ++j)
-    archive.module(name("critic", j), *nets_.critics[j]);
+  for (size_t j = 0; j < n; ++j)
+    archive.module(detail::critic_entry("critic", j, n), *nets_.critics[j]);
   archive.module("target_actor", *nets_.target_actor);
-  for (size_t j = 0; j < nets_.critics.size(); ++j)
-    archive.module(name("target_critic", j), *nets_.target_critics[j]);
+  for (size_t j = 0; j < n; ++j)
+    archive.module(detail::critic_entry("target_critic", j, n), *nets_.target_critics[j]);
   for (const char* key : {"actor_optimizer", "critic_optimizer"}) learner_->optimizer(key, archive);
   archive.rng("exploration_rng", exploration_);
 }

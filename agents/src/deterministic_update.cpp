@@ -16,12 +16,6 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-std::vector<NetworkParameters> network_list(const std::vector<Mlp>& mlps) {
-  std::vector<NetworkParameters> out;
-  for (const Mlp& m : mlps) out.push_back(network_parameters(m));
-  return out;
-}
-
 }  // namespace
 
 DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
@@ -43,8 +37,9 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
   const Activation activation = config.activation;
   actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
   target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
-  critics_ = StackedMlps(network_list(critics), /*with_grads=*/true, activation);
-  target_critics_ = StackedMlps(network_list(target_critics), /*with_grads=*/false, activation);
+  critics_ = StackedMlps(network_parameters(critics), /*with_grads=*/true, activation);
+  target_critics_ =
+      StackedMlps(network_parameters(target_critics), /*with_grads=*/false, activation);
   // From here on the modules' parameters are the views of the buffers.
   actor_.parameters().place_into(*actor);
   target_actor_.parameters().place_into(*target_actor);

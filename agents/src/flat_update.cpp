@@ -264,6 +264,12 @@ NetworkParameters network_parameters(const Mlp& mlp) {
   return out;
 }
 
+std::vector<NetworkParameters> network_parameters(const std::vector<Mlp>& mlps) {
+  std::vector<NetworkParameters> out;
+  for (const Mlp& m : mlps) out.push_back(network_parameters(m));
+  return out;
+}
+
 StackedMlps::StackedMlps(const std::vector<NetworkParameters>& nets, bool with_grads,
                          Activation activation)
     : count_(static_cast<int>(nets.size())), activation_(activation) {

@@ -131,6 +131,8 @@ struct LayerParameters {
 using NetworkParameters = std::vector<LayerParameters>;
 /// The layers of an Mlp.
 NetworkParameters network_parameters(const Mlp& mlp);
+/// The layers of each Mlp, in order (StackedMlps' networks).
+std::vector<NetworkParameters> network_parameters(const std::vector<Mlp>& mlps);
 
 /// `count` networks of the same layer sizes (an activation after every layer but the last) bound
 /// to one FlatParameters, stacked layer by layer: [W(net 0), ..., W(net count-1), b(net 0), ...].
@@ -198,7 +200,7 @@ class SacUpdate final : public Learner {
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override;
   PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override;
-  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's), alpha_optimizer.
+  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer.
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
@@ -229,7 +231,7 @@ class SacUpdate final : public Learner {
   torch::Tensor in_, next_in_, pi_in_;  // [B, D + A]: [normalised s (or s'), a]
   torch::Tensor noise_, std_;           // [B, A]
   std::vector<float> log_prob_, next_log_prob_, min_q_, y_;  // [B]
-  std::vector<float> d_critic_action_;                       // [2, B, A]: per critic
+  std::vector<float> d_critic_action_;                       // [critics, B, A]: per critic
   std::vector<float> d_action_;                              // [B, A]: their sum
   // CQL's penalty (cql_weight > 0): critic inputs at K = cql_actions uniform actions per row.
   void add_cql_gradients(at::Generator& generator);

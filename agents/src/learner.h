@@ -24,10 +24,11 @@ class CheckpointWriter;
 class CheckpointReader;
 }  // namespace detail
 
-/// A SAC agent's networks, as SacAgent builds them (module holders share their modules).
+/// A SAC agent's networks, as SacAgent builds them (module holders share their modules):
+/// config.sac.critics critics (1 or 2) and their target copies.
 struct SacNetworks {
   SquashedGaussianActor actor{nullptr};
-  Mlp q1{nullptr}, q2{nullptr}, q1_target{nullptr}, q2_target{nullptr};
+  std::vector<Mlp> critics, target_critics;
   torch::Tensor log_alpha;  ///< [1] float32, requires grad
 };
 

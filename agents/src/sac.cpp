@@ -19,20 +19,20 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
   nets_.actor = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
                                       config_.sac.log_std_max);
-  nets_.q1 = Mlp(critic_sizes, activation, false);
-  nets_.q2 = Mlp(critic_sizes, activation, false);
+  const size_t count = static_cast<size_t>(config_.sac.critics);
+  for (size_t i = 0; i < count; ++i) nets_.critics.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
-  nets_.q1_target = Mlp(critic_sizes, activation, false);
-  nets_.q2_target = Mlp(critic_sizes, activation, false);
+  for (size_t i = 0; i < count; ++i)
+    nets_.target_critics.push_back(Mlp(critic_sizes, activation, false));
   init_linear_layers(*nets_.actor, generator_);
-  init_linear_layers(*nets_.q1, generator_);
-  init_linear_layers(*nets_.q2, generator_);
-  copy_parameters(nets_.q1_target->parameters(), nets_.q1->parameters());
-  copy_parameters(nets_.q2_target->parameters(), nets_.q2->parameters());
-  for (auto& p : parameters_of({nets_.q1_target.get(), nets_.q2_target.get()}))
-    p.requires_grad_(false);
+  for (Mlp& q : nets_.critics) init_linear_layers(*q, generator_);
+  for (size_t i = 0; i < count; ++i)
+    copy_parameters(nets_.target_critics[i]->parameters(), nets_.critics[i]->parameters());
+  for (Mlp& q : nets_.target_critics)
+    for (auto& p : q->parameters()) p.requires_grad_(false);
   nets_.actor->to(device_);
-  for (Mlp* m : {&nets_.q1, &nets_.q2, &nets_.q1_target, &nets_.q2_target}) (*m)->to(device_);
+  for (Mlp& q : nets_.critics) q->to(device_);
+  for (Mlp& q : nets_.target_critics) q->to(device_);
   nets_.log_alpha =
       torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
@@ -44,14 +44,16 @@ SacAgent::~SacAgent() = default;
 double SacAgent::alpha() const { return std::exp(nets_.log_alpha.item<double>()); }
 
 // The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
-// walk this one list.
+// walk this one list. Twin critics are "critic1" and "critic2" (and their targets), a single
+// one "critic" (detail::critic_entry).
 template <class Archive>
 void SacAgent::checkpoint_parts(Archive& archive) {
+  const size_t n = nets_.critics.size();
   archive.module("actor", *nets_.actor);
-  archive.module("critic1", *nets_.q1);
-  archive.module("critic2", *nets_.q2);
-  archive.module("target_critic1", *nets_.q1_target);
-  archive.module("target_critic2", *nets_.q2_target);
+  for (size_t j = 0; j < n; ++j)
+    archive.module(detail::critic_entry("critic", j, n), *nets_.critics[j]);
+  for (size_t j = 0; j < n; ++j)
+    archive.module(detail::critic_entry("target_critic", j, n), *nets_.target_critics[j]);
   archive.tensor("log_alpha", nets_.log_alpha);
   for (const char* key : {"actor_optimizer", "critic_optimizer", "alpha_optimizer"})
     learner_->optimizer(key, archive);

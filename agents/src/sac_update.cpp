@@ -1,7 +1,7 @@
 // The SAC learner (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
 // autograd learner it is checked against is tests/agents/autograd_learners.cpp. Notation: B batch
 // rows, D = obs_dim + goal_dim, A = action_dim, C = D + A critic inputs; the critics are stacked
-// networks 0 (Q1) and 1 (Q2).
+// networks 0 (Q1) and 1 (Q2; with agent.critics: 1, network 0 alone, Q, and min_j Q_j is Q).
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -41,25 +41,26 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
       action_dim_(dims.action_dim),
       critic_in_(detail::input_dim(dims) + dims.action_dim) {
   SquashedGaussianActor& actor = networks.actor;
-  Mlp &q1 = networks.q1, &q2 = networks.q2;
+  const std::vector<Mlp>&critics = networks.critics, &targets = networks.target_critics;
+  SACHER_DEMAND((critics.size() == 1 || critics.size() == 2) &&
+                    critics.size() == static_cast<size_t>(config.sac.critics) &&
+                    targets.size() == critics.size(),
+                "config.sac.critics (1 or 2) critics and as many targets");
   const torch::Device device = networks.log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   const Activation activation = config.activation;
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
-  critics_ = StackedMlps({network_parameters(q1), network_parameters(q2)}, /*with_grads=*/true,
-                         activation);
-  targets_ =
-      StackedMlps({network_parameters(networks.q1_target), network_parameters(networks.q2_target)},
-                  /*with_grads=*/false, activation);
+  critics_ = StackedMlps(network_parameters(critics), /*with_grads=*/true, activation);
+  targets_ = StackedMlps(network_parameters(targets), /*with_grads=*/false, activation);
   log_alpha_ = FlatParameters({networks.log_alpha}, /*with_grads=*/true);
   // From here on the modules' parameters and log alpha are the views of the buffers.
   actor_.parameters().place_into(*actor);
-  for (Mlp* q : {&q1, &q2}) critics_.parameters().place_into(**q);
-  for (Mlp* q : {&networks.q1_target, &networks.q2_target}) targets_.parameters().place_into(**q);
+  for (Mlp q : critics) critics_.parameters().place_into(*q);  // holders share the module
+  for (Mlp q : targets) targets_.parameters().place_into(*q);
   networks.log_alpha = log_alpha();
   actor_order_ = actor->parameters();
-  critic_order_ = q1->parameters();
-  for (const auto& p : q2->parameters()) critic_order_.push_back(p);
+  for (const Mlp& q : critics)
+    for (const auto& p : q->parameters()) critic_order_.push_back(p);
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
   alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
@@ -98,7 +99,7 @@ void SacUpdate::ensure_workspace(int64_t batch) {
   next_log_prob_.assign(batch, 0.0f);
   y_.assign(batch, 0.0f);
   min_q_.assign(batch, 0.0f);
-  d_critic_action_.assign(2 * batch * action_dim_, 0.0f);
+  d_critic_action_.assign(critics_.count() * batch * action_dim_, 0.0f);
   d_action_.assign(batch * action_dim_, 0.0f);
   actor_.prepare(actor_ws_, batch);
   critics_.prepare(critic_ws_, batch);
@@ -125,6 +126,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   detail::check_batch(batch, dims_);
   ensure_workspace(batch.size);
   const int64_t B = batch_, D = in_dim_, A = action_dim_, C = critic_in_;
+  const int n_critics = critics_.count();
   const float inv_b = 1.0f / static_cast<float>(B);
   detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
   const float* obs = ptr(in_);  // [B, D] with row stride C
@@ -136,9 +138,12 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   // alpha log pi(a' | s')), a' ~ pi(. | s').
   actor_.forward(0, ptr(next_in_), C, actor_ws_);
   sample_policy(generator, ptr(next_in_) + D, C, next_log_prob_.data());
-  for (int c = 0; c < 2; ++c) targets_.forward(c, ptr(next_in_), C, target_ws_);
-  losses::twin_min(targets_.output(0, target_ws_), targets_.output(1, target_ws_), B,
-                   min_q_.data());
+  for (int c = 0; c < n_critics; ++c) targets_.forward(c, ptr(next_in_), C, target_ws_);
+  if (n_critics == 2)
+    losses::twin_min(targets_.output(0, target_ws_), targets_.output(1, target_ws_), B,
+                     min_q_.data());
+  else
+    std::copy_n(targets_.output(0, target_ws_), B, min_q_.data());
   for (int64_t i = 0; i < B; ++i) min_q_[i] -= alpha * next_log_prob_[i];
   losses::td_target(batch, static_cast<float>(config_.gamma), min_q_.data(), y_.data());
 
@@ -146,7 +151,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   critics_.parameters().zero_grads();  // the backward passes add into the gradients
   const float cql_weight = static_cast<float>(config_.sac.cql_weight);
   double sum_sq = 0.0;
-  for (int c = 0; c < 2; ++c) {
+  for (int c = 0; c < n_critics; ++c) {
     critics_.forward(c, ptr(in_), C, critic_ws_);
     float* dq = critics_.output_grad(c, critic_ws_);
     sum_sq += losses::squared_error(critics_.output(c, critic_ws_), y_.data(), B, 0.5f, dq);
@@ -166,16 +171,25 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
     sample_policy(generator, pi_action, C, log_prob_.data());
-    for (int c = 0; c < 2; ++c) critics_.forward(c, ptr(pi_in_), C, critic_ws_);
-    const float *q1 = critics_.output(0, critic_ws_), *q2 = critics_.output(1, critic_ws_);
-    losses::twin_min(q1, q2, B, min_q_.data());
-    losses::twin_min_backward(q1, q2, B, -inv_b, critics_.output_grad(0, critic_ws_),
-                              critics_.output_grad(1, critic_ws_));
-    for (int c = 0; c < 2; ++c)
+    for (int c = 0; c < n_critics; ++c) critics_.forward(c, ptr(pi_in_), C, critic_ws_);
+    const float* q1 = critics_.output(0, critic_ws_);
+    if (n_critics == 2) {
+      const float* q2 = critics_.output(1, critic_ws_);
+      losses::twin_min(q1, q2, B, min_q_.data());
+      losses::twin_min_backward(q1, q2, B, -inv_b, critics_.output_grad(0, critic_ws_),
+                                critics_.output_grad(1, critic_ws_));
+    } else {
+      std::copy_n(q1, B, min_q_.data());
+      float* dq = critics_.output_grad(0, critic_ws_);
+      std::fill(dq, dq + B, -inv_b);
+    }
+    for (int c = 0; c < n_critics; ++c)
       critics_.backward(c, ptr(pi_in_), C, /*weights=*/false, critic_ws_,
                         d_critic_action_.data() + c * B * A, D, A);
-    for (int64_t k = 0; k < B * A; ++k)
-      d_action_[k] = d_critic_action_[k] + d_critic_action_[B * A + k];
+    for (int64_t k = 0; k < B * A; ++k) {
+      d_action_[k] = d_critic_action_[k];
+      if (n_critics == 2) d_action_[k] += d_critic_action_[B * A + k];
+    }
     const float penalty = static_cast<float>(config_.action_penalty);
     const double penalty_sum =
         penalty > 0 ? losses::action_penalty(pi_action, C, B, A, penalty, d_action_.data()) : 0.0;
@@ -219,7 +233,7 @@ void SacUpdate::add_cql_gradients(at::Generator& generator) {
     std::copy_n(ptr(in_) + (r % B) * C, D, cql_in_.data() + r * C);
     std::copy_n(u + r * A, A, cql_in_.data() + r * C + D);
   }
-  for (int c = 0; c < 2; ++c) {
+  for (int c = 0; c < critics_.count(); ++c) {
     critics_.forward(c, cql_in_.data(), C, cql_ws_);
     losses::logsumexp_penalty(critics_.output(c, cql_ws_), K, B,
                               static_cast<float>(config_.sac.cql_weight),

@@ -33,8 +33,10 @@ inline AgentParts parts_of(Agent& agent) {
   p.learner = &shell.learner();
   if (auto* sac = dynamic_cast<SacAgent*>(&agent)) {
     p.actor = sac->actor()->parameters();
-    p.critics = cat({sac->critic1()->parameters(), sac->critic2()->parameters()});
-    p.targets = cat({sac->target_critic1()->parameters(), sac->target_critic2()->parameters()});
+    for (size_t j = 0; j < sac->critic_count(); ++j) {
+      p.critics = cat({p.critics, sac->critic(j)->parameters()});
+      p.targets = cat({p.targets, sac->target_critic(j)->parameters()});
+    }
     p.target_sources = p.critics;
     p.trained = cat({p.actor, p.critics, {sac->log_alpha()}});
     return p;

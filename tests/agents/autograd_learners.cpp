@@ -118,14 +118,14 @@ class AutogradLearner : public Learner {
   std::map<std::string, std::unique_ptr<torch::optim::Adam>> optimizers_;
 };
 
-// SAC with autograd (paper Sec. 2.1, eqs. 2-6; SB3 / CleanRL): twin critics with Polyak target
-// copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
+// SAC with autograd (paper Sec. 2.1, eqs. 2-6; SB3 / CleanRL): twin critics (or one) with Polyak
+// target copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
 class AutogradSacLearner final : public AutogradLearner {
  public:
   AutogradSacLearner(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
       : config_(config), dims_(dims), n_(networks) {
     add_adam("actor_optimizer", n_.actor->parameters(), config.lr_actor);
-    add_adam("critic_optimizer", parameters_of({n_.q1.get(), n_.q2.get()}), config.lr_critic);
+    add_adam("critic_optimizer", critic_parameters(), config.lr_critic);
     add_adam("alpha_optimizer", {n_.log_alpha}, config.sac.lr_alpha);
   }
 
@@ -162,17 +162,19 @@ class AutogradSacLearner final : public AutogradLearner {
       const auto [next_mean, next_log_std] = n_.actor->forward(next_obs);
       const SquashedSample next = sample_squashed_gaussian(next_mean, next_log_std, generator);
       const torch::Tensor next_in = torch::cat({next_obs, next.action}, 1);
-      const torch::Tensor min_next_q =
-          torch::min(n_.q1_target->forward(next_in), n_.q2_target->forward(next_in));
+      const torch::Tensor min_next_q = min_q(n_.target_critics, next_in);
       target_q = b.reward + b.discount * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
     }
 
-    // Critic step, eq. (4): J_Q = 1/2 E[(Q_j(s, a) - y)^2] for both critics (one optimiser).
+    // Critic step, eq. (4): J_Q = 1/2 sum_j E[(Q_j(s, a) - y)^2] over the critics (one
+    // optimiser).
     const torch::Tensor critic_in = torch::cat({obs, b.action}, 1);
-    const torch::Tensor q1 = n_.q1->forward(critic_in);
-    const torch::Tensor q2 = n_.q2->forward(critic_in);
-    const torch::Tensor bellman_loss =
-        0.5 * (torch::mse_loss(q1, target_q) + torch::mse_loss(q2, target_q));
+    std::vector<torch::Tensor> q;
+    torch::Tensor bellman_loss = torch::zeros({});
+    for (Mlp& net : n_.critics) {
+      q.push_back(net->forward(critic_in));
+      bellman_loss = bellman_loss + 0.5 * torch::mse_loss(q.back(), target_q);
+    }
     torch::Tensor critic_loss = bellman_loss;
     if (config_.sac.cql_weight > 0) {
       // CQL's penalty with uniform actions: w sum_j mean_i [logsumexp_k Q_j(s_i, u_ik) -
@@ -181,25 +183,26 @@ class AutogradSacLearner final : public AutogradLearner {
       const torch::Tensor u =
           torch::empty({k * rows, b.action.size(1)}).uniform_(-1.0, 1.0, generator);
       const torch::Tensor cql_in = torch::cat({obs.repeat({k, 1}), u}, 1);
-      for (const auto& [q, net] : {std::pair{q1, n_.q1.get()}, std::pair{q2, n_.q2.get()}}) {
-        const torch::Tensor lse = torch::logsumexp(net->forward(cql_in).view({k, rows}), 0);
-        critic_loss = critic_loss + config_.sac.cql_weight * (lse - q.squeeze(1)).mean();
+      for (size_t j = 0; j < n_.critics.size(); ++j) {
+        const torch::Tensor lse =
+            torch::logsumexp(n_.critics[j]->forward(cql_in).view({k, rows}), 0);
+        critic_loss = critic_loss + config_.sac.cql_weight * (lse - q[j].squeeze(1)).mean();
       }
     }
     adam_step(adam("critic_optimizer"), critic_loss);
     stats.critic_loss = bellman_loss.item<double>();
-    stats.q_mean = q1.detach().mean().item<double>();
+    stats.q_mean = q.front().detach().mean().item<double>();
 
     if (update_index % config_.actor_update_interval == 0) {
       // Actor step, eq. (5): J_pi = E[alpha log pi(a | s) - min_j Q_j(s, a)], a
       // reparameterised. The critics are frozen: only their gradient in the action is needed.
       torch::Tensor log_prob;
       {
-        FrozenParameters frozen_critics(parameters_of({n_.q1.get(), n_.q2.get()}));
+        FrozenParameters frozen_critics(critic_parameters());
         const auto [mean, log_std] = n_.actor->forward(obs);
         const SquashedSample pi = sample_squashed_gaussian(mean, log_std, generator);
         const torch::Tensor pi_in = torch::cat({obs, pi.action}, 1);
-        const torch::Tensor min_q_pi = torch::min(n_.q1->forward(pi_in), n_.q2->forward(pi_in));
+        const torch::Tensor min_q_pi = min_q(n_.critics, pi_in);
         torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
         if (config_.action_penalty > 0)
           actor_loss = actor_loss + config_.action_penalty * pi.action.pow(2).sum(1).mean();
@@ -221,13 +224,26 @@ class AutogradSacLearner final : public AutogradLearner {
 
     // Target critics, Algorithm 1: theta_target <- (1 - tau) theta_target + tau theta.
     if (update_index % config_.target_update_interval == 0) {
-      polyak_update(n_.q1_target->parameters(), n_.q1->parameters(), config_.tau);
-      polyak_update(n_.q2_target->parameters(), n_.q2->parameters(), config_.tau);
+      for (size_t j = 0; j < n_.critics.size(); ++j)
+        polyak_update(n_.target_critics[j]->parameters(), n_.critics[j]->parameters(), config_.tau);
     }
     return stats;
   }
 
  private:
+  std::vector<torch::Tensor> critic_parameters() const {
+    std::vector<torch::Tensor> out;
+    for (const Mlp& net : n_.critics)
+      for (const auto& p : net->parameters()) out.push_back(p);
+    return out;
+  }
+  // min_j Q_j(x) over the critics (torch::min of twins; the critic itself when single).
+  static torch::Tensor min_q(std::vector<Mlp>& nets, const torch::Tensor& x) {
+    torch::Tensor out = nets.front()->forward(x);
+    for (size_t j = 1; j < nets.size(); ++j) out = torch::min(out, nets[j]->forward(x));
+    return out;
+  }
+
   AgentConfig config_;
   AgentDims dims_;
   SacNetworks n_;  // holders: the shell's modules and log alpha themselves

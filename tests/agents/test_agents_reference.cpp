@@ -234,6 +234,25 @@ const std::vector<UpdateCase>& update_cases() {
        false,
        2,
        false},
+      // SAC with one critic (agent.critics: 1): the minimum over critics is the critic itself.
+      {"SingleCriticWithNormaliser",
+       {"sac"},
+       [](AgentConfig& c) { c.sac.critics = 1; },
+       false,
+       uav_dims(),
+       true},
+      {"SingleCriticWithCqlAndActionPenalty",
+       {"sac"},
+       [](AgentConfig& c) {
+         c.sac.critics = 1;
+         c.sac.cql_weight = 2.0;
+         c.sac.cql_actions = 3;
+         c.action_penalty = 0.3;
+       },
+       false,
+       uav_dims(),
+       false,
+       3},
   };
   return cases;
 }
@@ -355,19 +374,19 @@ TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
   // Module parameters are views of the buffers: a write through either shows in the other.
   {
     torch::NoGradGuard no_grad;
-    agent.critic2()->layers()[0]->bias.fill_(0.25f);
+    agent.critic(1)->layers()[0]->bias.fill_(0.25f);
   }
   const FlatParameters& critics = fast.critic_parameters();
   // Stacked layout: layer 0 is [W(Q1), W(Q2), b(Q1), b(Q2)].
-  const int64_t w = agent.critic1()->layers()[0]->weight.numel(), b = 16;
+  const int64_t w = agent.critic(0)->layers()[0]->weight.numel(), b = 16;
   EXPECT_TRUE(torch::equal(critics.values().narrow(0, 2 * w + b, b), torch::full({b}, 0.25f)));
   EXPECT_EQ(critics.size(), 2 * (8 * 16 + 16 + 16 * 16 + 16 + 16 + 1));
   EXPECT_EQ(fast.actor_parameters().size(), 7 * 16 + 16 + 16 * 16 + 16 + 2 * (16 + 1));
   EXPECT_EQ(fast.target_parameters().size(), critics.size());
   // An update moves the flat buffers and so the modules.
-  const auto before = snapshot(agent.critic1()->parameters());
+  const auto before = snapshot(agent.critic(0)->parameters());
   agent.update(batch_for_step(0, 32, uav_dims()));
-  EXPECT_TRUE(testing::all_moved(before, snapshot(agent.critic1()->parameters())));
+  EXPECT_TRUE(testing::all_moved(before, snapshot(agent.critic(0)->parameters())));
   // The modules' parameters are the buffers' views themselves, log alpha too.
   const std::vector<torch::Tensor> actor_params = agent.actor()->parameters();
   ASSERT_EQ(actor_params.size(), fast.actor_parameters().params().size());

@@ -72,7 +72,8 @@ TEST(AgentConfig, ReadsEveryKey) {
       "  normalize_observations: true\n  normalizer_clip: 3\n  normalizer_eps: 0.05\n"
       "  device: cpu\n";
   core::Config sac_root = core::Config::from_string(
-      "agent:\n  lr_alpha: 5e-4\n  target_entropy: -2\n  initial_alpha: 0.2\n  learn_alpha: false\n"
+      "agent:\n  lr_alpha: 5e-4\n  critics: 1\n  target_entropy: -2\n  initial_alpha: 0.2\n  "
+      "learn_alpha: false\n"
       "  log_std_min: -5\n  log_std_max: 1\n  actor_update_interval: 2\n  target_update_interval: "
       "3\n",
       "sac.yaml");
@@ -80,6 +81,7 @@ TEST(AgentConfig, ReadsEveryKey) {
   const AgentConfig sac = load_agent_config(sac_node);
   EXPECT_NO_THROW(sac_root.finish());
   EXPECT_DOUBLE_EQ(sac.sac.lr_alpha, 5e-4);
+  EXPECT_EQ(sac.sac.critics, 1);
   EXPECT_DOUBLE_EQ(sac.sac.target_entropy, -2.0);
   EXPECT_DOUBLE_EQ(sac.sac.initial_alpha, 0.2);
   EXPECT_FALSE(sac.sac.learn_alpha);
@@ -172,6 +174,11 @@ TEST(AgentConfig, RejectsBadValuesNamingTheKey) {
             std::string::npos);
   EXPECT_NE(config_error("agent:\n  policy_delay: 0\n").find("agent.policy_delay"),
             std::string::npos);
+  EXPECT_NE(config_error("agent:\n  critics: 3\n").find("agent.critics"), std::string::npos);
+  // SAC's critic count is SAC's key; DDPG's and TD3's follow from the algorithm.
+  const std::string ddpg_critics = config_error("agent:\n  algorithm: ddpg\n  critics: 1\n");
+  EXPECT_NE(ddpg_critics.find("algorithm ddpg has no key critics"), std::string::npos)
+      << ddpg_critics;
   const std::string device_error = config_error("agent:\n  device: gpu\n");
   EXPECT_NE(device_error.find("agent.device"), std::string::npos) << device_error;
   EXPECT_NE(device_error.find("cpu"), std::string::npos) << device_error;  // the accepted value
@@ -432,6 +439,41 @@ TEST_P(AlgorithmTest, SaveLoadContinueEqualsRunningStraightThrough) {
 INSTANTIATE_TEST_SUITE_P(Agents, AlgorithmTest, ::testing::Values("sac", "ddpg", "td3"),
                          [](const auto& info) { return info.param; });
 
+// SAC with one critic: one critic and one target, which move; a checkpoint names them "critic"
+// and "target_critic", continues bit for bit, and does not load into a twin-critic agent.
+TEST_F(AgentTest, SacSingleCriticTrainsAndRoundTrips) {
+  AgentConfig config = small_config("sac");
+  config.sac.critics = 1;
+  const AgentDims dims = uav_dims();
+  auto straight = make_agent(config, dims, 7);
+  auto& sac = dynamic_cast<SacAgent&>(*straight);
+  ASSERT_EQ(sac.critic_count(), 1u);
+  EXPECT_THROW(sac.critic(1), std::out_of_range);
+  const auto before = snapshot(parts_of(*straight).all());
+  std::vector<double> trace, ignored;
+  run_steps(*straight, 0, 5, config.batch_size, ignored);
+  EXPECT_TRUE(testing::all_moved(before, snapshot(parts_of(*straight).all())));
+
+  testing::TempDir dir("sac_single_critic");
+  const std::string path = dir.file("agent.ckpt");
+  straight->save(path);
+  run_steps(*straight, 5, 6, config.batch_size, trace);
+  auto resumed = make_agent(config, dims, 12345);
+  resumed->load(path);
+  std::vector<double> resumed_trace;
+  run_steps(*resumed, 5, 6, config.batch_size, resumed_trace);
+  EXPECT_EQ(trace, resumed_trace);
+  EXPECT_TRUE(identical(snapshot(parts_of(*straight).all()), snapshot(parts_of(*resumed).all())));
+
+  auto twin = make_agent(small_config("sac"), dims, 7);
+  try {
+    twin->load(path);
+    ADD_FAILURE() << "a single-critic checkpoint loaded into a twin-critic agent";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // SAC specifics
 
@@ -479,7 +521,7 @@ TEST_F(AgentTest, SacActorAndTargetIntervals) {
   config.target_update_interval = 3;
   SacAgent agent(config, uav_dims(), 4);
   const auto actor0 = snapshot(agent.actor()->parameters());
-  const auto target0 = snapshot(agent.target_critic1()->parameters());
+  const auto target0 = snapshot(agent.target_critic(0)->parameters());
   const double alpha0 = agent.alpha();
   agent.update(batch_for_step(0, config.batch_size, uav_dims()));
   EXPECT_TRUE(identical(snapshot(agent.actor()->parameters()), actor0));
@@ -487,9 +529,9 @@ TEST_F(AgentTest, SacActorAndTargetIntervals) {
   agent.update(batch_for_step(1, config.batch_size, uav_dims()));
   EXPECT_TRUE(testing::all_moved(actor0, snapshot(agent.actor()->parameters())));
   EXPECT_NE(agent.alpha(), alpha0);
-  EXPECT_TRUE(identical(snapshot(agent.target_critic1()->parameters()), target0));
+  EXPECT_TRUE(identical(snapshot(agent.target_critic(0)->parameters()), target0));
   agent.update(batch_for_step(2, config.batch_size, uav_dims()));
-  EXPECT_TRUE(testing::all_moved(target0, snapshot(agent.target_critic1()->parameters())));
+  EXPECT_TRUE(testing::all_moved(target0, snapshot(agent.target_critic(0)->parameters())));
 }
 
 /// Sets every parameter of `module` to a fixed pattern 0.5 sin(0.7 k + offset), k the index.
@@ -526,10 +568,10 @@ TEST_F(AgentTest, SacCriticLossMatchesAnIndependentComputation) {
   const AgentDims dims{2, 1, 1};
   SacAgent agent(config, dims, 8);
   set_known_weights(*agent.actor(), 0.0);
-  set_known_weights(*agent.critic1(), 1.0);
-  set_known_weights(*agent.critic2(), 2.0);
-  set_known_weights(*agent.target_critic1(), 3.0);
-  set_known_weights(*agent.target_critic2(), 4.0);
+  set_known_weights(*agent.critic(0), 1.0);
+  set_known_weights(*agent.critic(1), 2.0);
+  set_known_weights(*agent.target_critic(0), 3.0);
+  set_known_weights(*agent.target_critic(1), 4.0);
 
   core::Batch batch;
   batch.resize(3, 2, 1, 1);
@@ -572,11 +614,11 @@ TEST_F(AgentTest, SacCriticLossMatchesAnIndependentComputation) {
                                0.5 * std::log(2.0 * M_PI) - (1.0 - next_action.square()).log();
   const torch::Tensor next_in = torch::cat({s2, next_action}, 1);
   const torch::Tensor v_next =
-      torch::min(mlp64(next_in, agent.target_critic1()), mlp64(next_in, agent.target_critic2())) -
+      torch::min(mlp64(next_in, agent.target_critic(0)), mlp64(next_in, agent.target_critic(1))) -
       0.5 * log_pi;
   const torch::Tensor y = r + 0.9 * (1.0 - d) * v_next;
   const torch::Tensor in = torch::cat({s, a}, 1);
-  const torch::Tensor q1 = mlp64(in, agent.critic1()), q2 = mlp64(in, agent.critic2());
+  const torch::Tensor q1 = mlp64(in, agent.critic(0)), q2 = mlp64(in, agent.critic(1));
   const double expected_loss =
       0.5 * ((q1 - y).square().mean() + (q2 - y).square().mean()).item<double>();
 

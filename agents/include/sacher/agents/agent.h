@@ -93,6 +93,9 @@ std::string device_name(Device device);
 
 /// SAC's own keys (of the `agent` mapping, flat in YAML like every other key).
 struct SacConfig {
+  /// 2: twin critics, the minimum of the two in the target and the actor loss (paper eqs. 4-5,
+  /// Fujimoto et al.'s clipped double Q); 1: a single critic, as DDPG has.
+  int critics = 2;
   double lr_alpha = 3e-4;        ///< Adam learning rate of log alpha (lambda)
   double target_entropy = -1.0;  ///< target entropy H_bar (Table 1: -1 = -action_dim)
   double initial_alpha = 1.0;    ///< temperature at the start (SB3 "auto": 1.0)
