@@ -190,6 +190,7 @@ requeue_local_pid=$!
 requeue_status=$requeue_run/sacher/seed_0/status.yaml
 start=$SECONDS
 empty_since=""
+declare -A held_since=()  # task -> when the poll first saw it held after a requeue
 while :; do
   # The trial's own status decides the end. An empty squeue answer alone does not: between a
   # requeue and the job's return to PENDING, or when squeue fails, the job can be missing from
@@ -203,9 +204,17 @@ while :; do
     empty_since=""
   fi
   # Slurm holds a requeued job about two minutes (reason BeginTime) before it may start again;
-  # the test lifts the hold so that it runs in minutes. Nothing else is changed.
+  # the test lifts the hold so that it runs in minutes. Nothing else is changed. It waits 3 s
+  # first: the requeue revokes the job's credential on the node, and a start in the same second
+  # gets a credential that counts as revoked too ("Job credential revoked": the job fails).
   while read -r task state reason; do
-    [[ $state == PENDING && $reason == BeginTime ]] && scontrol update JobId="$task" StartTime=now >/dev/null 2>&1 || true
+    [[ -n $task ]] || continue
+    if [[ $state == PENDING && $reason == BeginTime ]]; then
+      held_since[$task]=${held_since[$task]:-$SECONDS}
+      ((SECONDS - held_since[$task] >= 3)) && scontrol update JobId="$task" StartTime=now >/dev/null 2>&1 || true
+    else
+      unset "held_since[$task]"
+    fi
   done <<<"$queue"
   ((SECONDS - start > 900)) && fail "requeue job $requeue_job still queued after 900 s ($queue)"
   sleep 2
