@@ -29,6 +29,23 @@ std::vector<int64_t> mlp_sizes(int64_t in, const std::vector<int>& hidden, int64
   return sizes;
 }
 
+void make_critics(size_t count, const std::vector<int64_t>& sizes, Activation activation,
+                  at::Generator& generator, const torch::Device& device, std::vector<Mlp>& critics,
+                  std::vector<Mlp>& targets) {
+  for (size_t i = 0; i < count; ++i) {
+    critics.push_back(Mlp(sizes, activation, false));
+    // A separate instance holding a copy (a holder copy would alias the network).
+    targets.push_back(Mlp(sizes, activation, false));
+  }
+  for (Mlp& q : critics) init_linear_layers(*q, generator);
+  for (size_t i = 0; i < count; ++i) {
+    copy_parameters(targets[i]->parameters(), critics[i]->parameters());
+    for (auto& p : targets[i]->parameters()) p.requires_grad_(false);
+    critics[i]->to(device);
+    targets[i]->to(device);
+  }
+}
+
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng) {
   for (int64_t i = 0; i < count; ++i) {
     const float noisy = action[i] + static_cast<float>(std * core::normal01(rng));

@@ -24,6 +24,11 @@ inline int64_t input_dim(const AgentDims& dims) { return dims.obs_dim + dims.goa
 const AgentConfig& checked(const AgentConfig& config, const AgentDims& dims);
 /// Layer sizes {in, hidden..., out}.
 std::vector<int64_t> mlp_sizes(int64_t in, const std::vector<int>& hidden, int64_t out);
+/// `count` critics of layer sizes `sizes` (SAC, DDPG and TD3 alike), initialised from
+/// `generator` one after the other, and their frozen target copies; all moved to `device`.
+void make_critics(size_t count, const std::vector<int64_t>& sizes, Activation activation,
+                  at::Generator& generator, const torch::Device& device, std::vector<Mlp>& critics,
+                  std::vector<Mlp>& targets);
 
 /// Throws Error naming the mismatch unless the batch's dims are the agent's and its arrays are
 /// sized for batch.size rows (discount: none or one per row).

@@ -21,26 +21,17 @@ DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig
   const int64_t in = detail::input_dim(dims_), a = dims_.action_dim;
   const std::vector<int64_t> actor_sizes = detail::mlp_sizes(in, config_.hidden, a);
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
-  const size_t count = static_cast<size_t>(rule_.critics);
   DeterministicNetworks& n = nets_;
   n.actor = Mlp(actor_sizes, activation, false);
-  for (size_t i = 0; i < count; ++i) n.critics.push_back(Mlp(critic_sizes, activation, false));
   // Targets are separate instances holding copies (a holder copy would alias the network).
   n.target_actor = Mlp(actor_sizes, activation, false);
-  for (size_t i = 0; i < count; ++i)
-    n.target_critics.push_back(Mlp(critic_sizes, activation, false));
-  init_linear_layers(*n.actor, generator_);
-  for (Mlp& q : n.critics) init_linear_layers(*q, generator_);
+  init_linear_layers(*n.actor, generator_);  // the actor's draws first, then the critics'
+  detail::make_critics(static_cast<size_t>(rule_.critics), critic_sizes, activation, generator_,
+                       device_, n.critics, n.target_critics);
   copy_parameters(n.target_actor->parameters(), n.actor->parameters());
-  for (size_t i = 0; i < count; ++i)
-    copy_parameters(n.target_critics[i]->parameters(), n.critics[i]->parameters());
   for (auto& p : n.target_actor->parameters()) p.requires_grad_(false);
-  for (Mlp& q : n.target_critics)
-    for (auto& p : q->parameters()) p.requires_grad_(false);
   n.actor->to(device_);
   n.target_actor->to(device_);
-  for (Mlp& q : n.critics) q->to(device_);
-  for (Mlp& q : n.target_critics) q->to(device_);
   learner_ = make_learner(config_, dims_, rule_, nets_);
 }
 

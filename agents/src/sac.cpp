@@ -19,20 +19,10 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
   const std::vector<int64_t> critic_sizes = detail::mlp_sizes(in + a, config_.hidden, 1);
   nets_.actor = SquashedGaussianActor(in, config_.hidden, a, activation, config_.sac.log_std_min,
                                       config_.sac.log_std_max);
-  const size_t count = static_cast<size_t>(config_.sac.critics);
-  for (size_t i = 0; i < count; ++i) nets_.critics.push_back(Mlp(critic_sizes, activation, false));
-  // Targets are separate instances holding copies (a holder copy would alias the network).
-  for (size_t i = 0; i < count; ++i)
-    nets_.target_critics.push_back(Mlp(critic_sizes, activation, false));
-  init_linear_layers(*nets_.actor, generator_);
-  for (Mlp& q : nets_.critics) init_linear_layers(*q, generator_);
-  for (size_t i = 0; i < count; ++i)
-    copy_parameters(nets_.target_critics[i]->parameters(), nets_.critics[i]->parameters());
-  for (Mlp& q : nets_.target_critics)
-    for (auto& p : q->parameters()) p.requires_grad_(false);
+  init_linear_layers(*nets_.actor, generator_);  // the actor's draws first, then the critics'
+  detail::make_critics(static_cast<size_t>(config_.sac.critics), critic_sizes, activation,
+                       generator_, device_, nets_.critics, nets_.target_critics);
   nets_.actor->to(device_);
-  for (Mlp& q : nets_.critics) q->to(device_);
-  for (Mlp& q : nets_.target_critics) q->to(device_);
   nets_.log_alpha =
       torch::full({1}, std::log(config_.sac.initial_alpha), torch::TensorOptions().device(device_))
           .requires_grad_(true);
