@@ -365,9 +365,15 @@ def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
         if with_train:
             handles.append(plt.Line2D([], [], color="0.4", lw=0.7, ls="--",
                                       label="training episodes (mean)"))
-        axes_list[0][-1].legend(handles=handles, loc="best", frameon=True, framealpha=0.9,
-                                edgecolor="0.8")
+        handles.append(patches.Patch(fc="0.5", alpha=0.22, lw=0,
+                                     label="line: mean over seeds; band: min-max"))
         figure.suptitle(title if window <= 1 else f"{title} (moving average over {window} epochs)")
+        # The legend goes below the panels: inside, it hid the curves that rise to the top.
+        columns = min(len(handles), 4)
+        legend_height = 0.25 * math.ceil(len(handles) / columns) / figure.get_figheight()
+        figure.tight_layout(rect=(0, legend_height, 1, 1))
+        figure.legend(handles=handles, loc="lower center", ncol=columns, frameon=False,
+                      bbox_to_anchor=(0.5, 0.0))
         return save_figure(figure, out_dir, "success_rate")
 
 

@@ -232,7 +232,7 @@ class ScriptTest(unittest.TestCase):
                 svg = stream.read()
             for text in ("SACHER (3 seeds)", "SAC (3 seeds)", "fake_experiment", "Epoch",
                          "Evaluation rate on the fixed tasks (%)", "Clean success (no collision)",
-                         "Success (collisions allowed)"):
+                         "Success (collisions allowed)", "line: mean over seeds; band: min-max"):
                 self.assertIn(text, svg)
             self.assertNotIn("DDPG", svg)
             # summary.csv lists sac before sacher: the legend follows it.
