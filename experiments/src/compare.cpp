@@ -83,6 +83,9 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
         "last "
         "final_fraction of each trial's evaluations, then mean (min-max) over seeds).\n\n"
      << headline_table_md(stats);
+  if (const std::string failures = failure_table_md(stats); !failures.empty())
+    md << "\n## How the held-out tasks without a forced collision end (mean over seeds)\n\n"
+       << failures;
   if (!stats.improvements.empty())
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
   md << "\n"

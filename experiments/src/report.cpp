@@ -162,8 +162,11 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
      << test_set_note(e, references) << "\n"
      << headline_table_md(stats) << "\n"
      << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
-     << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n"
-     << "## Reference controllers (no learning), on the same tasks\n\n"
+     << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n";
+  if (const std::string failures = failure_table_md(stats); !failures.empty())
+    md << "## How the held-out tasks without a forced collision end (mean over seeds)\n\n"
+       << failures << "\n";
+  md << "## Reference controllers (no learning), on the same tasks\n\n"
      << reference_table_md(references);
   if (!stats.improvements.empty())
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);

@@ -1,6 +1,7 @@
 #include "sacher/experiments/scores.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -44,6 +45,24 @@ std::string milestone_cell(const std::vector<double>& reached, int trials, doubl
   if (static_cast<int>(reached.size()) == trials) return range;
   return std::to_string(reached.size()) + " of " + std::to_string(trials) + ": " + range +
          ", the others not within " + kilo(max_steps);
+}
+
+// The held-out tasks without a forced collision that arrived after a collision, did not
+// arrive without one and did not arrive after one, as shares of those tasks; NaN where the
+// env cannot tell which collisions are forced.
+std::array<double, 3> unforced_failures(const HeldOut& h) {
+  std::array<double, 3> shares{0, 0, 0};
+  double tasks = 0;
+  for (const auto& t : h.tasks) {
+    if (!t.collision_forced) return {NAN, NAN, NAN};
+    if (*t.collision_forced) continue;
+    ++tasks;
+    if (t.success && t.collision) ++shares[0];
+    if (!t.success) ++shares[t.collision ? 2 : 1];
+  }
+  if (tasks == 0) return {NAN, NAN, NAN};
+  for (auto& share : shares) share /= tasks;
+  return shares;
 }
 
 }  // namespace
@@ -98,7 +117,8 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
     g.group = names[gi];
     g.milestones.resize(kMilestoneLevels.size());
     std::vector<double> success, collision, unforced, final_clean, final_success, final_collision;
-    std::vector<std::vector<double>> per_task;  // held-out clean per seed and task
+    std::array<std::vector<double>, 3> unforced_failed;  // per seed, as unforced_failures
+    std::vector<std::vector<double>> per_task;           // held-out clean per seed and task
     for (const auto& t : trials) {
       if (t.group != g.group) continue;
       ++g.trials;
@@ -124,6 +144,8 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
         success.push_back(t.heldout->success());
         collision.push_back(t.heldout->collision());
         unforced.push_back(t.heldout->clean_success_unforced());
+        const auto failed = unforced_failures(*t.heldout);
+        for (size_t k = 0; k < failed.size(); ++k) unforced_failed[k].push_back(failed[k]);
         std::vector<double> row;
         for (const auto& task : t.heldout->tasks) row.push_back(task.clean());
         per_task.push_back(std::move(row));
@@ -160,6 +182,9 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
       g.clean_iqm_tasks = {NAN, {NAN, NAN}};
     g.collision_mean = core::mean(collision);
     g.clean_unforced_mean = core::mean(unforced);
+    g.unforced_arrived_collided_mean = core::mean(unforced_failed[0]);
+    g.unforced_not_arrived_mean = core::mean(unforced_failed[1]);
+    g.unforced_not_arrived_collided_mean = core::mean(unforced_failed[2]);
     b.seed += 1;
     out.profiles.push_back(core::performance_profile(g.clean_scores, out.profile_taus, b));
     clean_by_group.push_back(g.clean_scores);
@@ -206,6 +231,22 @@ std::string headline_table_md(const ComparisonStats& s) {
     std::snprintf(wall, sizeof wall, "%.1f", g.wall_mean / 60.0);
     md << (g.with_curve ? wall : "-") << " | " << (g.with_curve ? kilo(g.steps_mean) : "-")
        << " |\n";
+  }
+  return md.str();
+}
+
+std::string failure_table_md(const ComparisonStats& s) {
+  bool any = false;
+  for (const auto& g : s.groups) any = any || std::isfinite(g.clean_unforced_mean);
+  if (!any) return "";
+  std::ostringstream md;
+  md << "| algorithm | seeds | clean % | arrived after a collision % | not arrived, no collision % "
+        "| not arrived, after a collision % |\n|---|---|---|---|---|---|\n";
+  for (const auto& g : s.groups) {
+    if (!std::isfinite(g.clean_unforced_mean)) continue;
+    md << "| " << g.group << " | " << g.with_heldout << " | " << pct(g.clean_unforced_mean) << " | "
+       << pct(g.unforced_arrived_collided_mean) << " | " << pct(g.unforced_not_arrived_mean)
+       << " | " << pct(g.unforced_not_arrived_collided_mean) << " |\n";
   }
   return md.str();
 }
@@ -283,7 +324,9 @@ std::string group_csv_header() {
     const std::string l = std::to_string(static_cast<int>(std::round(level * 100)));
     h += ",steps_to_" + l + "_clean_mean,reached_" + l + "_clean";
   }
-  return h + ",wall_time_s_mean,env_steps_mean,updates_mean";
+  return h +
+         ",wall_time_s_mean,env_steps_mean,updates_mean,test_unforced_arrived_collided_mean,"
+         "test_unforced_not_arrived_mean,test_unforced_not_arrived_collided_mean";
 }
 
 std::string group_csv_row(const GroupStats& g) {
@@ -306,7 +349,9 @@ std::string group_csv_row(const GroupStats& g) {
       << "," << reached.size();
   r << "," << number(g.with_curve ? g.wall_mean : NAN) << ","
     << number(g.with_curve ? g.steps_mean : NAN) << ","
-    << number(g.with_curve ? g.updates_mean : NAN);
+    << number(g.with_curve ? g.updates_mean : NAN) << ","
+    << number(g.unforced_arrived_collided_mean) << "," << number(g.unforced_not_arrived_mean) << ","
+    << number(g.unforced_not_arrived_collided_mean);
   return r.str();
 }
 

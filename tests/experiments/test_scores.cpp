@@ -107,6 +107,43 @@ TEST(Scores, TrialsWithoutHeldOutKeepTheirCurves) {
       << headline_table_md(s);
 }
 
+// Seed 0: 8 unforced tasks, 4 clean, 2 arrived after a collision, 1 not arrived without and 1
+// after a collision; seed 1: 6 clean, 1 arrived after a collision, 1 not arrived without.
+// Each seed also has 2 forced tasks, left out whatever they did.
+TEST(Scores, HowTheUnforcedTasksEndByHand) {
+  auto with_tasks = [](uint64_t seed, int clean, int arrived_collided, int not_arrived,
+                       int not_arrived_collided) {
+    TrialScores t = trial("g", seed, 1.0);
+    t.heldout->tasks.clear();
+    auto add = [&t](int count, bool success, bool collision, bool forced) {
+      for (int i = 0; i < count; ++i)
+        t.heldout->tasks.push_back({success, collision, forced, 50, 0});
+    };
+    add(clean, true, false, false);
+    add(arrived_collided, true, true, false);
+    add(not_arrived, false, false, false);
+    add(not_arrived_collided, false, true, false);
+    add(1, true, true, true);
+    add(1, false, true, true);
+    return t;
+  };
+  const ComparisonStats s =
+      compare_groups({with_tasks(0, 4, 2, 1, 1), with_tasks(1, 6, 1, 1, 0)}, {100, 1, 0.95});
+  const GroupStats& g = s.groups[0];
+  EXPECT_DOUBLE_EQ(g.clean_unforced_mean, (4.0 / 8 + 6.0 / 8) / 2);
+  EXPECT_DOUBLE_EQ(g.unforced_arrived_collided_mean, (2.0 / 8 + 1.0 / 8) / 2);
+  EXPECT_DOUBLE_EQ(g.unforced_not_arrived_mean, (1.0 / 8 + 1.0 / 8) / 2);
+  EXPECT_DOUBLE_EQ(g.unforced_not_arrived_collided_mean, (1.0 / 8 + 0.0) / 2);
+  const std::string md = failure_table_md(s);
+  EXPECT_NE(md.find("| g | 2 | 62.5 | 18.8 | 12.5 | 6.2 |"), std::string::npos) << md;
+  // An env that cannot tell which collisions are forced: no table, NaN in the CSV row.
+  TrialScores blind = trial("h", 0, 0.5);
+  for (auto& task : blind.heldout->tasks) task.collision_forced.reset();
+  const ComparisonStats unknown = compare_groups({blind}, {100, 1, 0.95});
+  EXPECT_TRUE(std::isnan(unknown.groups[0].unforced_not_arrived_mean));
+  EXPECT_EQ(failure_table_md(unknown), "");
+}
+
 TEST(Scores, ReadsATrialFolder) {
   const std::string dir = testing::fresh_dir("scores_trial");
   core::write_file_atomic(

@@ -51,6 +51,11 @@ struct GroupStats {
   core::Estimate clean_iqm, success_iqm;  ///< held-out, over seeds
   core::Estimate clean_iqm_tasks;         ///< held-out, the interval given the seeds
   double collision_mean = 0, clean_unforced_mean = 0;
+  /// How the held-out tasks without a forced collision failed, mean over seeds (with
+  /// clean_unforced_mean they add up to 1; NaN where the env cannot tell which are forced):
+  /// arrived after a collision, not arrived without one, not arrived after one.
+  double unforced_arrived_collided_mean = 0, unforced_not_arrived_mean = 0,
+         unforced_not_arrived_collided_mean = 0;
   double final_clean_mean = 0, final_clean_min = 0, final_clean_max = 0;
   double final_success_mean = 0, final_success_min = 0, final_success_max = 0,
          final_collision_mean = 0;
@@ -93,6 +98,9 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
 /// probability of improvement, in markdown.
 std::string headline_table_md(const ComparisonStats& stats);
 std::string improvement_table_md(const ComparisonStats& stats);
+/// Where the policies fail: per group the held-out tasks without a forced collision by how
+/// they ended; "" where no group's env can tell which collisions are forced.
+std::string failure_table_md(const ComparisonStats& stats);
 /// Notes on what the intervals can and cannot say with these seeds.
 std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
