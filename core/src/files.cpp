@@ -1,6 +1,7 @@
 #include "sacher/core/files.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -51,6 +52,25 @@ void make_dirs(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   SACHER_CHECK(!ec, dir << ": cannot create the folder (" << ec.message() << ")");
   SACHER_CHECK(::access(dir.c_str(), W_OK) == 0, dir << ": the folder is not writable");
+}
+
+int remove_stale_temporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  int removed = 0;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = entry.path().filename().string();
+    const size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || at == 0) continue;
+    const std::string pid_text = name.substr(at + 5);
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    // A live process (ours or another's) may still be writing it; ESRCH: no such process.
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (fs::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 bool path_exists(const std::string& path) { return std::filesystem::exists(path); }

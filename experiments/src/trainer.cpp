@@ -296,6 +296,7 @@ Trainer::Trainer(const ExperimentConfig& experiment, const TrialSpec& trial, std
     : s_(std::make_unique<State>(experiment, trial, std::move(trial_dir), std::move(logger))) {
   State& s = *s_;
   core::make_dirs(s.dir);
+  core::remove_stale_temporaries(s.dir);  // left by a process killed mid-write
   s.env = experiment.make_env();
   s.env->seed(core::derive_seed(trial.seed, "env"));
   s.eval_env = experiment.make_env();

@@ -1,8 +1,10 @@
 // Seeded streams, atomic files and CSV round trips.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
@@ -71,6 +73,25 @@ TEST(Files, AtomicWriteReplacesAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
   EXPECT_THROW(write_file_atomic(dir + "/missing/a.txt", "x"), Error);
   EXPECT_THROW(read_file(dir + "/nothing"), Error);
+}
+
+TEST(Files, StaleTemporariesOfDeadProcessesAreRemoved) {
+  const std::string dir = temp_dir("stale");
+  // A pid above the kernel's limit (pid_max <= 2^22) belongs to no process.
+  const std::string dead = dir + "/status.yaml.tmp.99999999";
+  const std::string mine = dir + "/progress.csv.tmp." + std::to_string(::getpid());
+  write_file_atomic(dir + "/status.yaml", "kept");
+  write_file_atomic(dir + "/notes.tmp.txt", "kept: not a pid suffix");
+  for (const std::string& path : {dead, mine}) std::ofstream(path) << "half";
+  std::filesystem::create_directories(dir + "/sub");
+  std::ofstream(dir + "/sub/a.tmp.99999999") << "subfolders are left alone";
+  EXPECT_EQ(remove_stale_temporaries(dir), 1);
+  EXPECT_FALSE(path_exists(dead));
+  EXPECT_TRUE(path_exists(mine));
+  EXPECT_TRUE(path_exists(dir + "/status.yaml"));
+  EXPECT_TRUE(path_exists(dir + "/notes.tmp.txt"));
+  EXPECT_TRUE(path_exists(dir + "/sub/a.tmp.99999999"));
+  EXPECT_EQ(remove_stale_temporaries(dir + "/missing"), 0);
 }
 
 TEST(Csv, RoundTripAndResumeKeepTheFirstRows) {
