@@ -227,10 +227,13 @@ int main(int argc, char** argv) {
       "--test-set", test_set,
       "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
       "trials' heldout.csv; --episodes and --seed then come from the config");
-  std::string episodes_csv;
+  std::string episodes_csv, paths_csv;
   eval_cmd->add_option(
       "--episodes-csv", episodes_csv,
       "write one row per episode: task, success, collision, collision_forced, length, return");
+  eval_cmd->add_option("--paths-csv", paths_csv,
+                       "write every step of every episode (path, step, x, y, z, psi, goal, "
+                       "success, collision), as the report's paths.csv");
 
   std::string start, goal, out;
   bool plots = true;
@@ -329,6 +332,10 @@ int main(int argc, char** argv) {
         if (!episodes_csv.empty()) {
           write_episodes_csv(episodes_csv, flown, forced);
           std::printf("wrote %s\n", episodes_csv.c_str());
+        }
+        if (!paths_csv.empty()) {
+          sacher::experiments::write_paths_csv(paths_csv, flown, env->layout());
+          std::printf("wrote %s\n", paths_csv.c_str());
         }
         return 0;
       }

@@ -29,22 +29,6 @@ std::string pct(double v) {
   return buf;
 }
 
-void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths,
-                     const envs::EnvLayout& layout) {
-  std::ostringstream out;
-  out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
-  for (size_t p = 0; p < paths.size(); ++p)
-    for (size_t k = 0; k < paths[p].states.size(); ++k) {
-      const auto& s = paths[p].states[k];
-      out << p << "," << k;
-      for (double v : s) out << "," << core::format_number(v);
-      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f)
-          << "," << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision
-          << "\n";
-    }
-  core::write_file_atomic(path, out.str());
-}
-
 // obstacles.csv and arena.csv for Fig. 3, where the env has an arena.
 void write_layout(const std::string& out_dir, const envs::EnvLayout& layout) {
   if (!layout.arena) return;
@@ -78,6 +62,22 @@ std::string forced_collision_note(const ExperimentConfig& e) {
 }
 
 }  // namespace
+
+void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths,
+                     const envs::EnvLayout& layout) {
+  std::ostringstream out;
+  out << "path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision\n";
+  for (size_t p = 0; p < paths.size(); ++p)
+    for (size_t k = 0; k < paths[p].states.size(); ++k) {
+      const auto& s = paths[p].states[k];
+      out << p << "," << k;
+      for (double v : s) out << "," << core::format_number(v);
+      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f)
+          << "," << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision
+          << "\n";
+    }
+  core::write_file_atomic(path, out.str());
+}
 
 // Held-out evaluations the trials lack (a trial killed after its last epoch, a run folder from
 // an earlier build): the final policy of each finished trial on the test set. A failure is

@@ -150,13 +150,24 @@ expect_folder "track --out" "$tmp/track_out" tracking.csv tracking.md
 
 # eval: one row per episode, and on the UAV env the forced-collision line whose share matches
 # the csv's collision_forced column.
-out=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 50 --episodes-csv "$tmp/episodes.csv" 2>&1)
+out=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 50 --episodes-csv "$tmp/episodes.csv" --paths-csv "$tmp/eval_paths.csv" 2>&1)
 forced_rows=$(awk -F, 'NR > 1 && $9 == 1' "$tmp/episodes.csv" | wc -l)
 if [ "$(grep -c '^' "$tmp/episodes.csv")" -eq 51 ] && head -1 "$tmp/episodes.csv" | grep -q "^episode,task_0,task_1,task_2,task_3,task_4,success,collision,collision_forced,length,return$" \
    && grep -q "collision forced from the start in $(awk -v n="$forced_rows" 'BEGIN { printf "%.2f", 2 * n }') % of the tasks" <<<"$out"; then
   echo "ok: eval --episodes-csv writes 50 episodes, $forced_rows with a forced collision, as eval prints"
 else
   echo "FAIL: eval --episodes-csv ($forced_rows forced rows)"; echo "$out" | tail -4; head -3 "$tmp/episodes.csv"; fails=$((fails + 1))
+fi
+# eval --paths-csv: every step of each episode (the start and one row per step flown), with the
+# episode's outcome as episodes.csv gives it.
+expected_rows=$(awk -F, 'NR > 1 { n += $10 + 1 } END { print n }' "$tmp/episodes.csv")
+outcomes=$(awk -F, 'NR > 1 { print $1 "," $7 "," $8 }' "$tmp/episodes.csv")
+path_outcomes=$(awk -F, 'NR > 1 && $2 == 0 { print $1 "," $10 "," $11 }' "$tmp/eval_paths.csv")
+if head -1 "$tmp/eval_paths.csv" | grep -q "^path,step,x,y,z,psi,goal_x,goal_y,goal_radius,success,collision$" \
+   && [ "$(($(grep -c '^' "$tmp/eval_paths.csv") - 1))" -eq "$expected_rows" ] && [ "$outcomes" = "$path_outcomes" ]; then
+  echo "ok: eval --paths-csv writes the $expected_rows states of the 50 episodes, outcomes as in episodes.csv"
+else
+  echo "FAIL: eval --paths-csv (expected $expected_rows rows)"; head -3 "$tmp/eval_paths.csv"; fails=$((fails + 1))
 fi
 # The report names the forced collisions among its fixed evaluation tasks, as eval counts them.
 ev=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 30 --seed 20220614 2>&1)

@@ -54,6 +54,11 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
 std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
                          const std::string& out_prefix, bool plots);
 
+/// paths.csv: one row per step of each path (path, step, x, y, z, psi, the goal, its radius,
+/// the path's success and collision), as the report writes it for Fig. 3.
+void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& paths,
+                     const envs::EnvLayout& layout);
+
 /// The Python interpreter with Debian's numpy/matplotlib/torch ($SACHER_PYTHON, else
 /// /usr/bin/python3 when present, else python3).
 std::string python_command();
