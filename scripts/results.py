@@ -16,7 +16,9 @@ regenerate: for every docs/results/NAME/config.yaml, `sacher report` writes its 
 figures into docs/results/NAME/report/ (held-out statistics, reference controllers, curves,
 performance profile, and with a best policy its paths and the tracking stage); then every block of README.md and docs/*.md between
     <!-- results: NAME/report/FILE.md -->   and   <!-- end results -->
-is replaced by that file (its title line left out), and every percentage the prose around the
+is replaced by that file (its title line left out; FILE.md#PART takes one part of it: `headline`,
+the text before its first `## ` heading, or the `## ` section whose heading has that slug, as
+GitHub makes anchors: "Probability of improvement" is probability-of-improvement), and every percentage the prose around the
 blocks gives must be one of those tables' figures, as written (prose quoting other sources sits
 between `<!-- not regenerated: SOURCE -->` and `<!-- end not regenerated -->`). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
@@ -132,20 +134,39 @@ def run_report(sacher, run_dir, out, plots):
         raise ResultsError(f"sacher report {run_dir}: {run.stderr.strip()}")
 
 
-def block_text(path):
+def slug(heading):
+    """GitHub's anchor of a heading: lower case, punctuation dropped, spaces to hyphens."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def block_text(path, part=""):
+    """The generated file at PATH without its title line; with PART, only that part of it
+    ("headline": the text before the first `## ` heading; else the section of that slug)."""
     with open(path) as stream:
         lines = stream.read().splitlines(keepends=True)
     if lines and lines[0].startswith("# "):
         lines = lines[1:]
+    if part:
+        parts, name = {"headline": []}, "headline"
+        for line in lines:
+            if line.startswith("## "):
+                name = slug(line[3:])
+                parts[name] = []
+            parts[name].append(line)
+        if part not in parts:
+            raise ResultsError(f"results block {os.path.basename(path)}#{part}: no such part (it has "
+                               f"{', '.join(parts)})")
+        lines = parts[part]
     return "".join(lines).strip("\n") + "\n"
 
 
 def fill_blocks(text, base):
     def replace(match):
-        path = os.path.join(base, match.group("path"))
+        file, _, part = match.group("path").partition("#")
+        path = os.path.join(base, file)
         if not os.path.isfile(path):
             raise ResultsError(f"results block {match.group('path')}: no such generated file")
-        return match.group(1) + block_text(path) + match.group(4)
+        return match.group(1) + block_text(path, part) + match.group(4)
     return BLOCK.sub(replace, text)
 
 

@@ -59,5 +59,28 @@ class ProseCheck(unittest.TestCase):
         self.assertEqual(len(self.problems("## Elsewhere\n\n50.5 % here.\n")), 1)
 
 
+class BlockParts(unittest.TestCase):
+    def test_a_block_takes_the_headline_or_one_section(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, "demo", "report"))
+            with open(os.path.join(tmp, "demo", "report", "summary.md"), "w") as stream:
+                stream.write("# demo\n\nHeadline.\n\n| a | 1 |\n\n## Probability of improvement\n\n"
+                             "| p | 0.5 |\n\n## Trials (all of them)\n\n| t | 2 |\n")
+            doc = ("<!-- results: demo/report/summary.md#headline -->\nold\n<!-- end results -->\n"
+                   "<!-- results: demo/report/summary.md#probability-of-improvement -->\n"
+                   "<!-- end results -->\n<!-- results: demo/report/summary.md#trials-all-of-them -->\n"
+                   "<!-- end results -->\n")
+            self.assertEqual(results.fill_blocks(doc, tmp),
+                             "<!-- results: demo/report/summary.md#headline -->\nHeadline.\n\n| a | 1 |\n"
+                             "<!-- end results -->\n<!-- results: demo/report/summary.md#probability-"
+                             "of-improvement -->\n## Probability of improvement\n\n| p | 0.5 |\n"
+                             "<!-- end results -->\n<!-- results: demo/report/summary.md#trials-all-of-"
+                             "them -->\n## Trials (all of them)\n\n| t | 2 |\n<!-- end results -->\n")
+            with self.assertRaisesRegex(results.ResultsError, "no such part .*headline, "
+                                        "probability-of-improvement, trials-all-of-them"):
+                results.fill_blocks("<!-- results: demo/report/summary.md#nope -->\n"
+                                    "<!-- end results -->\n", tmp)
+
+
 if __name__ == "__main__":
     unittest.main()
