@@ -54,15 +54,19 @@ double HeldOut::forced() const {
   return share([](const TaskOutcome& t) { return *t.collision_forced; });
 }
 
-double HeldOut::clean_success_unforced() const {
-  double n = 0, clean = 0;
+double HeldOut::share_unforced(bool (*pick)(const TaskOutcome&)) const {
+  double n = 0, picked = 0;
   for (const auto& t : tasks) {
     if (!t.collision_forced) return std::numeric_limits<double>::quiet_NaN();
     if (*t.collision_forced) continue;
     ++n;
-    clean += t.clean();
+    picked += pick(t);
   }
-  return n > 0 ? clean / n : std::numeric_limits<double>::quiet_NaN();
+  return n > 0 ? picked / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+double HeldOut::clean_success_unforced() const {
+  return share_unforced([](const TaskOutcome& t) { return t.clean(); });
 }
 
 HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks,

@@ -51,18 +51,9 @@ std::string milestone_cell(const std::vector<double>& reached, int trials, doubl
 // arrive without one and did not arrive after one, as shares of those tasks; NaN where the
 // env cannot tell which collisions are forced.
 std::array<double, 3> unforced_failures(const HeldOut& h) {
-  std::array<double, 3> shares{0, 0, 0};
-  double tasks = 0;
-  for (const auto& t : h.tasks) {
-    if (!t.collision_forced) return {NAN, NAN, NAN};
-    if (*t.collision_forced) continue;
-    ++tasks;
-    if (t.success && t.collision) ++shares[0];
-    if (!t.success) ++shares[t.collision ? 2 : 1];
-  }
-  if (tasks == 0) return {NAN, NAN, NAN};
-  for (auto& share : shares) share /= tasks;
-  return shares;
+  return {h.share_unforced([](const TaskOutcome& t) { return t.success && t.collision; }),
+          h.share_unforced([](const TaskOutcome& t) { return !t.success && !t.collision; }),
+          h.share_unforced([](const TaskOutcome& t) { return !t.success && t.collision; })};
 }
 
 }  // namespace

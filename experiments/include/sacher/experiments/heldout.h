@@ -38,6 +38,9 @@ struct HeldOut {
   double clean_success() const;
   /// The share of tasks whose collision is forced; NaN where the env cannot tell.
   double forced() const;
+  /// The share of the tasks without a forced collision for which `pick` holds; NaN where the
+  /// env cannot tell which collisions are forced, or where every one is.
+  double share_unforced(bool (*pick)(const TaskOutcome&)) const;
   /// Clean success on the tasks without a forced collision; NaN where the env cannot tell.
   double clean_success_unforced() const;
 };
