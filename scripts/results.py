@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """The committed results (docs/results/) and everything made from them.
 
-    scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--sacher BIN]
+    scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--policies all] [--sacher BIN]
     scripts/results.py regenerate [--check] [--sacher BIN]
 
 collect: copies the small files of each finished trial of a run folder (config.yaml,
-status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt only for the trials of
-the report's best algorithm, whose best one draws the paths and flies the tracking stage) into
+status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt for the trials of the
+report's best algorithm, whose best one draws the paths and flies the tracking stage, or with
+--policies all for every trial) into
 docs/results/NAME/<algorithm>/seed_<k>/, after checking with `sacher config` that the trial's
 settings are those of the experiment file, and writes NAME/config.yaml (the experiment
 resolved, with the seeds of every trial collected). Trials of one experiment run in several
@@ -28,6 +29,7 @@ that ends otherwise than its trial's heldout.csv says is an error.
 """
 
 import argparse
+import concurrent.futures
 import csv
 import difflib
 import os
@@ -83,8 +85,10 @@ def collect(args):
         raise ResultsError(f"{args.run_dir}: env, train or evaluation differ from {args.experiment}")
     entries = {a["name"]: a for a in experiment["algorithms"]}
     # The report's best algorithm keeps its trials' policies (TorchScript, ~0.3 MB each): the
-    # best of them draws the paths (Fig. 3) and flies the tracking stage (Fig. 4).
+    # best of them draws the paths (Fig. 3) and flies the tracking stage (Fig. 4). With
+    # --policies all every trial keeps its policy, and regenerate flies each one again.
     best = experiment.get("report", {}).get("best_algorithm")
+    keeps_policy = (lambda name: True) if args.policies == "all" else (lambda name: name == best)
     into = args.into
     old_seeds = set()
     if os.path.isfile(os.path.join(into, "config.yaml")):
@@ -111,7 +115,7 @@ def collect(args):
                 continue
             target = os.path.join(into, name, f"seed_{seed}")
             os.makedirs(target, exist_ok=True)
-            files = TRIAL_FILES + (("policy.pt",) if name == best else ())
+            files = TRIAL_FILES + (("policy.pt",) if keeps_policy(name) else ())
             for file in files:
                 if os.path.isfile(os.path.join(trial, file)):
                     shutil.copy2(os.path.join(trial, file), os.path.join(target, file))
@@ -239,37 +243,43 @@ def same_episode(flown, stored):
         and abs(float(flown["return"]) - float(stored["return"])) <= 1e-5 * max(1.0, abs(float(stored["return"])))
 
 
+def replay_problem(sacher, trial_dir):
+    """One committed policy.pt flown again on its trial's held-out tasks: None where every
+    task ends as heldout.csv says, else the problem."""
+    policy, heldout = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, "heldout.csv")
+    with tempfile.TemporaryDirectory() as tmp:
+        episodes = os.path.join(tmp, "episodes.csv")
+        run = subprocess.run([sacher, "eval", policy, "--test-set", "--config",
+                              os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes],
+                             capture_output=True, text=True)
+        if run.returncode != 0:
+            return f"sacher eval {os.path.relpath(policy, ROOT)}: {run.stderr.strip()}"
+        with open(episodes) as a, open(heldout) as b:
+            flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
+    differ = sum(not same_episode(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
+    if differ:
+        return (f"{os.path.relpath(policy, ROOT)}: sacher eval --test-set differs from heldout.csv on "
+                f"{differ} of {len(stored)} tasks")
+    print(f"results: {os.path.relpath(policy, ROOT)}: sacher eval --test-set repeats heldout.csv "
+          f"({len(stored)} tasks)")
+    return None
+
+
 def policy_problems(sacher, name):
-    """Each committed policy.pt of docs/results/NAME flown again by `sacher eval --test-set`: every
-    held-out task must end as its trial's heldout.csv says (success, collision, length, return)."""
-    problems = []
+    """Each committed policy.pt of docs/results/NAME flown again by `sacher eval --test-set`
+    (one per core at a time): every held-out task must end as its trial's heldout.csv says
+    (success, collision, length, return)."""
+    trials = []
     for algorithm in sorted(os.listdir(os.path.join(RESULTS, name))):
         folder = os.path.join(RESULTS, name, algorithm)
         if not os.path.isdir(folder) or algorithm == "report":
             continue
         for trial in sorted(os.listdir(folder)):
             trial_dir = os.path.join(folder, trial)
-            policy, heldout = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, "heldout.csv")
-            if not (os.path.isfile(policy) and os.path.isfile(heldout)):
-                continue
-            with tempfile.TemporaryDirectory() as tmp:
-                episodes = os.path.join(tmp, "episodes.csv")
-                run = subprocess.run([sacher, "eval", policy, "--test-set", "--config",
-                                      os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes],
-                                     capture_output=True, text=True)
-                if run.returncode != 0:
-                    problems.append(f"sacher eval {os.path.relpath(policy, ROOT)}: {run.stderr.strip()}")
-                    continue
-                with open(episodes) as a, open(heldout) as b:
-                    flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
-            differ = sum(not same_episode(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
-            if differ:
-                problems.append(f"{os.path.relpath(policy, ROOT)}: sacher eval --test-set differs from "
-                                f"heldout.csv on {differ} of {len(stored)} tasks")
-            else:
-                print(f"results: {os.path.relpath(policy, ROOT)}: sacher eval --test-set repeats "
-                      f"heldout.csv ({len(stored)} tasks)")
-    return problems
+            if all(os.path.isfile(os.path.join(trial_dir, f)) for f in ("policy.pt", "heldout.csv")):
+                trials.append(trial_dir)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        return [p for p in pool.map(lambda trial: replay_problem(sacher, trial), trials) if p]
 
 
 def regenerate(args):
@@ -318,6 +328,8 @@ def main(argv=None):
     c.add_argument("run_dir")
     c.add_argument("--experiment", required=True, help="the experiment file the trials belong to")
     c.add_argument("--into", required=True, help="docs/results/NAME")
+    c.add_argument("--policies", choices=("best", "all"), default="best",
+                   help="whose policy.pt to keep: the report's best algorithm's trials (default) or every trial's")
     r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
     args = parser.parse_args(argv)
