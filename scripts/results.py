@@ -265,10 +265,8 @@ def replay_problem(sacher, trial_dir):
     return None
 
 
-def policy_problems(sacher, name):
-    """Each committed policy.pt of docs/results/NAME flown again by `sacher eval --test-set`
-    (one per core at a time): every held-out task must end as its trial's heldout.csv says
-    (success, collision, length, return)."""
+def committed_policies(name):
+    """The trial folders of docs/results/NAME that hold a policy.pt and its heldout.csv."""
     trials = []
     for algorithm in sorted(os.listdir(os.path.join(RESULTS, name))):
         folder = os.path.join(RESULTS, name, algorithm)
@@ -278,27 +276,35 @@ def policy_problems(sacher, name):
             trial_dir = os.path.join(folder, trial)
             if all(os.path.isfile(os.path.join(trial_dir, f)) for f in ("policy.pt", "heldout.csv")):
                 trials.append(trial_dir)
-    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        return [p for p in pool.map(lambda trial: replay_problem(sacher, trial), trials) if p]
+    return trials
 
 
 def regenerate(args):
     names = sorted(n for n in os.listdir(RESULTS)
                    if os.path.isfile(os.path.join(RESULTS, n, "config.yaml")))
     problems = []
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, \
+            concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
         base = tmp if args.check else RESULTS
+        # The reports and the policy replays run side by side, one process per core.
+        reports = {}
         for name in names:
             out = os.path.join(base, name, "report")
             os.makedirs(out, exist_ok=True)
-            run_report(args.sacher, os.path.join(RESULTS, name), out, plots=not args.check)
+            reports[name] = pool.submit(run_report, args.sacher, os.path.join(RESULTS, name), out,
+                                        not args.check)
+        replays = [pool.submit(replay_problem, args.sacher, trial)
+                   for name in names for trial in committed_policies(name)]
+        for name in names:
+            reports[name].result()
+            out = os.path.join(base, name, "report")
             if args.check:
                 for table in TABLES:
                     new, old = os.path.join(out, table), os.path.join(RESULTS, name, "report", table)
                     if not os.path.isfile(old) or open(new).read() != open(old).read():
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
-            problems += policy_problems(args.sacher, name)
+        problems += [problem for replay in replays if (problem := replay.result())]
         figures = report_figures(base)
         for doc in documents():
             with open(doc) as stream:

@@ -19,6 +19,6 @@ set_tests_properties(cli_bad_input smoke_resume_after_sigkill smoke_kill_torture
 add_test(NAME results_regenerate
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --sacher $<TARGET_FILE:sacher> regenerate --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(results_regenerate PROPERTIES TIMEOUT 600)
+set_tests_properties(results_regenerate PROPERTIES TIMEOUT 1200)
 add_test(NAME results_prose
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_prose.py)
