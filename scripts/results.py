@@ -88,7 +88,6 @@ def collect(args):
     # best of them draws the paths (Fig. 3) and flies the tracking stage (Fig. 4). With
     # --policies all every trial keeps its policy, and regenerate flies each one again.
     best = experiment.get("report", {}).get("best_algorithm")
-    keeps_policy = (lambda name: True) if args.policies == "all" else (lambda name: name == best)
     into = args.into
     old_seeds = set()
     if os.path.isfile(os.path.join(into, "config.yaml")):
@@ -115,7 +114,7 @@ def collect(args):
                 continue
             target = os.path.join(into, name, f"seed_{seed}")
             os.makedirs(target, exist_ok=True)
-            files = TRIAL_FILES + (("policy.pt",) if keeps_policy(name) else ())
+            files = TRIAL_FILES + (("policy.pt",) if args.policies == "all" or name == best else ())
             for file in files:
                 if os.path.isfile(os.path.join(trial, file)):
                     shutil.copy2(os.path.join(trial, file), os.path.join(target, file))

@@ -14,8 +14,16 @@
 
 namespace sacher::core {
 
+namespace {
+constexpr char kTemporaryInfix[] = ".tmp.";
+}  // namespace
+
+std::string temporary_path(const std::string& path) {
+  return path + kTemporaryInfix + std::to_string(::getpid());
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporary_path(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   SACHER_CHECK(fd >= 0, path << ": cannot write (" << std::strerror(errno) << ")");
   size_t written = 0;
@@ -61,10 +69,13 @@ int remove_stale_temporaries(const std::string& dir) {
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
-    const size_t at = name.rfind(".tmp.");
+    const size_t at = name.rfind(kTemporaryInfix);
     if (at == std::string::npos || at == 0) continue;
-    const std::string pid_text = name.substr(at + 5);
-    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string pid_text = name.substr(at + sizeof kTemporaryInfix - 1);
+    // More than 18 digits is no pid (and would overflow stol).
+    if (pid_text.empty() || pid_text.size() > 18 ||
+        pid_text.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     const long pid = std::stol(pid_text);
     // A live process (ours or another's) may still be writing it; ESRCH: no such process.
     if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;

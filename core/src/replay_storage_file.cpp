@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "sacher/core/check.h"
+#include "sacher/core/files.h"
 #include "sacher/core/replay_storage.h"
 
 namespace sacher::core {
@@ -60,8 +61,7 @@ class Checksum {
 // Writes `path` through a temporary file in the same folder, renamed over it on commit().
 class AtomicWriter {
  public:
-  explicit AtomicWriter(const std::string& path)
-      : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
+  explicit AtomicWriter(const std::string& path) : path_(path), tmp_(temporary_path(path)) {
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     SACHER_CHECK(fd_ >= 0,
                  path_ << ": cannot write the replay file (" << std::strerror(errno) << ")");

@@ -12,6 +12,8 @@ void write_file_atomic(const std::string& path, const std::string& content);
 std::string read_file(const std::string& path);
 /// Creates `dir` and its parents; throws Error naming it when that fails.
 void make_dirs(const std::string& dir);
+/// The temporary an atomic write of `path` goes through: <path>.tmp.<pid>, in the same folder.
+std::string temporary_path(const std::string& path);
 /// Removes the temporaries write_file_atomic left in `dir` (not its subfolders) when a process
 /// was killed mid-write: files named <name>.tmp.<pid> whose process is gone. Returns how many.
 int remove_stale_temporaries(const std::string& dir);
