@@ -48,7 +48,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "docs", "results")
 TRIAL_FILES = ("config.yaml", "status.yaml", "progress.csv", "heldout.csv", "heldout.yaml",
                "heldout_stochastic.csv", "heldout_stochastic.yaml")
-TABLES = ("summary.md", "summary.csv", "reference.csv", "improvement.csv", "profile.csv")
+TABLES = ("summary.md", "summary.csv", "reference.csv", "improvement.csv", "profile.csv",
+          "margin.csv")  # margin.csv only where the env can tell a start's margin
 BLOCK = re.compile(r"(<!-- results: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end results -->)", re.S)
 # Prose that cites figures not made from docs/results (the paper's, a benchmark's, an appendix
 # whose run folders were not kept) sits between these markers, which say where its figures are from.
@@ -300,7 +301,10 @@ def regenerate(args):
             if args.check:
                 for table in TABLES:
                     new, old = os.path.join(out, table), os.path.join(RESULTS, name, "report", table)
-                    if not os.path.isfile(old) or open(new).read() != open(old).read():
+                    if not os.path.isfile(new) and not os.path.isfile(old):
+                        continue
+                    if not os.path.isfile(new) or not os.path.isfile(old) or \
+                            open(new).read() != open(old).read():
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
         problems += [problem for replay in replays if (problem := replay.result())]

@@ -1,5 +1,6 @@
 // Whether a collision is forced from a task's start: a depth-first search over yaw-torque
-// sequences for one that keeps the UAV out of every obstacle for a horizon (see uav_env.h).
+// sequences for one that keeps the UAV out of every obstacle for a horizon, and how long a
+// start can hold its heading before none is left (see uav_env.h).
 #include <algorithm>
 #include <cmath>
 
@@ -54,8 +55,28 @@ std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, cons
   return actions;
 }
 
+int uav_start_margin(const UavConfig& config, const Task& task, int max_steps, int horizon_steps,
+                     int hold_steps) {
+  SACHER_CHECK(max_steps >= 0, "uav_start_margin: max_steps must be >= 0, got " << max_steps);
+  if (!uav_clear_start(config, task, horizon_steps, hold_steps)) return -1;
+  UavState state{task[0], task[1], config.z0, task[2], config.psi_dot0};
+  std::vector<double> actions;
+  for (int k = 1; k <= max_steps; ++k) {
+    state = uav_kinematics_step(config, state, 0.0);
+    actions.clear();
+    if (inside_obstacle(config, state.x, state.y) ||
+        !find_clear_path(config, state, horizon_steps, hold_steps, actions))
+      return k - 1;
+  }
+  return max_steps;
+}
+
 std::optional<bool> UavEnv::collision_forced(const Task& task) const {
   return !uav_clear_start(config_, task).has_value();
+}
+
+std::optional<int> UavEnv::start_margin(const Task& task, int max_steps) const {
+  return uav_start_margin(config_, task, max_steps);
 }
 
 }  // namespace sacher::envs

@@ -151,9 +151,14 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
 
   const ComparisonStats stats = compare_groups(trials, report_bootstrap());
   auto env = e.make_env();
-  const auto references = evaluate_references(
-      *env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
-      e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+  const auto test_tasks =
+      evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
+  const auto references =
+      evaluate_references(*env, test_tasks, e.evaluation.test_seed,
+                          evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+  std::vector<std::optional<int>> margins;
+  for (const auto& task : test_tasks) margins.push_back(env->start_margin(task, kMarginMaxSteps));
+  const MarginTable by_margin = margin_table(trials, margins);
 
   std::ostringstream csv, md;
   csv << "algorithm," << group_csv_header() << "\n";
@@ -166,6 +171,11 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   if (const std::string failures = failure_table_md(stats); !failures.empty())
     md << "## How the held-out tasks without a forced collision end (mean over seeds)\n\n"
        << failures << "\n";
+  if (const std::string table = margin_table_md(by_margin); !table.empty())
+    md << "## Held-out tasks by start margin (clean % / collision %, mean over seeds)\n\n"
+       << "A task's start margin is how many steps its start heading can be held (the env's "
+          "zero action) with a collision still avoidable afterwards; a forced task has none.\n\n"
+       << table << "\n";
   md << "## Reference controllers (no learning), on the same tasks\n\n"
      << reference_table_md(references);
   if (!stats.improvements.empty())
@@ -231,6 +241,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   core::write_file_atomic(out + "/reference.csv", reference_csv(references));
   core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));
   core::write_file_atomic(out + "/profile.csv", profile_csv(stats));
+  if (!by_margin.rows.empty()) core::write_file_atomic(out + "/margin.csv", margin_csv(by_margin));
   core::write_file_atomic(run_folder::summary_md(out), md.str());
   if (plots) run_figure_script("plot_report.py", {run_dir, "--out-dir", out});
   return trials;

@@ -242,6 +242,87 @@ std::string failure_table_md(const ComparisonStats& s) {
   return md.str();
 }
 
+MarginTable margin_table(const std::vector<TrialScores>& trials,
+                         const std::vector<std::optional<int>>& margins) {
+  MarginTable table;
+  std::vector<int> band(margins.size());  // each task's band
+  for (size_t i = 0; i < margins.size(); ++i) {
+    if (!margins[i]) return {};
+    size_t b = 0;
+    while (b + 1 < kMarginBands.size() && *margins[i] > kMarginBands[b].to_steps) ++b;
+    band[i] = static_cast<int>(b);
+  }
+  table.tasks.assign(kMarginBands.size(), 0);
+  for (int b : band) ++table.tasks[b];
+  for (const auto& t : trials) {
+    if (!t.heldout || t.heldout->tasks.size() != margins.size() || margins.empty()) continue;
+    auto row = std::find_if(table.rows.begin(), table.rows.end(),
+                            [&t](const MarginTable::Row& r) { return r.group == t.group; });
+    if (row == table.rows.end()) {
+      table.rows.push_back({t.group, 0, std::vector<double>(kMarginBands.size(), 0.0),
+                            std::vector<double>(kMarginBands.size(), 0.0)});
+      row = table.rows.end() - 1;
+    }
+    ++row->seeds;
+    std::vector<int> clean(kMarginBands.size(), 0), collision(kMarginBands.size(), 0);
+    for (size_t i = 0; i < margins.size(); ++i) {
+      clean[band[i]] += t.heldout->tasks[i].clean();
+      collision[band[i]] += t.heldout->tasks[i].collision;
+    }
+    for (size_t b = 0; b < kMarginBands.size(); ++b) {
+      row->clean[b] += static_cast<double>(clean[b]) / table.tasks[b];  // NaN without tasks
+      row->collision[b] += static_cast<double>(collision[b]) / table.tasks[b];
+    }
+  }
+  for (auto& row : table.rows)
+    for (size_t b = 0; b < kMarginBands.size(); ++b) {
+      row.clean[b] /= row.seeds;
+      row.collision[b] /= row.seeds;
+    }
+  return table;
+}
+
+std::string margin_table_md(const MarginTable& table) {
+  if (table.tasks.empty() || table.rows.empty()) return "";
+  std::ostringstream md;
+  md << "| algorithm | seeds |";
+  for (size_t b = 0; b < kMarginBands.size(); ++b) {
+    const MarginBand& band = kMarginBands[b];
+    if (band.from_steps < 0)
+      md << " forced";
+    else if (b + 1 == kMarginBands.size())
+      md << " " << band.from_steps << " steps or more";
+    else
+      md << " " << band.from_steps << "-" << band.to_steps << " steps";
+    md << " (" << table.tasks[b] << " tasks) |";
+  }
+  md << "\n|---|---|";
+  for (size_t b = 0; b < kMarginBands.size(); ++b) md << "---|";
+  md << "\n";
+  for (const auto& row : table.rows) {
+    md << "| " << row.group << " | " << row.seeds << " |";
+    for (size_t b = 0; b < kMarginBands.size(); ++b)
+      md << " " << pct(row.clean[b]) << " / " << pct(row.collision[b]) << " |";
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string margin_csv(const MarginTable& table) {
+  std::ostringstream csv;
+  csv << "algorithm,margin_from_steps,margin_to_steps,tasks,seeds,clean_success_mean,"
+         "collision_mean\n";
+  for (const auto& row : table.rows)
+    for (size_t b = 0; b < kMarginBands.size(); ++b) {
+      const MarginBand& band = kMarginBands[b];
+      csv << row.group << "," << band.from_steps << ","
+          << (b + 1 == kMarginBands.size() ? std::string() : std::to_string(band.to_steps)) << ","
+          << table.tasks[b] << "," << row.seeds << "," << number(row.clean[b]) << ","
+          << number(row.collision[b]) << "\n";
+    }
+  return csv.str();
+}
+
 namespace {
 // The runs with held-out clean success of `group` (0 for a group not in `s`).
 size_t group_clean_runs(const ComparisonStats& s, const std::string& group) {

@@ -1,5 +1,6 @@
 // Forced collisions (uav_clear_start): a hand case each way, every clear path replayed through
-// UavEnv, no random flight escaping a forced start, and one-step holds agreeing with two-step.
+// UavEnv, no random flight escaping a forced start, and one-step holds agreeing with two-step;
+// the start margin (uav_start_margin) along a straight line and against collision_forced.
 #include <gtest/gtest.h>
 
 #include "sacher/core/check.h"
@@ -100,6 +101,48 @@ TEST(UavForcedCollision, OneStepHoldsFindTheSameForcedTasks) {
   EXPECT_GT(forced, 0);
 }
 
+TEST(UavForcedCollision, StartMarginCountsTheStepsLeftBeforeACollisionIsForced) {
+  // GIVEN starts on the line y = 5 heading at the obstacle at (5, 5): each zero-torque step
+  // flies 0.2 m along that line, so the start 0.2 j m further on has j steps less margin,
+  // and the one just past the last clear step is forced.
+  const UavConfig config;
+  UavEnv env(config);
+  const int far = uav_start_margin(config, {0.5, 5.0, 0.0, 12.0, 12.0}, 30);
+  // By hand: the head-on start at 3.5 m (1.5 m from the centre) is forced, so at most
+  // (3.5 - 0.5) / 0.2 = 15 steps can be left from 0.5 m; one at 4.5 m from the centre can wait.
+  EXPECT_GE(far, 1);
+  EXPECT_LT(far, 15);
+  for (int j = 0; j <= far; ++j) {
+    const Task task = {0.5 + 0.2 * j, 5.0, 0.0, 12.0, 12.0};
+    EXPECT_EQ(uav_start_margin(config, task, 30), far - j) << "j = " << j;
+    EXPECT_EQ(env.start_margin(task, 30), std::optional<int>(far - j));
+  }
+  const Task past = {0.5 + 0.2 * (far + 1), 5.0, 0.0, 12.0, 12.0};
+  EXPECT_EQ(uav_start_margin(config, past, 30), -1);
+  EXPECT_EQ(env.collision_forced(past), std::optional<bool>(true));
+  // AND a start heading away from every obstacle keeps the whole margin asked for
+  EXPECT_EQ(uav_start_margin(config, {3.5, 5.0, M_PI, 12.0, 12.0}, 10), 10);
+  EXPECT_EQ(uav_start_margin(config, {0.5, 5.0, 0.0, 12.0, 12.0}, 0), 0);
+}
+
+TEST(UavForcedCollision, StartMarginIsMinusOneExactlyWhereACollisionIsForced) {
+  const UavConfig config;
+  UavEnv env(config);
+  core::Rng rng(5);
+  int forced = 0, tight = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Task task = env.sample_task(rng);
+    const int margin = uav_start_margin(config, task, 12);
+    ASSERT_GE(margin, -1);
+    ASSERT_LE(margin, 12);
+    EXPECT_EQ(margin == -1, *env.collision_forced(task)) << "task " << i;
+    forced += margin == -1;
+    tight += margin >= 0 && margin < 12;
+  }
+  EXPECT_GT(forced, 0);
+  EXPECT_GT(tight, 0);  // some starts can wait a little, not long
+}
+
 TEST(UavForcedCollision, BadArgumentsAreNamedAndOtherEnvsCannotTell) {
   const UavConfig config;
   EXPECT_THROW(uav_clear_start(config, {1.0, 2.0, 3.0}), core::Error);
@@ -108,6 +151,8 @@ TEST(UavForcedCollision, BadArgumentsAreNamedAndOtherEnvsCannotTell) {
   PointEnv point;
   core::Rng rng(1);
   EXPECT_FALSE(point.collision_forced(point.sample_task(rng)).has_value());
+  EXPECT_FALSE(point.start_margin(point.sample_task(rng), 12).has_value());
+  EXPECT_THROW(uav_start_margin(config, {1.0, 2.0, 0.0, 5.0, 5.0}, -1), core::Error);
 }
 
 }  // namespace

@@ -144,6 +144,46 @@ TEST(Scores, HowTheUnforcedTasksEndByHand) {
   EXPECT_EQ(failure_table_md(unknown), "");
 }
 
+// Ten tasks, margins -1 -1 | 0 2 | 3 11 | 12 12 12 12: bands of 2, 2, 2 and 4 tasks. Seed 0
+// clean on tasks 2 4 5 6 7 8, seed 1 on 4-9, every other task a collision; h's evaluation has
+// another number of tasks and is left out.
+TEST(Scores, MarginTableByHand) {
+  auto with_clean = [](uint64_t seed, const std::vector<int>& clean) {
+    TrialScores t = trial("g", seed, 1.0, 10);
+    for (int i = 0; i < 10; ++i) t.heldout->tasks[i] = {clean[i] == 1, clean[i] == 0, false, 50, 0};
+    return t;
+  };
+  const std::vector<std::optional<int>> margins = {-1, -1, 0, 2, 3, 11, 12, 12, 12, 12};
+  const MarginTable table =
+      margin_table({with_clean(0, {0, 0, 1, 0, 1, 1, 1, 1, 1, 0}),
+                    with_clean(1, {0, 0, 0, 0, 1, 1, 1, 1, 1, 1}), trial("h", 0, 0.5, 5)},
+                   margins);
+  EXPECT_EQ(table.tasks, (std::vector<int>{2, 2, 2, 4}));
+  ASSERT_EQ(table.rows.size(), 1u);
+  EXPECT_EQ(table.rows[0].seeds, 2);
+  EXPECT_EQ(table.rows[0].clean, (std::vector<double>{0.0, 0.25, 1.0, 0.875}));
+  EXPECT_EQ(table.rows[0].collision, (std::vector<double>{1.0, 0.75, 0.0, 0.125}));
+  const std::string md = margin_table_md(table);
+  EXPECT_NE(md.find("| algorithm | seeds | forced (2 tasks) | 0-2 steps (2 tasks) | 3-11 steps (2 "
+                    "tasks) | 12 steps or more (4 tasks) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| g | 2 | 0.0 / 100.0 | 25.0 / 75.0 | 100.0 / 0.0 | 87.5 / 12.5 |"),
+            std::string::npos)
+      << md;
+  const std::string csv = margin_csv(table);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "algorithm,margin_from_steps,margin_to_steps,tasks,seeds,clean_success_mean,"
+            "collision_mean");
+  EXPECT_NE(csv.find("\ng,-1,-1,2,2,0,1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ng,12,,4,2,0.875,0.125\n"), std::string::npos) << csv;
+  // An env that cannot tell a margin: no table.
+  std::vector<std::optional<int>> blind = margins;
+  blind[3].reset();
+  EXPECT_TRUE(margin_table({with_clean(0, std::vector<int>(10, 1))}, blind).tasks.empty());
+  EXPECT_EQ(margin_table_md(margin_table({}, blind)), "");
+}
+
 TEST(Scores, ReadsATrialFolder) {
   const std::string dir = testing::fresh_dir("scores_trial");
   core::write_file_atomic(

@@ -121,6 +121,12 @@ class GoalEnv {
   /// heading for it, to turn away); nullopt where the env cannot tell. The share of forced
   /// tasks bounds the clean success (arrival without a collision) a task set allows.
   virtual std::optional<bool> collision_forced(const Task& /*task*/) const { return std::nullopt; }
+  /// How tight the task's start is: the steps the env's zero action can be held from it with
+  /// a collision still avoidable afterwards, up to `max_steps`; -1 where a collision is forced
+  /// from the start (collision_forced); nullopt where the env cannot tell.
+  virtual std::optional<int> start_margin(const Task& /*task*/, int /*max_steps*/) const {
+    return std::nullopt;
+  }
   /// The controllers that need no learning this env offers (random first); the report
   /// evaluates each on the same tasks as the learned policies.
   virtual std::vector<ReferenceController> reference_controllers() const {

@@ -79,6 +79,8 @@ class UavEnv final : public GoalEnv {
   core::InputFeatures input_features(const std::string& name) const override;
   /// True where uav_clear_start finds no clear path (a collision within 4 s is forced).
   std::optional<bool> collision_forced(const Task& task) const override;
+  /// uav_start_margin: the start heading held with zero torque.
+  std::optional<int> start_margin(const Task& task, int max_steps) const override;
   /// "random" (uniform torque), "straight" (zero torque: the start heading held) and
   /// "pursuit": tau = kp * e - kd * psi_dot with kp = kd = 1, e the bearing to the goal minus
   /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles.
@@ -121,6 +123,14 @@ class UavEnv final : public GoalEnv {
 /// rate can be anything up to 2 rad/s.
 std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
                                                    int horizon_steps = 40, int hold_steps = 2);
+
+/// How many steps the UAV can fly on from the task's start with zero torque and still find a
+/// clear path (uav_clear_start from the state reached): -1 where the start itself has none
+/// (a forced collision), else the largest such k up to `max_steps`. Each step on holds the
+/// heading 0.2 m closer to whatever lies ahead, so a start k steps back along the same line
+/// has k more.
+int uav_start_margin(const UavConfig& config, const Task& task, int max_steps,
+                     int horizon_steps = 40, int hold_steps = 2);
 
 /// psi wrapped to [-pi, pi) (core/angles.h: the project's one convention).
 using core::wrap_angle;

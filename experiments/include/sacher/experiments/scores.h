@@ -101,6 +101,36 @@ std::string improvement_table_md(const ComparisonStats& stats);
 /// Where the policies fail: per group the held-out tasks without a forced collision by how
 /// they ended; "" where no group's env can tell which collisions are forced.
 std::string failure_table_md(const ComparisonStats& stats);
+
+/// The bands of start margin (GoalEnv::start_margin, in env steps) the margin table splits the
+/// held-out tasks into: a forced collision (-1), then from_steps to to_steps; the last band is
+/// "from_steps or more", the max_steps the margins are computed with.
+struct MarginBand {
+  int from_steps, to_steps;
+};
+inline const std::vector<MarginBand> kMarginBands = {{-1, -1}, {0, 2}, {3, 11}, {12, 12}};
+inline constexpr int kMarginMaxSteps = 12;
+
+/// Where on the held-out tasks the policies fail, by how tight the start is: per band the
+/// number of tasks, per group and band the clean success and collision, mean over the seeds.
+struct MarginTable {
+  struct Row {
+    std::string group;
+    int seeds = 0;
+    std::vector<double> clean, collision;  ///< per band; NaN for a band without tasks
+  };
+  std::vector<int> tasks;  ///< per band
+  std::vector<Row> rows;   ///< per group with held-out evaluations, in order of appearance
+};
+/// `margins`: one per test task (GoalEnv::start_margin with kMarginMaxSteps); trials whose
+/// held-out evaluation has another number of tasks are left out. Empty (no bands) where the
+/// env cannot tell a margin.
+MarginTable margin_table(const std::vector<TrialScores>& trials,
+                         const std::vector<std::optional<int>>& margins);
+/// The table in markdown ("" when empty) and as CSV: algorithm,margin_from_steps,
+/// margin_to_steps,tasks,seeds,clean_success_mean,collision_mean (to_steps empty: or more).
+std::string margin_table_md(const MarginTable& table);
+std::string margin_csv(const MarginTable& table);
 /// Notes on what the intervals can and cannot say with these seeds.
 std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
