@@ -2,8 +2,9 @@
 # nearest obstacles as input features - map knowledge the paper's raw-state agent must learn -,
 # 100 gradient steps after each episode, a 5000-step warm-up) and its own tuned setting, four
 # seeds, 400 epochs x 20 episodes (~1M env steps). Reported on the held-out test set.
-#   SACHER: SAC + HER with `future` goals and initial temperature 0.1, the study's round 4
-#     (docs/learning.md), fixed before the comparison.
+#   SACHER: SAC + HER with `future` goals (the study's round 4, docs/learning.md) and initial
+#     temperature 1: four seeds of it (comparison/sacher_alpha_1.yaml) ended above the study's
+#     0.1 (comparison/sacher_alpha_0_1.yaml, the earlier entry) on the fixed tasks' curve.
 # The baselines take the setting experiments/comparison/tuning.yaml picked for them on the fixed
 # tasks (docs/results.md, "Baseline tuning"):
 #   SAC: temperature fixed at 0.003 (7.9 % curve clean success, against 4.9 % learned).
@@ -20,7 +21,7 @@ env:
   success_mode: arrival
 algorithms:
   - name: sacher
-    agent: {input_features: goal_obstacles2, initial_alpha: 0.1}
+    agent: {input_features: goal_obstacles2, initial_alpha: 1}
     replay: {her_strategy: future}
   - name: sac
     agent: {input_features: goal_obstacles2, learn_alpha: false, initial_alpha: 0.003}

@@ -1,0 +1,7 @@
+state: done
+epoch: 400
+epochs: 400
+eval_success: 0.95999999999999996
+wall_time_s: 8284.3099865109998
+eta_s: 0
+error: ""

@@ -1,0 +1,7 @@
+state: done
+epoch: 400
+epochs: 400
+eval_success: 0.98
+wall_time_s: 9507.373768631
+eta_s: 0
+error: ""
