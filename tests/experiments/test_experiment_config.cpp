@@ -71,14 +71,19 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
         ++files;
       }
   EXPECT_GE(files, 15);
-  // The comparison's SACHER is tuned.yaml's (the study's round 4): the same trials.
-  const ExperimentConfig comparison = load_experiment(root + "/comparison.yaml");
-  const ExperimentConfig tuned = load_experiment(root + "/tuned.yaml");
-  const YAML::Node c = YAML::Load(comparison.resolved_yaml), t = YAML::Load(tuned.resolved_yaml);
-  for (const char* key : {"env", "train", "evaluation"})
-    EXPECT_EQ(core::to_yaml_text(c[key]), core::to_yaml_text(t[key])) << key;
-  EXPECT_EQ(core::to_yaml_text(c["algorithms"][0]), core::to_yaml_text(t["algorithms"][0]));
-  EXPECT_EQ(comparison.seeds, tuned.seeds);
+  // The comparison's SACHER is sacher_alpha_1.yaml's (its trials are the comparison's SACHER
+  // data), and the earlier entry, sacher_alpha_0_1.yaml's, is tuned.yaml's (the study's round 4).
+  const auto same_trials = [&](const std::string& a_file, const std::string& b_file) {
+    const ExperimentConfig a = load_experiment(root + a_file), b = load_experiment(root + b_file);
+    const YAML::Node x = YAML::Load(a.resolved_yaml), y = YAML::Load(b.resolved_yaml);
+    for (const char* key : {"env", "train", "evaluation"})
+      EXPECT_EQ(core::to_yaml_text(x[key]), core::to_yaml_text(y[key])) << a_file << " " << key;
+    EXPECT_EQ(core::to_yaml_text(x["algorithms"][0]), core::to_yaml_text(y["algorithms"][0]))
+        << a_file << " against " << b_file;
+    EXPECT_EQ(a.seeds, b.seeds) << a_file;
+  };
+  same_trials("/comparison.yaml", "/comparison/sacher_alpha_1.yaml");
+  same_trials("/comparison/sacher_alpha_0_1.yaml", "/tuned.yaml");
   const ExperimentConfig paper = load_experiment(root + "/paper_fig2.yaml");
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
