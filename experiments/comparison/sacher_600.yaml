@@ -1,5 +1,5 @@
 # The comparison's SACHER (initial temperature 1; experiments/comparison.yaml) continued past
-# its 400 epochs to 600 (~1.4M env steps), to ask whether more env steps close the gap to the
+# its 400 epochs to 600 (~1.3M env steps), to ask whether more env steps close the gap to the
 # targets (86 % held-out clean success, 95 % on the unforced tasks). Seeds 2 and 3 ran as
 # continuations of their 400-epoch trials (sacher run RUN/config.yaml --resume --set
 # train.epochs=600), so their first 400 epochs are the comparison's rows.
