@@ -182,22 +182,24 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
   md << "\n" << interval_notes_md(stats);
   md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out "
-        "success % | "
+        "success % | held-out clean on unforced tasks % | "
         "curve clean success % | curve success % | collision % | wall time [s] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : trials) {
-    std::string held = "-", held_success = "-";
+    std::string held = "-", held_success = "-", held_unforced = "-";
     if (t.heldout && !t.heldout->tasks.empty()) {
       const double n = static_cast<double>(t.heldout->tasks.size());
       const auto ci = core::wilson_interval(std::round(t.heldout->clean_success() * n), n);
       held = pct(t.heldout->clean_success()) + " [" + pct(ci.lo) + ", " + pct(ci.hi) + "]";
       held_success = pct(t.heldout->success());
+      held_unforced = pct(t.heldout->clean_success_unforced());
     }
     // A trial without an evaluation yet (pending) has no curve figures.
     const auto curve = [&t](double value) { return t.epochs == 0 ? std::string("-") : pct(value); };
     md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
-       << held << " | " << held_success << " | " << curve(t.final_clean_success) << " | "
-       << curve(t.final_success) << " | " << curve(t.final_collision) << " | "
+       << held << " | " << held_success << " | " << held_unforced << " | "
+       << curve(t.final_clean_success) << " | " << curve(t.final_success) << " | "
+       << curve(t.final_collision) << " | "
        << (t.epochs == 0 ? std::string("-") : core::format_number(std::round(t.wall_time_s)))
        << " |\n";
   }
