@@ -176,6 +176,11 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
        << "A task's start margin is how many steps its start heading can be held (the env's "
           "zero action) with a collision still avoidable afterwards; a forced task has none.\n\n"
        << table << "\n";
+  if (const std::string table = failure_agreement_md(failure_agreement(trials)); !table.empty())
+    md << "## How many seeds fail each unforced held-out task\n\n"
+       << "A task without a forced collision that only one seed fails is a miss of that policy; "
+          "one that every seed fails is hard for the setting itself.\n\n"
+       << table << "\n";
   md << "## Reference controllers (no learning), on the same tasks\n\n"
      << reference_table_md(references);
   if (!stats.improvements.empty())

@@ -308,6 +308,66 @@ std::string margin_table_md(const MarginTable& table) {
   return md.str();
 }
 
+FailureAgreement failure_agreement(const std::vector<TrialScores>& trials) {
+  std::vector<std::string> groups;
+  for (const auto& t : trials)
+    if (std::find(groups.begin(), groups.end(), t.group) == groups.end()) groups.push_back(t.group);
+  FailureAgreement out;
+  for (const auto& group : groups) {
+    std::vector<const HeldOut*> evaluated;
+    for (const auto& t : trials)
+      if (t.group == group && t.heldout && !t.heldout->tasks.empty())
+        evaluated.push_back(&*t.heldout);
+    if (evaluated.size() < 2) continue;
+    const size_t n = evaluated.front()->tasks.size();
+    const bool comparable = std::all_of(evaluated.begin(), evaluated.end(), [n](const HeldOut* h) {
+      return h->tasks.size() == n &&
+             std::all_of(h->tasks.begin(), h->tasks.end(),
+                         [](const TaskOutcome& t) { return t.collision_forced.has_value(); });
+    });
+    if (!comparable) continue;
+    const int seeds = static_cast<int>(evaluated.size());
+    FailureAgreement::Row row{group, seeds};
+    int none = 0, one = 0, several = 0, all = 0;
+    for (size_t i = 0; i < n; ++i) {
+      // The forced search depends on the task only, so the first evaluation says it for all.
+      if (*evaluated.front()->tasks[i].collision_forced) continue;
+      ++row.tasks;
+      int failed = 0;
+      for (const HeldOut* h : evaluated) failed += !h->tasks[i].clean();
+      if (failed == 0)
+        ++none;
+      else if (failed == seeds)
+        ++all;
+      else if (failed == 1)
+        ++one;
+      else
+        ++several;
+    }
+    if (row.tasks == 0) continue;
+    const double tasks = row.tasks;
+    row.none = none / tasks;
+    row.one = one / tasks;
+    row.several = seeds > 2 ? several / tasks : std::nan("");
+    row.all = all / tasks;
+    out.rows.push_back(row);
+  }
+  return out;
+}
+
+std::string failure_agreement_md(const FailureAgreement& agreement) {
+  if (agreement.rows.empty()) return "";
+  std::ostringstream md;
+  md << "| algorithm | seeds | unforced tasks | failed by no seed % | by one seed % | by two or "
+        "more, "
+        "not all % | by every seed % |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : agreement.rows)
+    md << "| " << r.group << " | " << r.seeds << " | " << r.tasks << " | " << pct(r.none) << " | "
+       << pct(r.one) << " | " << (std::isfinite(r.several) ? pct(r.several) : "-") << " | "
+       << pct(r.all) << " |\n";
+  return md.str();
+}
+
 std::string margin_csv(const MarginTable& table) {
   std::ostringstream csv;
   csv << "algorithm,margin_from_steps,margin_to_steps,tasks,seeds,clean_success_mean,"

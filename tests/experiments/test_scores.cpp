@@ -184,6 +184,42 @@ TEST(Scores, MarginTableByHand) {
   EXPECT_EQ(margin_table_md(margin_table({}, blind)), "");
 }
 
+// Six tasks, task 0 forced. Three seeds of g clean on the unforced tasks 1-5 as below: task 1
+// failed by no seed, tasks 2 and 3 by one, task 5 by two, task 4 by all three. Two seeds of k
+// (no "two or more, not all" with two), one of h (no row), one of m evaluated blind.
+TEST(Scores, FailureAgreementByHand) {
+  auto with_clean = [](const std::string& group, uint64_t seed, const std::vector<int>& clean) {
+    TrialScores t = trial(group, seed, 1.0, static_cast<int>(clean.size()));
+    for (size_t i = 0; i < clean.size(); ++i)
+      t.heldout->tasks[i] = {clean[i] == 1, clean[i] == 0, i == 0, 50, 0};
+    return t;
+  };
+  TrialScores blind_1 = with_clean("m", 0, {0, 1, 1}), blind_2 = with_clean("m", 1, {0, 1, 0});
+  for (auto& task : blind_1.heldout->tasks) task.collision_forced.reset();
+  const FailureAgreement a = failure_agreement(
+      {with_clean("g", 0, {0, 1, 1, 0, 0, 1}), with_clean("g", 1, {0, 1, 0, 1, 0, 0}),
+       with_clean("g", 2, {0, 1, 1, 1, 0, 0}), with_clean("k", 0, {0, 1, 0, 1}),
+       with_clean("k", 1, {0, 0, 0, 1}), with_clean("h", 0, {0, 1}), blind_1, blind_2});
+  ASSERT_EQ(a.rows.size(), 2u);
+  const auto& g = a.rows[0];
+  EXPECT_EQ(g.group, "g");
+  EXPECT_EQ(g.seeds, 3);
+  EXPECT_EQ(g.tasks, 5);
+  EXPECT_DOUBLE_EQ(g.none, 0.2);
+  EXPECT_DOUBLE_EQ(g.one, 0.4);
+  EXPECT_DOUBLE_EQ(g.several, 0.2);
+  EXPECT_DOUBLE_EQ(g.all, 0.2);
+  const auto& k = a.rows[1];
+  EXPECT_EQ(k.tasks, 3);
+  EXPECT_DOUBLE_EQ(k.one, 1.0 / 3);
+  EXPECT_TRUE(std::isnan(k.several));
+  EXPECT_DOUBLE_EQ(k.all, 1.0 / 3);
+  const std::string md = failure_agreement_md(a);
+  EXPECT_NE(md.find("| g | 3 | 5 | 20.0 | 40.0 | 20.0 | 20.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| k | 2 | 3 | 33.3 | 33.3 | - | 33.3 |"), std::string::npos) << md;
+  EXPECT_EQ(failure_agreement_md(failure_agreement({with_clean("h", 0, {0, 1})})), "");
+}
+
 TEST(Scores, ReadsATrialFolder) {
   const std::string dir = testing::fresh_dir("scores_trial");
   core::write_file_atomic(

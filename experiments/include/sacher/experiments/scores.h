@@ -131,6 +131,26 @@ MarginTable margin_table(const std::vector<TrialScores>& trials,
 /// margin_to_steps,tasks,seeds,clean_success_mean,collision_mean (to_steps empty: or more).
 std::string margin_table_md(const MarginTable& table);
 std::string margin_csv(const MarginTable& table);
+/// Whether the seeds fail the same tasks: per group with two seeds or more, the held-out tasks
+/// without a forced collision by how many of its seeds fail them (no clean arrival). Failures
+/// spread over many tasks, each failed by one seed, are misses of single policies; a task every
+/// seed fails is hard for the setting itself.
+struct FailureAgreement {
+  struct Row {
+    std::string group;
+    int seeds = 0;
+    int tasks = 0;  ///< unforced held-out tasks
+    /// Shares of those tasks that no seed, exactly one seed, two or more but not every seed
+    /// (NaN with two seeds), and every seed fails.
+    double none = 0, one = 0, several = 0, all = 0;
+  };
+  std::vector<Row> rows;  ///< in order of appearance
+};
+/// Trials without a held-out evaluation, or whose env cannot tell which collisions are forced,
+/// are left out; a group whose seeds were evaluated on different numbers of tasks is left out.
+FailureAgreement failure_agreement(const std::vector<TrialScores>& trials);
+/// The table in markdown ("" without rows).
+std::string failure_agreement_md(const FailureAgreement& agreement);
 /// Notes on what the intervals can and cannot say with these seeds.
 std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
