@@ -56,6 +56,14 @@ std::array<double, 3> unforced_failures(const HeldOut& h) {
           h.share_unforced([](const TaskOutcome& t) { return !t.success && t.collision; })};
 }
 
+// The trials' group labels, each once, in order of first appearance.
+std::vector<std::string> group_names(const std::vector<TrialScores>& trials) {
+  std::vector<std::string> names;
+  for (const auto& t : trials)
+    if (std::find(names.begin(), names.end(), t.group) == names.end()) names.push_back(t.group);
+  return names;
+}
+
 }  // namespace
 
 TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed,
@@ -98,9 +106,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
                                const core::BootstrapOptions& bootstrap) {
   ComparisonStats out;
   out.bootstrap = bootstrap;
-  std::vector<std::string> names;
-  for (const auto& t : trials)
-    if (std::find(names.begin(), names.end(), t.group) == names.end()) names.push_back(t.group);
+  const std::vector<std::string> names = group_names(trials);
   for (int k = 0; k <= 100; ++k) out.profile_taus.push_back(k / 100.0);
   std::vector<std::vector<double>> clean_by_group;
   for (size_t gi = 0; gi < names.size(); ++gi) {
@@ -309,11 +315,8 @@ std::string margin_table_md(const MarginTable& table) {
 }
 
 FailureAgreement failure_agreement(const std::vector<TrialScores>& trials) {
-  std::vector<std::string> groups;
-  for (const auto& t : trials)
-    if (std::find(groups.begin(), groups.end(), t.group) == groups.end()) groups.push_back(t.group);
   FailureAgreement out;
-  for (const auto& group : groups) {
+  for (const auto& group : group_names(trials)) {
     std::vector<const HeldOut*> evaluated;
     for (const auto& t : trials)
       if (t.group == group && t.heldout && !t.heldout->tasks.empty())
@@ -358,9 +361,8 @@ FailureAgreement failure_agreement(const std::vector<TrialScores>& trials) {
 std::string failure_agreement_md(const FailureAgreement& agreement) {
   if (agreement.rows.empty()) return "";
   std::ostringstream md;
-  md << "| algorithm | seeds | unforced tasks | failed by no seed % | by one seed % | by two or "
-        "more, "
-        "not all % | by every seed % |\n|---|---|---|---|---|---|---|\n";
+  md << "| algorithm | seeds | unforced tasks | failed by no seed % | by one seed % | "
+        "by two or more, not all % | by every seed % |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : agreement.rows)
     md << "| " << r.group << " | " << r.seeds << " | " << r.tasks << " | " << pct(r.none) << " | "
        << pct(r.one) << " | " << (std::isfinite(r.several) ? pct(r.several) : "-") << " | "
