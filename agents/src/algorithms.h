@@ -35,6 +35,7 @@ class AgentShell : public Agent {
   PolicyStats policy_stats(const float* obs_goal, int n) override;
   void observe(const float* obs_goal, int n) override;
   UpdateStats update(const core::Batch& batch) override;
+  void set_learning_rate_scale(double scale) override;
   void save(const std::string& path) const override;
   void load(const std::string& path) override;
   int64_t update_count() const override { return updates_; }

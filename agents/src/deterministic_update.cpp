@@ -58,6 +58,10 @@ AdamSlot DeterministicUpdate::adam_slot(const std::string& key) {
   return {&critic_adam_, &critics_.parameters(), critic_order_};
 }
 
+void DeterministicUpdate::set_learning_rate_scale(double scale) {
+  for (FlatAdam* adam : {&actor_adam_, &critic_adam_}) adam->set_lr_scale(scale);
+}
+
 void DeterministicUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
   out.adam(key, adam_slot(key));
 }

@@ -48,6 +48,7 @@ class FeaturedAgent final : public Agent {
     featured_.discount = batch.discount;
     return inner_->update(featured_);
   }
+  void set_learning_rate_scale(double scale) override { inner_->set_learning_rate_scale(scale); }
   void save(const std::string& path) const override { inner_->save(path); }
   void load(const std::string& path) override { inner_->load(path); }
   void export_policy(const std::string& path, const ExportInfo& info) const override {

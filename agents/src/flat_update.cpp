@@ -196,7 +196,7 @@ void FlatAdam::step(const torch::Tensor& values, const torch::Tensor& grads) {
   step.one_minus_beta2 = static_cast<float>(1.0 - beta2_);
   step.sqrt_bias_correction2 = static_cast<float>(std::sqrt(bias_correction2));
   step.eps = static_cast<float>(eps_);
-  step.neg_step_size = static_cast<float>(-(lr_ / bias_correction1));
+  step.neg_step_size = static_cast<float>(-(lr_ * lr_scale_ / bias_correction1));
   kernels::adam(ptr(values), ptr(grads), ptr(m_), ptr(v_), m_.numel(), step);
 }
 

@@ -96,6 +96,8 @@ class FlatAdam {
   FlatAdam(int64_t size, double lr, torch::Device device);
   /// One step: values -= update(grads) (both [size] float32, CPU).
   void step(const torch::Tensor& values, const torch::Tensor& grads);
+  /// The steps from now on use lr * scale (the moments are kept).
+  void set_lr_scale(double scale) { lr_scale_ = scale; }
   /// Steps taken so far.
   int64_t steps() const { return steps_; }
   const torch::Tensor& exp_avg() const { return m_; }
@@ -108,7 +110,7 @@ class FlatAdam {
                    const AdamMoments& moments, const std::string& source);
 
  private:
-  double lr_ = 0, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
+  double lr_ = 0, lr_scale_ = 1, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
   int64_t steps_ = 0;
   torch::Tensor m_, v_;
 };
@@ -201,6 +203,7 @@ class SacUpdate final : public Learner {
            const ObsNormalizer& normalizer, at::Generator& generator) override;
   PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override;
   /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer.
+  void set_learning_rate_scale(double scale) override;
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
@@ -261,6 +264,7 @@ class DeterministicUpdate final : public Learner {
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override;
   /// actor_optimizer, critic_optimizer (in the critics' order).
+  void set_learning_rate_scale(double scale) override;
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 

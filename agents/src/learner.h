@@ -60,6 +60,9 @@ class Learner {
                                    const ObsNormalizer& /*normalizer*/) {
     return {};
   }
+  /// Every optimiser steps with its configured learning rate times `scale` (>= 0, checked by
+  /// the shell) from the next update on.
+  virtual void set_learning_rate_scale(double scale) = 0;
   /// The optimiser a checkpoint names `key` (actor_optimizer, critic_optimizer and, for SAC,
   /// alpha_optimizer), written out, or read in (Error naming the file and the entry).
   virtual void optimizer(const std::string& key, detail::CheckpointWriter& out) = 0;

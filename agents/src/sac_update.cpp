@@ -73,6 +73,10 @@ AdamSlot SacUpdate::adam_slot(const std::string& key) {
   return {&alpha_adam_, &log_alpha_, log_alpha_.params()};
 }
 
+void SacUpdate::set_learning_rate_scale(double scale) {
+  for (FlatAdam* adam : {&actor_adam_, &critic_adam_, &alpha_adam_}) adam->set_lr_scale(scale);
+}
+
 void SacUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
   out.adam(key, adam_slot(key));
 }

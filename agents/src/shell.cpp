@@ -1,8 +1,11 @@
 // What both families' shells share (algorithms.h): the policy and the update through the
 // learner, the normaliser, the update count, and the checkpoint walk around each family's parts.
+#include <cmath>
+
 #include "agent_io.h"
 #include "algorithms.h"
 #include "checkpoint.h"
+#include "sacher/core/check.h"
 
 namespace sacher::agents {
 
@@ -30,6 +33,12 @@ UpdateStats AgentShell::update(const core::Batch& batch) {
   last_ = learner_->update(batch, updates_ + 1, last_, normalizer_, generator_);
   ++updates_;
   return last_;
+}
+
+void AgentShell::set_learning_rate_scale(double scale) {
+  SACHER_CHECK(std::isfinite(scale) && scale >= 0,
+               "learning rate scale " << scale << ": expected a finite number >= 0");
+  learner_->set_learning_rate_scale(scale);
 }
 
 // The shell's checkpoint parts, after the family's; save() and load() both walk this list.

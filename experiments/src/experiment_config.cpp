@@ -87,17 +87,31 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
   read("random_steps", t.random_steps, core::at_least<int64_t>(0));
   read("learning_starts", t.learning_starts, core::at_least<int64_t>(0));
   read("checkpoint_every", t.checkpoint_every, core::at_least(1));
+  read("lr_decay_start", t.lr_decay_start, core::in_range(0.0, 1.0));
+  read("lr_final_scale", t.lr_final_scale, core::in_range(0.0, 1.0));
   read("threads", t.threads, core::at_least(1));
   read("tensorboard", t.tensorboard);
   return t;
 }
+
+}  // namespace
+
+double lr_scale_at_epoch(const TrainConfig& train, int epoch) {
+  const double progress = static_cast<double>(epoch) / train.epochs;
+  if (progress <= train.lr_decay_start) return 1.0;
+  const double decayed = (progress - train.lr_decay_start) / (1.0 - train.lr_decay_start);
+  return 1.0 - (1.0 - train.lr_final_scale) * decayed;
+}
+
+namespace {
 
 // Keys an algorithm entry's `train` mapping (and a variant) may set: the experiment's epochs
 // and threads are shared by every trial (resume and the runner read them once).
 const std::vector<std::string>& per_algorithm_train_keys() {
   static const std::vector<std::string> keys = {
       "episodes_per_epoch", "schedule",        "updates_per_episode", "updates_per_step",
-      "random_steps",       "learning_starts", "checkpoint_every",    "tensorboard"};
+      "random_steps",       "learning_starts", "checkpoint_every",    "lr_decay_start",
+      "lr_final_scale",     "tensorboard"};
   return keys;
 }
 const std::vector<std::string>& replay_keys() {

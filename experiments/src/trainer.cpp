@@ -348,6 +348,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     s.epoch_updates = 0;
     s.policy_steps = s.saturated_actions = s.action_count = 0;
     s.abs_mu_sum = s.sigma_sum = 0;
+    s.agent->set_learning_rate_scale(lr_scale_at_epoch(train, s.epoch));
     double train_success = 0, train_collision = 0, train_return = 0;
     for (int e = 0; e < train.episodes_per_epoch; ++e) {
       double ok, hit, ret;

@@ -103,10 +103,18 @@ class AutogradLearner : public Learner {
   void optimizer(const std::string& key, detail::CheckpointReader& in) override {
     adam_part(in, key, adam(key));
   }
+  void set_learning_rate_scale(double scale) override {
+    for (auto& [key, optimizer] : optimizers_) {
+      auto& options =
+          static_cast<torch::optim::AdamOptions&>(optimizer->param_groups().at(0).options());
+      options.lr(base_lr_.at(key) * scale);
+    }
+  }
 
  protected:
   void add_adam(const std::string& key, const std::vector<torch::Tensor>& params, double lr) {
     optimizers_[key] = make_adam(params, lr);
+    base_lr_[key] = lr;
   }
   torch::optim::Adam& adam(const std::string& key) {
     const auto found = optimizers_.find(key);
@@ -116,6 +124,7 @@ class AutogradLearner : public Learner {
 
  private:
   std::map<std::string, std::unique_ptr<torch::optim::Adam>> optimizers_;
+  std::map<std::string, double> base_lr_;  // the configured learning rate of each
 };
 
 // SAC with autograd (paper Sec. 2.1, eqs. 2-6; SB3 / CleanRL): twin critics (or one) with Polyak

@@ -297,6 +297,30 @@ TEST_P(AgainstReference, TracksTheReferenceOverUpdatesWithIntervals) {
             1e-4);
 }
 
+// A learning-rate scale multiplies every Adam step as torch::optim::Adam with the scaled rate
+// does (the moments carry on); at scale 0 the updates leave the trained parameters where they
+// are, and a negative scale is refused.
+TEST_P(AgainstReference, LearningRateScaleMatchesTheReference) {
+  AgentConfig config = testing::small_config(GetParam());
+  Pair pair(config, uav_dims(), 9);
+  for (int step = 0; step < 9; ++step) {
+    if (step == 3 || step == 6) {
+      const double scale = step == 3 ? 0.25 : 0.0;
+      pair.fast->set_learning_rate_scale(scale);
+      pair.ref->set_learning_rate_scale(scale);
+    }
+    const auto before = snapshot(trained(*pair.fast));
+    const core::Batch batch = batch_for_step(step, config.batch_size, uav_dims());
+    expect_close_stats(pair.fast->update(batch), pair.ref->update(batch), 1e-4);
+    EXPECT_LT(max_relative_difference(snapshot(trained(*pair.fast)), snapshot(trained(*pair.ref))),
+              1e-4)
+        << "step " << step;
+    EXPECT_EQ(testing::identical(snapshot(trained(*pair.fast)), before), step >= 6)
+        << "step " << step;
+  }
+  EXPECT_THROW(pair.fast->set_learning_rate_scale(-0.5), core::Error);
+}
+
 TEST_P(AgainstReference, ActMatchesTheReference) {
   for (const bool normalize : {false, true}) {
     AgentConfig config = testing::table1_config(GetParam());

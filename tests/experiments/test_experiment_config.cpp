@@ -187,6 +187,39 @@ TEST(ExperimentConfig, BadLeversAreNamed) {
                   "algorithms[0].replay.n_step: n-step returns need her_variant: sampled");
 }
 
+// Learning-rate decay by hand: constant to lr_decay_start of the epochs, then linear to
+// lr_final_scale at the end; each epoch takes the scale at its start.
+TEST(ExperimentConfig, LearningRateDecayByHand) {
+  const ExperimentConfig plain = parse_experiment(kMinimal, "exp.yaml");
+  for (int epoch : {0, 500, 999}) EXPECT_EQ(lr_scale_at_epoch(plain.train, epoch), 1.0);
+  TrainConfig t;
+  t.epochs = 400;
+  t.lr_decay_start = 0.5;
+  t.lr_final_scale = 0.0;
+  EXPECT_EQ(lr_scale_at_epoch(t, 0), 1.0);
+  EXPECT_EQ(lr_scale_at_epoch(t, 200), 1.0);
+  EXPECT_DOUBLE_EQ(lr_scale_at_epoch(t, 300), 0.5);
+  EXPECT_NEAR(lr_scale_at_epoch(t, 399), 0.005, 1e-12);
+  t.lr_final_scale = 0.1;
+  EXPECT_DOUBLE_EQ(lr_scale_at_epoch(t, 300), 0.55);  // 1 - 0.9 * 0.5
+  t.epochs = 4;
+  t.lr_decay_start = 0.0;
+  EXPECT_EQ(lr_scale_at_epoch(t, 0), 1.0);
+  EXPECT_DOUBLE_EQ(lr_scale_at_epoch(t, 1), 1.0 - 0.9 * 0.25);
+  // The keys, also per algorithm, and bad values named.
+  const ExperimentConfig e = parse_experiment(
+      "name: t\nalgorithms:\n  - name: sacher\n    train: {lr_final_scale: 0.25}\n"
+      "  - name: sac\ntrain: {lr_decay_start: 0.75}\n",
+      "exp.yaml");
+  EXPECT_EQ(e.algorithms[0].train.lr_decay_start, 0.75);
+  EXPECT_EQ(e.algorithms[0].train.lr_final_scale, 0.25);
+  EXPECT_EQ(e.algorithms[1].train.lr_final_scale, 0.0);
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.lr_decay_start=1.5"}),
+                  "train.lr_decay_start: expected a value in [0, 1], got 1.5");
+  EXPECT_CONTAINS(error_of(kMinimal, {"train.lr_final_scale=-1"}),
+                  "train.lr_final_scale: expected a value in [0, 1], got -1");
+}
+
 }  // namespace
 }  // namespace sacher::experiments
 

@@ -94,10 +94,21 @@ TEST(Trainer, SameSeedGivesTheSameProgress) {
   EXPECT_GT(rows.back()[2], 0);  // updates happened
   EXPECT_TRUE(core::path_exists(a + "/policy.pt"));
   EXPECT_TRUE(core::path_exists(a + "/checkpoint/latest"));
+  // With the learning rates decayed after half the epochs, the epochs at scale 1 (progress
+  // 0, 0.25 and 0.5) are the same and the last one (scale 0.5) is not.
+  const ExperimentConfig decayed =
+      parse_experiment(kPointExperiment, "point.yaml", {"train.lr_decay_start=0.5"});
+  const std::string c = testing::fresh_dir("trainer_lr_decay");
+  train(decayed, 0, c);
+  const auto decayed_rows = progress_without_time(c);
+  ASSERT_EQ(decayed_rows.size(), 4u);
+  for (size_t epoch = 0; epoch < 3; ++epoch) EXPECT_EQ(decayed_rows[epoch], rows[epoch]) << epoch;
+  EXPECT_NE(decayed_rows[3], rows[3]);
 }
 
 // The UAV task with input features and n-step returns (relabelled when sampled) for SACHER,
-// and features with n-step uniform sampling for DDPG.
+// and features with n-step uniform sampling for DDPG; the learning rates decay after the first
+// epoch, so a resumed trial must set the scale of the epoch it continues with.
 const char* kUavLeversExperiment =
     "name: levers\n"
     "env: {name: uav}\n"
@@ -110,7 +121,8 @@ const char* kUavLeversExperiment =
     "    replay: {n_step: 4}\n"
     "seeds: [5]\n"
     "train: {epochs: 4, episodes_per_epoch: 2, updates_per_episode: 10, random_steps: 200,\n"
-    "        learning_starts: 200, checkpoint_every: 1}\n"
+    "        learning_starts: 200, checkpoint_every: 1, lr_decay_start: 0.25, lr_final_scale: "
+    "0.2}\n"
     "evaluation: {episodes: 5}\n";
 
 // `name` keeps each test's folders apart (ctest runs the suites in parallel).

@@ -191,6 +191,11 @@ class Agent {
   virtual void observe(const float* obs_goal, int n) = 0;
   /// One gradient update on `batch` (dims must match the agent).
   virtual UpdateStats update(const core::Batch& batch) = 0;
+  /// The updates from now on step with every configured learning rate (lr_actor, lr_critic,
+  /// SAC's lr_alpha) times `scale` >= 0 (1 at construction); throws Error for a negative or
+  /// non-finite scale. Not part of the checkpoint: the trainer sets it before every epoch from
+  /// train.lr_decay_start and train.lr_final_scale.
+  virtual void set_learning_rate_scale(double scale) = 0;
 
   /// Writes the whole training state to `path` atomically; throws Error naming the path.
   virtual void save(const std::string& path) const = 0;

@@ -60,9 +60,19 @@ struct TrainConfig {
   int64_t random_steps = 1000;                ///< first env steps act uniformly at random
   int64_t learning_starts = 1000;             ///< no updates before this many env steps
   int checkpoint_every = 10;                  ///< epochs between checkpoints (and at the end)
-  int threads = 1;                            ///< torch intra-op threads per trial
-  bool tensorboard = true;  ///< TensorBoard event files in <trial>/tb, written every epoch
+  /// Learning-rate decay: every learning rate keeps its configured value for the first
+  /// lr_decay_start of the epochs, then falls linearly to lr_final_scale times that value at
+  /// the end of training; each epoch's updates use the scale at the epoch's start
+  /// (lr_scale_at_epoch). 1: constant learning rates (Table 1).
+  double lr_decay_start = 1.0;
+  double lr_final_scale = 0.0;  ///< in [0, 1]
+  int threads = 1;              ///< torch intra-op threads per trial
+  bool tensorboard = true;      ///< TensorBoard event files in <trial>/tb, written every epoch
 };
+
+/// The learning-rate scale of the updates in epoch `epoch` (0-based) of train.epochs:
+/// 1 while epoch / epochs <= lr_decay_start, then linear towards lr_final_scale at epochs.
+double lr_scale_at_epoch(const TrainConfig& train, int epoch);
 
 /// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol), and
 /// of the final policy on a held-out test set drawn from its own seed. Tuning decisions read
