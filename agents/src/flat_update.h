@@ -202,8 +202,8 @@ class SacUpdate final : public Learner {
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override;
   PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override;
-  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer.
   void set_learning_rate_scale(double scale) override;
+  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer.
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
@@ -263,8 +263,8 @@ class DeterministicUpdate final : public Learner {
   /// exploration noise); draws nothing.
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override;
-  /// actor_optimizer, critic_optimizer (in the critics' order).
   void set_learning_rate_scale(double scale) override;
+  /// actor_optimizer, critic_optimizer (in the critics' order).
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
