@@ -1,8 +1,8 @@
 # The comparison's SACHER (initial temperature 1; experiments/comparison.yaml) with its learning
-# rates decayed over the second half of training: constant to epoch 200, then linear to 0 at
-# epoch 400 (train.lr_decay_start, train.lr_final_scale). A change of Table 1's learning rate,
-# to ask whether the seeds' scattered misses on the unforced tasks are noise of the last
-# updates; compared with the comparison's trials of the same seeds.
+# rates decayed over the second half of training: constant through epoch 201, then linear
+# towards 0 (0.5 % of each rate in epoch 400; train.lr_decay_start, train.lr_final_scale). A
+# change of Table 1's learning rate, to ask whether the seeds' scattered misses on the unforced
+# tasks are noise of the last updates; compared with the comparison's trials of the same seeds.
 name: sacher_lr_decay
 env:
   name: uav
