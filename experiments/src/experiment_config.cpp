@@ -94,17 +94,6 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
   return t;
 }
 
-}  // namespace
-
-double lr_scale_at_epoch(const TrainConfig& train, int epoch) {
-  const double progress = static_cast<double>(epoch) / train.epochs;
-  if (progress <= train.lr_decay_start) return 1.0;
-  const double decayed = (progress - train.lr_decay_start) / (1.0 - train.lr_decay_start);
-  return 1.0 - (1.0 - train.lr_final_scale) * decayed;
-}
-
-namespace {
-
 // Keys an algorithm entry's `train` mapping (and a variant) may set: the experiment's epochs
 // and threads are shared by every trial (resume and the runner read them once).
 const std::vector<std::string>& per_algorithm_train_keys() {
@@ -292,6 +281,13 @@ YAML::Node expand_variants(const YAML::Node& entries, const std::vector<Variant>
 }
 
 }  // namespace
+
+double lr_scale_at_epoch(const TrainConfig& train, int epoch) {
+  const double progress = static_cast<double>(epoch) / train.epochs;
+  if (progress <= train.lr_decay_start) return 1.0;
+  const double decayed = (progress - train.lr_decay_start) / (1.0 - train.lr_decay_start);
+  return 1.0 - (1.0 - train.lr_final_scale) * decayed;
+}
 
 const char* mode_name(SamplerKind mode) {
   return mode_names<SamplerKind>()[static_cast<size_t>(mode)].c_str();
