@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Kill torture on the smoke experiment: run it straight through once; then run it again and
 # kill it at many moments - SIGKILL at random times, SIGKILL from inside at named failpoints
-# (a checkpoint's commit, between heldout.csv and heldout.yaml, between a trial's last epoch and
-# its `done`, inside the report; core/failpoint.h) and SIGTERM (a graceful stop) - resuming with
+# (a checkpoint's commit, between the last checkpoint and its policy.pt, between heldout.csv and
+# heldout.yaml, between a trial's last epoch and its `done`, inside the report; core/failpoint.h) and SIGTERM (a graceful stop) - resuming with
 # --resume after each. After every kill `sacher status` must show no trial as running; at the
 # end every trial's progress.csv (wall time aside) and heldout.csv must equal the straight run's,
 # the report must list every trial done, and no half-written checkpoint may be left.
@@ -26,14 +26,14 @@ run_dir="$tmp/tortured"
 # a trial's and the run's end, which the run reaches only after the others.
 RANDOM=7
 moments=()
-while [ "${#moments[@]}" -lt $((kills - 3)) ]; do
+while [ "${#moments[@]}" -lt $((kills - 4)) ]; do
   case $(( ${#moments[@]} % 7 )) in
     4) moments+=("term:$(( RANDOM % 6 + 3 ))") ;;
     6) moments+=("checkpoint_commit:$(( RANDOM % 3 + 1 ))") ;;
     *) moments+=("time:$(( RANDOM % 6 + 3 ))") ;;
   esac
 done
-moments+=(heldout_write:1 trial_end:1 report_write:1)
+moments+=(final_export:1 heldout_write:1 trial_end:1 report_write:1)
 rows() { cat "$run_dir"/*/seed_*/progress.csv 2>/dev/null | grep -vc '^epoch' || true; }
 most=0
 

@@ -12,6 +12,7 @@
 
 #include "sacher/core/check.h"
 #include "sacher/core/csv.h"
+#include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/replay_storage.h"
 #include "sacher/core/rng.h"
@@ -178,17 +179,24 @@ struct Trainer::State {
 
   // The final policy (policy.pt, as `sacher eval` loads it) on the held-out test tasks. A
   // failure here marks the evaluation failed in status.yaml; the trial and its curve stand.
+  // Each evaluation is skipped when its files already hold this epoch, so a run killed between
+  // the two repeats only the missing one.
   void evaluate_final_policy() {
-    const auto existing = read_held_out(dir);
-    if (existing && existing->epoch == epoch) return;
+    const auto done = [this](const char* name) {
+      const auto existing = read_held_out(dir, name);
+      return existing && existing->epoch == epoch;
+    };
     const EvalConfig& ev = experiment.evaluation;
     try {
       const auto tasks = evaluation_tasks(*eval_env, ev.test_seed, ev.test_episodes);
-      const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
-      const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
-      write_held_out(dir, result);
-      log->info("held-out test set: {}", held_out_line(result));
-      if (std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1)
+      if (!done("heldout")) {
+        const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
+        const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
+        write_held_out(dir, result);
+        log->info("held-out test set: {}", held_out_line(result));
+      }
+      if (!done("heldout_stochastic") &&
+          std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1)
                             .mean_sigma)) {
         // SAC's stochastic policy too, sampled as in training: is it the one that learned? Its
         // draws come after the last checkpoint, so an extended run is not changed by them.
@@ -410,6 +418,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     const int sig = stop_signal();
     if (s.epoch % train.checkpoint_every == 0 || s.epoch == train.epochs || sig != 0) {
       s.save_checkpoint();
+      if (s.epoch == train.epochs) core::failpoint("final_export");
       s.agent->export_policy(run_folder::policy(s.dir), export_info);
       checkpointed = s.epoch;
     }
@@ -417,7 +426,9 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
       throw Interrupted("stopped by signal " + std::to_string(sig) + " after epoch " +
                         std::to_string(s.epoch) + ", checkpoint written");
   }
-  if (!core::path_exists(run_folder::policy(s.dir)))
+  // A kill between the last checkpoint and its export leaves the previous checkpoint's
+  // policy.pt: a run that resumes at the end exports the final policy again before flying it.
+  if (s.epoch == first_epoch || !core::path_exists(run_folder::policy(s.dir)))
     s.agent->export_policy(run_folder::policy(s.dir), export_info);
   s.evaluate_final_policy();
 }

@@ -222,6 +222,48 @@ TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
   EXPECT_EQ(std::filesystem::last_write_time(dir + "/heldout.yaml"), stamp);
 }
 
+// A kill between the final checkpoint and its policy export leaves the previous epoch's
+// policy.pt beside a checkpoint of the last epoch; one between heldout.yaml and the stochastic
+// evaluation leaves the latter missing. Run again, the trial must export and fly the final
+// policy and write what is missing, as the straight run did.
+TEST(HeldOut, AKillBeforeTheFinalExportOrEvaluationIsRepairedOnTheNextRun) {
+  const ExperimentConfig e =
+      parse_experiment(kUavLeversExperiment, "levers.yaml", {"evaluation.test_episodes=40"});
+  const std::string dir = testing::fresh_dir("trainer_final_export");
+  train(e, 0, dir);  // SACHER: a deterministic and a stochastic evaluation
+  const std::string policy = core::read_file(dir + "/policy.pt");
+  const std::string held = core::read_file(dir + "/heldout.csv");
+  const std::string stochastic = core::read_file(dir + "/heldout_stochastic.csv");
+  ASSERT_NE(held, stochastic);
+
+  // An untrained policy of the same shape stands in for the previous epoch's.
+  auto env = e.make_env();
+  const auto& spec = env->spec();
+  const AlgorithmSpec& algo = e.algorithms[0];
+  agents::ExportInfo info;
+  info.env_id = spec.id;
+  info.action_scale = spec.action_scale;
+  agents::make_agent(algo.agent, {spec.obs_dim, spec.goal_dim, spec.action_dim}, 99,
+                     env->input_features(algo.agent.input_features))
+      ->export_policy(dir + "/policy.pt", info);
+  ASSERT_NE(core::read_file(dir + "/policy.pt"), policy);
+  for (const char* f :
+       {"heldout.csv", "heldout.yaml", "heldout_stochastic.csv", "heldout_stochastic.yaml"})
+    std::filesystem::remove(dir + "/" + f);
+  train(e, 0, dir);
+  EXPECT_EQ(core::read_file(dir + "/policy.pt"), policy);
+  EXPECT_EQ(core::read_file(dir + "/heldout.csv"), held);
+  EXPECT_EQ(core::read_file(dir + "/heldout_stochastic.csv"), stochastic);
+
+  // Only the stochastic evaluation missing: it alone is flown again.
+  const auto stamp = std::filesystem::last_write_time(dir + "/heldout.yaml");
+  std::filesystem::remove(dir + "/heldout_stochastic.yaml");
+  train(e, 0, dir);
+  EXPECT_EQ(std::filesystem::last_write_time(dir + "/heldout.yaml"), stamp);
+  ASSERT_TRUE(read_held_out(dir, "heldout_stochastic").has_value());
+  EXPECT_EQ(core::read_file(dir + "/heldout_stochastic.csv"), stochastic);
+}
+
 TEST(Evaluation, TheTaskSetIsFixedBySeedAndSharedByAllTrials) {
   const ExperimentConfig e = parse_experiment(kPointExperiment, "point.yaml");
   auto env = e.make_env();

@@ -5,8 +5,9 @@
 // itself SIGKILL; without it (always, outside that test) a failpoint is a string compare.
 //
 // Points: checkpoint_commit (a checkpoint's folder renamed, `latest` not yet rewritten),
-// heldout_write (heldout.csv written, heldout.yaml not yet), trial_end (the last epoch done,
-// the trial not yet marked done), report_write (summary.csv written, summary.md not yet).
+// final_export (the last epoch's checkpoint written, its policy.pt not yet), heldout_write
+// (heldout.csv written, heldout.yaml not yet), trial_end (the last epoch done, the trial not
+// yet marked done), report_write (summary.csv written, summary.md not yet).
 #include <string_view>
 
 namespace sacher::core {
