@@ -2,10 +2,11 @@
 # Kill torture on the smoke experiment: run it straight through once; then run it again and
 # kill it at many moments - SIGKILL at random times, SIGKILL from inside at named failpoints
 # (a checkpoint's commit, between the last checkpoint and its policy.pt, between heldout.csv and
-# heldout.yaml, between a trial's last epoch and its `done`, inside the report; core/failpoint.h) and SIGTERM (a graceful stop) - resuming with
-# --resume after each. After every kill `sacher status` must show no trial as running; at the
-# end every trial's progress.csv (wall time aside) and heldout.csv must equal the straight run's,
-# the report must list every trial done, and no half-written checkpoint may be left.
+# heldout.yaml, between a trial's last epoch and its `done`, inside the report;
+# core/failpoint.h) and SIGTERM (a graceful stop) - resuming with --resume after each. After
+# every kill `sacher status` must show no trial as running; at the end every trial's
+# progress.csv (wall time aside) and heldout.csv must equal the straight run's, the report must
+# list every trial done, and no half-written checkpoint may be left.
 #   scripts/ci_kill_test.sh <sacher binary> [kills]
 set -euo pipefail
 sacher=$1

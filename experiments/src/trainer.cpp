@@ -426,10 +426,10 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
       throw Interrupted("stopped by signal " + std::to_string(sig) + " after epoch " +
                         std::to_string(s.epoch) + ", checkpoint written");
   }
-  // A kill between the last checkpoint and its export leaves the previous checkpoint's
-  // policy.pt: a run that resumes at the end exports the final policy again before flying it.
-  if (s.epoch == first_epoch || !core::path_exists(run_folder::policy(s.dir)))
-    s.agent->export_policy(run_folder::policy(s.dir), export_info);
+  // The loop's last epoch exported the final policy. A run that resumes at the end exports it
+  // again: a kill between the last checkpoint and its export leaves the previous checkpoint's
+  // policy.pt (or none).
+  if (s.epoch == first_epoch) s.agent->export_policy(run_folder::policy(s.dir), export_info);
   s.evaluate_final_policy();
 }
 
