@@ -2,8 +2,8 @@
 # its 400 epochs to 600 (~1.3M env steps), to ask whether more env steps close the gap to the
 # targets (86 % held-out clean success, 95 % on the unforced tasks). Seeds 2 and 3 ran as
 # continuations of their 400-epoch trials (sacher run RUN/config.yaml --resume --set
-# train.epochs=600), seeds 0 and 1 from scratch (--set 'seeds=[0,1]'); a trial repeats
-# exactly given its seed, so the first 400 epochs of each are the comparison's rows.
+# train.epochs=600), seeds 0 and 1, then 4 and 5, from scratch (--set 'seeds=[0,1]'); a trial
+# repeats exactly given its seed, so the first 400 epochs of seeds 0-3 are the comparison's rows.
 name: sacher_600
 env:
   name: uav
@@ -12,7 +12,7 @@ algorithms:
   - name: sacher
     agent: {input_features: goal_obstacles2, initial_alpha: 1}
     replay: {her_strategy: future}
-seeds: [0, 1, 2, 3]
+seeds: [0, 1, 2, 3, 4, 5]
 train:
   epochs: 600
   episodes_per_epoch: 20
