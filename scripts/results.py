@@ -3,6 +3,7 @@
 
     scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--policies all] [--sacher BIN]
     scripts/results.py regenerate [--check] [--sacher BIN]
+    scripts/results.py paired NAME_A NAME_B [--algorithm ALG]
 
 collect: copies the small files of each finished trial of a run folder (config.yaml,
 status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt for the trials of the
@@ -26,12 +27,18 @@ tables are made in a temporary folder and any difference from the committed ones
 (figures are not compared: matplotlib's bytes differ between machines). Either way every
 committed policy.pt is flown again on its held-out tasks (`sacher eval --test-set`), and a task
 that ends otherwise than its trial's heldout.csv says is an error.
+
+paired: compares two experiments' final policies task by task on the held-out tasks without a
+forced collision, seed by seed (the seeds both have): how many tasks B flies cleanly that A
+does not, and the other way round, per seed and pooled, with the exact two-sided sign test
+over the tasks whose outcome changed. Read from the committed heldout.csv files.
 """
 
 import argparse
 import concurrent.futures
 import csv
 import difflib
+import math
 import os
 import re
 import shutil
@@ -329,6 +336,49 @@ def regenerate(args):
                            "regenerate):\n" + "\n".join(problems))
 
 
+def clean_unforced(path):
+    """{task: flown cleanly} over the tasks of a heldout.csv without a forced collision."""
+    with open(path, newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    if not rows or not {"task", "success", "collision", "collision_forced"} <= set(rows[0]):
+        raise ResultsError(f"{path}: expected the columns task, success, collision, collision_forced")
+    return {int(r["task"]): r["success"] == "1" and r["collision"] == "0"
+            for r in rows if r["collision_forced"] == "0"}
+
+
+def sign_test(a, b):
+    """Exact two-sided sign test: the probability of a split at least this uneven of a + b changes."""
+    n, k = a + b, min(a, b)
+    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
+
+
+def paired(args):
+    def seeds(name):
+        folder = os.path.join(RESULTS, name, args.algorithm)
+        if not os.path.isdir(folder):
+            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm {args.algorithm})")
+        return {int(s[len("seed_"):]): os.path.join(folder, s, "heldout.csv")
+                for s in os.listdir(folder) if s.startswith("seed_")}
+    a_seeds, b_seeds = seeds(args.a), seeds(args.b)
+    common = sorted(set(a_seeds) & set(b_seeds))
+    if not common:
+        raise ResultsError(f"{args.a} and {args.b} have no seed of {args.algorithm} in common")
+    total_a = total_b = 0
+    print(f"{args.algorithm}: {args.a} (A) against {args.b} (B), unforced held-out tasks")
+    for seed in common:
+        a, b = clean_unforced(a_seeds[seed]), clean_unforced(b_seeds[seed])
+        if set(a) != set(b):
+            raise ResultsError(f"seed {seed}: {args.a} and {args.b} were evaluated on different tasks")
+        only_b = sum(b[t] and not a[t] for t in a)
+        only_a = sum(a[t] and not b[t] for t in a)
+        total_a, total_b = total_a + only_a, total_b + only_b
+        print(f"seed {seed}: {len(a)} tasks, clean A {100 * sum(a.values()) / len(a):.2f} %, "
+              f"B {100 * sum(b.values()) / len(b):.2f} %; clean only in B {only_b}, only in A {only_a}, "
+              f"sign test p = {sign_test(only_a, only_b):.2f}")
+    print(f"pooled over seeds {common}: clean only in B {total_b}, only in A {total_a}, "
+          f"sign test p = {sign_test(total_a, total_b):.2f}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sacher", default=os.path.join(ROOT, "build", "experiments", "sacher"))
@@ -341,9 +391,13 @@ def main(argv=None):
                    help="whose policy.pt to keep: the report's best algorithm's trials (default) or every trial's")
     r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
+    p = sub.add_parser("paired", help="two experiments' policies task by task on the unforced held-out tasks")
+    p.add_argument("a", help="docs/results/NAME of the first experiment")
+    p.add_argument("b", help="docs/results/NAME of the second")
+    p.add_argument("--algorithm", default="sacher")
     args = parser.parse_args(argv)
     try:
-        collect(args) if args.command == "collect" else regenerate(args)
+        {"collect": collect, "regenerate": regenerate, "paired": paired}[args.command](args)
     except (ResultsError, OSError, subprocess.CalledProcessError) as error:
         print(f"results: error: {error}", file=sys.stderr)
         return 1
