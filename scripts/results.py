@@ -3,7 +3,7 @@
 
     scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--policies all] [--sacher BIN]
     scripts/results.py regenerate [--check] [--sacher BIN]
-    scripts/results.py paired NAME_A NAME_B [--algorithm ALG]
+    scripts/results.py paired NAME_A[:ALG] NAME_B[:ALG] [--algorithm ALG]
 
 collect: copies the small files of each finished trial of a run folder (config.yaml,
 status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt for the trials of the
@@ -29,8 +29,8 @@ committed policy.pt is flown again on its held-out tasks (`sacher eval --test-se
 that ends otherwise than its trial's heldout.csv says is an error.
 
 paired: compares two experiments' final policies task by task on the held-out tasks without a
-forced collision, seed by seed (the seeds both have): how many tasks B flies cleanly that A
-does not, and the other way round, per seed and pooled, with the exact two-sided sign test
+forced collision, seed by seed (the seeds both have; ALG names the algorithm's label in NAME,
+sacher unless --algorithm says otherwise): how many tasks B flies cleanly that A does not, and the other way round, per seed and pooled, with the exact two-sided sign test
 over the tasks whose outcome changed. Read from the committed heldout.csv files.
 """
 
@@ -352,19 +352,25 @@ def sign_test(a, b):
     return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
 
 
+def p_text(p):
+    return f"{p:.2f}" if p >= 0.01 else f"{p:.1e}"
+
+
 def paired(args):
-    def seeds(name):
-        folder = os.path.join(RESULTS, name, args.algorithm)
+    def seeds(spec):
+        name, _, algorithm = spec.partition(":")
+        folder = os.path.join(RESULTS, name, algorithm or args.algorithm)
         if not os.path.isdir(folder):
-            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm {args.algorithm})")
+            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm "
+                               f"{algorithm or args.algorithm})")
         return {int(s[len("seed_"):]): os.path.join(folder, s, "heldout.csv")
                 for s in os.listdir(folder) if s.startswith("seed_")}
     a_seeds, b_seeds = seeds(args.a), seeds(args.b)
     common = sorted(set(a_seeds) & set(b_seeds))
     if not common:
-        raise ResultsError(f"{args.a} and {args.b} have no seed of {args.algorithm} in common")
+        raise ResultsError(f"{args.a} and {args.b} have no seed in common")
     total_a = total_b = 0
-    print(f"{args.algorithm}: {args.a} (A) against {args.b} (B), unforced held-out tasks")
+    print(f"{args.a} (A) against {args.b} (B), unforced held-out tasks (default algorithm {args.algorithm})")
     for seed in common:
         a, b = clean_unforced(a_seeds[seed]), clean_unforced(b_seeds[seed])
         if set(a) != set(b):
@@ -374,9 +380,9 @@ def paired(args):
         total_a, total_b = total_a + only_a, total_b + only_b
         print(f"seed {seed}: {len(a)} tasks, clean A {100 * sum(a.values()) / len(a):.2f} %, "
               f"B {100 * sum(b.values()) / len(b):.2f} %; clean only in B {only_b}, only in A {only_a}, "
-              f"sign test p = {sign_test(only_a, only_b):.2f}")
+              f"sign test p = {p_text(sign_test(only_a, only_b))}")
     print(f"pooled over seeds {common}: clean only in B {total_b}, only in A {total_a}, "
-          f"sign test p = {sign_test(total_a, total_b):.2f}")
+          f"sign test p = {p_text(sign_test(total_a, total_b))}")
 
 
 def main(argv=None):
@@ -392,9 +398,9 @@ def main(argv=None):
     r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
     p = sub.add_parser("paired", help="two experiments' policies task by task on the unforced held-out tasks")
-    p.add_argument("a", help="docs/results/NAME of the first experiment")
-    p.add_argument("b", help="docs/results/NAME of the second")
-    p.add_argument("--algorithm", default="sacher")
+    p.add_argument("a", help="NAME[:ALGORITHM]: docs/results/NAME, and the algorithm's label there")
+    p.add_argument("b", help="NAME[:ALGORITHM] of the second")
+    p.add_argument("--algorithm", default="sacher", help="the label where NAME has none (default sacher)")
     args = parser.parse_args(argv)
     try:
         {"collect": collect, "regenerate": regenerate, "paired": paired}[args.command](args)

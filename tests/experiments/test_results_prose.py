@@ -126,6 +126,12 @@ class Paired(unittest.TestCase):
                     results.paired(argparse.Namespace(a="a", b="c", algorithm="sacher"))
                 with self.assertRaisesRegex(results.ResultsError, "no such folder"):
                     results.paired(argparse.Namespace(a="a", b="a", algorithm="sac"))
+                # NAME:ALGORITHM pairs two labels; the same files give the same counts.
+                os.rename(os.path.join(tmp, "b", "sacher"), os.path.join(tmp, "b", "sacher+x"))
+                out = io.StringIO()
+                with contextlib.redirect_stdout(out):
+                    results.paired(argparse.Namespace(a="a", b="b:sacher+x", algorithm="sacher"))
+                self.assertEqual(out.getvalue().splitlines()[-1], lines[-1])
             finally:
                 results.RESULTS = saved
 
