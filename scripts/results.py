@@ -30,8 +30,9 @@ that ends otherwise than its trial's heldout.csv says is an error.
 
 paired: compares two experiments' final policies task by task on the held-out tasks without a
 forced collision, seed by seed (the seeds both have; ALG names the algorithm's label in NAME,
-sacher unless --algorithm says otherwise): how many tasks B flies cleanly that A does not, and the other way round, per seed and pooled, with the exact two-sided sign test
-over the tasks whose outcome changed. Read from the committed heldout.csv files.
+sacher unless --algorithm says otherwise): how many tasks B flies cleanly that A does not, and
+the other way round, per seed and pooled, with the exact two-sided sign test over the tasks
+whose outcome changed. Read from the committed heldout.csv files.
 """
 
 import argparse
@@ -359,10 +360,10 @@ def p_text(p):
 def paired(args):
     def seeds(spec):
         name, _, algorithm = spec.partition(":")
-        folder = os.path.join(RESULTS, name, algorithm or args.algorithm)
+        algorithm = algorithm or args.algorithm
+        folder = os.path.join(RESULTS, name, algorithm)
         if not os.path.isdir(folder):
-            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm "
-                               f"{algorithm or args.algorithm})")
+            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm {algorithm})")
         return {int(s[len("seed_"):]): os.path.join(folder, s, "heldout.csv")
                 for s in os.listdir(folder) if s.startswith("seed_")}
     a_seeds, b_seeds = seeds(args.a), seeds(args.b)
