@@ -51,6 +51,8 @@ esac
 
 [ "$do_build" -eq 1 ] || exit 0
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+# Paths below the checkout hash relative to it, so clones at other paths share the cache.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 # Torch translation units need ~1 GB each to compile: cap parallel jobs by memory too.
 mem_jobs=$(( $(awk '/MemAvailable/ {print int($2 / 1500000)}' /proc/meminfo) ))

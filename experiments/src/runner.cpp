@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <thread>
 
 #include "sacher/core/check.h"
+#include "sacher/core/csv.h"
 #include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"
 #include "sacher/core/logging.h"
@@ -80,18 +82,31 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
   }
 }
 
-// The saved epochs when `now` is `saved` with only train.epochs raised or kept (a run extended
-// on --resume), else -1. Both are resolved texts of the current loader.
-int extended_epochs(const std::string& saved, const std::string& now) {
-  YAML::Node before = YAML::Load(saved), after = YAML::Load(now);
-  if (!before["train"] || !before["train"]["epochs"] || !after["train"] ||
-      !after["train"]["epochs"])
-    return -1;
-  const int old_epochs = before["train"]["epochs"].as<int>();
-  const int new_epochs = after["train"]["epochs"].as<int>();
-  if (new_epochs < old_epochs) return -1;
-  before["train"]["epochs"] = new_epochs;
-  return core::to_yaml_text(before) == core::to_yaml_text(after) ? old_epochs : -1;
+// The saved epochs when `now` is `saved` extended on --resume, else -1. An extension raises
+// (or keeps) train.epochs and may give the epochs to come another learning-rate schedule
+// (train.lr_decay_start, train.lr_final_scale), as long as every epoch of the saved plan keeps
+// the scale it ran with: otherwise the resolved config would describe updates that did not
+// happen. A schedule that would change a past epoch's scale is explained in `why`.
+int extended_epochs(const ExperimentConfig& saved, const ExperimentConfig& now, std::string& why) {
+  YAML::Node before = YAML::Load(saved.resolved_yaml), after = YAML::Load(now.resolved_yaml);
+  const int old_epochs = saved.train.epochs;
+  if (!before["train"] || !after["train"] || now.train.epochs < old_epochs) return -1;
+  for (const char* key : {"epochs", "lr_decay_start", "lr_final_scale"})
+    before["train"][key] = after["train"][key];
+  if (core::to_yaml_text(before) != core::to_yaml_text(after)) return -1;
+  for (int epoch = 0; epoch < old_epochs; ++epoch) {
+    const double ran = lr_scale_at_epoch(saved.train, epoch);
+    const double planned = lr_scale_at_epoch(now.train, epoch);
+    if (std::abs(ran - planned) > 1e-12) {
+      why = "with train.epochs " + std::to_string(now.train.epochs) + ", train.lr_decay_start " +
+            core::format_number(now.train.lr_decay_start) + " and train.lr_final_scale " +
+            core::format_number(now.train.lr_final_scale) + ", epoch " + std::to_string(epoch + 1) +
+            " would have learning-rate scale " + core::format_number(planned) +
+            ", but it ran with " + core::format_number(ran);
+      return -1;
+    }
+  }
+  return old_epochs;
 }
 
 std::string one_line(std::string s) {
@@ -245,22 +260,27 @@ RunOutcome run_experiment(const RunOptions& o) {
     // their defaults, retired ones are dropped by the loader), so only a change the user made
     // counts.
     const std::string saved_path = run_folder::config(run_dir);
-    std::string saved;
+    ExperimentConfig saved;
     try {
-      saved = load_experiment(saved_path).resolved_yaml;
+      saved = load_experiment(saved_path);
     } catch (const core::Error& err) {
       SACHER_CHECK(
           false,
           saved_path << " does not read with this build of sacher (" << err.what()
                      << "); resume it with the build that wrote it, or use --force to start again");
     }
-    if (saved != e.resolved_yaml) {
-      const int saved_epochs = extended_epochs(saved, e.resolved_yaml);
-      SACHER_CHECK(
-          saved_epochs >= 0,
-          run_dir << "/config.yaml differs from " << o.experiment
-                  << " with these overrides: resume with the same file and --set values (only "
-                     "train.epochs may grow, to extend the trials), or use --force to start again");
+    if (saved.resolved_yaml != e.resolved_yaml) {
+      std::string why;
+      const int saved_epochs = extended_epochs(saved, e, why);
+      SACHER_CHECK(why.empty(), run_dir << ": its trials cannot be extended so: " << why
+                                        << " (epochs already run keep their scale); or use "
+                                           "--force to start again");
+      SACHER_CHECK(saved_epochs >= 0,
+                   run_dir << "/config.yaml differs from " << o.experiment
+                           << " with these overrides: resume with the same file and --set values "
+                              "(only train.epochs may grow, to extend the trials, and "
+                              "train.lr_decay_start and train.lr_final_scale change for the "
+                              "epochs to come), or use --force to start again");
       std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
                   e.train.epochs);
     }

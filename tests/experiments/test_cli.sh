@@ -67,6 +67,27 @@ if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$ext_out" 
 else
   echo "FAIL: extending a run"; echo "$ext_out" | tail -3; fails=$((fails + 1))
 fi
+# An extension may give the epochs to come a learning-rate schedule (a cool-down after finished
+# trials): its rows are those of a straight run with that schedule, and they differ from the
+# constant-rate rows where the scale falls. A schedule that would change the scale of an epoch
+# already run is refused, also when only train.epochs grows under a saved decay.
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/cooled" > /dev/null 2>&1
+cool_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/cooled" --resume --set train.epochs=4 --set train.lr_decay_start=0.5 2>&1)
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/cooled_straight" --set train.epochs=4 --set train.lr_decay_start=0.5 > /dev/null 2>&1
+same=1
+for t in sac ddpg; do
+  [ "$(drop_wall "$tmp/cooled/$t/seed_0/progress.csv")" = "$(drop_wall "$tmp/cooled_straight/$t/seed_0/progress.csv")" ] || same=0
+  [ "$(drop_wall "$tmp/cooled/$t/seed_0/progress.csv" | sed -n 4p)" = "$(drop_wall "$tmp/straight/$t/seed_0/progress.csv" | sed -n 4p)" ] || same=0
+  [ "$(drop_wall "$tmp/cooled/$t/seed_0/progress.csv" | sed -n 5p)" != "$(drop_wall "$tmp/straight/$t/seed_0/progress.csv" | sed -n 5p)" ] || same=0
+done
+if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$cool_out" && grep -q "lr_decay_start: 0.5" "$tmp/cooled/config.yaml"; then
+  echo "ok: --resume --set train.epochs=4 --set train.lr_decay_start=0.5 decays the new epochs only, as a straight run with that schedule"
+else
+  echo "FAIL: extending a run with a learning-rate decay"; echo "$cool_out" | tail -3; fails=$((fails + 1))
+fi
+expect_error "epoch 2 would have learning-rate scale 0.8333333333, but it ran with 1" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.epochs=4 --set train.lr_decay_start=0.1
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/decayed" --set train.lr_decay_start=0 > /dev/null 2>&1
+expect_error "epoch 2 would have learning-rate scale 0.75, but it ran with 0.5" run "$tmp/tiny.yaml" --out "$tmp/decayed" --resume --set train.epochs=4 --set train.lr_decay_start=0
 # A run folder written while agent.implementation existed ("fast", the update that is now the
 # only one) resumes; any other value of it does not.
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/old_run" --set train.epochs=1 > /dev/null 2>&1
