@@ -7,6 +7,8 @@
 # --set train.lr_decay_start=0.75 --set train.lr_final_scale=0 on a copy of the run folder), so
 # the decay is their only difference from sacher_800's seeds 4 and 5:
 #   scripts/results.py paired sacher_800 sacher_800_lr_decay
+# Seeds 6 and 7 run from scratch (--set 'seeds=[6,7]'); a trial repeats exactly given its seed,
+# and the scale is 1 through epoch 600, so a straight run and a continuation give the same rows.
 name: sacher_800_lr_decay
 env:
   name: uav
@@ -15,7 +17,7 @@ algorithms:
   - name: sacher
     agent: {input_features: goal_obstacles2, initial_alpha: 1}
     replay: {her_strategy: future}
-seeds: [4, 5]
+seeds: [4, 5, 6, 7]
 train:
   epochs: 800
   episodes_per_epoch: 20
