@@ -356,7 +356,8 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     s.epoch_updates = 0;
     s.policy_steps = s.saturated_actions = s.action_count = 0;
     s.abs_mu_sum = s.sigma_sum = 0;
-    s.agent->set_learning_rate_scale(lr_scale_at_epoch(train, s.epoch));
+    const double lr_scale = lr_scale_at_epoch(train, s.epoch);
+    s.agent->set_learning_rate_scale(lr_scale);
     double train_success = 0, train_collision = 0, train_return = 0;
     for (int e = 0; e < train.episodes_per_epoch; ++e) {
       double ok, hit, ret;
@@ -397,6 +398,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
           s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan);
     r.add("policy", "abs_mu", s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan);
     r.add("policy", "sigma", s.policy_steps ? s.sigma_sum / s.policy_steps : nan);
+    r.add("train", "lr_scale", lr_scale);  // last: progress.csv of earlier builds resume
     s.append_progress(r);
     if (s.events) {
       s.events->scalars(s.env_steps, r.tags());

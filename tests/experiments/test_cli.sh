@@ -80,6 +80,9 @@ for t in sac ddpg; do
   [ "$(drop_wall "$tmp/cooled/$t/seed_0/progress.csv" | sed -n 4p)" = "$(drop_wall "$tmp/straight/$t/seed_0/progress.csv" | sed -n 4p)" ] || same=0
   [ "$(drop_wall "$tmp/cooled/$t/seed_0/progress.csv" | sed -n 5p)" != "$(drop_wall "$tmp/straight/$t/seed_0/progress.csv" | sed -n 5p)" ] || same=0
 done
+# The schedule is logged: progress.csv's train_lr_scale column reads 1, 1, 1, 0.5.
+lr_column() { awk -F, 'NR==1 {for (i=1;i<=NF;i++) if ($i=="train_lr_scale") c=i; next} {printf "%s ", $c}' "$1"; }
+[ "$(lr_column "$tmp/cooled/sac/seed_0/progress.csv")" = "1 1 1 0.5 " ] || same=0
 if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$cool_out" && grep -q "lr_decay_start: 0.5" "$tmp/cooled/config.yaml"; then
   echo "ok: --resume --set train.epochs=4 --set train.lr_decay_start=0.5 decays the new epochs only, as a straight run with that schedule"
 else
