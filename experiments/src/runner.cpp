@@ -84,17 +84,20 @@ void prepare_run_dir(const ExperimentConfig& e, const std::string& run_dir) {
 
 // The saved epochs when `now` is `saved` extended on --resume, else -1. An extension raises
 // (or keeps) train.epochs and may give the epochs to come another learning-rate schedule
-// (train.lr_decay_start, train.lr_final_scale), as long as every epoch of the saved plan keeps
-// the scale it ran with: otherwise the resolved config would describe updates that did not
-// happen. A schedule that would change a past epoch's scale is explained in `why`.
-int extended_epochs(const ExperimentConfig& saved, const ExperimentConfig& now, std::string& why) {
+// (train.lr_decay_start, train.lr_final_scale), as long as every epoch already run (the first
+// `epochs_run`, the most any trial of the folder completed) keeps the scale it ran with:
+// otherwise the resolved config would describe updates that did not happen. Epochs of the saved
+// plan that no trial reached may change. A schedule that would change a past epoch's scale is
+// explained in `why`.
+int extended_epochs(const ExperimentConfig& saved, const ExperimentConfig& now, int epochs_run,
+                    std::string& why) {
   YAML::Node before = YAML::Load(saved.resolved_yaml), after = YAML::Load(now.resolved_yaml);
   const int old_epochs = saved.train.epochs;
   if (!before["train"] || !after["train"] || now.train.epochs < old_epochs) return -1;
   for (const char* key : {"epochs", "lr_decay_start", "lr_final_scale"})
     before["train"][key] = after["train"][key];
   if (core::to_yaml_text(before) != core::to_yaml_text(after)) return -1;
-  for (int epoch = 0; epoch < old_epochs; ++epoch) {
+  for (int epoch = 0; epoch < std::min(old_epochs, epochs_run); ++epoch) {
     const double ran = lr_scale_at_epoch(saved.train, epoch);
     const double planned = lr_scale_at_epoch(now.train, epoch);
     if (std::abs(ran - planned) > 1e-12) {
@@ -270,8 +273,11 @@ RunOutcome run_experiment(const RunOptions& o) {
                      << "); resume it with the build that wrote it, or use --force to start again");
     }
     if (saved.resolved_yaml != e.resolved_yaml) {
+      int epochs_run = 0;
+      for (const auto& t : saved.trials())
+        epochs_run = std::max(epochs_run, read_status(trial_dir(run_dir, t.dir_name())).epoch);
       std::string why;
-      const int saved_epochs = extended_epochs(saved, e, why);
+      const int saved_epochs = extended_epochs(saved, e, epochs_run, why);
       SACHER_CHECK(why.empty(), run_dir << ": its trials cannot be extended so: " << why
                                         << " (epochs already run keep their scale); or use "
                                            "--force to start again");
@@ -281,8 +287,12 @@ RunOutcome run_experiment(const RunOptions& o) {
                               "(only train.epochs may grow, to extend the trials, and "
                               "train.lr_decay_start and train.lr_final_scale change for the "
                               "epochs to come), or use --force to start again");
-      std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
-                  e.train.epochs);
+      if (saved_epochs < e.train.epochs)
+        std::printf("extending %s from %d to %d epochs per trial\n", run_dir.c_str(), saved_epochs,
+                    e.train.epochs);
+      else
+        std::printf("%s: the epochs not yet run take the new learning-rate schedule\n",
+                    run_dir.c_str());
     }
   } else if (exists && !o.force) {
     SACHER_CHECK(false,

@@ -88,6 +88,21 @@ if [ "$same" -eq 1 ] && grep -q "extending .* from 2 to 4 epochs" <<<"$cool_out"
 else
   echo "FAIL: extending a run with a learning-rate decay"; echo "$cool_out" | tail -3; fails=$((fails + 1))
 fi
+# A run stopped halfway (a 4-epoch plan of which 2 epochs ran) may give the epochs no trial has
+# reached another schedule: they run as in a straight run with it.
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/halfway" > /dev/null 2>&1
+sed -i 's/^  epochs: 2$/  epochs: 4/' "$tmp/halfway/config.yaml"
+half_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/halfway" --resume --set train.epochs=4 --set train.lr_decay_start=0.5 2>&1)
+same=1
+grep -q "^  epochs: 4$" "$tmp/halfway/config.yaml" || same=0
+for t in sac ddpg; do
+  [ "$(drop_wall "$tmp/halfway/$t/seed_0/progress.csv")" = "$(drop_wall "$tmp/cooled_straight/$t/seed_0/progress.csv")" ] || same=0
+done
+if [ "$same" -eq 1 ] && grep -q "the epochs not yet run take the new learning-rate schedule" <<<"$half_out"; then
+  echo "ok: a 4-epoch run stopped after 2 epochs resumes with lr_decay_start=0.5, as a straight run with that schedule"
+else
+  echo "FAIL: a new schedule for the epochs a stopped run has not reached"; echo "$half_out" | tail -3; fails=$((fails + 1))
+fi
 expect_error "epoch 2 would have learning-rate scale 0.8333333333, but it ran with 1" run "$tmp/tiny.yaml" --out "$tmp/run" --resume --set train.epochs=4 --set train.lr_decay_start=0.1
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/decayed" --set train.lr_decay_start=0 > /dev/null 2>&1
 expect_error "epoch 2 would have learning-rate scale 0.75, but it ran with 0.5" run "$tmp/tiny.yaml" --out "$tmp/decayed" --resume --set train.epochs=4 --set train.lr_decay_start=0
