@@ -19,7 +19,7 @@ env:
   goal_radius: 1
   success_mode: arrival
 algorithms: [{name: sacher, preset: sacher, agent: {algorithm: sac, input_features: goal_obstacles2, hidden: [256, 256], activation: relu, lr_actor: 0.0003, lr_critic: 0.0003, lr_alpha: 0.0003, critics: 2, gamma: 0.99, tau: 0.005, batch_size: 256, target_entropy: -1, initial_alpha: 1, learn_alpha: true, log_std_min: -20, log_std_max: 2, cql_weight: 0, cql_actions: 10, actor_update_interval: 1, target_update_interval: 1, action_penalty: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: her, her_strategy: future, her_k: 4, her_variant: stored, capacity: 1000000, n_step: 1}}]
-seeds: [4, 5]
+seeds: [4, 5, 6, 7]
 train:
   epochs: 600
   episodes_per_epoch: 20

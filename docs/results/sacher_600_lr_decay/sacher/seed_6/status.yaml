@@ -1,0 +1,7 @@
+state: done
+epoch: 600
+epochs: 600
+eval_success: 0.99
+wall_time_s: 6878.14820612
+eta_s: 0
+error: ""
