@@ -84,6 +84,22 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
   };
   same_trials("/comparison.yaml", "/comparison/sacher_alpha_1.yaml");
   same_trials("/comparison/sacher_alpha_0_1.yaml", "/tuned.yaml");
+  // The baselines at SACHER's 600-epoch decay keep their comparison settings and take
+  // sacher_600_lr_decay.yaml's env, schedule, evaluation and seeds.
+  {
+    const ExperimentConfig base = load_experiment(root + "/comparison/baselines_600_lr_decay.yaml");
+    const ExperimentConfig comparison = load_experiment(root + "/comparison.yaml");
+    const ExperimentConfig decayed = load_experiment(root + "/comparison/sacher_600_lr_decay.yaml");
+    const YAML::Node b = YAML::Load(base.resolved_yaml), c = YAML::Load(comparison.resolved_yaml),
+                     d = YAML::Load(decayed.resolved_yaml);
+    ASSERT_EQ(b["algorithms"].size(), 3u);
+    ASSERT_EQ(c["algorithms"].size(), 4u);
+    for (std::size_t i = 0; i < 3; ++i)
+      EXPECT_EQ(core::to_yaml_text(b["algorithms"][i]), core::to_yaml_text(c["algorithms"][i + 1]));
+    for (const char* key : {"env", "train", "evaluation"})
+      EXPECT_EQ(core::to_yaml_text(b[key]), core::to_yaml_text(d[key])) << key;
+    EXPECT_EQ(base.seeds, decayed.seeds);
+  }
   const ExperimentConfig paper = load_experiment(root + "/paper_fig2.yaml");
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
