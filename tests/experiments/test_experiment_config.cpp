@@ -71,35 +71,36 @@ TEST(ExperimentConfig, EveryShippedExperimentParses) {
         ++files;
       }
   EXPECT_GE(files, 15);
+  const auto resolved = [&](const std::string& file) {
+    return YAML::Load(load_experiment(root + file).resolved_yaml);
+  };
+  // a_file's env, train, evaluation and seeds are b_file's.
+  const auto same_setup = [&](const std::string& a_file, const std::string& b_file) {
+    const YAML::Node x = resolved(a_file), y = resolved(b_file);
+    for (const char* key : {"env", "train", "evaluation", "seeds"})
+      EXPECT_EQ(core::to_yaml_text(x[key]), core::to_yaml_text(y[key])) << a_file << " " << key;
+  };
+  // Each algorithm of a_file is b_file's, in order from b_file's algorithm b_first.
+  const auto same_algorithms = [&](const std::string& a_file, const std::string& b_file,
+                                   std::size_t b_first) {
+    const YAML::Node x = resolved(a_file)["algorithms"], y = resolved(b_file)["algorithms"];
+    ASSERT_LE(b_first + x.size(), y.size()) << a_file << " against " << b_file;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      EXPECT_EQ(core::to_yaml_text(x[i]), core::to_yaml_text(y[b_first + i]))
+          << a_file << " against " << b_file;
+  };
   // The comparison's SACHER is sacher_alpha_1.yaml's (its trials are the comparison's SACHER
   // data), and the earlier entry, sacher_alpha_0_1.yaml's, is tuned.yaml's (the study's round 4).
-  const auto same_trials = [&](const std::string& a_file, const std::string& b_file) {
-    const ExperimentConfig a = load_experiment(root + a_file), b = load_experiment(root + b_file);
-    const YAML::Node x = YAML::Load(a.resolved_yaml), y = YAML::Load(b.resolved_yaml);
-    for (const char* key : {"env", "train", "evaluation"})
-      EXPECT_EQ(core::to_yaml_text(x[key]), core::to_yaml_text(y[key])) << a_file << " " << key;
-    EXPECT_EQ(core::to_yaml_text(x["algorithms"][0]), core::to_yaml_text(y["algorithms"][0]))
-        << a_file << " against " << b_file;
-    EXPECT_EQ(a.seeds, b.seeds) << a_file;
-  };
-  same_trials("/comparison.yaml", "/comparison/sacher_alpha_1.yaml");
-  same_trials("/comparison/sacher_alpha_0_1.yaml", "/tuned.yaml");
+  for (const auto& [one, many] : {std::pair{"/comparison/sacher_alpha_1.yaml", "/comparison.yaml"},
+                                  std::pair{"/comparison/sacher_alpha_0_1.yaml", "/tuned.yaml"}}) {
+    same_setup(one, many);
+    same_algorithms(one, many, 0);
+  }
   // The baselines at SACHER's 600-epoch decay keep their comparison settings and take
   // sacher_600_lr_decay.yaml's env, schedule, evaluation and seeds.
-  {
-    const ExperimentConfig base = load_experiment(root + "/comparison/baselines_600_lr_decay.yaml");
-    const ExperimentConfig comparison = load_experiment(root + "/comparison.yaml");
-    const ExperimentConfig decayed = load_experiment(root + "/comparison/sacher_600_lr_decay.yaml");
-    const YAML::Node b = YAML::Load(base.resolved_yaml), c = YAML::Load(comparison.resolved_yaml),
-                     d = YAML::Load(decayed.resolved_yaml);
-    ASSERT_EQ(b["algorithms"].size(), 3u);
-    ASSERT_EQ(c["algorithms"].size(), 4u);
-    for (std::size_t i = 0; i < 3; ++i)
-      EXPECT_EQ(core::to_yaml_text(b["algorithms"][i]), core::to_yaml_text(c["algorithms"][i + 1]));
-    for (const char* key : {"env", "train", "evaluation"})
-      EXPECT_EQ(core::to_yaml_text(b[key]), core::to_yaml_text(d[key])) << key;
-    EXPECT_EQ(base.seeds, decayed.seeds);
-  }
+  same_setup("/comparison/baselines_600_lr_decay.yaml", "/comparison/sacher_600_lr_decay.yaml");
+  same_algorithms("/comparison/baselines_600_lr_decay.yaml", "/comparison.yaml", 1);
+  EXPECT_EQ(resolved("/comparison/baselines_600_lr_decay.yaml")["algorithms"].size(), 3u);
   const ExperimentConfig paper = load_experiment(root + "/paper_fig2.yaml");
   EXPECT_EQ(paper.train.epochs, 1000);
   EXPECT_EQ(paper.train.episodes_per_epoch, 50);
