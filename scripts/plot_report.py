@@ -8,7 +8,9 @@
 Reads <run_dir>/<algorithm>/seed_<k>/progress.csv (and, when present, summary.csv,
 reference.csv, profile.csv, paths.csv, obstacles.csv, arena.csv) and writes:
   success_rate.png/.svg  evaluation clean success and success vs epoch: mean over seeds,
-                         min-max band, the reference controllers as grey lines
+                         min-max band, the reference controllers as grey lines (with
+                         --headline success: success alone; --headline return: the mean
+                         evaluation return, for envs ranked by return)
   paths.png/.svg         rollouts of the best policy: path, start, landing area, obstacles
   profile.png/.svg       performance profile of held-out clean success, bootstrap band
 Needs only Debian's python3-numpy and python3-matplotlib (Agg backend) and the csv module.
@@ -272,13 +274,15 @@ def read_references(tables):
         return {}
     rows = read_rows(path)
     require_columns(path, rows, ("controller", "tasks", "success", "clean_success"))
-    lines = {"eval_success": [], "eval_clean_success": []}
+    lines = {"eval_success": [], "eval_clean_success": [], "eval_return": []}
     for line, row in enumerate(rows, start=2):
         if row["tasks"].strip() != "fixed":
             continue
         try:
             lines["eval_success"].append((row["controller"], parse_float(row["success"])))
             lines["eval_clean_success"].append((row["controller"], parse_float(row["clean_success"])))
+            if "mean_return" in row:  # reference.csv files of earlier builds lack it
+                lines["eval_return"].append((row["controller"], parse_float(row["mean_return"])))
         except ValueError:
             raise ReportError(f"{path}:{line}: not a number") from None
     return lines
@@ -289,8 +293,10 @@ REFERENCE_STYLES = ("dotted", "dashed", "dashdot", (0, (5, 1, 1, 1)))
 
 def draw_panel(axes, trials, curves, order, colours, column, with_train, window, references):
     """One panel of Fig. 2: per algorithm the mean over seeds with a min-max band, and the
-    reference controllers (no learning) as grey horizontal lines. Returns the epochs shown."""
+    reference controllers (no learning) as grey horizontal lines. Returns the epochs shown.
+    Rates are drawn in percent; the return column as it is."""
     shown = []
+    scale = 1.0 if column == "eval_return" else 100.0
     for algorithm in order:
         if algorithm not in curves:
             continue
@@ -309,8 +315,8 @@ def draw_panel(axes, trials, curves, order, colours, column, with_train, window,
         label = f"{display_name(algorithm)} ({seeds} seed{'s' if seeds != 1 else ''})"
         marker = "o" if len(epochs) == 1 else None
         width = 1.0 if len(epochs) > 200 else 1.4  # long noisy curves read better thin
-        axes.fill_between(epochs, 100 * low, 100 * high, color=colour, alpha=0.22, lw=0)
-        axes.plot(epochs, 100 * mean, color=colour, lw=width, label=label, marker=marker)
+        axes.fill_between(epochs, scale * low, scale * high, color=colour, alpha=0.22, lw=0)
+        axes.plot(epochs, scale * mean, color=colour, lw=width, label=label, marker=marker)
         if with_train and column == "eval_success":
             train = load_curves({algorithm: trials[algorithm]}, "train_success")
             if train:
@@ -319,10 +325,11 @@ def draw_panel(axes, trials, curves, order, colours, column, with_train, window,
     for index, (name, value) in enumerate(references.get(column, [])):
         if math.isnan(value):
             continue
-        axes.axhline(100 * value, color="0.45", lw=0.9,
+        axes.axhline(scale * value, color="0.45", lw=0.9,
                      ls=REFERENCE_STYLES[index % len(REFERENCE_STYLES)],
                      label=f"{name} (no learning)")
-    axes.set_ylim(0, 100)
+    if column != "eval_return":
+        axes.set_ylim(0, 100)
     axes.grid(True, color="0.88", lw=0.5)
     axes.set_axisbelow(True)
     for side in ("top", "right"):
@@ -330,8 +337,10 @@ def draw_panel(axes, trials, curves, order, colours, column, with_train, window,
     return shown
 
 
-def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
-    """Fig. 2: clean success (the headline) and success with collisions allowed vs epoch."""
+def plot_success(run_dir, out_dir, title, with_train, window, tables=None,
+                 headline="clean_success"):
+    """Fig. 2: clean success (the headline) and success with collisions allowed vs epoch; for
+    an env ranked by success, success alone; ranked by return, the evaluation return."""
     trials = find_trials(run_dir)
     if not trials:
         raise ReportError(f"{run_dir}: no <algorithm>/seed_<k>/progress.csv found; "
@@ -343,8 +352,14 @@ def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
     order = display_order(list(curves), summary_order(tables or run_dir))
     colours = colour_map(order)
     references = read_references(tables or run_dir)
-    panels = ([("eval_clean_success", clean, "Clean success (no collision)")] if clean else [])
-    panels.append(("eval_success", curves, "Success (collisions allowed)"))
+    if headline == "return":
+        returns = load_curves(trials, "eval_return")
+        panels = [("eval_return", returns, "Mean evaluation return")]
+    elif headline == "success":
+        panels = [("eval_success", curves, "Success")]
+    else:
+        panels = ([("eval_clean_success", clean, "Clean success (no collision)")] if clean else [])
+        panels.append(("eval_success", curves, "Success (collisions allowed)"))
 
     with plt.rc_context(PAPER_STYLE):
         figure, axes_list = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 3.8), squeeze=False)
@@ -355,7 +370,8 @@ def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
             axes.set_title(panel_title)
             axes.set_xlabel("Epoch")
             axes.xaxis.set_major_locator(ticker.MaxNLocator(integer=True))
-        axes_list[0][0].set_ylabel("Evaluation rate on the fixed tasks (%)")
+        axes_list[0][0].set_ylabel("Mean return on the fixed episodes" if headline == "return"
+                                   else "Evaluation rate on the fixed tasks (%)")
         first, last = min(shown), max(shown)
         if first == last:
             first, last = first - 1, last + 1
@@ -377,9 +393,10 @@ def plot_success(run_dir, out_dir, title, with_train, window, tables=None):
         return save_figure(figure, out_dir, "success_rate")
 
 
-def plot_profile(profile_csv, out_dir):
+def plot_profile(profile_csv, out_dir, headline="clean_success"):
     """Performance profile: per algorithm the share of runs whose held-out clean success
-    exceeds tau, with its bootstrap band (profile.csv of `sacher report` / `compare`)."""
+    (success, mean return: the headline) exceeds tau, with its bootstrap band (profile.csv of
+    `sacher report` / `compare`)."""
     rows = read_rows(profile_csv)
     require_columns(profile_csv, rows, ("algorithm", "tau", "share", "ci_lo", "ci_hi"))
     if not rows:
@@ -398,11 +415,14 @@ def plot_profile(profile_csv, out_dir):
         for algorithm in order:
             tau, share, low, high = (np.array(v) for v in zip(*series[algorithm]))
             colour = colours[algorithm]
-            axes.fill_between(100 * tau, low, high, step="post", color=colour, alpha=0.2, lw=0)
-            axes.step(100 * tau, share, where="post", color=colour, label=display_name(algorithm))
-        axes.set_xlabel("Held-out clean success threshold tau (%)")
-        axes.set_ylabel("Fraction of runs with score > tau")
-        axes.set_xlim(0, 100)
+            scale = 1.0 if headline == "return" else 100.0
+            axes.fill_between(scale * tau, low, high, step="post", color=colour, alpha=0.2, lw=0)
+            axes.step(scale * tau, share, where="post", color=colour, label=display_name(algorithm))
+        if headline == "return":
+            axes.set_xlabel("Held-out mean return threshold tau")
+        else:
+            axes.set_xlabel(f"Held-out {headline.replace('_', ' ')} threshold tau (%)")
+            axes.set_xlim(0, 100)
         axes.set_ylim(0, 1.02)
         axes.set_title("Performance profile")
         axes.grid(True, color="0.88", lw=0.5)
@@ -584,6 +604,9 @@ def parse_args(argv):
                         help="trailing moving average of each trial's curve before the mean and "
                         "band are taken (default 1: raw values)")
     parser.add_argument("--max-paths", type=int, default=9, help="most path panels (default 9)")
+    parser.add_argument("--headline", choices=("clean_success", "success", "return"),
+                        default="clean_success",
+                        help="the figure the env ranks by (sacher report passes the env's)")
     return parser.parse_args(argv)
 
 
@@ -605,7 +628,7 @@ def draw_run(args):
     if args.only in (None, "success"):
         title = os.path.basename(run_dir.rstrip(os.sep))
         written += plot_success(run_dir, out_dir, title, args.train_success, args.smooth,
-                                tables)
+                                tables, args.headline)
     if args.only == "paths" or (args.only is None
                                 and os.path.isfile(os.path.join(tables, "paths.csv"))):
         if not os.path.isfile(os.path.join(tables, "paths.csv")):
@@ -613,7 +636,7 @@ def draw_run(args):
         written += plot_paths(tables, out_dir, args.max_paths)
     profile = args.profile or os.path.join(tables, "profile.csv")
     if args.only is None and os.path.isfile(profile):
-        written += plot_profile(profile, out_dir)
+        written += plot_profile(profile, out_dir, args.headline)
     return written
 
 
@@ -625,7 +648,7 @@ def main(argv=None):
     try:
         if args.run_dir is None:  # only the performance profile (`sacher compare`)
             os.makedirs(args.out_dir, exist_ok=True)
-            written = plot_profile(args.profile, args.out_dir)
+            written = plot_profile(args.profile, args.out_dir, args.headline)
         else:
             written = draw_run(args)
     except (ReportError, OSError, csv.Error) as error:

@@ -78,10 +78,11 @@ ReplayStorage::ReplayStorage(ReplayDims dims, int64_t capacity)
       desired_at_(2 * dims.obs_dim + dims.action_dim + dims.goal_dim),
       reward_at_(2 * dims.obs_dim + dims.action_dim + 2 * dims.goal_dim),
       record_width_(reward_at_ + 3) {
-  SACHER_CHECK(dims.obs_dim > 0 && dims.goal_dim > 0 && dims.action_dim > 0,
-               "replay storage: dims must be > 0, got obs_dim " << dims.obs_dim << ", goal_dim "
-                                                                << dims.goal_dim << ", action_dim "
-                                                                << dims.action_dim);
+  // goal_dim 0: an env without a goal (Pendulum); the uniform sampler stores no goal columns.
+  SACHER_CHECK(dims.obs_dim > 0 && dims.goal_dim >= 0 && dims.action_dim > 0,
+               "replay storage: obs_dim and action_dim must be > 0, goal_dim >= 0, got obs_dim "
+                   << dims.obs_dim << ", goal_dim " << dims.goal_dim << ", action_dim "
+                   << dims.action_dim);
   SACHER_CHECK(capacity > 0 && capacity <= INT32_MAX,
                "replay storage: capacity must be in [1, " << INT32_MAX << "], got " << capacity);
 }

@@ -6,6 +6,18 @@
 
 namespace sacher::envs {
 
+const char* headline_name(Headline headline) {
+  switch (headline) {
+    case Headline::kCleanSuccess:
+      return "clean_success";
+    case Headline::kSuccess:
+      return "success";
+    case Headline::kReturn:
+      return "return";
+  }
+  return "?";
+}
+
 core::InputFeatures GoalEnv::input_features(const std::string& name) const {
   const auto offered = input_feature_sets();
   std::string names;

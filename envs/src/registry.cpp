@@ -4,6 +4,10 @@
 #include <sstream>
 
 #include "sacher/core/check.h"
+#include "sacher/envs/bit_flipping_env.h"
+#include "sacher/envs/mountain_car_env.h"
+#include "sacher/envs/parking_env.h"
+#include "sacher/envs/pendulum_env.h"
 #include "sacher/envs/point_env.h"
 #include "sacher/envs/uav_env.h"
 
@@ -18,6 +22,24 @@ const std::vector<EnvEntry>& env_registry() {
       {"point", "a toy point-goal task (dense or sparse reward), for learning tests in seconds",
        [](core::Config& node) -> std::unique_ptr<GoalEnv> {
          return std::make_unique<PointEnv>(load_point_config(node));
+       }},
+      {"pendulum", "Gymnasium 0.29.1 Pendulum-v1, exact: swing a pendulum up (no goal, return)",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<PendulumEnv>(load_pendulum_config(node));
+       }},
+      {"mountain_car",
+       "Gymnasium 0.29.1 MountainCarContinuous-v0, exact: drive up the hill (no goal, return)",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<MountainCarEnv>(load_mountain_car_config(node));
+       }},
+      {"bit_flipping",
+       "the HER paper's bit flipping with continuous actions (SB3's BitFlippingEnv)",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<BitFlippingEnv>(load_bit_flipping_config(node));
+       }},
+      {"parking", "HighwayEnv parking-v0 (2021), exact: park a kinematic car in a lot's spot",
+       [](core::Config& node) -> std::unique_ptr<GoalEnv> {
+         return std::make_unique<ParkingEnv>(load_parking_config(node));
        }},
   };
   return table;
@@ -52,8 +74,11 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
     if (problems.size() < 20) problems.push_back(what);
   };
   const EnvSpec spec = env.spec();
-  if (spec.obs_dim <= 0 || spec.goal_dim <= 0 || spec.action_dim <= 0 || spec.max_steps <= 0)
-    problem("spec: dimensions and max_steps must be positive");
+  if (spec.obs_dim <= 0 || spec.goal_dim < 0 || spec.action_dim <= 0 || spec.max_steps <= 0)
+    problem("spec: obs_dim, action_dim and max_steps must be positive, goal_dim >= 0");
+  // An env without a goal (goal_dim 0: Pendulum, MountainCar) has nothing to relabel; its
+  // compute_reward and compute_terminated may refuse, so they are not compared.
+  const bool has_goal = spec.goal_dim > 0;
   if (static_cast<int>(spec.action_scale.size()) != spec.action_dim)
     problem("spec: action_scale has " + std::to_string(spec.action_scale.size()) +
             " entries for action_dim " + std::to_string(spec.action_dim));
@@ -87,15 +112,17 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
         const std::string where = "episode " + std::to_string(e) + " step " + std::to_string(t);
         check_sizes(r.obs, where);
         if (!std::isfinite(r.reward)) problem(where + ": non-finite reward");
-        float expected = 0;
-        env.compute_reward(r.obs.observation.data(), r.obs.achieved_goal.data(),
-                           r.obs.desired_goal.data(), 1, &expected);
-        if (expected != r.reward) problem(where + ": step reward differs from compute_reward");
-        uint8_t term = 0;
-        env.compute_terminated(r.obs.observation.data(), r.obs.achieved_goal.data(),
-                               r.obs.desired_goal.data(), 1, &term);
-        if ((term != 0) != r.terminated)
-          problem(where + ": terminated differs from compute_terminated");
+        if (has_goal) {
+          float expected = 0;
+          env.compute_reward(r.obs.observation.data(), r.obs.achieved_goal.data(),
+                             r.obs.desired_goal.data(), 1, &expected);
+          if (expected != r.reward) problem(where + ": step reward differs from compute_reward");
+          uint8_t term = 0;
+          env.compute_terminated(r.obs.observation.data(), r.obs.achieved_goal.data(),
+                                 r.obs.desired_goal.data(), 1, &term);
+          if ((term != 0) != r.terminated)
+            problem(where + ": terminated differs from compute_terminated");
+        }
         if (r.terminated && r.truncated) problem(where + ": both terminated and truncated");
         if (r.truncated && t != spec.max_steps) problem(where + ": truncated before max_steps");
         if (t > spec.max_steps) problem(where + ": episode longer than max_steps");
@@ -116,6 +143,7 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
       }
       if (!refused) problem("step() after the end of an episode was not refused");
     }
+    if (!has_goal) return;
     const int n = static_cast<int>(rewards.size());
     std::vector<float> batched(n);
     std::vector<uint8_t> batched_terms(n);

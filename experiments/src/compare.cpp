@@ -27,6 +27,7 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     SACHER_CHECK(core::path_exists(run_folder::config(run_dir)),
                  run_dir << ": not a run folder (no config.yaml)");
     const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
+    const envs::Headline headline = e.make_env()->spec().headline;
     // Runs are named by their folder as given (two machines' runs may share a name).
     fs::path normal = fs::path(run_dir).lexically_normal();
     if (normal.filename().empty()) normal = normal.parent_path();
@@ -38,7 +39,8 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
       for (const auto& t : e.trials()) {
         if (t.algorithm != &a) continue;
         const std::string dir = run_folder::trial(run_dir, t.dir_name());
-        TrialSummary s = read_trial_scores(dir, group, t.seed, e.evaluation.final_fraction);
+        TrialSummary s =
+            read_trial_scores(dir, group, t.seed, e.evaluation.final_fraction, headline);
         if (s.epochs == 0) continue;
         any = true;
         dirs += (dirs.empty() ? "" : ",") + dir;
@@ -61,7 +63,7 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
           e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
       references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes
                     << " test tasks, seed " << e.evaluation.test_seed << "):\n\n"
-                    << reference_table_md(refs);
+                    << reference_table_md(refs, headline);
       std::string text = reference_csv(refs);
       std::istringstream lines(text);
       std::string line;
@@ -77,7 +79,10 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
   for (size_t g = 0; g < stats.groups.size(); ++g)
     csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g])
         << "\n";
-  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out clean success of each "
+  md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out "
+     << (stats.headline == envs::Headline::kCleanSuccess ? "clean success"
+                                                         : envs::headline_name(stats.headline))
+     << " of each "
         "trial's final "
         "policy on its run's test set first, then the curves on the fixed tasks (the mean over the "
         "last "
@@ -102,7 +107,8 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     args.insert(args.end(), curves.begin(), curves.end());
     run_figure_script("study.py", args);
     run_figure_script("plot_report.py",
-                      {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir});
+                      {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir, "--headline",
+                       envs::headline_name(stats.headline)});
   }
 }
 

@@ -84,6 +84,7 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
   if (!only_present || node.has("schedule")) t.schedule = read_mode(node, "schedule", t.schedule);
   read("updates_per_episode", t.updates_per_episode, core::at_least(0));
   read("updates_per_step", t.updates_per_step, core::at_least(0));
+  read("train_freq", t.train_freq, core::at_least(1));
   read("random_steps", t.random_steps, core::at_least<int64_t>(0));
   read("learning_starts", t.learning_starts, core::at_least<int64_t>(0));
   read("checkpoint_every", t.checkpoint_every, core::at_least(1));
@@ -98,9 +99,9 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
 // and threads are shared by every trial (resume and the runner read them once).
 const std::vector<std::string>& per_algorithm_train_keys() {
   static const std::vector<std::string> keys = {
-      "episodes_per_epoch", "schedule",        "updates_per_episode", "updates_per_step",
-      "random_steps",       "learning_starts", "checkpoint_every",    "lr_decay_start",
-      "lr_final_scale",     "tensorboard"};
+      "episodes_per_epoch", "schedule",       "updates_per_episode", "updates_per_step",
+      "train_freq",         "random_steps",   "learning_starts",     "checkpoint_every",
+      "lr_decay_start",     "lr_final_scale", "tensorboard"};
   return keys;
 }
 const std::vector<std::string>& replay_keys() {
@@ -402,6 +403,10 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
     auto replay_node = node.child("replay");
     replay_node.set_default("sampler", YAML::Node(preset->sampler));
     a.replay = load_replay(replay_node);
+    if (a.replay.sampler == SamplerKind::kHer && env->spec().goal_dim == 0)
+      replay_node.fail("sampler", "env " + env->spec().id +
+                                      " has no goal (goal_dim 0), so HER has nothing to relabel; "
+                                      "use sampler: uniform (presets sac, ddpg, td3)");
     if (a.replay.n_step > env->spec().max_steps)
       replay_node.fail("n_step", "expected at most the episode length " +
                                      std::to_string(env->spec().max_steps) + ", got " +

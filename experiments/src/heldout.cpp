@@ -48,6 +48,37 @@ double HeldOut::clean_success() const {
   return share([](const TaskOutcome& t) { return t.clean(); });
 }
 
+double HeldOut::mean_return() const {
+  if (tasks.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0;
+  for (const auto& t : tasks) sum += t.episode_return;
+  return sum / static_cast<double>(tasks.size());
+}
+
+double TaskOutcome::score(envs::Headline headline) const {
+  switch (headline) {
+    case envs::Headline::kCleanSuccess:
+      return clean();
+    case envs::Headline::kSuccess:
+      return success;
+    case envs::Headline::kReturn:
+      return episode_return;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double HeldOut::score(envs::Headline headline) const {
+  switch (headline) {
+    case envs::Headline::kCleanSuccess:
+      return clean_success();
+    case envs::Headline::kSuccess:
+      return success();
+    case envs::Headline::kReturn:
+      return mean_return();
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 double HeldOut::forced() const {
   for (const auto& t : tasks)
     if (!t.collision_forced) return std::numeric_limits<double>::quiet_NaN();
@@ -183,22 +214,64 @@ std::string reference_csv(const std::vector<ReferenceResult>& references) {
   std::ostringstream csv;
   csv << "controller,tasks,episodes,success,collision,clean_success,clean_success_ci_lo,clean_"
          "success_ci_hi,"
-         "clean_success_unforced\n";
+         "clean_success_unforced,mean_return\n";
   auto num = [](double v) { return std::isfinite(v) ? core::format_number(v) : std::string(); };
   for (const auto& r : references) {
     const double n = static_cast<double>(r.test.tasks.size());
     const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
     csv << r.name << ",test," << r.test.tasks.size() << "," << num(r.test.success()) << ","
         << num(r.test.collision()) << "," << num(r.test.clean_success()) << "," << num(ci.lo) << ","
-        << num(ci.hi) << "," << num(r.test.clean_success_unforced()) << "\n";
+        << num(ci.hi) << "," << num(r.test.clean_success_unforced()) << ","
+        << num(r.test.mean_return()) << "\n";
     csv << r.name << ",fixed,," << num(r.fixed.success) << "," << num(r.fixed.collision) << ","
-        << num(r.fixed.clean_success) << ",,,\n";
+        << num(r.fixed.clean_success) << ",,,," << num(r.fixed.mean_return) << "\n";
   }
   return csv.str();
 }
 
-std::string reference_table_md(const std::vector<ReferenceResult>& references) {
+namespace {
+
+// Mean, standard deviation over the tasks and the normal-approximation 95 % interval of the mean.
+struct ReturnSpread {
+  double mean = 0, std = 0, lo = 0, hi = 0;
+};
+ReturnSpread return_spread(const HeldOut& r) {
+  ReturnSpread s;
+  const double n = static_cast<double>(r.tasks.size());
+  if (n == 0) return {NAN, NAN, NAN, NAN};
+  s.mean = r.mean_return();
+  double ss = 0;
+  for (const auto& t : r.tasks) ss += (t.episode_return - s.mean) * (t.episode_return - s.mean);
+  s.std = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+  const double half = 1.959964 * s.std / std::sqrt(n);
+  s.lo = s.mean - half;
+  s.hi = s.mean + half;
+  return s;
+}
+
+std::string fixed1(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string reference_table_md(const std::vector<ReferenceResult>& references,
+                               envs::Headline headline) {
   std::ostringstream md;
+  if (headline == envs::Headline::kReturn) {
+    md << "| reference controller | what it does | held-out mean return [95 % CI] | std over "
+          "tasks | success % | fixed tasks: mean return |\n|---|---|---|---|---|---|\n";
+    for (const auto& r : references) {
+      const ReturnSpread s = return_spread(r.test);
+      md << "| " << r.name << " | " << r.description << " | " << fixed1(s.mean) << " ["
+         << fixed1(s.lo) << ", " << fixed1(s.hi) << "] | " << fixed1(s.std) << " | "
+         << fixed1(100 * r.test.success()) << " | " << fixed1(r.fixed.mean_return) << " |\n";
+    }
+    return md.str();
+  }
   md << "| reference controller | what it does | held-out clean success % [95 % CI] | success % | "
         "collision % | "
         "clean on unforced tasks % | fixed tasks: clean success % | success % |\n"
@@ -220,8 +293,18 @@ std::string reference_table_md(const std::vector<ReferenceResult>& references) {
   return md.str();
 }
 
-std::string held_out_line(const HeldOut& r) {
+std::string held_out_line(const HeldOut& r, envs::Headline headline) {
   const double n = static_cast<double>(r.tasks.size());
+  if (headline == envs::Headline::kReturn) {
+    const ReturnSpread s = return_spread(r);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "mean return %.2f [%.2f, %.2f] (95 %% normal interval), std %.2f over %zu "
+                  "tasks, seed %llu; success %.1f %%",
+                  s.mean, s.lo, s.hi, s.std, r.tasks.size(),
+                  static_cast<unsigned long long>(r.seed), 100 * r.success());
+    return buf;
+  }
   auto pct_ci = [&](double share) {
     const auto ci = core::wilson_interval(std::round(share * n), n);
     char buf[96];

@@ -328,7 +328,7 @@ int main(int argc, char** argv) {
         for (size_t i = 0; i < flown.size(); ++i)
           held.tasks.push_back({flown[i].success, flown[i].collision, forced[i], flown[i].length,
                                 flown[i].episode_return});
-        std::printf("%s\n", sacher::experiments::held_out_line(held).c_str());
+        std::printf("%s\n", sacher::experiments::held_out_line(held, env->spec().headline).c_str());
         if (!episodes_csv.empty()) {
           write_episodes_csv(episodes_csv, flown, forced);
           std::printf("wrote %s\n", episodes_csv.c_str());

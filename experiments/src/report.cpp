@@ -72,9 +72,10 @@ void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& pa
       const auto& s = paths[p].states[k];
       out << p << "," << k;
       for (double v : s) out << "," << core::format_number(v);
-      out << "," << paths[p].goal[0] << "," << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f)
-          << "," << layout.goal_radius << "," << paths[p].success << "," << paths[p].collision
-          << "\n";
+      // A goal-less env (goal_dim 0) writes 0, 0.
+      out << "," << (paths[p].goal.empty() ? 0.0f : paths[p].goal[0]) << ","
+          << (paths[p].goal.size() > 1 ? paths[p].goal[1] : 0.0f) << "," << layout.goal_radius
+          << "," << paths[p].success << "," << paths[p].collision << "\n";
     }
   core::write_file_atomic(path, out.str());
 }
@@ -109,9 +110,19 @@ void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
   }
 }
 
-std::string test_set_note(const ExperimentConfig& e,
-                          const std::vector<ReferenceResult>& references) {
+std::string test_set_note(const ExperimentConfig& e, const std::vector<ReferenceResult>& references,
+                          envs::Headline headline) {
   std::ostringstream out;
+  if (headline != envs::Headline::kCleanSuccess) {
+    out << "Headline: **"
+        << (headline == envs::Headline::kReturn ? "mean return (undiscounted)" : "success")
+        << "** of each trial's final policy on the held-out test set, "
+        << e.evaluation.test_episodes << " episodes from seed " << e.evaluation.test_seed
+        << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
+        << " fixed episodes of the curves (seed " << e.evaluation.seed
+        << "), which tuning decisions read.\n";
+    return out.str();
+  }
   out << "Headline: **clean success** (arrival without any collision) of each trial's final policy "
          "on the "
          "held-out test set, "
@@ -142,15 +153,17 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const std::string out = options.out_dir.empty() ? run_dir : options.out_dir;
   core::make_dirs(out);
   complete_held_out(e, run_dir);
+  auto env = e.make_env();
+  const envs::Headline headline = env->spec().headline;
+  const bool by_clean = headline == envs::Headline::kCleanSuccess;
   std::vector<TrialSummary> trials;
   for (const auto& t : e.trials())
     trials.push_back(read_trial_scores(run_folder::trial(run_dir, t.dir_name()), t.algorithm->label,
-                                       t.seed, e.evaluation.final_fraction));
+                                       t.seed, e.evaluation.final_fraction, headline));
 
   reconcile_with_slurm(run_dir, e, trials);
 
   const ComparisonStats stats = compare_groups(trials, report_bootstrap());
-  auto env = e.make_env();
   const auto test_tasks =
       evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
   const auto references =
@@ -164,7 +177,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   csv << "algorithm," << group_csv_header() << "\n";
   for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g) << "\n";
   md << "# " << e.name << "\n\n"
-     << test_set_note(e, references) << "\n"
+     << test_set_note(e, references, headline) << "\n"
      << headline_table_md(stats) << "\n"
      << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
      << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n";
@@ -182,15 +195,28 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
           "one that every seed fails is hard for the setting itself.\n\n"
        << table << "\n";
   md << "## Reference controllers (no learning), on the same tasks\n\n"
-     << reference_table_md(references);
+     << reference_table_md(references, headline);
   if (!stats.improvements.empty())
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
   md << "\n" << interval_notes_md(stats);
-  md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out "
-        "success % | held-out clean on unforced tasks % | "
-        "curve clean success % | curve success % | collision % | wall time [s] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  if (by_clean)
+    md << "\n## Trials\n\n| trial | state | epochs | held-out clean success % [95 % CI] | held-out "
+          "success % | held-out clean on unforced tasks % | "
+          "curve clean success % | curve success % | collision % | wall time [s] |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
+  else
+    md << "\n## Trials\n\n| trial | state | epochs | held-out | curve | wall time [s] |\n"
+          "|---|---|---|---|---|---|\n";
   for (const auto& t : trials) {
+    if (!by_clean) {
+      const bool held = t.heldout && !t.heldout->tasks.empty();
+      md << "| " << t.group << "/seed_" << t.seed << " | " << t.state << " | " << t.epochs << " | "
+         << (held ? held_out_line(*t.heldout, headline) : "-") << " | "
+         << (t.epochs == 0 ? std::string("-") : core::format_number(t.final_score())) << " | "
+         << (t.epochs == 0 ? std::string("-") : core::format_number(std::round(t.wall_time_s)))
+         << " |\n";
+      continue;
+    }
     std::string held = "-", held_success = "-", held_unforced = "-";
     if (t.heldout && !t.heldout->tasks.empty()) {
       const double n = static_cast<double>(t.heldout->tasks.size());
@@ -227,16 +253,20 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     if (t.group != e.report.best_algorithm || t.epochs == 0 || !core::path_exists(policy) ||
         !t.heldout_error.empty())
       continue;
-    if (!best || t.final_clean_success > best->final_clean_success) best = &t;
+    if (!best || t.final_score() > best->final_score()) best = &t;
   }
   const bool plots = options.plots && e.report.plots;
   if (best) {
     const std::string from = run_folder::policy(
         run_folder::trial(run_dir, run_folder::trial_name(best->group, best->seed)));
     core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
-    md << "\nBest policy: " << best->group << "/seed_" << best->seed
-       << " (final clean success on the fixed tasks " << pct(best->final_clean_success)
-       << " %), copied to best_policy.pt.\n";
+    md << "\nBest policy: " << best->group << "/seed_" << best->seed << " (final "
+       << envs::headline_name(headline) << " on the fixed tasks "
+       << (by_clean
+               ? pct(best->final_clean_success) + " %"
+               : (headline == envs::Headline::kSuccess ? pct(best->final_success) + " %"
+                                                       : core::format_number(best->final_return)))
+       << "), copied to best_policy.pt.\n";
     const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, 0));
     std::vector<RolloutPath> paths;
     evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
@@ -250,7 +280,9 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   core::write_file_atomic(out + "/profile.csv", profile_csv(stats));
   if (!by_margin.rows.empty()) core::write_file_atomic(out + "/margin.csv", margin_csv(by_margin));
   core::write_file_atomic(run_folder::summary_md(out), md.str());
-  if (plots) run_figure_script("plot_report.py", {run_dir, "--out-dir", out});
+  if (plots)
+    run_figure_script("plot_report.py",
+                      {run_dir, "--out-dir", out, "--headline", envs::headline_name(headline)});
   return trials;
 }
 

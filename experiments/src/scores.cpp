@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "sacher/core/check.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/run_folder.h"
@@ -66,11 +67,36 @@ std::vector<std::string> group_names(const std::vector<TrialScores>& trials) {
 
 }  // namespace
 
+const std::vector<double>& TrialScores::score_curve() const {
+  switch (headline) {
+    case envs::Headline::kSuccess:
+      return eval_success;
+    case envs::Headline::kReturn:
+      return eval_return;
+    case envs::Headline::kCleanSuccess:
+      break;
+  }
+  return eval_clean_success;
+}
+
+double TrialScores::final_score() const {
+  switch (headline) {
+    case envs::Headline::kSuccess:
+      return final_success;
+    case envs::Headline::kReturn:
+      return final_return;
+    case envs::Headline::kCleanSuccess:
+      break;
+  }
+  return final_clean_success;
+}
+
 TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed,
-                              double final_fraction) {
+                              double final_fraction, envs::Headline headline) {
   TrialScores s;
   s.group = group;
   s.seed = seed;
+  s.headline = headline;
   const TrialStatus st = read_status(dir);
   s.state = st.state;
   s.error = st.error;
@@ -83,10 +109,14 @@ TrialScores read_trial_scores(const std::string& dir, const std::string& group, 
   if (table.rows.empty()) return s;
   const size_t steps = table.column("env_steps"), succ = table.column("eval_success"),
                coll = table.column("eval_collision"), clean = table.column("eval_clean_success");
+  const bool has_return =
+      std::find(table.columns.begin(), table.columns.end(), "eval_return") != table.columns.end();
+  const size_t ret = has_return ? table.column("eval_return") : 0;
   for (const auto& row : table.rows) {
     s.env_steps.push_back(row[steps]);
     s.eval_success.push_back(row[succ]);
     s.eval_clean_success.push_back(row[clean]);
+    s.eval_return.push_back(has_return ? row[ret] : NAN);
   }
   // "Final" figures: the mean over the last final_fraction of the epochs run.
   const int tail = std::max(1, static_cast<int>(std::ceil(final_fraction * s.epochs)));
@@ -94,6 +124,7 @@ TrialScores read_trial_scores(const std::string& dir, const std::string& group, 
     s.final_success += table.rows[i][succ] / tail;
     s.final_collision += table.rows[i][coll] / tail;
     s.final_clean_success += table.rows[i][clean] / tail;
+    s.final_return += s.eval_return[i] / tail;
   }
   const auto& last = table.rows.back();
   s.wall_time_s = last[table.column("wall_time_s")];
@@ -107,15 +138,37 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
   ComparisonStats out;
   out.bootstrap = bootstrap;
   const std::vector<std::string> names = group_names(trials);
-  for (int k = 0; k <= 100; ++k) out.profile_taus.push_back(k / 100.0);
-  std::vector<std::vector<double>> clean_by_group;
+  if (!trials.empty()) out.headline = trials.front().headline;
+  for (const auto& t : trials)
+    SACHER_CHECK(t.headline == out.headline,
+                 "the trials rank by different figures: "
+                     << trials.front().group << " by " << envs::headline_name(out.headline) << ", "
+                     << t.group << " by " << envs::headline_name(t.headline)
+                     << "; compare runs of one kind of env");
+  const bool by_return = out.headline == envs::Headline::kReturn;
+  if (by_return) {
+    // Thresholds over the range the held-out returns span.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& t : trials)
+      if (t.heldout && !t.heldout->tasks.empty()) {
+        lo = std::min(lo, t.heldout->mean_return());
+        hi = std::max(hi, t.heldout->mean_return());
+      }
+    if (std::isfinite(lo))
+      for (int k = 0; k <= 100; ++k) out.profile_taus.push_back(lo + (hi - lo) * k / 100.0);
+  } else {
+    for (int k = 0; k <= 100; ++k) out.profile_taus.push_back(k / 100.0);
+  }
+  std::vector<std::vector<double>> score_by_group;
   for (size_t gi = 0; gi < names.size(); ++gi) {
     GroupStats g;
     g.group = names[gi];
-    g.milestones.resize(kMilestoneLevels.size());
-    std::vector<double> success, collision, unforced, final_clean, final_success, final_collision;
+    if (!by_return) g.milestones.resize(kMilestoneLevels.size());
+    std::vector<double> success, collision, unforced, final_clean, final_success, final_collision,
+        final_score;
     std::array<std::vector<double>, 3> unforced_failed;  // per seed, as unforced_failures
     std::vector<std::vector<double>> per_task;           // held-out clean per seed and task
+    std::vector<std::vector<double>> per_task_score;     // held-out headline per seed and task
     for (const auto& t : trials) {
       if (t.group != g.group) continue;
       ++g.trials;
@@ -126,10 +179,11 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
         final_clean.push_back(t.final_clean_success);
         final_success.push_back(t.final_success);
         final_collision.push_back(t.final_collision);
+        final_score.push_back(t.final_score());
         g.max_env_steps = std::max(g.max_env_steps, t.env_steps_total);
-        for (size_t m = 0; m < kMilestoneLevels.size(); ++m)
-          if (auto at = core::sustained_milestone(t.env_steps, t.eval_clean_success,
-                                                  kMilestoneLevels[m], kMilestoneWindow))
+        for (size_t m = 0; m < g.milestones.size(); ++m)
+          if (auto at = core::sustained_milestone(t.env_steps, t.score_curve(), kMilestoneLevels[m],
+                                                  kMilestoneWindow))
             g.milestones[m].push_back(*at);
         g.wall_mean += t.wall_time_s;
         g.steps_mean += t.env_steps_total;
@@ -143,9 +197,14 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
         unforced.push_back(t.heldout->clean_success_unforced());
         const auto failed = unforced_failures(*t.heldout);
         for (size_t k = 0; k < failed.size(); ++k) unforced_failed[k].push_back(failed[k]);
-        std::vector<double> row;
-        for (const auto& task : t.heldout->tasks) row.push_back(task.clean());
+        g.scores.push_back(t.heldout->score(out.headline));
+        std::vector<double> row, score_row;
+        for (const auto& task : t.heldout->tasks) {
+          row.push_back(task.clean());
+          score_row.push_back(task.score(out.headline));
+        }
         per_task.push_back(std::move(row));
+        per_task_score.push_back(std::move(score_row));
       }
     }
     if (g.with_curve > 0) {
@@ -162,6 +221,8 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
     };
     g.final_clean_min = lo(final_clean), g.final_clean_max = hi(final_clean);
     g.final_success_min = lo(final_success), g.final_success_max = hi(final_success);
+    g.final_score_mean = core::mean(final_score);
+    g.final_score_min = lo(final_score), g.final_score_max = hi(final_score);
     // Each statistic its own stream of the one seed: adding one never shifts another.
     core::BootstrapOptions b = bootstrap;
     b.seed = bootstrap.seed + 1000 * gi;
@@ -182,24 +243,105 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
     g.unforced_arrived_collided_mean = core::mean(unforced_failed[0]);
     g.unforced_not_arrived_mean = core::mean(unforced_failed[1]);
     g.unforced_not_arrived_collided_mean = core::mean(unforced_failed[2]);
+    if (out.headline == envs::Headline::kCleanSuccess) {
+      g.score_iqm = g.clean_iqm;
+      g.score_iqm_tasks = g.clean_iqm_tasks;
+    } else {
+      // Streams of their own, after the ones clean success has always used.
+      core::BootstrapOptions sb = bootstrap;
+      sb.seed = bootstrap.seed + 1000 * gi + 500;
+      g.score_iqm = core::stratified_bootstrap({g.scores}, core::iqm, sb);
+      sb.seed += 1;
+      g.score_iqm_tasks = same_tasks ? core::task_bootstrap(per_task_score, core::iqm, sb)
+                                     : core::Estimate{NAN, {NAN, NAN}};
+    }
     b.seed += 1;
-    out.profiles.push_back(core::performance_profile(g.clean_scores, out.profile_taus, b));
-    clean_by_group.push_back(g.clean_scores);
+    out.profiles.push_back(core::performance_profile(g.scores, out.profile_taus, b));
+    score_by_group.push_back(g.scores);
     out.groups.push_back(std::move(g));
   }
   for (size_t i = 0; i < out.groups.size(); ++i)
     for (size_t j = i + 1; j < out.groups.size(); ++j) {
-      if (clean_by_group[i].empty() || clean_by_group[j].empty()) continue;
+      if (score_by_group[i].empty() || score_by_group[j].empty()) continue;
       core::BootstrapOptions b = bootstrap;
       b.seed = bootstrap.seed + 500000 + 1000 * i + j;
       out.improvements.push_back(
           {out.groups[i].group, out.groups[j].group,
-           core::probability_of_improvement_ci(clean_by_group[i], clean_by_group[j], b)});
+           core::probability_of_improvement_ci(score_by_group[i], score_by_group[j], b)});
     }
   return out;
 }
 
+namespace {
+
+// A figure of the headline: a percentage for success, the return with one decimal.
+std::string score_text(double v, envs::Headline headline) {
+  if (headline != envs::Headline::kReturn) return pct(v);
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+std::string score_ci(const core::Estimate& e, envs::Headline headline) {
+  if (!std::isfinite(e.value)) return "-";
+  return score_text(e.value, headline) + " [" + score_text(e.ci.lo, headline) + ", " +
+         score_text(e.ci.hi, headline) + "]" + (e.degenerate() ? " (point)" : "");
+}
+
+// The headline's words in table headers.
+std::string score_words(envs::Headline headline) {
+  switch (headline) {
+    case envs::Headline::kSuccess:
+      return "success %";
+    case envs::Headline::kReturn:
+      return "mean return";
+    case envs::Headline::kCleanSuccess:
+      break;
+  }
+  return "clean success %";
+}
+
+std::string seeds_cell(const GroupStats& g) {
+  std::string seeds = std::to_string(g.with_heldout) +
+                      (g.with_heldout != g.trials ? " of " + std::to_string(g.trials) : "");
+  if (g.failed) seeds += " (" + std::to_string(g.failed) + " failed)";
+  return seeds;
+}
+
+// The table of an env ranked by success or return (no obstacles: no collision columns).
+std::string score_table_md(const ComparisonStats& s) {
+  const envs::Headline h = s.headline;
+  const std::string words = score_words(h);
+  std::ostringstream md;
+  md << "| algorithm | seeds | held-out " << words << " IQM [95 % CI over seeds] | [CI given the "
+     << "seeds] | curve " << words << " mean (min-max) | ";
+  const bool milestones = h != envs::Headline::kReturn;
+  if (milestones) md << "env steps to 50 % | to 80 % | ";
+  md << "wall time per trial [min] | env steps per trial |\n|---|---|---|---|---|"
+     << (milestones ? "---|---|" : "") << "---|---|\n";
+  for (const auto& g : s.groups) {
+    md << "| " << g.group << " | " << seeds_cell(g) << " | " << score_ci(g.score_iqm, h) << " | "
+       << (std::isfinite(g.score_iqm_tasks.value)
+               ? "[" + score_text(g.score_iqm_tasks.ci.lo, h) + ", " +
+                     score_text(g.score_iqm_tasks.ci.hi, h) + "]"
+               : "-")
+       << " | " << score_text(g.final_score_mean, h) << " (" << score_text(g.final_score_min, h)
+       << " to " << score_text(g.final_score_max, h) << ") | ";
+    for (size_t m = 0; m < g.milestones.size(); ++m)
+      md << milestone_cell(g.milestones[m], g.with_curve, g.max_env_steps) << " | ";
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.1f", g.wall_mean / 60.0);
+    md << (g.with_curve ? wall : "-") << " | " << (g.with_curve ? kilo(g.steps_mean) : "-")
+       << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
 std::string headline_table_md(const ComparisonStats& s) {
+  if (s.headline != envs::Headline::kCleanSuccess) return score_table_md(s);
   std::ostringstream md;
   md << "| algorithm | seeds | held-out clean success IQM % [95 % CI over seeds] | [CI given the "
         "seeds] | "
@@ -389,7 +531,7 @@ namespace {
 // The runs with held-out clean success of `group` (0 for a group not in `s`).
 size_t group_clean_runs(const ComparisonStats& s, const std::string& group) {
   for (const auto& g : s.groups)
-    if (g.group == group) return g.clean_scores.size();
+    if (g.group == group) return g.scores.size();
   return 0;
 }
 }  // namespace
@@ -397,7 +539,9 @@ size_t group_clean_runs(const ComparisonStats& s, const std::string& group) {
 std::string improvement_table_md(const ComparisonStats& s) {
   if (s.improvements.empty()) return "";
   std::ostringstream md;
-  md << "| X | Y | P(X > Y) on held-out clean success [95 % CI] | runs |\n|---|---|---|---|\n";
+  const std::string words = score_words(s.headline);
+  md << "| X | Y | P(X > Y) on held-out " << words.substr(0, words.find(" %"))
+     << " [95 % CI] | runs |\n|---|---|---|---|\n";
   for (const auto& imp : s.improvements) {
     const size_t nx = group_clean_runs(s, imp.x), ny = group_clean_runs(s, imp.y);
     char p[96];
@@ -417,7 +561,11 @@ std::string interval_notes_md(const ComparisonStats& s) {
         "\"CI given the seeds\" resamples the test tasks with the seeds fixed: the evaluation's "
         "own noise. "
         "Milestones: the first evaluation at which the mean of the last "
-     << kMilestoneWindow << " evaluations of clean success on the fixed tasks reaches the level.";
+     << kMilestoneWindow << " evaluations of "
+     << (s.headline == envs::Headline::kSuccess ? "success" : "clean success")
+     << " on the fixed tasks reaches the level.";
+  if (s.headline == envs::Headline::kReturn)
+    md << " Ranked by return: no milestones; the profile's thresholds span the returns.";
   size_t fewest = SIZE_MAX;
   for (const auto& g : s.groups)
     if (g.with_heldout > 0) fewest = std::min(fewest, static_cast<size_t>(g.with_heldout));
@@ -460,7 +608,9 @@ std::string group_csv_header() {
   }
   return h +
          ",wall_time_s_mean,env_steps_mean,updates_mean,test_unforced_arrived_collided_mean,"
-         "test_unforced_not_arrived_mean,test_unforced_not_arrived_collided_mean";
+         "test_unforced_not_arrived_mean,test_unforced_not_arrived_collided_mean,"
+         "test_score_iqm,test_score_ci_lo,test_score_ci_hi,test_score_task_ci_lo,"
+         "test_score_task_ci_hi,final_score_mean,final_score_min,final_score_max";
 }
 
 std::string group_csv_row(const GroupStats& g) {
@@ -481,11 +631,17 @@ std::string group_csv_row(const GroupStats& g) {
                     ? core::mean(reached)
                     : NAN)
       << "," << reached.size();
+  if (g.milestones.empty())  // ranked by return: no success milestones
+    for (size_t m = 0; m < kMilestoneLevels.size(); ++m) r << ",,";
   r << "," << number(g.with_curve ? g.wall_mean : NAN) << ","
     << number(g.with_curve ? g.steps_mean : NAN) << ","
     << number(g.with_curve ? g.updates_mean : NAN) << ","
     << number(g.unforced_arrived_collided_mean) << "," << number(g.unforced_not_arrived_mean) << ","
-    << number(g.unforced_not_arrived_collided_mean);
+    << number(g.unforced_not_arrived_collided_mean) << "," << number(g.score_iqm.value) << ","
+    << number(g.score_iqm.ci.lo) << "," << number(g.score_iqm.ci.hi) << ","
+    << number(g.score_iqm_tasks.ci.lo) << "," << number(g.score_iqm_tasks.ci.hi) << ","
+    << number(g.final_score_mean) << "," << number(g.final_score_min) << ","
+    << number(g.final_score_max);
   return r.str();
 }
 
@@ -502,7 +658,7 @@ std::string profile_csv(const ComparisonStats& s) {
   std::ostringstream csv;
   csv << "algorithm,tau,share,ci_lo,ci_hi\n";
   for (size_t g = 0; g < s.groups.size(); ++g) {
-    if (s.groups[g].clean_scores.empty()) continue;
+    if (s.groups[g].scores.empty()) continue;
     for (const auto& p : s.profiles[g])
       csv << s.groups[g].group << "," << number(p.tau) << "," << number(p.share.value) << ","
           << number(p.share.ci.lo) << "," << number(p.share.ci.hi) << "\n";

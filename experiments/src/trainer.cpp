@@ -143,8 +143,8 @@ struct Trainer::State {
       hit = hit || r.info.collision;
       const bool done = r.terminated || r.truncated;
       if (!done) copy_obs_goal(r.obs, input);
-      if (train.schedule == Schedule::kPerStep && learning())
-        for (int u = 0; u < train.updates_per_step; ++u) update_once();
+      if (train.schedule == Schedule::kPerStep && env_steps % train.train_freq == 0 && learning())
+        for (int u = 0; u < train.updates_per_step * train.train_freq; ++u) update_once();
       if (done) break;
     }
     // The distribution the agent acted from, before the normaliser and the updates move it.
@@ -193,7 +193,7 @@ struct Trainer::State {
         const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
         const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
         write_held_out(dir, result);
-        log->info("held-out test set: {}", held_out_line(result));
+        log->info("held-out test set: {}", held_out_line(result, eval_env->spec().headline));
       }
       if (!done("heldout_stochastic") &&
           std::isfinite(agent->policy_stats(tasks.empty() ? nullptr : first_input(tasks).data(), 1)
@@ -206,7 +206,8 @@ struct Trainer::State {
         const HeldOut stochastic =
             evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.test_seed);
         write_held_out(dir, stochastic, "heldout_stochastic");
-        log->info("held-out test set, stochastic policy: {}", held_out_line(stochastic));
+        log->info("held-out test set, stochastic policy: {}",
+                  held_out_line(stochastic, eval_env->spec().headline));
       }
     } catch (const std::exception& e) {
       log->error("held-out evaluation failed: {}", e.what());

@@ -161,8 +161,9 @@ TEST(ExperimentConfig, BadInputNamesTheKey) {
   EXPECT_CONTAINS(error_of(kMinimal, {"train.epochs=zero"}),
                   "(--set train.epochs): train.epochs: expected an integer");
   EXPECT_CONTAINS(error_of(kMinimal, {"train.epocs=3"}), "train.epocs: unknown key");
-  EXPECT_CONTAINS(error_of(kMinimal, {"env.name=cartpole"}),
-                  "env.name: expected one of {uav, point}");
+  EXPECT_CONTAINS(
+      error_of(kMinimal, {"env.name=cartpole"}),
+      "env.name: expected one of {uav, point, pendulum, mountain_car, bit_flipping, parking}");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - name: sac\nreport: {best_algorithm: x}\n"),
                   "no algorithm is named 'x'");
   EXPECT_CONTAINS(error_of("name: t\nalgorithms:\n  - {name: sac\n"), "malformed YAML");

@@ -1,9 +1,11 @@
 // The report's statistics (scores.h) on small fixtures with values computed by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
+#include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/scores.h"
 #include "test_helpers.h"
@@ -93,6 +95,75 @@ TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   const ComparisonStats again = compare_groups(trials, {4000, 3, 0.95});
   EXPECT_EQ(again.groups[0].clean_iqm.ci.lo, a.clean_iqm.ci.lo);
   EXPECT_EQ(group_csv_row(again.groups[1]), group_csv_row(s.groups[1]));
+}
+
+// A trial of an env ranked by return: held-out returns `returns` (one per task), a curve of
+// returns ending at `final_return`.
+TrialScores return_trial(const std::string& group, uint64_t seed, std::vector<double> returns,
+                         double final_return) {
+  TrialScores t = trial(group, seed, 0.0, 0);
+  t.headline = envs::Headline::kReturn;
+  t.eval_return = {-1200, -800, -400, -300, -200, final_return};
+  t.final_return = final_return;
+  HeldOut h;
+  h.epoch = 6;
+  h.seed = 1;
+  for (double r : returns) h.tasks.push_back({false, false, std::nullopt, 200, r});
+  t.heldout = h;
+  return t;
+}
+
+TEST(Scores, ReturnHeadlineByHand) {
+  // Held-out mean returns: a -150, -160, -140, -200; b -300, -250, -400, -350.
+  const std::vector<TrialScores> trials = {
+      return_trial("a", 0, {-100, -200}, -150), return_trial("a", 1, {-160, -160}, -160),
+      return_trial("a", 2, {-140, -140}, -140), return_trial("a", 3, {-250, -150}, -200),
+      return_trial("b", 0, {-300, -300}, -300), return_trial("b", 1, {-250, -250}, -250),
+      return_trial("b", 2, {-400, -400}, -400), return_trial("b", 3, {-350, -350}, -350)};
+  const ComparisonStats s = compare_groups(trials, {2000, 3, 0.95});
+  EXPECT_EQ(s.headline, envs::Headline::kReturn);
+  ASSERT_EQ(s.groups.size(), 2u);
+  // IQM of 4 runs: the middle two. a: {-200, -160, -150, -140} -> -155; b: -325.
+  EXPECT_NEAR(s.groups[0].score_iqm.value, -155, 1e-9);
+  EXPECT_NEAR(s.groups[1].score_iqm.value, -325, 1e-9);
+  EXPECT_GE(s.groups[0].score_iqm.ci.lo, -200);
+  EXPECT_LE(s.groups[0].score_iqm.ci.hi, -140);
+  EXPECT_EQ(s.groups[0].scores, (std::vector<double>{-150, -160, -140, -200}));
+  // The curve's last value (final_fraction applied when read): mean -162.5, min -200, max -140.
+  EXPECT_NEAR(s.groups[0].final_score_mean, -162.5, 1e-9);
+  EXPECT_DOUBLE_EQ(s.groups[0].final_score_min, -200);
+  EXPECT_DOUBLE_EQ(s.groups[0].final_score_max, -140);
+  // Every run of a beats every run of b.
+  ASSERT_EQ(s.improvements.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.improvements[0].p.value, 1.0);
+  // No success milestones; profile thresholds from the lowest (-400) to the highest (-140)
+  // held-out return; at tau = -400 + 260 * 0.5 = -270 all of a and one of b (-250) lie above.
+  EXPECT_TRUE(s.groups[0].milestones.empty());
+  ASSERT_EQ(s.profile_taus.size(), 101u);
+  EXPECT_DOUBLE_EQ(s.profile_taus.front(), -400);
+  EXPECT_DOUBLE_EQ(s.profile_taus.back(), -140);
+  EXPECT_DOUBLE_EQ(s.profiles[0][50].share.value, 1.0);
+  EXPECT_DOUBLE_EQ(s.profiles[1][50].share.value, 0.25);
+  const std::string table = headline_table_md(s);
+  EXPECT_NE(table.find("held-out mean return IQM"), std::string::npos) << table;
+  EXPECT_NE(table.find("-155.0 ["), std::string::npos) << table;
+  EXPECT_EQ(table.find("clean"), std::string::npos) << table;
+  EXPECT_NE(improvement_table_md(s).find("P(X > Y) on held-out mean return"), std::string::npos);
+  // The CSV row has as many cells as the header, milestones empty.
+  const std::string header = group_csv_header(), row = group_csv_row(s.groups[0]);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+}
+
+TEST(Scores, TrialsOfDifferentHeadlinesAreNotCompared) {
+  const std::vector<TrialScores> trials = {trial("a", 0, 0.9),
+                                           return_trial("b", 0, {-100, -200}, -150)};
+  try {
+    compare_groups(trials, {100, 3, 0.95});
+    FAIL() << "expected an error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("a by clean_success, b by return"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Scores, TrialsWithoutHeldOutKeepTheirCurves) {

@@ -67,7 +67,11 @@ TEST(ReplayStorage, RefusesSamplingWhenEmpty) {
 
 TEST(ReplayStorage, RejectsBadInput) {
   Rng rng(2);
-  expect_error([] { ReplayStorage(ReplayDims{0, 2, 2}, 10); }, "dims must be > 0");
+  expect_error(
+      [] {
+        ReplayStorage(ReplayDims{0, 2, 2}, 10);
+      },
+      "obs_dim and action_dim must be > 0");
   expect_error([] { ReplayStorage(kDims, 0); }, "capacity must be in");
   ReplayStorage storage(kDims, 20);
   expect_error([&] { storage.add_episode(EpisodeData{}); }, "at least one step");

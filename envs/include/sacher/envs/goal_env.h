@@ -21,14 +21,23 @@
 
 namespace sacher::envs {
 
+/// The figure an env's policies are judged by: the report's headline, Fig. 2's curve, the held-out
+/// tables and the statistics over seeds. kCleanSuccess: arrival without any collision (the UAV);
+/// kSuccess: arrival; kReturn: the undiscounted episode return (Pendulum, MountainCar).
+enum class Headline { kCleanSuccess, kSuccess, kReturn };
+
+/// "clean_success", "success" or "return".
+const char* headline_name(Headline headline);
+
 /// Sizes and limits of an environment.
 struct EnvSpec {
-  std::string id;                   ///< e.g. "uav-landing-v0"
-  int obs_dim = 0;                  ///< size of `observation`
-  int goal_dim = 0;                 ///< size of achieved and desired goals
-  int action_dim = 0;               ///< agent actions lie in [-1, 1]^action_dim
-  int max_steps = 0;                ///< steps before truncation (or the terminal step)
-  std::vector<float> action_scale;  ///< env action = clip(a, -1, 1) * action_scale
+  std::string id;                               ///< e.g. "uav-landing-v0"
+  int obs_dim = 0;                              ///< size of `observation`
+  int goal_dim = 0;                             ///< size of achieved and desired goals
+  int action_dim = 0;                           ///< agent actions lie in [-1, 1]^action_dim
+  int max_steps = 0;                            ///< steps before truncation (or the terminal step)
+  std::vector<float> action_scale;              ///< env action = clip(a, -1, 1) * action_scale
+  Headline headline = Headline::kCleanSuccess;  ///< what the report ranks policies by
 };
 
 /// What the agent sees at one instant.

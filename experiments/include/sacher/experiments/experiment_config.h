@@ -57,9 +57,13 @@ struct TrainConfig {
   Schedule schedule = Schedule::kPerEpisode;  ///< per_episode (Algorithm 1) or per_step
   int updates_per_episode = 50;               ///< gradient steps after each episode (per_episode)
   int updates_per_step = 1;                   ///< gradient steps after each env step (per_step)
-  int64_t random_steps = 1000;                ///< first env steps act uniformly at random
-  int64_t learning_starts = 1000;             ///< no updates before this many env steps
-  int checkpoint_every = 10;                  ///< epochs between checkpoints (and at the end)
+  /// per_step: the updates come in rounds, every train_freq env steps (counted over the whole
+  /// trial, across episodes), train_freq * updates_per_step of them; SB3's train_freq n with
+  /// gradient_steps n is train_freq n, updates_per_step 1.
+  int train_freq = 1;
+  int64_t random_steps = 1000;     ///< first env steps act uniformly at random
+  int64_t learning_starts = 1000;  ///< no updates before this many env steps
+  int checkpoint_every = 10;       ///< epochs between checkpoints (and at the end)
   /// Learning-rate decay: every learning rate keeps its configured value for the first
   /// lr_decay_start of the epochs, then falls linearly to lr_final_scale times that value at
   /// the end of training; each epoch's updates use the scale at the epoch's start

@@ -24,6 +24,8 @@ struct TaskOutcome {
   int length = 0;
   double episode_return = 0;
   bool clean() const { return success && !collision; }
+  /// The task's figure for `headline`: 1 / 0 for clean success and success, else the return.
+  double score(envs::Headline headline) const;
 };
 
 /// The outcomes on a task set and what they add up to.
@@ -36,6 +38,9 @@ struct HeldOut {
   double success() const;
   double collision() const;
   double clean_success() const;
+  double mean_return() const;  ///< NaN without tasks
+  /// The policy's figure for `headline` (envs::EnvSpec::headline): the mean of the tasks' scores.
+  double score(envs::Headline headline) const;
   /// The share of tasks whose collision is forced; NaN where the env cannot tell.
   double forced() const;
   /// The share of the tasks without a forced collision for which `pick` holds; NaN where the
@@ -73,13 +78,18 @@ std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env,
                                                  const std::vector<envs::Task>& fixed_tasks);
 
 /// reference.csv: controller,tasks (test | fixed),episodes,success,collision,clean_success,
-/// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced.
+/// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced,mean_return.
 std::string reference_csv(const std::vector<ReferenceResult>& references);
-/// The markdown table of the same.
-std::string reference_table_md(const std::vector<ReferenceResult>& references);
+/// The markdown table of the same: the success columns, or for an env ranked by return
+/// (envs::Headline::kReturn) the mean return and its spread over the tasks.
+std::string reference_table_md(const std::vector<ReferenceResult>& references,
+                               envs::Headline headline = envs::Headline::kCleanSuccess);
 
 /// The held-out summary as the report and `sacher eval` print it: success, collision and
 /// clean success with their Wilson intervals, the forced share and clean success elsewhere.
-std::string held_out_line(const HeldOut& result);
+/// For an env ranked by return: the mean return, its standard deviation over the tasks and a
+/// 95 % interval of the mean (normal approximation), and success.
+std::string held_out_line(const HeldOut& result,
+                          envs::Headline headline = envs::Headline::kCleanSuccess);
 
 }  // namespace sacher::experiments

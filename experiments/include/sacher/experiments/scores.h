@@ -29,7 +29,13 @@ struct TrialScores {
   std::string error, heldout_error;
   int epochs = 0;                                                   ///< rows in progress.csv
   std::vector<double> env_steps, eval_success, eval_clean_success;  ///< the curve
-  double final_success = 0, final_collision = 0, final_clean_success = 0;
+  std::vector<double> eval_return;  ///< the curve's mean return (NaN in files without it)
+  double final_success = 0, final_collision = 0, final_clean_success = 0, final_return = 0;
+  /// What the trial is ranked by (the env's envs::EnvSpec::headline).
+  envs::Headline headline = envs::Headline::kCleanSuccess;
+  /// The curve and the final value of the headline figure.
+  const std::vector<double>& score_curve() const;
+  double final_score() const;
   double wall_time_s = 0, env_steps_total = 0, updates = 0;
   std::optional<HeldOut> heldout;
 };
@@ -37,7 +43,8 @@ struct TrialScores {
 /// Reads a trial folder (a missing progress.csv gives no curve). `final_fraction` as the
 /// experiment's evaluation.final_fraction.
 TrialScores read_trial_scores(const std::string& trial_dir, const std::string& group, uint64_t seed,
-                              double final_fraction);
+                              double final_fraction,
+                              envs::Headline headline = envs::Headline::kCleanSuccess);
 
 /// The milestone levels of clean success and the moving-average window.
 inline const std::vector<double> kMilestoneLevels = {0.5, 0.8};
@@ -64,9 +71,15 @@ struct GroupStats {
   double max_env_steps = 0;
   double wall_mean = 0, steps_mean = 0, updates_mean = 0;
   std::vector<double> clean_scores;  ///< held-out clean success per trial, in seed order
+  /// The headline figure (ComparisonStats::headline): per trial in seed order, its IQM with the
+  /// CI over seeds and the CI given the seeds, and the curve's final values. For clean success
+  /// these equal clean_scores, clean_iqm and the final_clean figures.
+  std::vector<double> scores;
+  core::Estimate score_iqm, score_iqm_tasks;
+  double final_score_mean = 0, final_score_min = 0, final_score_max = 0;
 };
 
-/// P(X > Y) on held-out clean success.
+/// P(X > Y) on the held-out headline figure.
 struct Improvement {
   std::string x, y;
   core::Estimate p;
@@ -74,6 +87,7 @@ struct Improvement {
 
 /// The whole comparison.
 struct ComparisonStats {
+  envs::Headline headline = envs::Headline::kCleanSuccess;  ///< every trial's
   std::vector<GroupStats> groups;
   std::vector<Improvement> improvements;  ///< each pair (X listed before Y) with held-out scores
   std::vector<double> profile_taus;
@@ -90,7 +104,10 @@ struct ExperimentConfig;
 void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e,
                           std::vector<TrialScores>& trials);
 
-/// Groups are the distinct TrialScores::group values in order of first appearance.
+/// Groups are the distinct TrialScores::group values in order of first appearance. The trials
+/// must share one headline (an Error names the groups otherwise); the probability of
+/// improvement and the performance profiles are on it (profile thresholds: 0 to 1 for
+/// success, 101 points over the scores' range for return). Milestones are for success only.
 ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
                                const core::BootstrapOptions& bootstrap);
 
