@@ -230,6 +230,10 @@ def load_curves(trials, column):
                 warn(f"{path}: no {column} rows, trial left out")
                 continue
             bad = [v for v in values if not 0.0 <= v <= 1.0]
+            if column == "eval_return":  # a return, any finite number
+                bad = [v for v in values if not math.isfinite(v)]
+            if bad and column == "eval_return":
+                raise ReportError(f"{path}: {column} must be finite, found {bad[0]}")
             if bad:
                 raise ReportError(f"{path}: {column} must be a fraction in [0, 1], found {bad[0]}")
             curves.setdefault(algorithm, []).append((seed, epochs, values))

@@ -1,6 +1,6 @@
 // Agent hyperparameters from the `agent` YAML mapping (torch-free). Defaults: paper Table 1;
-// where the paper is silent, Stable-Baselines3 (SAC log-std bounds, initial alpha) and the TD3
-// paper (policy noise 0.2, clip 0.5, delay 2).
+// where the paper is silent, Stable-Baselines3 (SAC log-std bounds, initial alpha, gSDE,
+// Ornstein-Uhlenbeck noise) and the TD3 paper (policy noise 0.2, clip 0.5, delay 2).
 //
 // Every key is declared once below, with its rule: the YAML loader reads it through the rule
 // and check_agent_config (configs built in code) checks the same rule, in the same words.
@@ -224,9 +224,19 @@ const std::vector<Field>& fields() {
       log_std_order_field().only(sac),
       field("cql_weight", &C::sac, &SacConfig::cql_weight, at_least(0.0)).only(sac),
       field("cql_actions", &C::sac, &SacConfig::cql_actions, at_least(1)).only(sac),
+      field("use_sde", &C::sac, &SacConfig::use_sde).only(sac),
+      field("log_std_init", &C::sac, &SacConfig::log_std_init).only(sac),
+      field("sde_sample_freq", &C::sac, &SacConfig::sde_sample_freq,
+            core::Rule<int>{[](const int& v) { return v == -1 || v >= 1; },
+                            "-1 (once an episode) or a value >= 1"})
+          .only(sac),
       field("actor_update_interval", &C::actor_update_interval, at_least(1)),
       field("target_update_interval", &C::target_update_interval, at_least(1)),
       field("exploration_noise", &C::exploration_noise, at_least(0.0)).only(ddpg_td3),
+      field("noise_type", &C::noise_type, core::one_of({"normal", "ornstein_uhlenbeck"}))
+          .only(ddpg_td3),
+      field("ou_theta", &C::ou_theta, at_least(0.0)).only(ddpg_td3),
+      field("ou_dt", &C::ou_dt, greater_than(0.0)).only(ddpg_td3),
       field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)).only(td3),
       field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)).only(td3),
       field("action_penalty", &C::action_penalty, at_least(0.0)),

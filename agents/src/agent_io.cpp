@@ -1,8 +1,9 @@
 // The agents' plumbing (agent_io.h): the device, the config and dims checks, layer sizes, the
-// batch check and exploration noise.
+// batch check and exploration noise (Gaussian, Ornstein-Uhlenbeck).
 #include "agent_io.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sacher/core/check.h"
 
@@ -49,6 +50,16 @@ void make_critics(size_t count, const std::vector<int64_t>& sizes, Activation ac
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng) {
   for (int64_t i = 0; i < count; ++i) {
     const float noisy = action[i] + static_cast<float>(std * core::normal01(rng));
+    action[i] = std::min(1.0f, std::max(-1.0f, noisy));
+  }
+}
+
+void add_ornstein_uhlenbeck_noise(float* action, int64_t count, double sigma, double theta,
+                                  double dt, double* state, core::Rng& rng) {
+  const double scale = sigma * std::sqrt(dt);
+  for (int64_t i = 0; i < count; ++i) {
+    state[i] = state[i] + theta * (0.0 - state[i]) * dt + scale * core::normal01(rng);
+    const float noisy = action[i] + static_cast<float>(state[i]);
     action[i] = std::min(1.0f, std::max(-1.0f, noisy));
   }
 }

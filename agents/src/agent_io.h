@@ -40,6 +40,12 @@ inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
 
 /// action[i] = clip(action[i] + std * normal01(rng), -1, 1) for i in [0, count).
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);
+/// One step of `count` Ornstein-Uhlenbeck processes of mean 0 (SB3's
+/// OrnsteinUhlenbeckActionNoise, in double as its numpy state), then the noisy actions:
+/// state[i] += theta (0 - state[i]) dt + sigma sqrt(dt) normal01(rng), then action[i] =
+/// clip(action[i] + state[i], -1, 1), for i in [0, count) in order.
+void add_ornstein_uhlenbeck_noise(float* action, int64_t count, double sigma, double theta,
+                                  double dt, double* state, core::Rng& rng);
 
 /// A deterministic policy as a chain of linear layers: the activation after every layer but
 /// the last, tanh after the last (the agent's action in [-1, 1]).
@@ -47,6 +53,8 @@ struct PolicyChain {
   std::vector<torch::Tensor> weights;  ///< [out, in] each
   std::vector<torch::Tensor> biases;   ///< [out] each
   Activation activation = Activation::kRelu;
+  /// > 0: the last layer's output clamped to [-clip_last, clip_last] before tanh (gSDE's mean).
+  double clip_last = 0.0;
 };
 
 /// Builds the TorchScript module (normaliser, chain, tanh, clip, action_scale) and writes it

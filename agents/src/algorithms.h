@@ -72,7 +72,8 @@ class AgentShell : public Agent {
 /// Soft actor-critic (paper Sec. 2.1, eqs. 2-6; SB3/CleanRL): twin critics (or one, with
 /// agent.critics: 1) with Polyak target copies, a tanh-squashed Gaussian policy, a learned
 /// temperature alpha = exp(log_alpha). Random draws of an update, in order: next-action noise [B,
-/// A], then policy noise [B, A] (actor step).
+/// A], then policy noise [B, A] (actor step); with gSDE (agent.use_sde) one exploration matrix
+/// [H, A] instead, used by both samples (SB3 resets the noise once per gradient step).
 class SacAgent final : public AgentShell {
  public:
   /// The networks from `trial_seed`, stepped by the learner `make_learner` makes over them.
@@ -80,6 +81,13 @@ class SacAgent final : public AgentShell {
            SacLearnerMaker make_learner = flat_sac_learner);
   ~SacAgent() override;
 
+  /// With gSDE, a stochastic act uses the acting exploration matrix, sampled (from the torch
+  /// generator, [H, A]) at the first noisy act, at start_episode() and every sde_sample_freq
+  /// noisy acts after (SB3 collect_rollouts; its extra reset at the episode's first step is left
+  /// out: the matrix is fresh then). One matrix serves all `n` rows.
+  void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  /// gSDE: a new acting exploration matrix; nothing without gSDE.
+  void start_episode() override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
   std::string algorithm() const override { return "sac"; }
 
@@ -92,19 +100,25 @@ class SacAgent final : public AgentShell {
   const torch::Tensor& log_alpha() const { return nets_.log_alpha; }
   /// The current temperature exp(log_alpha).
   double alpha() const;
+  /// gSDE's log-std matrix [H, A] (a leaf that requires grad) and acting exploration matrix
+  /// [H, A]; undefined without gSDE.
+  const torch::Tensor& sde_log_std() const { return nets_.sde_log_std; }
+  const torch::Tensor& sde_matrix() const { return nets_.sde_matrix; }
 
  private:
   void family_parts(detail::CheckpointWriter& out) override;
   void family_parts(detail::CheckpointReader& in) override;
   template <class Archive>
   void checkpoint_parts(Archive& archive);
+  void resample_sde_matrix();
 
   SacNetworks nets_;
+  int64_t sde_acts_ = -1;  // gSDE: noisy acts on the current acting matrix; -1: none sampled yet
 };
 
 /// DDPG (Lillicrap et al. 2016) and TD3 (Fujimoto et al. 2018), one class as Stable-Baselines3
-/// derives DDPG from TD3: a deterministic tanh actor with Gaussian exploration noise and Polyak
-/// target copies of actor and critics.
+/// derives DDPG from TD3: a deterministic tanh actor with Gaussian (or Ornstein-Uhlenbeck)
+/// exploration noise and Polyak target copies of actor and critics.
 /// - TD3: twin critics (clipped double Q in the target), target policy smoothing, the actor
 ///   (on critic 1) every actor_update_interval and the targets every target_update_interval
 ///   updates (both 2 by default).
@@ -121,8 +135,15 @@ class DeterministicAgent final : public AgentShell {
   ~DeterministicAgent() override;
 
   /// Exploration: a = clip(mu(s) + exploration_noise * N(0, 1), -1, 1), noise from the
-  /// "exploration" stream (core::normal01, row-major order).
+  /// "exploration" stream (core::normal01, row-major order). With noise_type
+  /// ornstein_uhlenbeck, a = clip(mu(s) + x, -1, 1) with x one Ornstein-Uhlenbeck step per call
+  /// (detail::add_ornstein_uhlenbeck_noise, the same stream and order): one process per row and
+  /// action, started at 0 by the first noisy act of an episode, whose row count the episode's
+  /// later noisy acts must keep (Error otherwise).
   void act(const float* obs_goal, int n, bool deterministic, float* action) override;
+  /// The Ornstein-Uhlenbeck processes return to 0 (their row count is set again by the next
+  /// noisy act); nothing with normal noise.
+  void start_episode() override;
   void export_policy(const std::string& path, const ExportInfo& info) const override;
   std::string algorithm() const override { return config_.algorithm; }
 
@@ -142,6 +163,8 @@ class DeterministicAgent final : public AgentShell {
 
   DeterministicRule rule_;
   core::Rng exploration_;
+  // The Ornstein-Uhlenbeck states [rows, A] of this episode; empty: none yet (all at 0).
+  std::vector<double> ou_state_;
   DeterministicNetworks nets_;
 };
 

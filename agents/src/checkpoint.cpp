@@ -101,6 +101,10 @@ void CheckpointWriter::text(const std::string& key, const std::string& value) {
   archive_.write(key, c10::IValue(value));
 }
 
+void CheckpointWriter::numbers(const std::string& key, const std::vector<double>& values) {
+  archive_.write(key, torch::tensor(values, torch::kFloat64), /*is_buffer=*/true);
+}
+
 void CheckpointWriter::stats(const std::string& key, const UpdateStats& s) {
   torch::serialize::OutputArchive nested;
   for (const UpdateStats::Field& f : UpdateStats::fields())
@@ -284,6 +288,16 @@ std::string CheckpointReader::text(const std::string& key) {
   const c10::IValue v = value(key);
   SACHER_CHECK(v.isString(), path_ << ": checkpoint entry '" << key << "' is not a string");
   return v.toStringRef();
+}
+
+void CheckpointReader::numbers(const std::string& key, std::vector<double>& into) {
+  into.clear();
+  torch::Tensor read;
+  if (!archive_.try_read(key, read, /*is_buffer=*/true)) return;
+  SACHER_CHECK(read.dim() == 1 && read.scalar_type() == torch::kFloat64,
+               path_ << ": checkpoint entry '" << key << "' is not a list of float64 numbers");
+  const torch::Tensor values = read.contiguous();
+  into.assign(values.data_ptr<double>(), values.data_ptr<double>() + values.numel());
 }
 
 UpdateStats CheckpointReader::stats(const std::string& key) {

@@ -41,6 +41,8 @@ class CheckpointWriter {
   void integer(const std::string& key, int64_t value);
   void number(const std::string& key, double value);
   void text(const std::string& key, const std::string& value);
+  /// A list of numbers that may be empty (e.g. an exploration process's state), as float64.
+  void numbers(const std::string& key, const std::vector<double>& values);
   void stats(const std::string& key, const UpdateStats& stats);
   void rng(const std::string& key, const core::Rng& rng) { text(key, core::rng_state(rng)); }
   void normalizer(const ObsNormalizer& normalizer) { normalizer.save(archive_); }
@@ -71,6 +73,9 @@ class CheckpointReader {
   double number(const std::string& key);
   std::string text(const std::string& key);
   UpdateStats stats(const std::string& key);
+  /// The list numbers() wrote; empty when the checkpoint has no entry `key` (one written before
+  /// the entry existed).
+  void numbers(const std::string& key, std::vector<double>& into);
   // The same reads as the writer's calls, so one list of parts serves save and load.
   void integer(const std::string& key, int64_t& into) { into = integer(key); }
   void stats(const std::string& key, UpdateStats& into) { into = stats(key); }

@@ -1,13 +1,15 @@
 // DDPG and TD3 (algorithms.h): Lillicrap et al. 2016 ("Continuous control with deep
 // reinforcement learning"), the baseline of paper Sec. 4, and Fujimoto et al. 2018
 // ("Addressing function approximation error in actor-critic methods"): clipped double
-// Q-learning, target policy smoothing, delayed actor and target updates. Losses, Gaussian
-// action noise and defaults as Stable-Baselines3 DDPG / TD3 and the authors' TD3.py. The
-// shell: networks, initialisation, checkpoints and export; the update is the learner's
-// (deterministic_update.cpp, checked against tests/agents/autograd_learners.cpp).
+// Q-learning, target policy smoothing, delayed actor and target updates. Losses, Gaussian and
+// Ornstein-Uhlenbeck action noise (SB3 common/noise.py) and defaults as Stable-Baselines3 DDPG /
+// TD3 and the authors' TD3.py. The shell: networks, initialisation, exploration, checkpoints and
+// export; the update is the learner's (deterministic_update.cpp, checked against
+// tests/agents/autograd_learners.cpp).
 #include "agent_io.h"
 #include "algorithms.h"
 #include "checkpoint.h"
+#include "sacher/core/check.h"
 
 namespace sacher::agents {
 
@@ -39,11 +41,25 @@ DeterministicAgent::~DeterministicAgent() = default;
 
 void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, float* action) {
   learner_->act(obs_goal, n, /*deterministic=*/true, action, normalizer_, generator_);
-  if (!deterministic) {
-    detail::add_exploration_noise(action, static_cast<int64_t>(n) * dims_.action_dim,
-                                  config_.exploration_noise, exploration_);
+  if (deterministic) return;
+  const int64_t count = static_cast<int64_t>(n) * dims_.action_dim;
+  if (config_.noise_type != "ornstein_uhlenbeck") {
+    detail::add_exploration_noise(action, count, config_.exploration_noise, exploration_);
+    return;
   }
+  // One process per row and action: the episode's first noisy act decides how many rows.
+  if (ou_state_.empty()) ou_state_.assign(static_cast<size_t>(count), 0.0);
+  const int64_t rows = static_cast<int64_t>(ou_state_.size()) / dims_.action_dim;
+  SACHER_CHECK(rows == n,
+               "act: the Ornstein-Uhlenbeck noise runs one process per row and this "
+               "episode acts on "
+                   << rows << " rows, got " << n
+                   << " (start_episode() lets the next act choose again)");
+  detail::add_ornstein_uhlenbeck_noise(action, count, config_.exploration_noise, config_.ou_theta,
+                                       config_.ou_dt, ou_state_.data(), exploration_);
 }
+
+void DeterministicAgent::start_episode() { ou_state_.clear(); }
 
 // The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
 // walk this one list. One critic is "critic", twin critics "critic1" and "critic2" (and their
@@ -59,6 +75,7 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
     archive.module(detail::critic_entry("target_critic", j, n), *nets_.target_critics[j]);
   for (const char* key : {"actor_optimizer", "critic_optimizer"}) learner_->optimizer(key, archive);
   archive.rng("exploration_rng", exploration_);
+  archive.numbers("ou_state", ou_state_);  // absent from older checkpoints: all at 0
 }
 
 void DeterministicAgent::family_parts(detail::CheckpointWriter& out) { checkpoint_parts(out); }

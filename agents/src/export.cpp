@@ -73,8 +73,13 @@ void export_tanh_policy(const std::string& path, const ExportInfo& info,
     const std::string w = "w" + std::to_string(i), b = "b" + std::to_string(i);
     module.register_parameter(w, frozen_copy(chain.weights[i]), /*is_buffer=*/false);
     module.register_parameter(b, frozen_copy(chain.biases[i]), /*is_buffer=*/false);
-    const std::string act = (i + 1 < chain.weights.size()) ? hidden : "tanh";
-    src << "    x = torch." << act << "(torch.linear(x, self." << w << ", self." << b << "))\n";
+    const bool last = i + 1 == chain.weights.size();
+    std::string z = "torch.linear(x, self." + w + ", self." + b + ")";
+    if (last && chain.clip_last > 0) {
+      module.register_attribute("clip_mean", c10::FloatType::get(), chain.clip_last);
+      z = "torch.clamp(" + z + ", -self.clip_mean, self.clip_mean)";
+    }
+    src << "    x = torch." << (last ? "tanh" : hidden) << "(" << z << ")\n";
   }
   src << "    return torch.clamp(x, -1.0, 1.0) * self.scale\n";
 

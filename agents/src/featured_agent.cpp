@@ -24,6 +24,7 @@ class FeaturedAgent final : public Agent {
   PolicyStats policy_stats(const float* obs_goal, int n) override {
     return inner_->policy_stats(transform(obs_goal, n), n);
   }
+  void start_episode() override { inner_->start_episode(); }
   void observe(const float* obs_goal, int n) override {
     inner_->observe(transform(obs_goal, n), n);
   }

@@ -327,6 +327,12 @@ float* StackedMlps::output_grad(int net, Workspace& ws) const {
   return ws.dh.back().data() + net * ws.rows * layers_.back().out;
 }
 
+const float* StackedMlps::last_hidden(int net, const Workspace& ws) const {
+  SACHER_DEMAND(layers_.size() >= 2, "last_hidden: a network with a hidden layer");
+  const size_t l = layers_.size() - 2;
+  return ws.h[l].data() + net * ws.rows * layers_[l].out;
+}
+
 void StackedMlps::forward(int net, const float* x, int64_t x_stride, Workspace& ws) const {
   const int64_t rows = ws.rows;
   const float* in = x;
@@ -351,7 +357,8 @@ void StackedMlps::forward(int net, const float* x, int64_t x_stride, Workspace& 
 }
 
 void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weights, Workspace& ws,
-                           float* d_input, int64_t first, int64_t n) const {
+                           float* d_input, int64_t first, int64_t n,
+                           const float* last_hidden_grad) const {
   const int64_t rows = ws.rows;
   const size_t last = layers_.size() - 1;
   bool through_activation = false;  // whether g already holds the gradient before the activation
@@ -380,9 +387,11 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
     }
     if (l > 0) {
       float* d_prev = ws.dh[l - 1].data() + net * rows * layer.in;
+      const bool add_hidden_grad = l == last && last_hidden_grad;
       if (layer.out <= kNarrow) {
-        // With ReLU, the layer below's activation backward (and bias gradient) in the same pass.
-        through_activation = activation_ == Activation::kRelu;
+        // With ReLU, the layer below's activation backward (and bias gradient) in the same pass,
+        // unless a gradient is still to be added before it.
+        through_activation = activation_ == Activation::kRelu && !add_hidden_grad;
         const float* h_prev =
             through_activation ? ws.h[l - 1].data() + net * rows * layer.in : nullptr;
         float* gb_prev =
@@ -392,6 +401,8 @@ void StackedMlps::backward(int net, const float* x, int64_t x_stride, bool weigh
       } else {
         gemm(false, false, rows, layer.in, layer.out, g, layer.out, w, layer.in, d_prev, layer.in);
       }
+      if (add_hidden_grad)
+        for (int64_t k = 0; k < rows * layer.in; ++k) d_prev[k] += last_hidden_grad[k];
     } else if (d_input) {
       // Only columns [first, first + n) of the input gradient g W: W's columns gathered.
       columns_.resize(static_cast<size_t>(n * layer.out));

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "learner.h"
+#include "losses.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/replay.h"
@@ -168,11 +169,17 @@ class StackedMlps {
   float* output(int net, Workspace& ws) const;
   /// Where the caller puts dLoss/d(outputs of `net`) before backward: [rows, out_dim].
   float* output_grad(int net, Workspace& ws) const;
+  /// The outputs of `net`'s last hidden layer after forward, the features its output layer reads:
+  /// [rows, width(depth - 2)] (at least one hidden layer).
+  const float* last_hidden(int net, const Workspace& ws) const;
   /// Back-propagates `net`'s output gradient (after its forward on the same x): with
   /// `weights`, adds the net's weight and bias gradients into the gradient buffer; with
-  /// `d_input`, writes the input gradient's columns [first, first + n) into d_input [rows, n].
+  /// `d_input`, writes the input gradient's columns [first, first + n) into d_input [rows, n];
+  /// with `last_hidden_grad` [rows, width(depth - 2)], adds it to the gradient of the last hidden
+  /// layer's outputs (a loss that reads them besides the output layer: gSDE's noise).
   void backward(int net, const float* x, int64_t x_stride, bool weights, Workspace& ws,
-                float* d_input = nullptr, int64_t first = 0, int64_t n = 0) const;
+                float* d_input = nullptr, int64_t first = 0, int64_t n = 0,
+                const float* last_hidden_grad = nullptr) const;
 
  private:
   struct Layer {
@@ -195,7 +202,7 @@ class SacUpdate final : public Learner {
   SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks);
 
   /// The same random draws as the autograd learner: next-action noise [B, A], then policy
-  /// noise [B, A] (actor step).
+  /// noise [B, A] (actor step); with gSDE the exploration matrix's z [H, A] instead.
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                      const ObsNormalizer& normalizer, at::Generator& generator) override;
   /// Without torch dispatch; the stochastic action draws noise [n, A] from `generator`.
@@ -203,7 +210,8 @@ class SacUpdate final : public Learner {
            const ObsNormalizer& normalizer, at::Generator& generator) override;
   PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override;
   void set_learning_rate_scale(double scale) override;
-  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer.
+  /// actor_optimizer, critic_optimizer (Q1's parameters, then Q2's, if twin), alpha_optimizer,
+  /// and with gSDE sde_optimizer (the log-std matrix).
   void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
   void optimizer(const std::string& key, detail::CheckpointReader& in) override;
 
@@ -219,6 +227,9 @@ class SacUpdate final : public Learner {
   // Samples the squashed Gaussian from the actor's outputs [B, 2A] in actor_ws_.
   void sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
                      float* log_prob);
+  // gSDE's sample from the actor's outputs [B, A] and last hidden layer [B, H] in actor_ws_,
+  // with this update's exploration matrix.
+  void sample_sde_policy(float* action_out, int64_t action_stride, float* log_prob);
 
   AgentConfig config_;
   AgentDims dims_;
@@ -245,6 +256,18 @@ class SacUpdate final : public Learner {
   const float* actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer);
   std::vector<float> act_in_;  // act(): [n, D]
   torch::Tensor act_noise_;    // act(): [n, A]
+  // gSDE (config.sac.use_sde): the actor's outputs are the means [B, A] alone; the log-std
+  // matrix [H, A] has its own buffer and Adam. Each update draws z [H, A] and forms
+  // std = exp(log_std) and E = std z; sde_matrix_ is the shell's acting matrix.
+  bool sde_ = false;
+  int64_t latent_dim_ = 0;  // H
+  losses::StateDependentNoise sde_noise_;
+  FlatParameters sde_log_std_;
+  FlatAdam sde_adam_;
+  torch::Tensor sde_matrix_, sde_z_;            // [H, A]
+  std::vector<float> sde_std_, sde_e_;          // [H, A]
+  losses::StateDependentNoise::Kept sde_kept_;  // [B, A] each
+  std::vector<float> d_latent_;                 // [B, H]
 };
 
 /// DDPG's and TD3's learner: TD3's update (twin critics, target smoothing, the actor and

@@ -30,6 +30,11 @@ struct SacNetworks {
   SquashedGaussianActor actor{nullptr};
   std::vector<Mlp> critics, target_critics;
   torch::Tensor log_alpha;  ///< [1] float32, requires grad
+  /// gSDE (config.sac.use_sde; undefined otherwise), H the last hidden width: the learned log-std
+  /// matrix [H, A] float32 (requires grad; trained with the actor's learning rate, by its own
+  /// optimiser "sde_optimizer"), and the exploration matrix [H, A] float32 that stochastic acts
+  /// use, sampled by the shell (sample_sde_matrix) and read by the learner.
+  torch::Tensor sde_log_std, sde_matrix;
 };
 
 /// A DDPG or TD3 agent's networks: the actor (the policy is tanh(actor(s))), its target copy,
@@ -64,13 +69,14 @@ class Learner {
   /// the shell) from the next update on.
   virtual void set_learning_rate_scale(double scale) = 0;
   /// The optimiser a checkpoint names `key` (actor_optimizer, critic_optimizer and, for SAC,
-  /// alpha_optimizer), written out, or read in (Error naming the file and the entry).
+  /// alpha_optimizer and with gSDE sde_optimizer), written out, or read in (Error naming the file
+  /// and the entry).
   virtual void optimizer(const std::string& key, detail::CheckpointWriter& out) = 0;
   virtual void optimizer(const std::string& key, detail::CheckpointReader& in) = 0;
 };
 
-/// Makes a SAC family's learner over `networks` (it may replace networks.log_alpha by a view of
-/// its own storage: the shell keeps what it leaves there).
+/// Makes a SAC family's learner over `networks` (it may replace networks.log_alpha and
+/// networks.sde_log_std by views of its own storage: the shell keeps what it leaves there).
 using SacLearnerMaker = std::unique_ptr<Learner> (*)(const AgentConfig& config,
                                                      const AgentDims& dims, SacNetworks& networks);
 /// Makes a DDPG / TD3 family's learner following `rule` over `networks`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "agent_io.h"
 
@@ -88,6 +89,92 @@ void SquashedGaussian::backward(const float* head, const float* noise, const flo
       d_head[i * 2 * A + j] = du;
       d_head[i * 2 * A + A + j] = (raw >= log_std_min && raw <= log_std_max) ? d_log_std : 0.0f;
     }
+}
+
+void StateDependentNoise::Kept::resize(int64_t rows, int64_t dim) {
+  const size_t n = static_cast<size_t>(rows * dim);
+  mu.resize(n);
+  sigma.resize(n);
+  x.resize(n);
+}
+
+namespace {
+// TanhBijector.inverse's clamp of the action, float32's eps inside the bounds (SB3).
+constexpr float kActionBound = 1.0f - std::numeric_limits<float>::epsilon();
+}  // namespace
+
+void StateDependentNoise::sample(const float* mean, const float* latent, int64_t latent_stride,
+                                 const float* std, const float* matrix, int64_t rows, float* action,
+                                 int64_t action_stride, float* log_prob, Kept& kept) const {
+  // torch.distributions.Normal.log_prob: -(x - mu)^2 / (2 sigma^2) - log sigma - log sqrt(2 pi).
+  const float log_sqrt_2pi = static_cast<float>(std::log(std::sqrt(2 * M_PI)));
+  const int64_t A = dim, H = latent_dim;
+  for (int64_t r = 0; r < rows; ++r) {
+    const float* h = latent + r * latent_stride;
+    float lp = 0.0f;
+    for (int64_t j = 0; j < A; ++j) {
+      float noise = 0.0f, variance = 0.0f;  // (h E)_j and (h^2 S^2)_j
+      for (int64_t i = 0; i < H; ++i) {
+        const float s = std[i * A + j];
+        noise += h[i] * matrix[i * A + j];
+        variance += (h[i] * h[i]) * (s * s);
+      }
+      const float mu = clamp(mean[r * A + j], -clip_mean, clip_mean);
+      const float a = std::tanh(mu + noise);
+      const float sigma = std::sqrt(variance + epsilon);
+      const float y = clamp(a, -kActionBound, kActionBound);
+      const float x = 0.5f * (std::log1p(y) - std::log1p(-y));  // atanh as SB3 writes it
+      const float t = std::tanh(x), d = x - mu;
+      lp += -(d * d) / (2.0f * (sigma * sigma)) - std::log(sigma) - log_sqrt_2pi;
+      lp -= std::log(1.0f - t * t + epsilon);
+      action[r * action_stride + j] = a;
+      kept.mu[r * A + j] = mu;
+      kept.sigma[r * A + j] = sigma;
+      kept.x[r * A + j] = x;
+    }
+    log_prob[r] = lp;
+  }
+}
+
+void StateDependentNoise::backward(const float* mean, const float* latent, int64_t latent_stride,
+                                   const float* std, const float* matrix, const float* action,
+                                   int64_t action_stride, const float* d_action, float d_log_prob,
+                                   int64_t rows, const Kept& kept, float* d_mean, float* d_latent,
+                                   float* d_log_std) const {
+  const int64_t A = dim, H = latent_dim;
+  for (int64_t r = 0; r < rows; ++r) {
+    const float* h = latent + r * latent_stride;
+    float* dh = d_latent + r * H;
+    std::fill(dh, dh + H, 0.0f);
+    for (int64_t j = 0; j < A; ++j) {
+      const int64_t k = r * A + j;
+      const float mu = kept.mu[k], sigma = kept.sigma[k], x = kept.x[k];
+      const float a = action[r * action_stride + j];
+      const float d = x - mu, inv_var = 1.0f / (sigma * sigma);
+      const float t = std::tanh(x), sech2 = 1.0f - t * t;
+      // log pi's gradients in x (the Gaussian and the tanh correction), mu and sigma.
+      const float dx = d_log_prob * (-d * inv_var + 2.0f * t * sech2 / (sech2 + epsilon));
+      float dmu = d_log_prob * d * inv_var;
+      const float dsigma = d_log_prob * (d * d * inv_var / sigma - 1.0f / sigma);
+      // x = atanh(clamp(a)): d atanh(y) / dy = (1 / (1 + y) + 1 / (1 - y)) / 2 inside the clamp.
+      const bool inside = a >= -kActionBound && a <= kActionBound;
+      const float da =
+          d_action[k] + (inside ? dx * 0.5f * (1.0f / (1.0f + a) + 1.0f / (1.0f - a)) : 0.0f);
+      const float du = da * (1.0f - a * a);  // u = mu + h E, a = tanh(u)
+      dmu += du;
+      const float m = mean[k];
+      d_mean[k] = (m > -clip_mean && m < clip_mean) ? dmu : 0.0f;
+      // The noise h E and the variance h^2 S^2, in h and in log_std (dS/dlog_std = S and
+      // dE/dlog_std = E, as E = S z).
+      const float dvar = dsigma / (2.0f * sigma);
+      for (int64_t i = 0; i < H; ++i) {
+        const float s = std[i * A + j], e = matrix[i * A + j];
+        const float s2 = s * s;
+        dh[i] += du * e + dvar * 2.0f * h[i] * s2;
+        d_log_std[i * A + j] += h[i] * du * e + dvar * (h[i] * h[i]) * 2.0f * s2;
+      }
+    }
+  }
 }
 
 float temperature_loss(const float* log_prob, int64_t n, float alpha, double target_entropy) {

@@ -4,6 +4,7 @@
 // equation, between the networks' forward and backward passes. Each computes what the autograd
 // learner (tests/agents/autograd_learners.cpp) computes, in the same float operations.
 #include <cstdint>
+#include <vector>
 
 #include "sacher/core/replay.h"
 
@@ -46,6 +47,43 @@ struct SquashedGaussian {
   void backward(const float* head, const float* noise, const float* std, const float* action,
                 int64_t action_stride, const float* d_action, float d_log_prob, int64_t rows,
                 float* d_head) const;
+};
+
+/// SAC's gSDE policy head (Raffin et al. 2022; SB3 StateDependentNoiseDistribution as SAC's Actor
+/// uses it: full_std, exp, learn_features, tanh-squashed, mean clipped). Per row, from the mean
+/// head's output m [dim], the latent features h [latent_dim] (the actor's last hidden layer), the
+/// std matrix S = exp(log_std) [latent_dim, dim] and an exploration matrix E = S z [latent_dim,
+/// dim] (z ~ N(0, 1)):
+///   mu = hardtanh(m, -clip_mean, clip_mean), u = mu + h E, a = tanh(u),
+///   sigma_j = sqrt(sum_i h_i^2 S_ij^2 + epsilon),
+///   log pi(a) = sum_j [log N(x_j; mu_j, sigma_j) - log(1 - tanh(x_j)^2 + epsilon)], where
+///   x = atanh(clamp(a, -1 + float eps, 1 - float eps)): SB3 reads u back from the action
+///   (TanhBijector.inverse), so a saturated action stops the log-density's gradient in u.
+struct StateDependentNoise {
+  int64_t dim = 0, latent_dim = 0;
+  float clip_mean = 2.0f;
+  float epsilon = 1e-6f;  ///< SB3's epsilon, in the variance and in the tanh correction
+
+  /// What sample() keeps for backward: mu, sigma and x, [rows, dim] each.
+  struct Kept {
+    std::vector<float> mu, sigma, x;
+    void resize(int64_t rows, int64_t dim);
+  };
+
+  /// From mean [rows, dim], latent [rows, latent_dim] (row stride latent_stride), std and matrix
+  /// [latent_dim, dim]: writes a into action (row stride action_stride) and log pi(a) [rows].
+  void sample(const float* mean, const float* latent, int64_t latent_stride, const float* std,
+              const float* matrix, int64_t rows, float* action, int64_t action_stride,
+              float* log_prob, Kept& kept) const;
+  /// Back-propagates dJ/da (d_action [rows, dim]) and dJ/dlog pi (d_log_prob, the same for every
+  /// row) through sample()'s function of m, h and log_std (S = exp(log_std), E = S z: both the
+  /// noise and the variance depend on log_std): writes d_mean [rows, dim] and d_latent [rows,
+  /// latent_dim], and adds into d_log_std [latent_dim, dim]. hardtanh passes the mean's gradient
+  /// strictly inside its bounds, the action's clamp inside or on them (torch's rules).
+  void backward(const float* mean, const float* latent, int64_t latent_stride, const float* std,
+                const float* matrix, const float* action, int64_t action_stride,
+                const float* d_action, float d_log_prob, int64_t rows, const Kept& kept,
+                float* d_mean, float* d_latent, float* d_log_std) const;
 };
 
 /// The temperature loss J(alpha) = -mean_i alpha (log pi_i + target_entropy), eq. (6) with

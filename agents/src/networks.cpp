@@ -51,16 +51,18 @@ torch::Tensor MlpImpl::forward(torch::Tensor x) {
 
 SquashedGaussianActorImpl::SquashedGaussianActorImpl(int64_t in, const std::vector<int>& hidden,
                                                      int64_t action_dim, Activation activation,
-                                                     double log_std_min, double log_std_max)
+                                                     double log_std_min, double log_std_max,
+                                                     bool state_dependent)
     : log_std_min_(log_std_min), log_std_max_(log_std_max) {
   std::vector<int64_t> sizes = {in};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
   trunk_ = register_module("trunk", Mlp(sizes, activation, /*activate_last=*/true));
   mean_ = register_module("mean", Dense(sizes.back(), action_dim));
-  log_std_ = register_module("log_std", Dense(sizes.back(), action_dim));
+  if (!state_dependent) log_std_ = register_module("log_std", Dense(sizes.back(), action_dim));
 }
 
 std::pair<torch::Tensor, torch::Tensor> SquashedGaussianActorImpl::forward(torch::Tensor x) {
+  SACHER_DEMAND(log_std_, "a gSDE actor has no log-std head: use latent() and mean_head()");
   const torch::Tensor latent = trunk_->forward(x);
   return {mean_->forward(latent),
           torch::clamp(log_std_->forward(latent), log_std_min_, log_std_max_)};
@@ -77,6 +79,12 @@ SquashedSample sample_squashed_gaussian(const torch::Tensor& mean, const torch::
   const torch::Tensor log_det_tanh =
       2.0 * (std::log(2.0) - pre_tanh - torch::nn::functional::softplus(-2.0 * pre_tanh));
   return {torch::tanh(pre_tanh), (gaussian_log_prob - log_det_tanh).sum(1, /*keepdim=*/true)};
+}
+
+torch::Tensor sample_sde_matrix(const torch::Tensor& log_std, at::Generator& generator) {
+  const torch::Tensor z =
+      torch::randn(log_std.sizes(), generator, torch::kFloat32).to(log_std.device());
+  return z * log_std.exp();
 }
 
 at::Generator make_torch_generator(uint64_t trial_seed) {

@@ -53,17 +53,28 @@ class MlpImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Mlp);
 
+/// gSDE's bound on the policy mean: mu = hardtanh(mean head, -2, 2) (SB3's SAC Actor clip_mean).
+inline constexpr double kSdeClipMean = 2.0;
+
 /// The SAC policy network: an MLP trunk and two linear heads, the mean and the log-std of a
 /// Gaussian over pre-tanh actions; the log-std is clamped to [log_std_min, log_std_max] (SB3).
+/// With `state_dependent` (gSDE, agent.use_sde) it has the mean head only, as SB3's Actor with
+/// use_sde: the noise is the trunk's output (latent) times an exploration matrix, whose log-std
+/// matrix lives outside the module (SacNetworks::sde_log_std).
 class SquashedGaussianActorImpl : public torch::nn::Module {
  public:
   SquashedGaussianActorImpl(int64_t in, const std::vector<int>& hidden, int64_t action_dim,
-                            Activation activation, double log_std_min, double log_std_max);
-  /// x: [B, in] -> (mean [B, A], log_std [B, A]).
+                            Activation activation, double log_std_min, double log_std_max,
+                            bool state_dependent = false);
+  /// x: [B, in] -> (mean [B, A], log_std [B, A]); not with state_dependent.
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor x);
+  /// The trunk's output, the features both heads read: x: [B, in] -> [B, hidden.back()].
+  torch::Tensor latent(const torch::Tensor& x) { return trunk_->forward(x); }
   Mlp trunk() const { return trunk_; }
   Dense mean_head() const { return mean_; }
+  /// Null with state_dependent.
   Dense log_std_head() const { return log_std_; }
+  bool state_dependent() const { return !log_std_; }
 
  private:
   Mlp trunk_{nullptr};
@@ -73,6 +84,11 @@ class SquashedGaussianActorImpl : public torch::nn::Module {
   double log_std_max_;
 };
 TORCH_MODULE(SquashedGaussianActor);
+
+/// gSDE's exploration matrix (SB3 StateDependentNoiseDistribution.sample_weights, full_std, exp):
+/// exp(log_std) * z, z ~ N(0, 1) of log_std's shape [H, A] drawn from `generator` (CPU);
+/// differentiable in log_std (the reparameterisation SB3's rsample makes).
+torch::Tensor sample_sde_matrix(const torch::Tensor& log_std, at::Generator& generator);
 
 /// A reparameterised sample of the tanh-squashed Gaussian.
 struct SquashedSample {

@@ -1,5 +1,6 @@
-// The SAC learner (flat_update.h), paper eqs. 2-6, with the backward passes written out; the
-// autograd learner it is checked against is tests/agents/autograd_learners.cpp. Notation: B batch
+// The SAC learner (flat_update.h), paper eqs. 2-6, with the backward passes written out, and
+// gSDE's policy (losses::StateDependentNoise); the autograd learner it is checked against is
+// tests/agents/autograd_learners.cpp. Notation: B batch
 // rows, D = obs_dim + goal_dim, A = action_dim, C = D + A critic inputs; the critics are stacked
 // networks 0 (Q1) and 1 (Q2; with agent.critics: 1, network 0 alone, Q, and min_j Q_j is Q).
 #include <algorithm>
@@ -19,9 +20,14 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-// The actor as one network: trunk layers, then the mean and log-std heads side by side.
+// The actor as one network: trunk layers, then the mean and log-std heads side by side (gSDE:
+// the mean head alone).
 NetworkParameters actor_network(const SquashedGaussianActor& actor) {
   NetworkParameters net = network_parameters(actor->trunk());
+  if (actor->state_dependent()) {
+    net.push_back({{actor->mean_head()->weight}, {actor->mean_head()->bias}});
+    return net;
+  }
   net.push_back({{actor->mean_head()->weight, actor->log_std_head()->weight},
                  {actor->mean_head()->bias, actor->log_std_head()->bias}});
   return net;
@@ -48,6 +54,9 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
                 "config.sac.critics (1 or 2) critics and as many targets");
   const torch::Device device = networks.log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
+  sde_ = config.sac.use_sde;
+  SACHER_DEMAND(actor->state_dependent() == sde_ && networks.sde_log_std.defined() == sde_,
+                "a gSDE actor and log-std matrix exactly when config.sac.use_sde");
   const Activation activation = config.activation;
   actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
   critics_ = StackedMlps(network_parameters(critics), /*with_grads=*/true, activation);
@@ -64,17 +73,30 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
   actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
   critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
   alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
+  if (sde_) {
+    latent_dim_ = config.hidden.back();
+    sde_noise_ = {action_dim_, latent_dim_, static_cast<float>(kSdeClipMean), 1e-6f};
+    sde_log_std_ = FlatParameters({networks.sde_log_std}, /*with_grads=*/true);
+    networks.sde_log_std = sde_log_std_.params().front();
+    sde_adam_ = FlatAdam(sde_log_std_.size(), config_.lr_actor, device);  // SB3: an actor parameter
+    sde_matrix_ = networks.sde_matrix;  // the shell samples into it in place
+    sde_z_ = torch::zeros({latent_dim_, action_dim_}, torch::kFloat32);
+    sde_std_.assign(static_cast<size_t>(latent_dim_ * action_dim_), 0.0f);
+    sde_e_.assign(sde_std_.size(), 0.0f);
+  }
 }
 
 AdamSlot SacUpdate::adam_slot(const std::string& key) {
   if (key == "actor_optimizer") return {&actor_adam_, &actor_.parameters(), actor_order_};
   if (key == "critic_optimizer") return {&critic_adam_, &critics_.parameters(), critic_order_};
+  if (key == "sde_optimizer" && sde_) return {&sde_adam_, &sde_log_std_, sde_log_std_.params()};
   SACHER_DEMAND(key == "alpha_optimizer", "a SAC optimiser key");
   return {&alpha_adam_, &log_alpha_, log_alpha_.params()};
 }
 
 void SacUpdate::set_learning_rate_scale(double scale) {
-  for (FlatAdam* adam : {&actor_adam_, &critic_adam_, &alpha_adam_}) adam->set_lr_scale(scale);
+  for (FlatAdam* adam : {&actor_adam_, &critic_adam_, &alpha_adam_, &sde_adam_})
+    adam->set_lr_scale(scale);
 }
 
 void SacUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
@@ -108,6 +130,10 @@ void SacUpdate::ensure_workspace(int64_t batch) {
   actor_.prepare(actor_ws_, batch);
   critics_.prepare(critic_ws_, batch);
   targets_.prepare(target_ws_, batch);
+  if (sde_) {
+    sde_kept_.resize(batch, action_dim_);
+    d_latent_.assign(static_cast<size_t>(batch * latent_dim_), 0.0f);
+  }
   if (config_.sac.cql_weight > 0) {
     const int64_t rows = config_.sac.cql_actions * batch;
     cql_actions_ = torch::zeros({rows, action_dim_}, f32);
@@ -124,6 +150,12 @@ void SacUpdate::sample_policy(at::Generator& generator, float* action_out, int64
               ptr(std_), log_prob);
 }
 
+void SacUpdate::sample_sde_policy(float* action_out, int64_t action_stride, float* log_prob) {
+  sde_noise_.sample(actor_.output(0, actor_ws_), actor_.last_hidden(0, actor_ws_), latent_dim_,
+                    sde_std_.data(), sde_e_.data(), batch_, action_out, action_stride, log_prob,
+                    sde_kept_);
+}
+
 UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
                               const ObsNormalizer& normalizer, at::Generator& generator) {
   torch::NoGradGuard no_grad;
@@ -137,11 +169,24 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   float* pi_action = ptr(pi_in_) + D;
   const float alpha = std::exp(ptr(log_alpha_.values())[0]);
   stats.alpha = alpha;
+  if (sde_) {
+    // gSDE's exploration matrix of this update (SB3 resets the noise once per gradient step):
+    // E = exp(log_std) z, z ~ N(0, 1) [H, A], for the next action and the policy sample alike.
+    sde_z_.normal_(0.0, 1.0, generator);
+    const float* log_std = ptr(sde_log_std_.values());
+    for (size_t k = 0; k < sde_e_.size(); ++k) {
+      sde_std_[k] = std::exp(log_std[k]);
+      sde_e_[k] = ptr(sde_z_)[k] * sde_std_[k];
+    }
+  }
 
   // Critic target, eqs. (2) and (4): y = r + gamma (1 - done) (min_j Q_target_j(s', a') -
   // alpha log pi(a' | s')), a' ~ pi(. | s').
   actor_.forward(0, ptr(next_in_), C, actor_ws_);
-  sample_policy(generator, ptr(next_in_) + D, C, next_log_prob_.data());
+  if (sde_)
+    sample_sde_policy(ptr(next_in_) + D, C, next_log_prob_.data());
+  else
+    sample_policy(generator, ptr(next_in_) + D, C, next_log_prob_.data());
   for (int c = 0; c < n_critics; ++c) targets_.forward(c, ptr(next_in_), C, target_ws_);
   if (n_critics == 2)
     losses::twin_min(targets_.output(0, target_ws_), targets_.output(1, target_ws_), B,
@@ -174,7 +219,10 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     // (+ the action penalty).
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
-    sample_policy(generator, pi_action, C, log_prob_.data());
+    if (sde_)
+      sample_sde_policy(pi_action, C, log_prob_.data());
+    else
+      sample_policy(generator, pi_action, C, log_prob_.data());
     for (int c = 0; c < n_critics; ++c) critics_.forward(c, ptr(pi_in_), C, critic_ws_);
     const float* q1 = critics_.output(0, critic_ws_);
     if (n_critics == 2) {
@@ -197,12 +245,25 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     const float penalty = static_cast<float>(config_.action_penalty);
     const double penalty_sum =
         penalty > 0 ? losses::action_penalty(pi_action, C, B, A, penalty, d_action_.data()) : 0.0;
-    squashed_gaussian(config_, A)
-        .backward(actor_.output(0, actor_ws_), ptr(noise_), ptr(std_), pi_action, C,
-                  d_action_.data(), /*d_log_prob=*/alpha * inv_b, B,
-                  actor_.output_grad(0, actor_ws_));
     actor_.parameters().zero_grads();
-    actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
+    if (sde_) {
+      // gSDE: the means, the latent features (SB3's SAC learns them: its gradient enters the
+      // trunk below the mean head) and the log-std matrix, through the noise and the variance.
+      sde_log_std_.zero_grads();
+      sde_noise_.backward(actor_.output(0, actor_ws_), actor_.last_hidden(0, actor_ws_),
+                          latent_dim_, sde_std_.data(), sde_e_.data(), pi_action, C,
+                          d_action_.data(), /*d_log_prob=*/alpha * inv_b, B, sde_kept_,
+                          actor_.output_grad(0, actor_ws_), d_latent_.data(),
+                          ptr(sde_log_std_.grads()));
+      actor_.backward(0, obs, C, /*weights=*/true, actor_ws_, nullptr, 0, 0, d_latent_.data());
+      sde_adam_.step(sde_log_std_.values(), sde_log_std_.grads());
+    } else {
+      squashed_gaussian(config_, A)
+          .backward(actor_.output(0, actor_ws_), ptr(noise_), ptr(std_), pi_action, C,
+                    d_action_.data(), /*d_log_prob=*/alpha * inv_b, B,
+                    actor_.output_grad(0, actor_ws_));
+      actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
+    }
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
     double loss_sum = 0.0;
     for (int64_t i = 0; i < B; ++i) loss_sum += alpha * log_prob_[i] - min_q_[i];
@@ -259,6 +320,23 @@ const float* SacUpdate::actor_head(const float* obs_goal, int n, const ObsNormal
 PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) {
   const float* head = actor_head(obs_goal, n, normalizer);
   const int64_t A = action_dim_;
+  if (sde_) {
+    // gSDE: |mu| of the clipped means and sigma_j = sqrt(sum_i h_i^2 exp(log_std_ij)^2 + eps).
+    const float* h = actor_.last_hidden(0, act_ws_);
+    const float* log_std = ptr(sde_log_std_.values());
+    const int64_t H = latent_dim_;
+    double mu = 0, sigma = 0;
+    for (int64_t i = 0; i < n; ++i)
+      for (int64_t j = 0; j < A; ++j) {
+        double variance = 0;
+        for (int64_t k = 0; k < H; ++k)
+          variance += std::pow(h[i * H + k], 2) * std::exp(2.0 * log_std[k * A + j]);
+        mu += std::min(std::abs(static_cast<double>(head[i * A + j])), kSdeClipMean);
+        sigma += std::sqrt(variance + sde_noise_.epsilon);
+      }
+    const double count = static_cast<double>(n * A);
+    return {mu / count, sigma / count};
+  }
   const double lo = config_.sac.log_std_min, hi = config_.sac.log_std_max;
   double mu = 0, sigma = 0;
   for (int64_t i = 0; i < n; ++i)
@@ -274,6 +352,21 @@ void SacUpdate::act(const float* obs_goal, int n, bool deterministic, float* act
                     const ObsNormalizer& normalizer, at::Generator& generator) {
   const float* head = actor_head(obs_goal, n, normalizer);
   const int64_t A = action_dim_;
+  if (sde_) {
+    // gSDE: tanh(mu) deterministic, tanh(mu + h E) with the shell's acting matrix E otherwise.
+    const float* h = actor_.last_hidden(0, act_ws_);
+    const float* e = ptr(sde_matrix_);
+    const int64_t H = latent_dim_;
+    const float clip = static_cast<float>(kSdeClipMean);
+    for (int64_t i = 0; i < n; ++i)
+      for (int64_t j = 0; j < A; ++j) {
+        float noise = 0.0f;
+        if (!deterministic)
+          for (int64_t k = 0; k < H; ++k) noise += h[i * H + k] * e[k * A + j];
+        action[i * A + j] = std::tanh(std::min(std::max(head[i * A + j], -clip), clip) + noise);
+      }
+    return;
+  }
   if (deterministic) {
     for (int64_t i = 0; i < n; ++i)
       for (int64_t j = 0; j < A; ++j) action[i * A + j] = std::tanh(head[i * 2 * A + j]);

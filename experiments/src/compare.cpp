@@ -64,7 +64,7 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
       references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes
                     << " test tasks, seed " << e.evaluation.test_seed << "):\n\n"
                     << reference_table_md(refs, headline);
-      std::string text = reference_csv(refs);
+      std::string text = reference_csv(refs, headline);
       std::istringstream lines(text);
       std::string line;
       std::getline(lines, line);
@@ -75,10 +75,10 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
   SACHER_CHECK(!curves.empty(), "compare: no trial of these run folders has an evaluation yet");
   const ComparisonStats stats = compare_groups(trials, report_bootstrap());
   std::ostringstream csv, md;
-  csv << "run,algorithm," << group_csv_header() << "\n";
+  csv << "run,algorithm," << group_csv_header(stats.headline) << "\n";
   for (size_t g = 0; g < stats.groups.size(); ++g)
-    csv << group_runs[g] << "," << group_algorithms[g] << "," << group_csv_row(stats.groups[g])
-        << "\n";
+    csv << group_runs[g] << "," << group_algorithms[g] << ","
+        << group_csv_row(stats.groups[g], stats.headline) << "\n";
   md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out "
      << (stats.headline == envs::Headline::kCleanSuccess ? "clean success"
                                                          : envs::headline_name(stats.headline))

@@ -210,21 +210,25 @@ std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env,
   return out;
 }
 
-std::string reference_csv(const std::vector<ReferenceResult>& references) {
+std::string reference_csv(const std::vector<ReferenceResult>& references, envs::Headline headline) {
+  const bool with_return = headline != envs::Headline::kCleanSuccess;
   std::ostringstream csv;
   csv << "controller,tasks,episodes,success,collision,clean_success,clean_success_ci_lo,clean_"
-         "success_ci_hi,"
-         "clean_success_unforced,mean_return\n";
+         "success_ci_hi,clean_success_unforced"
+      << (with_return ? ",mean_return" : "") << "\n";
   auto num = [](double v) { return std::isfinite(v) ? core::format_number(v) : std::string(); };
   for (const auto& r : references) {
     const double n = static_cast<double>(r.test.tasks.size());
     const auto ci = core::wilson_interval(std::round(r.test.clean_success() * n), n);
     csv << r.name << ",test," << r.test.tasks.size() << "," << num(r.test.success()) << ","
         << num(r.test.collision()) << "," << num(r.test.clean_success()) << "," << num(ci.lo) << ","
-        << num(ci.hi) << "," << num(r.test.clean_success_unforced()) << ","
-        << num(r.test.mean_return()) << "\n";
-    csv << r.name << ",fixed,," << num(r.fixed.success) << "," << num(r.fixed.collision) << ","
-        << num(r.fixed.clean_success) << ",,,," << num(r.fixed.mean_return) << "\n";
+        << num(ci.hi) << "," << num(r.test.clean_success_unforced());
+    if (with_return) csv << "," << num(r.test.mean_return());
+    csv << "\n"
+        << r.name << ",fixed,," << num(r.fixed.success) << "," << num(r.fixed.collision) << ","
+        << num(r.fixed.clean_success) << ",,,";
+    if (with_return) csv << "," << num(r.fixed.mean_return);
+    csv << "\n";
   }
   return csv.str();
 }

@@ -174,8 +174,8 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const MarginTable by_margin = margin_table(trials, margins);
 
   std::ostringstream csv, md;
-  csv << "algorithm," << group_csv_header() << "\n";
-  for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g) << "\n";
+  csv << "algorithm," << group_csv_header(headline) << "\n";
+  for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g, headline) << "\n";
   md << "# " << e.name << "\n\n"
      << test_set_note(e, references, headline) << "\n"
      << headline_table_md(stats) << "\n"
@@ -261,21 +261,26 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
         run_folder::trial(run_dir, run_folder::trial_name(best->group, best->seed)));
     core::write_file_atomic(run_folder::best_policy(out), core::read_file(from));
     md << "\nBest policy: " << best->group << "/seed_" << best->seed << " (final "
-       << envs::headline_name(headline) << " on the fixed tasks "
+       << (by_clean                               ? "clean success"
+           : headline == envs::Headline::kSuccess ? "success"
+                                                  : "return")
+       << " on the fixed tasks "
        << (by_clean
                ? pct(best->final_clean_success) + " %"
                : (headline == envs::Headline::kSuccess ? pct(best->final_success) + " %"
                                                        : core::format_number(best->final_return)))
        << "), copied to best_policy.pt.\n";
-    const auto tasks = evaluation_tasks(*env, e.evaluation.seed, std::max(e.report.paths, 0));
-    std::vector<RolloutPath> paths;
-    evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
-    write_paths_csv(run_folder::paths_csv(out), paths, env->layout());
-    write_layout(out, env->layout());
+    if (e.report.paths > 0) {  // report.paths: 0 draws no Fig. 3
+      const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.report.paths);
+      std::vector<RolloutPath> paths;
+      evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
+      write_paths_csv(run_folder::paths_csv(out), paths, env->layout());
+      write_layout(out, env->layout());
+    }
   }
   core::write_file_atomic(run_folder::summary_csv(out), csv.str());
   core::failpoint("report_write");
-  core::write_file_atomic(out + "/reference.csv", reference_csv(references));
+  core::write_file_atomic(out + "/reference.csv", reference_csv(references, headline));
   core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));
   core::write_file_atomic(out + "/profile.csv", profile_csv(stats));
   if (!by_margin.rows.empty()) core::write_file_atomic(out + "/margin.csv", margin_csv(by_margin));

@@ -128,6 +128,7 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
   const bool tty = isatty(STDOUT_FILENO);
   std::map<int, std::string> last_line;
   int drawn = 0;
+  const envs::Headline headline = e.make_env()->spec().headline;
   auto draw = [&](bool force) {
     std::vector<std::string> lines;
     bool changed = force;
@@ -135,10 +136,9 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
       const std::string dir = trial_dir(run_dir, t.dir_name());
       const TrialStatus st = read_status(dir);
       char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "  %-28s %-8s epoch %4d/%-4d  eval success %5.1f %%  elapsed %-8s ETA %s",
+      std::snprintf(buf, sizeof buf, "  %-28s %-8s epoch %4d/%-4d  %s  elapsed %-8s ETA %s",
                     t.dir_name().c_str(), st.state.c_str(), st.epoch,
-                    st.epochs ? st.epochs : e.train.epochs, 100.0 * st.eval_success,
+                    st.epochs ? st.epochs : e.train.epochs, eval_cell(st, headline).c_str(),
                     format_duration(st.wall_time_s).c_str(),
                     st.state == "running" ? format_duration(st.eta_s).c_str() : "-");
       std::string line = buf;
@@ -396,6 +396,7 @@ int run_trial(const std::string& run_dir, int index) {
 int show_status(const std::string& run_dir) {
   const ExperimentConfig e = load_run_config(run_dir);
   int done = 0, failed = 0;
+  const envs::Headline headline = e.make_env()->spec().headline;
   for (const auto& t : e.trials()) {
     const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));
     const std::string state = shown_state(st);
@@ -407,9 +408,8 @@ int show_status(const std::string& run_dir) {
       note =
           "  the trial's process is gone (killed?) without a word; --resume continues from its "
           "checkpoint";
-    std::printf("%-28s %-11s epoch %4d/%-4d eval success %5.1f %%  ETA %s%s\n",
-                t.dir_name().c_str(), state.c_str(), st.epoch, e.train.epochs,
-                100.0 * st.eval_success,
+    std::printf("%-28s %-11s epoch %4d/%-4d %s  ETA %s%s\n", t.dir_name().c_str(), state.c_str(),
+                st.epoch, e.train.epochs, eval_cell(st, headline).c_str(),
                 state == "running" ? format_duration(st.eta_s).c_str() : "-", note.c_str());
   }
   std::printf("%d of %zu trials done, %d failed\n", done, e.trials().size(), failed);

@@ -595,7 +595,7 @@ std::string interval_notes_md(const ComparisonStats& s) {
   return md.str();
 }
 
-std::string group_csv_header() {
+std::string group_csv_header(envs::Headline headline) {
   std::string h =
       "trials,failed,epochs,heldout_trials,test_clean_success_iqm,test_clean_success_ci_lo,"
       "test_clean_success_ci_hi,test_clean_success_task_ci_lo,test_clean_success_task_ci_hi,"
@@ -608,12 +608,14 @@ std::string group_csv_header() {
   }
   return h +
          ",wall_time_s_mean,env_steps_mean,updates_mean,test_unforced_arrived_collided_mean,"
-         "test_unforced_not_arrived_mean,test_unforced_not_arrived_collided_mean,"
-         "test_score_iqm,test_score_ci_lo,test_score_ci_hi,test_score_task_ci_lo,"
-         "test_score_task_ci_hi,final_score_mean,final_score_min,final_score_max";
+         "test_unforced_not_arrived_mean,test_unforced_not_arrived_collided_mean" +
+         (headline == envs::Headline::kCleanSuccess
+              ? ""
+              : ",test_score_iqm,test_score_ci_lo,test_score_ci_hi,test_score_task_ci_lo,"
+                "test_score_task_ci_hi,final_score_mean,final_score_min,final_score_max");
 }
 
-std::string group_csv_row(const GroupStats& g) {
+std::string group_csv_row(const GroupStats& g, envs::Headline headline) {
   std::ostringstream r;
   r << g.trials << "," << g.failed << "," << g.epochs << "," << g.with_heldout << ","
     << number(g.clean_iqm.value) << "," << number(g.clean_iqm.ci.lo) << ","
@@ -637,11 +639,12 @@ std::string group_csv_row(const GroupStats& g) {
     << number(g.with_curve ? g.steps_mean : NAN) << ","
     << number(g.with_curve ? g.updates_mean : NAN) << ","
     << number(g.unforced_arrived_collided_mean) << "," << number(g.unforced_not_arrived_mean) << ","
-    << number(g.unforced_not_arrived_collided_mean) << "," << number(g.score_iqm.value) << ","
-    << number(g.score_iqm.ci.lo) << "," << number(g.score_iqm.ci.hi) << ","
-    << number(g.score_iqm_tasks.ci.lo) << "," << number(g.score_iqm_tasks.ci.hi) << ","
-    << number(g.final_score_mean) << "," << number(g.final_score_min) << ","
-    << number(g.final_score_max);
+    << number(g.unforced_not_arrived_collided_mean);
+  if (headline != envs::Headline::kCleanSuccess)
+    r << "," << number(g.score_iqm.value) << "," << number(g.score_iqm.ci.lo) << ","
+      << number(g.score_iqm.ci.hi) << "," << number(g.score_iqm_tasks.ci.lo) << ","
+      << number(g.score_iqm_tasks.ci.hi) << "," << number(g.final_score_mean) << ","
+      << number(g.final_score_min) << "," << number(g.final_score_max);
   return r.str();
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 
 #include "sacher/core/check.h"
 #include "sacher/core/config.h"
@@ -21,6 +22,7 @@ void write_status(const std::string& trial_dir, const TrialStatus& s) {
   n["epoch"] = s.epoch;
   n["epochs"] = s.epochs;
   n["eval_success"] = s.eval_success;
+  if (std::isfinite(s.eval_return)) n["eval_return"] = s.eval_return;
   n["wall_time_s"] = s.wall_time_s;
   n["eta_s"] = s.eta_s;
   n["error"] = s.error;
@@ -43,6 +45,7 @@ TrialStatus read_status(const std::string& trial_dir) {
     s.epoch = n["epoch"].as<int>();
     s.epochs = n["epochs"].as<int>();
     s.eval_success = n["eval_success"].as<double>();
+    if (n["eval_return"]) s.eval_return = n["eval_return"].as<double>();
     s.wall_time_s = n["wall_time_s"].as<double>();
     s.eta_s = n["eta_s"].as<double>();
     s.error = n["error"].as<std::string>();
@@ -54,6 +57,15 @@ TrialStatus read_status(const std::string& trial_dir) {
     SACHER_CHECK(false, path << ": malformed status file (" << e.what() << ")");
   }
   return s;
+}
+
+std::string eval_cell(const TrialStatus& s, envs::Headline headline) {
+  char buf[64];
+  if (headline == envs::Headline::kReturn)
+    std::snprintf(buf, sizeof buf, "eval return %8.1f", s.eval_return);
+  else
+    std::snprintf(buf, sizeof buf, "eval success %5.1f %%", 100.0 * s.eval_success);
+  return buf;
 }
 
 std::string host_name() {

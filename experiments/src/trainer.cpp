@@ -119,6 +119,7 @@ struct Trainer::State {
     const auto& spec = env->spec();
     std::vector<float> input, next_input, action(spec.action_dim);
     const envs::GoalObs& start = env->reset();
+    agent->start_episode();  // exploration that lasts an episode starts afresh
     copy_obs_goal(start, input);
     episode.clear();
     policy_inputs.clear();
@@ -411,6 +412,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     st.epoch = s.epoch;
     st.epochs = train.epochs;
     st.eval_success = r.get("eval_success");
+    st.eval_return = r.get("eval_return");
     st.wall_time_s = s.wall_time;
     st.eta_s = per_epoch * (train.epochs - s.epoch);
     st.pid = static_cast<long>(::getpid());

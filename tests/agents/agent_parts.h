@@ -17,7 +17,7 @@ inline std::vector<torch::Tensor> cat(std::vector<std::vector<torch::Tensor>> li
 
 struct AgentParts {
   std::vector<torch::Tensor> actor, critics;  ///< in the optimisers' orders
-  std::vector<torch::Tensor> trained;         ///< actor, critics (SAC: log alpha last)
+  std::vector<torch::Tensor> trained;         ///< actor, critics (SAC: log alpha, gSDE's log std)
   std::vector<torch::Tensor> targets;         ///< target critics (DDPG/TD3: then target actor)
   std::vector<torch::Tensor> target_sources;  ///< their online networks, in the same order
   at::Generator generator;                    ///< the shell's (a handle sharing its state)
@@ -39,6 +39,7 @@ inline AgentParts parts_of(Agent& agent) {
     }
     p.target_sources = p.critics;
     p.trained = cat({p.actor, p.critics, {sac->log_alpha()}});
+    if (sac->sde_log_std().defined()) p.trained.push_back(sac->sde_log_std());  // gSDE
     return p;
   }
   auto& det = dynamic_cast<DeterministicAgent&>(agent);

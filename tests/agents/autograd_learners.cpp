@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -127,8 +128,36 @@ class AutogradLearner : public Learner {
   std::map<std::string, double> base_lr_;  // the configured learning rate of each
 };
 
+// gSDE's policy as SB3 writes it: StateDependentNoiseDistribution with full_std, exp,
+// learn_features (SAC's Actor: the latent features are not detached) and a tanh bijector, the
+// Actor's mean through Hardtanh(-clip_mean, clip_mean). Normal(mu, sqrt(h^2 S^2 + eps)).log_prob
+// of the action read back through TanhBijector.inverse (atanh of the action clamped to float32's
+// eps inside +-1), minus sum log(1 - tanh(x)^2 + eps), eps 1e-6.
+struct SdePolicy {
+  torch::Tensor latent, mu, scale;
+
+  SdePolicy(SquashedGaussianActor& actor, const torch::Tensor& obs, const torch::Tensor& log_std) {
+    latent = actor->latent(obs);
+    mu = torch::hardtanh(actor->mean_head()->forward(latent), -kSdeClipMean, kSdeClipMean);
+    scale = torch::sqrt(torch::mm(latent.square(), log_std.exp().square()) + kEpsilon);
+  }
+  /// SB3 sample() with the exploration matrix E [H, A]: tanh(mu + latent E), and its log pi.
+  SquashedSample sample(const torch::Tensor& matrix) const {
+    const torch::Tensor action = torch::tanh(mu + torch::mm(latent, matrix));
+    const double eps = std::numeric_limits<float>::epsilon();
+    const torch::Tensor y = action.clamp(-1.0 + eps, 1.0 - eps);
+    const torch::Tensor x = 0.5 * (y.log1p() - (-y).log1p());
+    const torch::Tensor gaussian =
+        -(x - mu).pow(2) / (2 * scale.pow(2)) - scale.log() - std::log(std::sqrt(2 * M_PI));
+    const torch::Tensor correction = torch::log(1.0 - torch::tanh(x).pow(2) + kEpsilon);
+    return {action, gaussian.sum(1, /*keepdim=*/true) - correction.sum(1, /*keepdim=*/true)};
+  }
+  static constexpr double kEpsilon = 1e-6;
+};
+
 // SAC with autograd (paper Sec. 2.1, eqs. 2-6; SB3 / CleanRL): twin critics (or one) with Polyak
-// target copies, a tanh-squashed Gaussian policy, a learned temperature alpha = exp(log_alpha).
+// target copies, a tanh-squashed Gaussian policy (or gSDE's, SdePolicy), a learned temperature
+// alpha = exp(log_alpha).
 class AutogradSacLearner final : public AutogradLearner {
  public:
   AutogradSacLearner(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
@@ -136,12 +165,20 @@ class AutogradSacLearner final : public AutogradLearner {
     add_adam("actor_optimizer", n_.actor->parameters(), config.lr_actor);
     add_adam("critic_optimizer", critic_parameters(), config.lr_critic);
     add_adam("alpha_optimizer", {n_.log_alpha}, config.sac.lr_alpha);
+    // SB3 steps log_std with the actor's optimiser; one Adam per tensor is the same steps.
+    if (sde()) add_adam("sde_optimizer", {n_.sde_log_std}, config.lr_actor);
   }
 
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override {
     c10::InferenceMode inference;
     const torch::Tensor x = normalizer.normalize(input_tensor(obs_goal, n, dims_));
+    if (sde()) {  // the shell's acting matrix
+      const SdePolicy policy(n_.actor, x, n_.sde_log_std);
+      write_actions(deterministic ? torch::tanh(policy.mu) : policy.sample(n_.sde_matrix).action,
+                    action);
+      return;
+    }
     const auto [mean, log_std] = n_.actor->forward(x);
     write_actions(deterministic ? torch::tanh(mean)
                                 : sample_squashed_gaussian(mean, log_std, generator).action,
@@ -150,8 +187,12 @@ class AutogradSacLearner final : public AutogradLearner {
 
   PolicyStats policy_stats(const float* obs_goal, int n, const ObsNormalizer& normalizer) override {
     c10::InferenceMode inference;
-    const auto [mean, log_std] =
-        n_.actor->forward(normalizer.normalize(input_tensor(obs_goal, n, dims_)));
+    const torch::Tensor x = normalizer.normalize(input_tensor(obs_goal, n, dims_));
+    if (sde()) {
+      const SdePolicy policy(n_.actor, x, n_.sde_log_std);
+      return {policy.mu.abs().mean().item<double>(), policy.scale.mean().item<double>()};
+    }
+    const auto [mean, log_std] = n_.actor->forward(x);
     return {mean.abs().mean().item<double>(), log_std.exp().mean().item<double>()};
   }
 
@@ -162,14 +203,27 @@ class AutogradSacLearner final : public AutogradLearner {
     const torch::Tensor next_obs = normalizer.normalize(b.next_obs_goal);
     const torch::Tensor alpha = n_.log_alpha.detach().exp();
     stats.alpha = alpha.item<double>();
+    // gSDE: SB3's actor.reset_noise() at the start of the gradient step, one exploration matrix
+    // for both samples: Normal(0, exp(log_std)).rsample(), differentiable in log_std.
+    torch::Tensor matrix;
+    if (sde()) {
+      const torch::Tensor std = n_.sde_log_std.exp();
+      matrix = torch::zeros_like(std) +
+               torch::randn(std.sizes(), generator, torch::kFloat32).to(std.device()) * std;
+    }
+    // The policy's reparameterised sample at `states` (the noise drawn here without gSDE).
+    const auto policy_sample = [&](const torch::Tensor& states) {
+      if (sde()) return SdePolicy(n_.actor, states, n_.sde_log_std).sample(matrix);
+      const auto [mean, log_std] = n_.actor->forward(states);
+      return sample_squashed_gaussian(mean, log_std, generator);
+    };
 
     // Critic target, eqs. (2) and (4): y = r + gamma_i (1 - done) V_target(s'), with the soft
     // value V_target(s') = min_j Q_target_j(s', a') - alpha log pi(a' | s'), a' ~ pi(. | s').
     torch::Tensor target_q;
     {
       torch::NoGradGuard no_grad;
-      const auto [next_mean, next_log_std] = n_.actor->forward(next_obs);
-      const SquashedSample next = sample_squashed_gaussian(next_mean, next_log_std, generator);
+      const SquashedSample next = policy_sample(next_obs);
       const torch::Tensor next_in = torch::cat({next_obs, next.action}, 1);
       const torch::Tensor min_next_q = min_q(n_.target_critics, next_in);
       target_q = b.reward + b.discount * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
@@ -208,14 +262,21 @@ class AutogradSacLearner final : public AutogradLearner {
       torch::Tensor log_prob;
       {
         FrozenParameters frozen_critics(critic_parameters());
-        const auto [mean, log_std] = n_.actor->forward(obs);
-        const SquashedSample pi = sample_squashed_gaussian(mean, log_std, generator);
+        const SquashedSample pi = policy_sample(obs);
         const torch::Tensor pi_in = torch::cat({obs, pi.action}, 1);
         const torch::Tensor min_q_pi = min_q(n_.critics, pi_in);
         torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
         if (config_.action_penalty > 0)
           actor_loss = actor_loss + config_.action_penalty * pi.action.pow(2).sum(1).mean();
-        adam_step(adam("actor_optimizer"), actor_loss);
+        if (sde()) {  // the actor's parameters and log_std: one backward, two optimisers
+          adam("actor_optimizer").zero_grad();
+          adam("sde_optimizer").zero_grad();
+          actor_loss.backward();
+          adam("actor_optimizer").step();
+          adam("sde_optimizer").step();
+        } else {
+          adam_step(adam("actor_optimizer"), actor_loss);
+        }
         log_prob = pi.log_prob.detach();
         stats.actor_loss = actor_loss.item<double>();
         stats.entropy = -log_prob.mean().item<double>();
@@ -246,6 +307,7 @@ class AutogradSacLearner final : public AutogradLearner {
       for (const auto& p : net->parameters()) out.push_back(p);
     return out;
   }
+  bool sde() const { return config_.sac.use_sde; }
   // min_j Q_j(x) over the critics (torch::min of twins; the critic itself when single).
   static torch::Tensor min_q(std::vector<Mlp>& nets, const torch::Tensor& x) {
     torch::Tensor out = nets.front()->forward(x);

@@ -180,6 +180,41 @@ TEST_P(ExportTest, ExportedPolicyMatchesTheAgentInPython) {
 INSTANTIATE_TEST_SUITE_P(Agents, ExportTest, ::testing::Values("sac", "ddpg", "td3"),
                          [](const auto& info) { return info.param; });
 
+// With gSDE the exported policy is still the deterministic one, now tanh(hardtanh(mu, -2, 2)):
+// means beyond the clip give tanh(2), in the file as in the agent.
+TEST_F(AgentTest, GsdeExportsTheClippedMeanPolicy) {
+  AgentConfig config = small_config("sac");
+  config.sac.use_sde = true;
+  config.normalize_observations = true;
+  const AgentDims dims = uav_dims();
+  auto agent = make_agent(config, dims, 77);
+  for (int step = 0; step < 3; ++step) {
+    const core::Batch batch = batch_for_step(step, config.batch_size, dims);
+    agent->observe(batch.obs_goal.data(), batch.size);
+    agent->update(batch);
+  }
+  {
+    torch::NoGradGuard no_grad;  // most means above the clip
+    dynamic_cast<SacAgent&>(*agent).actor()->mean_head()->bias.fill_(2.5f);
+  }
+  const ExportInfo info = export_info("sac");
+  TempDir dir("export_sde");
+  agent->export_policy(dir.file("policy.pt"), info);
+  const int n = 50;
+  const std::vector<float> x = export_inputs(n, dims);
+  const std::vector<float> expected = expected_env_actions(*agent, x, n, info);
+  const PolicyFile policy(dir.file("policy.pt"));
+  std::vector<float> env_action(expected.size());
+  policy.act(x.data(), n, env_action.data());
+  int clipped = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(env_action[i], expected[i], 1e-6) << i;
+    EXPECT_LE(env_action[i], std::tanh(2.0f) * 0.5f + 1e-6f) << i;
+    clipped += env_action[i] == std::tanh(2.0f) * 0.5f;
+  }
+  EXPECT_GT(clipped, n / 2);
+}
+
 TEST_F(AgentTest, ExportRejectsAnActionScaleOfOtherSize) {
   auto agent = make_agent(small_config("sac"), uav_dims(), 1);
   TempDir dir("export_bad");
@@ -374,6 +409,31 @@ TEST_P(FeaturedExportTest, CheckpointRoundTripContinuesBitForBit) {
   agent->act(x.data(), 10, true, ya.data());
   restored->act(x.data(), 10, true, yb.data());
   EXPECT_EQ(ya, yb);
+}
+
+// A featured agent passes an episode's start on: the inner agent's exploration restarts (TD3's
+// Ornstein-Uhlenbeck noise, SAC's gSDE matrix), so the next noisy actions change.
+TEST(InputFeatures, StartEpisodeReachesTheInnerAgent) {
+  const core::InputFeatures features = envs::UavEnv().input_features(kFeatureSet);
+  for (const std::string algorithm : {"sac", "td3"}) {
+    AgentConfig config = small_config(algorithm);
+    config.input_features = kFeatureSet;
+    config.noise_type = "ornstein_uhlenbeck";  // TD3's; SAC reads use_sde
+    config.sac.use_sde = true;
+    auto restarted = make_agent(config, uav_dims(), 5, features);
+    auto continued = make_agent(config, uav_dims(), 5, features);
+    const std::vector<float> x = export_inputs(2, uav_dims());
+    std::vector<float> a(2), b(2);
+    for (int t = 0; t < 2; ++t) {
+      restarted->act(x.data(), 2, false, a.data());
+      continued->act(x.data(), 2, false, b.data());
+    }
+    EXPECT_EQ(a, b) << algorithm;
+    restarted->start_episode();
+    restarted->act(x.data(), 2, false, a.data());
+    continued->act(x.data(), 2, false, b.data());
+    EXPECT_NE(a, b) << algorithm;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, FeaturedExportTest, ::testing::Values("sac", "ddpg", "td3"),

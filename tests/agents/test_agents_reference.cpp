@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -103,10 +105,16 @@ AgentConfig one_step_config(AgentConfig config) {
 /// One update of both agents on the same batch (batch_for_step(step): odd steps carry a per-row
 /// discount): losses, gradients, Adam steps and the Polyak step agree to float rounding. Adam's
 /// first step is g / (|g| + eps) per value, so where a gradient is of the order of eps its float
-/// rounding shows in the step: `adam_step` false leaves that comparison out.
+/// rounding shows in the step: `adam_step` false leaves that comparison out. `prepare`, when
+/// given, changes both agents alike before the update.
 void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims, bool normalize,
-                               int step = 2, bool adam_step = true) {
+                               int step = 2, bool adam_step = true,
+                               const std::function<void(Agent&)>& prepare = nullptr) {
   Pair pair(config, dims, 31);
+  if (prepare) {
+    prepare(*pair.fast);
+    prepare(*pair.ref);
+  }
   ASSERT_TRUE(is_flat(*pair.fast));
   ASSERT_FALSE(is_flat(*pair.ref));
   const core::Batch batch = batch_for_step(step, config.batch_size, dims);
@@ -123,12 +131,23 @@ void expect_one_update_matches(const AgentConfig& config, const AgentDims& dims,
   const UpdateStats ref = pair.ref->update(batch);
   expect_close_stats(fast, ref, 1e-5);
   // Gradients of the critic loss, the actor loss (critic weights untouched) and (SAC) eq. (6).
-  EXPECT_LT(max_relative_difference(gradients(*pair.fast), gradients(*pair.ref)), 1e-5);
+  const double gradient_difference =
+      max_relative_difference(gradients(*pair.fast), gradients(*pair.ref));
+  EXPECT_LT(gradient_difference, 1e-5);
   // One Adam step each: the parameter changes agree (they are about lr in size).
   const auto fast_step = deltas(before, snapshot(trained(*pair.fast)));
   const auto ref_step = deltas(before, snapshot(trained(*pair.ref)));
+  const double step_difference = max_relative_difference(fast_step, ref_step);
   if (adam_step) {
-    EXPECT_LT(max_relative_difference(fast_step, ref_step), 2e-3);
+    EXPECT_LT(step_difference, 2e-3);
+  }
+  // The figures, in the XML report (--gtest_output=xml).
+  for (const auto& [name, value] :
+       {std::make_pair("max_relative_gradient_difference", gradient_difference),
+        std::make_pair("max_relative_step_difference", step_difference)}) {
+    std::ostringstream text;
+    text << std::scientific << std::setprecision(2) << value;
+    ::testing::Test::RecordProperty(name, text.str());
   }
   // The Polyak step moved the targets alike.
   EXPECT_FALSE(testing::identical(snapshot(targets(*pair.ref)), targets_before));
@@ -252,6 +271,43 @@ const std::vector<UpdateCase>& update_cases() {
        false,
        uav_dims(),
        false,
+       3},
+      // gSDE (agent.use_sde): one exploration matrix per update, the latent features learned
+      // through the noise and the variance, log_std by its own Adam.
+      {"GsdeWithNormaliser",
+       {"sac"},
+       [](AgentConfig& c) { c.sac.use_sde = true; },
+       false,
+       uav_dims(),
+       true},
+      {"GsdeAtTable1Sizes", {"sac"}, [](AgentConfig& c) { c.sac.use_sde = true; }, true},
+      {"GsdeTanhWideNoiseThreeHiddenLayers",
+       {"sac"},
+       [](AgentConfig& c) {
+         c.sac.use_sde = true;
+         c.sac.log_std_init = 0.0;
+         c.activation = Activation::kTanh;
+         c.hidden = {12, 20, 8};
+         c.batch_size = 17;
+       },
+       false,
+       {4, 3, 2},
+       false,
+       3},
+      {"GsdeSingleCriticWithCqlAndActionPenaltyFewRows",
+       {"sac"},
+       [](AgentConfig& c) {
+         c.sac.use_sde = true;
+         c.sac.critics = 1;
+         c.sac.cql_weight = 2.0;
+         c.sac.cql_actions = 3;
+         c.action_penalty = 0.3;
+         c.hidden = {6};
+         c.batch_size = 5;
+       },
+       false,
+       {3, 0, 1},
+       true,
        3},
   };
   return cases;
@@ -573,6 +629,192 @@ TEST(Checkpoints, UpdateStatisticsAreStoredByName) {
   EXPECT_EQ(partial.entropy, 0.75);
   EXPECT_EQ(partial.critic_loss, 0.0);
   EXPECT_EQ(partial.q_mean, 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// gSDE (SAC with agent.use_sde)
+
+/// Small networks with gSDE, a new acting matrix every 3 noisy acts, delayed actor and targets.
+AgentConfig sde_config() {
+  AgentConfig c = testing::small_config("sac");
+  c.sac.use_sde = true;
+  c.sac.log_std_init = -2.0;
+  c.sac.sde_sample_freq = 3;
+  c.actor_update_interval = 2;
+  c.target_update_interval = 3;
+  c.normalize_observations = true;
+  return c;
+}
+
+/// The largest difference between the two agents' actions on `x` ([rows, D]).
+double act_difference(Agent& fast, Agent& ref, const std::vector<float>& x, int rows,
+                      bool deterministic) {
+  const size_t count = static_cast<size_t>(rows) * fast.dims().action_dim;
+  std::vector<float> a(count), b(count);
+  fast.act(x.data(), rows, deterministic, a.data());
+  ref.act(x.data(), rows, deterministic, b.data());
+  double worst = 0.0;
+  for (size_t i = 0; i < count; ++i) worst = std::max(worst, std::abs(double{a[i]} - b[i]));
+  return worst;
+}
+
+// Episodes of noisy acts (a new acting matrix at each start and every sde_sample_freq acts)
+// between updates with delayed actor and targets: the library's learner follows the autograd
+// one in actions, statistics, parameters (log_std included) and random draws.
+TEST_F(AgentTest, GsdeTracksTheReferenceWhileActingAndUpdating) {
+  const AgentConfig config = sde_config();
+  const AgentDims dims = uav_dims();
+  Pair pair(config, dims, 14);
+  auto& sac = dynamic_cast<SacAgent&>(*pair.fast);
+  EXPECT_FALSE(sac.actor()->log_std_head());  // the log-std matrix replaces the head
+  ASSERT_TRUE(sac.sde_log_std().defined());
+  EXPECT_TRUE(torch::equal(sac.sde_log_std(), torch::full({16, 1}, -2.0f)));  // [H, A]
+  const torch::Tensor log_std0 = sac.sde_log_std().clone();
+  core::Rng rng(3);
+  double worst_action = 0.0, worst_stats = 0.0;
+  std::vector<torch::Tensor> matrices;  // the acting matrix after each step's noisy act
+  for (int step = 0; step < 12; ++step) {
+    const core::Batch batch = batch_for_step(step, config.batch_size, dims);
+    for (Agent* agent : {pair.fast.get(), pair.ref.get()}) {
+      agent->observe(batch.obs_goal.data(), batch.size);
+      if (step % 4 == 0) agent->start_episode();
+    }
+    const std::vector<float> x = testing::fake_inputs(rng, 3, dims);
+    for (const bool deterministic : {false, true})
+      worst_action =
+          std::max(worst_action, act_difference(*pair.fast, *pair.ref, x, 3, deterministic));
+    matrices.push_back(sac.sde_matrix().clone());
+    const PolicyStats fast_policy = pair.fast->policy_stats(x.data(), 3);
+    const PolicyStats ref_policy = pair.ref->policy_stats(x.data(), 3);
+    EXPECT_NEAR(fast_policy.mean_sigma, ref_policy.mean_sigma, 1e-5 * ref_policy.mean_sigma);
+    EXPECT_NEAR(fast_policy.mean_abs_mu, ref_policy.mean_abs_mu, 1e-5);
+    const UpdateStats fast = pair.fast->update(batch), ref = pair.ref->update(batch);
+    expect_close_stats(fast, ref, 1e-4);
+    for (double d : {fast.critic_loss - ref.critic_loss, fast.actor_loss - ref.actor_loss,
+                     fast.entropy - ref.entropy})
+      worst_stats = std::max(worst_stats, std::abs(d));
+  }
+  const double trained_difference =
+      max_relative_difference(snapshot(trained(*pair.fast)), snapshot(trained(*pair.ref)));
+  const double target_difference =
+      max_relative_difference(snapshot(targets(*pair.fast)), snapshot(targets(*pair.ref)));
+  EXPECT_LT(worst_action, 1e-5);
+  EXPECT_LT(trained_difference, 1e-4);
+  EXPECT_LT(target_difference, 1e-4);
+  // The figures, in the XML report (--gtest_output=xml).
+  const auto figure = [](double v) {
+    std::ostringstream out;
+    out << std::scientific << std::setprecision(2) << v;
+    return out.str();
+  };
+  RecordProperty("max_action_difference", figure(worst_action));
+  RecordProperty("max_stats_difference", figure(worst_stats));
+  RecordProperty("max_relative_parameter_difference", figure(trained_difference));
+  RecordProperty("max_relative_target_difference", figure(target_difference));
+  EXPECT_FALSE(torch::equal(sac.sde_log_std(), log_std0));  // log_std is learned
+  // One noisy act per step: episodes start at steps 0, 4, 8; within one the matrix changes at
+  // its 4th act (after 3 on the same matrix).
+  EXPECT_TRUE(torch::equal(matrices[0], matrices[2]));
+  EXPECT_FALSE(torch::equal(matrices[2], matrices[3]));
+  EXPECT_FALSE(torch::equal(matrices[3], matrices[4]));
+  EXPECT_TRUE(torch::equal(matrices[4], matrices[6]));
+  EXPECT_FALSE(torch::equal(matrices[6], matrices[7]));
+  EXPECT_TRUE(torch::equal(torch::randn({4}, generator_of(*pair.fast)),
+                           torch::randn({4}, generator_of(*pair.ref))));
+}
+
+// Means beyond the clip (hardtanh passes them no gradient) and actions that saturate to +-1 in
+// float (SB3's clamp before atanh stops log pi's gradient in u): still the reference's update.
+TEST_F(AgentTest, GsdeClippedMeansAndSaturatedActionsMatchTheReference) {
+  AgentConfig config = one_step_config(testing::small_config("sac"));
+  config.sac.use_sde = true;
+  config.sac.log_std_init = 1.0;  // wide noise
+  const auto near_the_clip = [](Agent& agent) {
+    torch::NoGradGuard no_grad;
+    dynamic_cast<SacAgent&>(agent).actor()->mean_head()->bias.fill_(1.9f);
+  };
+  expect_one_update_matches(config, uav_dims(), false, 2, true, near_the_clip);
+  // The regime is reached: some means clipped, some not; some actions saturated.
+  auto agent = make_agent(config, uav_dims(), 31);
+  near_the_clip(*agent);
+  const core::Batch batch = batch_for_step(2, config.batch_size, uav_dims());
+  std::vector<float> a(batch.size);
+  agent->act(batch.obs_goal.data(), batch.size, true, a.data());
+  const auto count = [&](float value) { return std::count(a.begin(), a.end(), value); };
+  EXPECT_GT(count(std::tanh(2.0f)), 0);
+  EXPECT_LT(count(std::tanh(2.0f)), batch.size);
+  agent->act(batch.obs_goal.data(), batch.size, false, a.data());
+  EXPECT_GT(count(1.0f) + count(-1.0f), 0);
+}
+
+// A gSDE checkpoint holds log_std and its Adam, the acting matrix and its act count: saved in
+// the middle of an episode it continues alike in either learner. It does not load into a plain
+// SAC agent, nor a plain SAC checkpoint into a gSDE agent.
+TEST_F(AgentTest, GsdeCheckpointsCrossAndRefuseThePlainPolicy) {
+  const AgentConfig config = sde_config();
+  const AgentDims dims = uav_dims();
+  core::Rng rng(8);
+  const std::vector<float> x = testing::fake_inputs(rng, 2, dims);
+  for (const bool from_reference : {true, false}) {
+    SCOPED_TRACE(from_reference ? "reference to library" : "library to reference");
+    auto from =
+        from_reference ? make_reference_agent(config, dims, 3) : make_agent(config, dims, 3);
+    auto into =
+        from_reference ? make_agent(config, dims, 99) : make_reference_agent(config, dims, 99);
+    from->start_episode();
+    std::vector<float> a(2);
+    for (int t = 0; t < 2; ++t) from->act(x.data(), 2, false, a.data());  // mid-way to a new matrix
+    expect_checkpoint_crosses(*from, *into,
+                              std::string("sde_cross_") + (from_reference ? "r" : "f"));
+    EXPECT_TRUE(torch::equal(dynamic_cast<SacAgent&>(*into).sde_matrix(),
+                             dynamic_cast<SacAgent&>(*from).sde_matrix()));
+    for (int t = 0; t < 4; ++t)  // across the next new matrix
+      EXPECT_LT(act_difference(*into, *from, x, 2, false), 1e-5) << "act " << t;
+  }
+  testing::TempDir dir("sde_mismatch");
+  make_agent(config, dims, 1)->save(dir.file("sde.ckpt"));
+  make_agent(testing::small_config("sac"), dims, 1)->save(dir.file("plain.ckpt"));
+  EXPECT_THROW(make_agent(testing::small_config("sac"), dims, 2)->load(dir.file("sde.ckpt")),
+               core::Error);
+  EXPECT_THROW(make_agent(config, dims, 2)->load(dir.file("plain.ckpt")), core::Error);
+}
+
+TEST(AgentConfig, GsdeKeysAreSacs) {
+  core::Config root = core::Config::from_string(
+      "agent:\n  use_sde: true\n  log_std_init: -3.67\n  sde_sample_freq: 8\n", "sde.yaml");
+  core::Config node = root.child("agent");
+  const AgentConfig c = load_agent_config(node);
+  EXPECT_NO_THROW(root.finish());
+  EXPECT_TRUE(c.sac.use_sde);
+  EXPECT_DOUBLE_EQ(c.sac.log_std_init, -3.67);
+  EXPECT_EQ(c.sac.sde_sample_freq, 8);
+  const AgentConfig defaults = default_agent_config("sac");
+  EXPECT_FALSE(defaults.sac.use_sde);
+  EXPECT_DOUBLE_EQ(defaults.sac.log_std_init, -3.0);
+  EXPECT_EQ(defaults.sac.sde_sample_freq, -1);
+  const std::vector<std::string> keys = agent_keys("sac");
+  for (const char* key : {"use_sde", "log_std_init", "sde_sample_freq"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+  const auto error = [](const std::string& yaml) -> std::string {
+    try {
+      core::Config r = core::Config::from_string(yaml, "bad.yaml");
+      core::Config n = r.child("agent");
+      load_agent_config(n);
+      r.finish();
+    } catch (const core::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error("agent:\n  algorithm: td3\n  use_sde: true\n")
+                .find("algorithm td3 has no key "
+                      "use_sde"),
+            std::string::npos);
+  EXPECT_NE(error("agent:\n  sde_sample_freq: 0\n").find("agent.sde_sample_freq"),
+            std::string::npos);
+  AgentConfig zero = defaults;
+  zero.sac.sde_sample_freq = 0;
+  EXPECT_THROW(check_agent_config(zero), core::Error);
 }
 
 // One update per algorithm: the key that chose between two is gone, and says so.

@@ -1,5 +1,6 @@
 // Agents on fake batches: configuration, update mechanics (losses, parameter moves, Polyak,
 // temperature), an independent SAC critic-loss computation, determinism and checkpoints.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -691,6 +692,7 @@ TEST_F(AgentTest, ExplorationNoiseIsSeededAndClipped) {
   const std::vector<float> x = testing::fake_inputs(rng, 64, uav_dims());
   std::vector<float> mu(64), noisy(64);
   a->act(x.data(), 64, true, mu.data());
+  a->start_episode();  // normal noise keeps no state: the draws below are unchanged by it
   a->act(x.data(), 64, false, noisy.data());
   int at_bound = 0;
   for (int i = 0; i < 64; ++i) {
@@ -706,6 +708,149 @@ TEST_F(AgentTest, ExplorationNoiseIsSeededAndClipped) {
         1.0f, std::max(-1.0f, mu[i] + static_cast<float>(5.0 * core::normal01(exploration))));
     EXPECT_EQ(noisy[i], expected) << i;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ornstein-Uhlenbeck exploration (DDPG, TD3; SB3 OrnsteinUhlenbeckActionNoise)
+
+TEST(AgentConfig, OrnsteinUhlenbeckKeysAreDdpgsAndTd3s) {
+  for (const std::string algorithm : {"ddpg", "td3"}) {
+    core::Config root = core::Config::from_string(
+        "agent:\n  algorithm: " + algorithm +
+            "\n  noise_type: ornstein_uhlenbeck\n  ou_theta: 0.3\n  ou_dt: 0.05\n",
+        "ou.yaml");
+    core::Config node = root.child("agent");
+    const AgentConfig c = load_agent_config(node);
+    EXPECT_NO_THROW(root.finish());
+    EXPECT_EQ(c.noise_type, "ornstein_uhlenbeck");
+    EXPECT_DOUBLE_EQ(c.ou_theta, 0.3);
+    EXPECT_DOUBLE_EQ(c.ou_dt, 0.05);
+    const std::vector<std::string> keys = agent_keys(algorithm);  // what `sacher config` lists
+    for (const char* key : {"noise_type", "ou_theta", "ou_dt"})
+      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << algorithm << " " << key;
+    // The defaults: today's Gaussian noise, SB3's theta and dt, in the resolved config.
+    core::Config plain_root =
+        core::Config::from_string("agent:\n  algorithm: " + algorithm + "\n", "plain.yaml");
+    core::Config plain_node = plain_root.child("agent");
+    const AgentConfig plain = load_agent_config(plain_node);
+    plain_root.finish();
+    EXPECT_EQ(plain.noise_type, "normal");
+    EXPECT_DOUBLE_EQ(plain.ou_theta, 0.15);
+    EXPECT_DOUBLE_EQ(plain.ou_dt, 0.01);
+    EXPECT_EQ(plain_root.resolved()["agent"]["noise_type"].as<std::string>(), "normal");
+  }
+  EXPECT_NE(config_error("agent:\n  noise_type: ornstein_uhlenbeck\n")
+                .find("algorithm sac has no key noise_type"),
+            std::string::npos);
+  EXPECT_NE(config_error("agent:\n  algorithm: td3\n  noise_type: pink\n").find("agent.noise_type"),
+            std::string::npos);
+  EXPECT_NE(config_error("agent:\n  algorithm: ddpg\n  ou_dt: 0\n").find("agent.ou_dt"),
+            std::string::npos);
+  EXPECT_NE(config_error("agent:\n  algorithm: ddpg\n  ou_theta: -1\n").find("agent.ou_theta"),
+            std::string::npos);
+}
+
+AgentConfig ou_config(const std::string& algorithm) {
+  AgentConfig config = small_config(algorithm);
+  config.noise_type = "ornstein_uhlenbeck";
+  config.exploration_noise = 0.3;
+  config.ou_theta = 0.5;  // not SB3's defaults: the test sees that both are used
+  config.ou_dt = 0.2;
+  return config;
+}
+
+// The noisy actions are clip(mu + x, -1, 1) with x the recursion x <- x + theta (0 - x) dt +
+// sigma sqrt(dt) z on the exploration stream's normal draws (row-major, one process per row and
+// action), computed here by hand; start_episode() returns x to 0; deterministic acts draw nothing.
+TEST_F(AgentTest, OrnsteinUhlenbeckNoiseFollowsItsRecursionAndRestartsEachEpisode) {
+  for (const std::string algorithm : {"ddpg", "td3"}) {
+    SCOPED_TRACE(algorithm);
+    const AgentConfig config = ou_config(algorithm);
+    const AgentDims dims{5, 2, 2};
+    const int rows = 3, count = rows * dims.action_dim;
+    auto agent = make_agent(config, dims, 21);
+    core::Rng input_rng(4);
+    const std::vector<float> x = testing::fake_inputs(input_rng, rows, dims);
+    std::vector<float> mu(count), noisy(count), again(count);
+    agent->act(x.data(), rows, true, mu.data());
+
+    core::Rng draws = core::make_rng(21, "exploration");
+    std::vector<double> state(count, 0.0);
+    const double sigma = config.exploration_noise, theta = config.ou_theta, dt = config.ou_dt;
+    double largest_noise = 0.0;
+    for (int step = 0; step < 12; ++step) {
+      if (step == 7) {
+        agent->start_episode();
+        state.assign(count, 0.0);
+      }
+      agent->act(x.data(), rows, false, noisy.data());
+      for (int i = 0; i < count; ++i) {
+        state[i] = state[i] + theta * (0.0 - state[i]) * dt +
+                   sigma * std::sqrt(dt) * core::normal01(draws);
+        const float expected =
+            std::min(1.0f, std::max(-1.0f, mu[i] + static_cast<float>(state[i])));
+        EXPECT_FLOAT_EQ(noisy[i], expected) << "step " << step << " value " << i;
+        largest_noise = std::max(largest_noise, std::abs(state[i]));
+      }
+      agent->act(x.data(), rows, true, again.data());  // draws nothing, moves no process
+      EXPECT_EQ(again, mu);
+    }
+    EXPECT_GT(largest_noise, 0.05);  // the noise is there and not clipped away
+    // Right after a reset the process starts from 0: its first value is sigma sqrt(dt) z.
+    agent->start_episode();
+    core::Rng next = draws;
+    agent->act(x.data(), rows, false, noisy.data());
+    EXPECT_FLOAT_EQ(
+        noisy[0],
+        std::min(1.0f, std::max(-1.0f, mu[0] + static_cast<float>(sigma * std::sqrt(dt) *
+                                                                  core::normal01(next)))));
+    // Within an episode the row count stays; a new episode may choose another one.
+    EXPECT_THROW(agent->act(x.data(), 1, false, noisy.data()), core::Error);
+    agent->start_episode();
+    EXPECT_NO_THROW(agent->act(x.data(), 1, false, noisy.data()));
+  }
+}
+
+// The processes' state is part of the checkpoint: saved mid-episode, a loaded agent continues
+// the same noise bit for bit; a checkpoint written before the state existed reads it as 0.
+TEST_F(AgentTest, OrnsteinUhlenbeckStateIsPartOfTheCheckpoint) {
+  const AgentConfig config = ou_config("td3");
+  const AgentDims dims = uav_dims();
+  core::Rng input_rng(6);
+  const std::vector<float> x = testing::fake_inputs(input_rng, 2, dims);
+  const auto noisy_acts = [&](Agent& agent, int steps) {
+    std::vector<float> trace, a(2);
+    for (int t = 0; t < steps; ++t) {
+      agent.act(x.data(), 2, false, a.data());
+      trace.insert(trace.end(), a.begin(), a.end());
+    }
+    return trace;
+  };
+  testing::TempDir dir("ou_checkpoint");
+  auto straight = make_agent(config, dims, 5);
+  noisy_acts(*straight, 6);
+  straight->save(dir.file("agent.ckpt"));
+  const std::vector<float> expected = noisy_acts(*straight, 6);
+  auto resumed = make_agent(config, dims, 999);
+  resumed->load(dir.file("agent.ckpt"));
+  EXPECT_EQ(noisy_acts(*resumed, 6), expected);
+  // Without its state the same draws give other actions (the state carried something).
+  auto restarted = make_agent(config, dims, 999);
+  restarted->load(dir.file("agent.ckpt"));
+  restarted->start_episode();
+  EXPECT_NE(noisy_acts(*restarted, 6), expected);
+
+  // The format-1 DDPG file of the checkpoint suite has no such entry: as after a reset.
+  AgentConfig old_config = testing::table1_config("ddpg");
+  old_config.hidden = {8, 8};
+  old_config.noise_type = "ornstein_uhlenbeck";
+  const std::string v1 =
+      std::string(SACHER_SOURCE_DIR) + "/tests/agents/data/checkpoint_v1_ddpg.pt";
+  auto old = make_agent(old_config, dims, 0), reset = make_agent(old_config, dims, 0);
+  old->load(v1);
+  reset->load(v1);
+  reset->start_episode();
+  EXPECT_EQ(noisy_acts(*old, 3), noisy_acts(*reset, 3));
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 // test_agents_reference.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "losses.h"
@@ -98,6 +100,116 @@ TEST(Losses, SquashedGaussianBackwardMatchesFiniteDifferences) {
   // The clamped log stds (1.7 above 1, -4 below -3) pass no gradient.
   EXPECT_EQ(d_head[6], 0.0f);
   EXPECT_EQ(d_head[7], 0.0f);
+}
+
+// gSDE's head on one latent row h [2] and two actions, by hand in double as SB3 writes it: mu =
+// hardtanh(m, -2, 2), u = mu + h E, a = tanh(u), sigma_j^2 = sum_i h_i^2 S_ij^2 + 1e-6 and
+// log pi = sum_j [log N(u_j; mu_j, sigma_j) - log(1 - tanh(u_j)^2 + 1e-6)] (atanh(tanh(u)) = u).
+TEST(Losses, StateDependentNoiseGivesSb3sLogProbability) {
+  const StateDependentNoise head{2, 2, 2.0f, 1e-6f};
+  const double h[2] = {0.5, 1.5}, m[2] = {0.4, 2.5};  // the second mean is clipped to 2
+  const double log_std[2][2] = {{-1.0, -0.5}, {0.2, -2.0}}, z[2][2] = {{0.3, -1.1}, {0.8, 0.4}};
+  std::vector<float> latent(2), mean(2), std(4), matrix(4);
+  for (int i = 0; i < 2; ++i) {
+    latent[i] = static_cast<float>(h[i]);
+    mean[i] = static_cast<float>(m[i]);
+    for (int j = 0; j < 2; ++j) {
+      std[i * 2 + j] = std::exp(static_cast<float>(log_std[i][j]));
+      matrix[i * 2 + j] = std[i * 2 + j] * static_cast<float>(z[i][j]);
+    }
+  }
+  double expected = 0.0, u[2];
+  for (int j = 0; j < 2; ++j) {
+    const double mu = std::min(std::max(m[j], -2.0), 2.0);
+    double noise = 0.0, variance = 1e-6;
+    for (int i = 0; i < 2; ++i) {
+      const double s = std::exp(log_std[i][j]);
+      noise += h[i] * s * z[i][j];
+      variance += h[i] * h[i] * s * s;
+    }
+    u[j] = mu + noise;
+    expected += -(noise * noise) / (2 * variance) - 0.5 * std::log(variance) -
+                0.5 * std::log(2 * M_PI) - std::log(1 - std::pow(std::tanh(u[j]), 2) + 1e-6);
+  }
+  StateDependentNoise::Kept kept;
+  kept.resize(1, 2);
+  std::vector<float> action(2), log_prob(1);
+  head.sample(mean.data(), latent.data(), 2, std.data(), matrix.data(), 1, action.data(), 2,
+              log_prob.data(), kept);
+  EXPECT_NEAR(log_prob[0], expected, 1e-4 * std::abs(expected));
+  EXPECT_NEAR(action[0], std::tanh(u[0]), 1e-6);
+  EXPECT_NEAR(action[1], std::tanh(u[1]), 1e-6);
+  EXPECT_FLOAT_EQ(kept.mu[1], 2.0f);
+  // A saturated action (tanh(u) rounds to 1 in float) is read back as atanh(1 - float eps), as
+  // SB3's TanhBijector.inverse does: its log pi stays finite.
+  const std::vector<float> far = {1.0f, 0.0f};  // h E = 20 for the first action
+  const std::vector<float> big_matrix = {40.0f, 0.0f, 0.0f, 0.0f};
+  head.sample(mean.data(), far.data(), 2, std.data(), big_matrix.data(), 1, action.data(), 2,
+              log_prob.data(), kept);
+  EXPECT_EQ(action[0], 1.0f);
+  EXPECT_NEAR(kept.x[0], std::atanh(1.0 - std::numeric_limits<float>::epsilon()), 1e-4);
+  EXPECT_TRUE(std::isfinite(log_prob[0]));
+}
+
+// Its backward against finite differences of J = sum d_action a + d_log_prob sum log pi, in the
+// means, the latent features and log_std (E = exp(log_std) z moves with log_std).
+TEST(Losses, StateDependentNoiseBackwardMatchesFiniteDifferences) {
+  const StateDependentNoise head{2, 3, 2.0f, 1e-6f};
+  const int rows = 2, A = 2, H = 3;
+  std::vector<float> mean = {0.4f, -0.7f, 2.3f, 0.1f};  // 2.3: clipped, no gradient
+  std::vector<float> latent = {0.5f, 1.2f, 0.0f, 0.9f, 0.3f, 1.6f};
+  std::vector<float> log_std = {-1.0f, -0.4f, -0.6f, -1.3f, -0.2f, -0.8f};
+  const std::vector<float> z = {0.7f, -1.1f, 0.4f, 0.9f, -0.3f, 1.5f};
+  const std::vector<float> d_action = {0.3f, -1.1f, 0.6f, 0.25f};
+  const float d_log_prob = 0.45f;
+  const auto forward = [&](const std::vector<float>& m, const std::vector<float>& h,
+                           const std::vector<float>& ls, std::vector<float>& s,
+                           std::vector<float>& e, std::vector<float>& a,
+                           StateDependentNoise::Kept& kept) {
+    s.resize(H * A);
+    e.resize(H * A);
+    for (int k = 0; k < H * A; ++k) {
+      s[k] = std::exp(ls[k]);
+      e[k] = s[k] * z[k];
+    }
+    kept.resize(rows, A);
+    a.resize(rows * A);
+    std::vector<float> lp(rows);
+    head.sample(m.data(), h.data(), H, s.data(), e.data(), rows, a.data(), A, lp.data(), kept);
+    double j = d_log_prob * (static_cast<double>(lp[0]) + lp[1]);
+    for (int k = 0; k < rows * A; ++k) j += d_action[k] * static_cast<double>(a[k]);
+    return j;
+  };
+  std::vector<float> s, e, a;
+  StateDependentNoise::Kept kept;
+  forward(mean, latent, log_std, s, e, a, kept);
+  std::vector<float> d_mean(rows * A), d_latent(rows * H), d_log_std(H * A, 0.0f);
+  head.backward(mean.data(), latent.data(), H, s.data(), e.data(), a.data(), A, d_action.data(),
+                d_log_prob, rows, kept, d_mean.data(), d_latent.data(), d_log_std.data());
+  const auto numeric = [&](std::vector<float>& x, int k) {
+    const float keep = x[k];
+    std::vector<float> s2, e2, a2;
+    StateDependentNoise::Kept k2;
+    x[k] = keep + 1e-2f;
+    const double up = forward(mean, latent, log_std, s2, e2, a2, k2);
+    x[k] = keep - 1e-2f;
+    const double down = forward(mean, latent, log_std, s2, e2, a2, k2);
+    x[k] = keep;
+    return (up - down) / 2e-2;
+  };
+  for (int k = 0; k < rows * A; ++k) {
+    const double n = numeric(mean, k);
+    EXPECT_NEAR(d_mean[k], n, 2e-3 + 1e-2 * std::abs(n)) << "mean " << k;
+  }
+  EXPECT_EQ(d_mean[2], 0.0f);
+  for (int k = 0; k < rows * H; ++k) {
+    const double n = numeric(latent, k);
+    EXPECT_NEAR(d_latent[k], n, 2e-3 + 1e-2 * std::abs(n)) << "latent " << k;
+  }
+  for (int k = 0; k < H * A; ++k) {
+    const double n = numeric(log_std, k);
+    EXPECT_NEAR(d_log_std[k], n, 2e-3 + 1e-2 * std::abs(n)) << "log_std " << k;
+  }
 }
 
 TEST(Losses, TemperatureLossIsMinusAlphaTimesTheEntropyGap) {

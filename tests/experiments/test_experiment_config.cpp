@@ -61,16 +61,29 @@ TEST(ExperimentConfig, TheResolvedFileParsesToItself) {
   EXPECT_CONTAINS(again.env_yaml, "goal_radius: 0.5");
 }
 
+TEST(ExperimentConfig, HerOnAnEnvWithoutAGoalNamesTheEnv) {
+  const std::string error = error_of(kMinimal, {"env.name=pendulum"});
+  EXPECT_NE(error.find("algorithms[0].replay.sampler"), std::string::npos) << error;
+  EXPECT_NE(error.find("env Pendulum-v1 has no goal (goal_dim 0)"), std::string::npos) << error;
+  const ExperimentConfig e = parse_experiment(
+      "name: t\nenv: {name: pendulum}\nalgorithms:\n  - name: sac\n  - name: td3\n"
+      "train: {schedule: per_step, train_freq: 32}\n",
+      "exp.yaml");
+  EXPECT_EQ(e.algorithms[1].train.train_freq, 32);
+  EXPECT_NE(error_of(kMinimal, {"train.train_freq=0"}).find("train.train_freq"), std::string::npos);
+}
+
 TEST(ExperimentConfig, EveryShippedExperimentParses) {
   const std::string root = std::string(SACHER_SOURCE_DIR) + "/experiments";
   int files = 0;
-  for (const std::string& folder : {root, root + "/study", root + "/comparison"})
+  for (const std::string& folder :
+       {root, root + "/study", root + "/comparison", root + "/standard"})
     for (const auto& entry : std::filesystem::directory_iterator(folder))
       if (entry.path().extension() == ".yaml") {
         EXPECT_NO_THROW(load_experiment(entry.path().string())) << entry.path();
         ++files;
       }
-  EXPECT_GE(files, 15);
+  EXPECT_GE(files, 19);
   const auto resolved = [&](const std::string& file) {
     return YAML::Load(load_experiment(root + file).resolved_yaml);
   };

@@ -2,6 +2,8 @@
 // Budgets are env steps and updates, fixed by the experiment text; each run takes seconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sacher/core/logging.h"
 #include "sacher/experiments/runner.h"
 #include "sacher/experiments/trainer.h"
@@ -73,6 +75,70 @@ TEST(Learning, DdpgSolvesTheDenseTask) {
   // DDPG reaches 90 % and then oscillates (its known instability): the budget asks it to
   // reach the threshold once, on a landing area twice as wide.
   EXPECT_GE(learn("ddpg", "dense", 10, "", 0.2).best_success, 0.9);
+}
+
+// The standard tasks' envs, each learned in seconds at small sizes (experiments/standard has
+// the published protocols). `yaml` is a whole experiment with one algorithm and one seed; the
+// result is its progress.csv column `column` per epoch.
+std::vector<double> learn_curve(const std::string& name, const std::string& yaml,
+                                const std::string& column) {
+  const ExperimentConfig e = parse_experiment(yaml, name + ".yaml");
+  const std::string dir = testing::fresh_dir("learn_" + name);
+  set_torch_threads(1);
+  Trainer(e, e.trials()[0], dir, core::make_logger("learn", dir + "/train.log", false)).run();
+  const auto table = core::read_csv(dir + "/progress.csv");
+  std::vector<double> curve;
+  for (const auto& row : table.rows) curve.push_back(row[table.column(column)]);
+  std::printf("%s: %s per epoch:", name.c_str(), column.c_str());
+  for (double v : curve) std::printf(" %.3g", v);
+  std::printf("\n");
+  return curve;
+}
+
+TEST(Learning, SacRaisesThePendulumReturnFromChance) {
+  // 6000 env steps (30 episodes of 200), one update per step at RLtools' sizes. Uniform
+  // random torques score about -1200 per episode; a swung-up pendulum about -150.
+  const auto curve =
+      learn_curve("pendulum_sac",
+                  "name: p\nenv: {name: pendulum}\nalgorithms:\n  - name: sac\n"
+                  "    agent: {hidden: [64, 64], batch_size: 100, lr_actor: 1.0e-3,\n"
+                  "            lr_critic: 1.0e-3, lr_alpha: 1.0e-3}\n"
+                  "seeds: [0]\n"
+                  "train: {epochs: 6, episodes_per_epoch: 5, schedule: per_step,\n"
+                  "        random_steps: 100, learning_starts: 100,\n"
+                  "        checkpoint_every: 100, tensorboard: false}\n"
+                  "evaluation: {episodes: 10, test_episodes: 10}\n",
+                  "eval_return");
+  EXPECT_LT(curve.front(), -700);
+  EXPECT_GT(curve.back(), -400);
+}
+
+// Bit flipping with 8 bits and a random goal per episode: only HER sees a success. A low
+// initial temperature: from SB3's 1.0 the entropy bonus outweighs the -1 rewards for
+// thousands of steps.
+std::vector<double> learn_bits(const std::string& preset, int epochs) {
+  return learn_curve(
+      "bits_" + preset,
+      "name: b\nenv: {name: bit_flipping, n_bits: 8}\nalgorithms:\n  - name: " + preset +
+          "\n    agent: {hidden: [64, 64], batch_size: 128, gamma: 0.98, "
+          "initial_alpha: 0.05}\n" +
+          (preset == "sacher" ? "    replay: {her_strategy: future}\n" : "") +
+          "seeds: [0]\n"
+          "train: {epochs: " +
+          std::to_string(epochs) +
+          ", episodes_per_epoch: 50, schedule: per_step,\n"
+          "        random_steps: 400, learning_starts: 400,\n"
+          "        checkpoint_every: 100, tensorboard: false}\n"
+          "evaluation: {episodes: 100, test_episodes: 10}\n",
+      "eval_success");
+}
+
+TEST(Learning, SacherFlipsTheBitsThatPlainSacCannot) {
+  // 20 epochs of 50 episodes (at most 8000 env steps, one update per step).
+  const auto her = learn_bits("sacher", 20);
+  EXPECT_GE(her.back(), 0.8);
+  const auto plain = learn_bits("sac", 20);
+  EXPECT_LE(*std::max_element(plain.begin(), plain.end()), 0.1);
 }
 
 }  // namespace

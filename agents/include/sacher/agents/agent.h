@@ -8,10 +8,10 @@
 // Algorithms: "sac" (Haarnoja et al. 2018, paper Sec. 2.1, eqs. 2-6), "ddpg" (Lillicrap et al.
 // 2016) and "td3" (Fujimoto et al. 2018). SACHER is "sac" fed by the HER sampler.
 //
-// Random streams (core/rng.h): network initialisation and policy noise (SAC sampling, TD3
-// target smoothing) draw from a torch CPU generator seeded with derive_seed(trial_seed,
-// "torch"); DDPG/TD3 exploration noise draws from core::make_rng(trial_seed, "exploration").
-// The global torch generator is never used.
+// Random streams (core/rng.h): network initialisation and policy noise (SAC sampling and its
+// gSDE exploration matrices, TD3 target smoothing) draw from a torch CPU generator seeded with
+// derive_seed(trial_seed, "torch"); DDPG/TD3 exploration noise (Gaussian or Ornstein-Uhlenbeck)
+// draws from core::make_rng(trial_seed, "exploration"). The global torch generator is never used.
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -64,7 +64,8 @@ struct UpdateStats {
 struct PolicyStats {
   double mean_abs_mu =
       std::numeric_limits<double>::quiet_NaN();  ///< mean |mu| over rows and actions
-  double mean_sigma = std::numeric_limits<double>::quiet_NaN();  ///< mean exp(clamped log_std)
+  /// mean exp(clamped log_std); gSDE: mean sqrt(sum_i h_i^2 exp(log_std_ij)^2 + 1e-6)
+  double mean_sigma = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What the exported policy needs from the environment.
@@ -107,6 +108,15 @@ struct SacConfig {
   /// k < cql_actions (0: none; docs/extending.md).
   double cql_weight = 0.0;
   int cql_actions = 10;
+  /// Generalised state-dependent exploration (gSDE; Raffin et al. 2022, SB3 SAC use_sde): the
+  /// policy is tanh(mu(s) + h(s) E) with mu = hardtanh(mean head, -2, 2), h the actor's last
+  /// hidden layer and E [H, A] an exploration matrix of N(0, exp(log_std)^2) entries, log_std a
+  /// learned [H, A] matrix in place of the log-std head (log_std_min and log_std_max unused).
+  /// An update samples E once for all its draws; acting keeps one E per episode (start_episode)
+  /// or per sde_sample_freq noisy acts.
+  bool use_sde = false;
+  double log_std_init = -3.0;  ///< gSDE: every log_std entry at the start (SB3; the zoo -3.67)
+  int sde_sample_freq = -1;    ///< gSDE: a new acting E every n noisy acts; -1: once an episode
 };
 
 /// TD3's own keys (its actor delay is actor_update_interval, which every algorithm has).
@@ -146,7 +156,15 @@ struct AgentConfig {
   /// The actor (SAC: and alpha) steps every n updates: TD3's policy delay (TD3 default 2).
   int actor_update_interval = 1;
   int target_update_interval = 1;  ///< the Polyak step every n updates (TD3 default 2)
-  double exploration_noise = 0.1;  ///< DDPG, TD3: Gaussian action noise std (action units)
+  /// DDPG, TD3: the action noise std (action units): of each draw (normal), or the sigma of the
+  /// Ornstein-Uhlenbeck process (rl-baselines3-zoo's noise_std).
+  double exploration_noise = 0.1;
+  /// DDPG, TD3: "normal" (independent Gaussian draws) or "ornstein_uhlenbeck" (SB3's
+  /// OrnsteinUhlenbeckActionNoise with mean 0: x <- x + ou_theta (0 - x) ou_dt +
+  /// exploration_noise sqrt(ou_dt) N(0, 1), from x = 0 at the start of every episode).
+  std::string noise_type = "normal";
+  double ou_theta = 0.15;  ///< DDPG, TD3: the Ornstein-Uhlenbeck pull towards 0 (SB3 theta)
+  double ou_dt = 0.01;     ///< DDPG, TD3: the Ornstein-Uhlenbeck time step (SB3 dt)
   /// Actor-side term: the actor loss adds action_penalty * mean_i |a_i|^2 of the policy's
   /// actions a in [-1, 1]^A (0: none; docs/extending.md).
   double action_penalty = 0.0;
@@ -186,6 +204,10 @@ class Agent {
   virtual void act(const float* obs_goal, int n, bool deterministic, float* action) = 0;
   /// The action distribution on `n` raw inputs (no random draws: training is unchanged).
   virtual PolicyStats policy_stats(const float* /*obs_goal*/, int /*n*/) { return {}; }
+  /// A training episode begins (the trainer calls it right after the environment's reset):
+  /// exploration that lasts an episode starts afresh (DDPG/TD3's Ornstein-Uhlenbeck noise returns
+  /// to 0; SAC with gSDE samples a new exploration matrix). Not needed for deterministic acts.
+  virtual void start_episode() {}
   /// Feeds raw inputs obs_goal: [n, obs_dim + goal_dim] to the running normaliser (a no-op
   /// when normalize_observations is off).
   virtual void observe(const float* obs_goal, int n) = 0;

@@ -78,8 +78,10 @@ std::vector<ReferenceResult> evaluate_references(envs::GoalEnv& env,
                                                  const std::vector<envs::Task>& fixed_tasks);
 
 /// reference.csv: controller,tasks (test | fixed),episodes,success,collision,clean_success,
-/// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced,mean_return.
-std::string reference_csv(const std::vector<ReferenceResult>& references);
+/// clean_success_ci_lo,clean_success_ci_hi,clean_success_unforced, and for an env not ranked by
+/// clean success, mean_return.
+std::string reference_csv(const std::vector<ReferenceResult>& references,
+                          envs::Headline headline = envs::Headline::kCleanSuccess);
 /// The markdown table of the same: the success columns, or for an env ranked by return
 /// (envs::Headline::kReturn) the mean return and its spread over the tasks.
 std::string reference_table_md(const std::vector<ReferenceResult>& references,

@@ -172,8 +172,11 @@ std::string failure_agreement_md(const FailureAgreement& agreement);
 std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
 /// pair (improvement.csv), one per group and threshold (profile.csv).
-std::string group_csv_header();
-std::string group_csv_row(const GroupStats& g);
+/// Ranked by success or return, the header and row end with the headline's columns
+/// (test_score_iqm ... final_score_max); ranked by clean success they are the clean ones.
+std::string group_csv_header(envs::Headline headline = envs::Headline::kCleanSuccess);
+std::string group_csv_row(const GroupStats& g,
+                          envs::Headline headline = envs::Headline::kCleanSuccess);
 std::string improvement_csv(const ComparisonStats& stats);
 std::string profile_csv(const ComparisonStats& stats);
 

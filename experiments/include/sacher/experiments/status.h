@@ -1,7 +1,10 @@
 #pragma once
 // status.yaml of a trial: what a progress view (local or Slurm) reads without touching the
 // trial's process. Written atomically by the trial.
+#include <cmath>
 #include <string>
+
+#include "sacher/envs/goal_env.h"
 
 namespace sacher::experiments {
 
@@ -11,6 +14,7 @@ struct TrialStatus {
   int epoch = 0;                  ///< epochs completed
   int epochs = 0;                 ///< epochs planned
   double eval_success = 0;        ///< the latest evaluation
+  double eval_return = NAN;       ///< its mean return (NaN in files of earlier builds)
   double wall_time_s = 0;         ///< training time so far
   double eta_s = 0;               ///< estimated time left
   std::string error;              ///< why it failed
@@ -32,6 +36,10 @@ std::string shown_state(const TrialStatus& s);
 std::string host_name();
 /// The current Unix time [s].
 double unix_time();
+
+/// The latest evaluation as the progress views show it: "eval success  83.0 %", or for an env
+/// ranked by return "eval return  -145.6".
+std::string eval_cell(const TrialStatus& s, envs::Headline headline);
 
 /// Writes `<trial_dir>/status.yaml` atomically.
 void write_status(const std::string& trial_dir, const TrialStatus& status);
