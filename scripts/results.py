@@ -189,11 +189,24 @@ def documents():
     return docs
 
 
+def result_names(base):
+    """The experiments under BASE: NAME for BASE/NAME/config.yaml, and GROUP/NAME for
+    BASE/GROUP/NAME/config.yaml (docs/results/standard/pendulum)."""
+    names = []
+    for entry in sorted(os.listdir(base)):
+        if os.path.isfile(os.path.join(base, entry, "config.yaml")):
+            names.append(entry)
+        elif os.path.isdir(os.path.join(base, entry)):
+            names += [f"{entry}/{sub}" for sub in sorted(os.listdir(os.path.join(base, entry)))
+                      if os.path.isfile(os.path.join(base, entry, sub, "config.yaml"))]
+    return names
+
+
 def report_figures(base):
     """Every number of the generated tables under BASE, per report folder ("NAME/report"):
     markdown as printed, CSV fractions also as percentages."""
     figures = {}
-    for name in os.listdir(base):
+    for name in result_names(base):
         report, numbers = os.path.join(base, name, "report"), set()
         for table in os.listdir(report) if os.path.isdir(report) else []:
             if table.endswith((".md", ".csv")) and table != "profile.csv":
@@ -288,8 +301,7 @@ def committed_policies(name):
 
 
 def regenerate(args):
-    names = sorted(n for n in os.listdir(RESULTS)
-                   if os.path.isfile(os.path.join(RESULTS, n, "config.yaml")))
+    names = result_names(RESULTS)
     problems = []
     with tempfile.TemporaryDirectory() as tmp, \
             concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:

@@ -34,6 +34,7 @@ MountainCarEnv::MountainCarEnv(MountainCarConfig config) : config_(config), rng_
   spec_.max_steps = config_.max_steps;
   spec_.action_scale = {1.0f};
   spec_.headline = Headline::kReturn;
+  spec_.return_milestones = {0.0, 90.0};  // the report's "env steps to" levels
   obs_.observation.assign(2, 0.0f);
   result_.obs.observation.assign(2, 0.0f);
 }

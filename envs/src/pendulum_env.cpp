@@ -41,6 +41,7 @@ PendulumEnv::PendulumEnv(PendulumConfig config) : config_(config), rng_(0) {
   spec_.max_steps = config_.max_steps;
   spec_.action_scale = {static_cast<float>(kMaxTorque)};
   spec_.headline = Headline::kReturn;
+  spec_.return_milestones = {-400.0, -200.0};  // the report's "env steps to" levels
   obs_.observation.assign(3, 0.0f);
   result_.obs.observation.assign(3, 0.0f);
 }

@@ -23,11 +23,14 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
   std::vector<std::string> curves;  // LABEL=TRIAL_DIR,... for scripts/study.py
   std::ostringstream references_md, references_csv;
   std::set<std::string> reference_sets;
+  std::vector<double> return_milestones;  // the first run's env's
   for (const std::string& run_dir : run_dirs) {
     SACHER_CHECK(core::path_exists(run_folder::config(run_dir)),
                  run_dir << ": not a run folder (no config.yaml)");
     const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
-    const envs::Headline headline = e.make_env()->spec().headline;
+    const envs::EnvSpec spec = e.make_env()->spec();
+    const envs::Headline headline = spec.headline;
+    if (run_dir == run_dirs.front()) return_milestones = spec.return_milestones;
     // Runs are named by their folder as given (two machines' runs may share a name).
     fs::path normal = fs::path(run_dir).lexically_normal();
     if (normal.filename().empty()) normal = normal.parent_path();
@@ -73,12 +76,12 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     }
   }
   SACHER_CHECK(!curves.empty(), "compare: no trial of these run folders has an evaluation yet");
-  const ComparisonStats stats = compare_groups(trials, report_bootstrap());
+  const ComparisonStats stats = compare_groups(trials, report_bootstrap(), return_milestones);
   std::ostringstream csv, md;
-  csv << "run,algorithm," << group_csv_header(stats.headline) << "\n";
+  csv << "run,algorithm," << group_csv_header(stats) << "\n";
   for (size_t g = 0; g < stats.groups.size(); ++g)
     csv << group_runs[g] << "," << group_algorithms[g] << ","
-        << group_csv_row(stats.groups[g], stats.headline) << "\n";
+        << group_csv_row(stats.groups[g], stats) << "\n";
   md << "# Comparison\n\nPer run and algorithm (run/algorithm): held-out "
      << (stats.headline == envs::Headline::kCleanSuccess ? "clean success"
                                                          : envs::headline_name(stats.headline))

@@ -163,7 +163,8 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
 
   reconcile_with_slurm(run_dir, e, trials);
 
-  const ComparisonStats stats = compare_groups(trials, report_bootstrap());
+  const ComparisonStats stats =
+      compare_groups(trials, report_bootstrap(), env->spec().return_milestones);
   const auto test_tasks =
       evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
   const auto references =
@@ -174,8 +175,8 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const MarginTable by_margin = margin_table(trials, margins);
 
   std::ostringstream csv, md;
-  csv << "algorithm," << group_csv_header(headline) << "\n";
-  for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g, headline) << "\n";
+  csv << "algorithm," << group_csv_header(stats) << "\n";
+  for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g, stats) << "\n";
   md << "# " << e.name << "\n\n"
      << test_set_note(e, references, headline) << "\n"
      << headline_table_md(stats) << "\n"

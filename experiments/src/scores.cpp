@@ -134,7 +134,8 @@ TrialScores read_trial_scores(const std::string& dir, const std::string& group, 
 }
 
 ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
-                               const core::BootstrapOptions& bootstrap) {
+                               const core::BootstrapOptions& bootstrap,
+                               const std::vector<double>& return_milestones) {
   ComparisonStats out;
   out.bootstrap = bootstrap;
   const std::vector<std::string> names = group_names(trials);
@@ -146,6 +147,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
                      << t.group << " by " << envs::headline_name(t.headline)
                      << "; compare runs of one kind of env");
   const bool by_return = out.headline == envs::Headline::kReturn;
+  out.milestone_levels = by_return ? return_milestones : kMilestoneLevels;
   if (by_return) {
     // Thresholds over the range the held-out returns span.
     double lo = INFINITY, hi = -INFINITY;
@@ -163,7 +165,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
   for (size_t gi = 0; gi < names.size(); ++gi) {
     GroupStats g;
     g.group = names[gi];
-    if (!by_return) g.milestones.resize(kMilestoneLevels.size());
+    g.milestones.resize(out.milestone_levels.size());
     std::vector<double> success, collision, unforced, final_clean, final_success, final_collision,
         final_score;
     std::array<std::vector<double>, 3> unforced_failed;  // per seed, as unforced_failures
@@ -182,8 +184,8 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
         final_score.push_back(t.final_score());
         g.max_env_steps = std::max(g.max_env_steps, t.env_steps_total);
         for (size_t m = 0; m < g.milestones.size(); ++m)
-          if (auto at = core::sustained_milestone(t.env_steps, t.score_curve(), kMilestoneLevels[m],
-                                                  kMilestoneWindow))
+          if (auto at = core::sustained_milestone(t.env_steps, t.score_curve(),
+                                                  out.milestone_levels[m], kMilestoneWindow))
             g.milestones[m].push_back(*at);
         g.wall_mean += t.wall_time_s;
         g.steps_mean += t.env_steps_total;
@@ -316,10 +318,11 @@ std::string score_table_md(const ComparisonStats& s) {
   std::ostringstream md;
   md << "| algorithm | seeds | held-out " << words << " IQM [95 % CI over seeds] | [CI given the "
      << "seeds] | curve " << words << " mean (min-max) | ";
-  const bool milestones = h != envs::Headline::kReturn;
-  if (milestones) md << "env steps to 50 % | to 80 % | ";
-  md << "wall time per trial [min] | env steps per trial |\n|---|---|---|---|---|"
-     << (milestones ? "---|---|" : "") << "---|---|\n";
+  for (size_t m = 0; m < s.milestone_levels.size(); ++m)
+    md << (m == 0 ? "env steps to " : "to ") << score_text(s.milestone_levels[m], h) << " | ";
+  md << "wall time per trial [min] | env steps per trial |\n|---|---|---|---|---|";
+  for (size_t m = 0; m < s.milestone_levels.size(); ++m) md << "---|";
+  md << "---|---|\n";
   for (const auto& g : s.groups) {
     md << "| " << g.group << " | " << seeds_cell(g) << " | " << score_ci(g.score_iqm, h) << " | "
        << (std::isfinite(g.score_iqm_tasks.value)
@@ -565,7 +568,10 @@ std::string interval_notes_md(const ComparisonStats& s) {
      << (s.headline == envs::Headline::kSuccess ? "success" : "clean success")
      << " on the fixed tasks reaches the level.";
   if (s.headline == envs::Headline::kReturn)
-    md << " Ranked by return: no milestones; the profile's thresholds span the returns.";
+    md << " Ranked by return: the milestones are the env's return levels, reached by the mean of "
+          "the last "
+       << kMilestoneWindow << " evaluations of the return; the profile's thresholds span the "
+       << "held-out returns.";
   size_t fewest = SIZE_MAX;
   for (const auto& g : s.groups)
     if (g.with_heldout > 0) fewest = std::min(fewest, static_cast<size_t>(g.with_heldout));
@@ -595,7 +601,20 @@ std::string interval_notes_md(const ComparisonStats& s) {
   return md.str();
 }
 
-std::string group_csv_header(envs::Headline headline) {
+namespace {
+std::string return_milestone_columns(const ComparisonStats& s) {
+  if (s.headline != envs::Headline::kReturn) return "";
+  std::string h;
+  for (double level : s.milestone_levels) {
+    const std::string l = core::format_number(level);
+    h += ",steps_to_return_" + l + "_mean,reached_return_" + l;
+  }
+  return h;
+}
+}  // namespace
+
+std::string group_csv_header(const ComparisonStats& s) {
+  const envs::Headline headline = s.headline;
   std::string h =
       "trials,failed,epochs,heldout_trials,test_clean_success_iqm,test_clean_success_ci_lo,"
       "test_clean_success_ci_hi,test_clean_success_task_ci_lo,test_clean_success_task_ci_hi,"
@@ -612,10 +631,13 @@ std::string group_csv_header(envs::Headline headline) {
          (headline == envs::Headline::kCleanSuccess
               ? ""
               : ",test_score_iqm,test_score_ci_lo,test_score_ci_hi,test_score_task_ci_lo,"
-                "test_score_task_ci_hi,final_score_mean,final_score_min,final_score_max");
+                "test_score_task_ci_hi,final_score_mean,final_score_min,final_score_max" +
+                    return_milestone_columns(s));
 }
 
-std::string group_csv_row(const GroupStats& g, envs::Headline headline) {
+std::string group_csv_row(const GroupStats& g, const ComparisonStats& s) {
+  const envs::Headline headline = s.headline;
+  const bool by_return = headline == envs::Headline::kReturn;
   std::ostringstream r;
   r << g.trials << "," << g.failed << "," << g.epochs << "," << g.with_heldout << ","
     << number(g.clean_iqm.value) << "," << number(g.clean_iqm.ci.lo) << ","
@@ -627,14 +649,18 @@ std::string group_csv_row(const GroupStats& g, envs::Headline headline) {
     << number(g.final_success_max) << "," << number(g.final_collision_mean) << ","
     << number(g.final_clean_mean) << "," << number(g.final_clean_min) << ","
     << number(g.final_clean_max);
-  for (const auto& reached : g.milestones)
-    r << ","
-      << number(reached.size() == static_cast<size_t>(g.with_curve) && !reached.empty()
-                    ? core::mean(reached)
-                    : NAN)
-      << "," << reached.size();
-  if (g.milestones.empty())  // ranked by return: no success milestones
+  const auto milestone_cells = [&] {
+    for (const auto& reached : g.milestones)
+      r << ","
+        << number(reached.size() == static_cast<size_t>(g.with_curve) && !reached.empty()
+                      ? core::mean(reached)
+                      : NAN)
+        << "," << reached.size();
+  };
+  if (by_return)  // no success milestones; the return's come at the end
     for (size_t m = 0; m < kMilestoneLevels.size(); ++m) r << ",,";
+  else
+    milestone_cells();
   r << "," << number(g.with_curve ? g.wall_mean : NAN) << ","
     << number(g.with_curve ? g.steps_mean : NAN) << ","
     << number(g.with_curve ? g.updates_mean : NAN) << ","
@@ -645,6 +671,7 @@ std::string group_csv_row(const GroupStats& g, envs::Headline headline) {
       << number(g.score_iqm.ci.hi) << "," << number(g.score_iqm_tasks.ci.lo) << ","
       << number(g.score_iqm_tasks.ci.hi) << "," << number(g.final_score_mean) << ","
       << number(g.final_score_min) << "," << number(g.final_score_max);
+  if (by_return) milestone_cells();
   return r.str();
 }
 

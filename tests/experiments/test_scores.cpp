@@ -94,7 +94,7 @@ TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   // Seeded: the same numbers again.
   const ComparisonStats again = compare_groups(trials, {4000, 3, 0.95});
   EXPECT_EQ(again.groups[0].clean_iqm.ci.lo, a.clean_iqm.ci.lo);
-  EXPECT_EQ(group_csv_row(again.groups[1]), group_csv_row(s.groups[1]));
+  EXPECT_EQ(group_csv_row(again.groups[1], again), group_csv_row(s.groups[1], s));
 }
 
 // A trial of an env ranked by return: held-out returns `returns` (one per task), a curve of
@@ -120,7 +120,7 @@ TEST(Scores, ReturnHeadlineByHand) {
       return_trial("a", 2, {-140, -140}, -140), return_trial("a", 3, {-250, -150}, -200),
       return_trial("b", 0, {-300, -300}, -300), return_trial("b", 1, {-250, -250}, -250),
       return_trial("b", 2, {-400, -400}, -400), return_trial("b", 3, {-350, -350}, -350)};
-  const ComparisonStats s = compare_groups(trials, {2000, 3, 0.95});
+  const ComparisonStats s = compare_groups(trials, {2000, 3, 0.95}, {-400, -100});
   EXPECT_EQ(s.headline, envs::Headline::kReturn);
   ASSERT_EQ(s.groups.size(), 2u);
   // IQM of 4 runs: the middle two. a: {-200, -160, -150, -140} -> -155; b: -325.
@@ -136,9 +136,16 @@ TEST(Scores, ReturnHeadlineByHand) {
   // Every run of a beats every run of b.
   ASSERT_EQ(s.improvements.size(), 1u);
   EXPECT_DOUBLE_EQ(s.improvements[0].p.value, 1.0);
-  // No success milestones; profile thresholds from the lowest (-400) to the highest (-140)
-  // held-out return; at tau = -400 + 260 * 0.5 = -270 all of a and one of b (-250) lie above.
-  EXPECT_TRUE(s.groups[0].milestones.empty());
+  // Return milestones on the curve -1200, -800, -400, -300, -200, f: the first 5-evaluation
+  // mean is -580; the second (-1700 + f) / 5 reaches -400 where f >= -300: every seed of a, two
+  // of b (-300 and -250), at the 6th evaluation (6000 steps). -100 is never reached.
+  ASSERT_EQ(s.groups[0].milestones.size(), 2u);
+  EXPECT_EQ(s.groups[0].milestones[0], (std::vector<double>{6000, 6000, 6000, 6000}));
+  EXPECT_EQ(s.groups[1].milestones[0], (std::vector<double>{6000, 6000}));
+  EXPECT_TRUE(s.groups[0].milestones[1].empty());
+  EXPECT_NE(headline_table_md(s).find("env steps to -400.0 | to -100.0 |"), std::string::npos);
+  // Profile thresholds from the lowest (-400) to the highest (-140) held-out return; at
+  // tau = -400 + 260 * 0.5 = -270 all of a and one of b (-250) lie above.
   ASSERT_EQ(s.profile_taus.size(), 101u);
   EXPECT_DOUBLE_EQ(s.profile_taus.front(), -400);
   EXPECT_DOUBLE_EQ(s.profile_taus.back(), -140);
@@ -149,8 +156,10 @@ TEST(Scores, ReturnHeadlineByHand) {
   EXPECT_NE(table.find("-155.0 ["), std::string::npos) << table;
   EXPECT_EQ(table.find("clean"), std::string::npos) << table;
   EXPECT_NE(improvement_table_md(s).find("P(X > Y) on held-out mean return"), std::string::npos);
-  // The CSV row has as many cells as the header, milestones empty.
-  const std::string header = group_csv_header(), row = group_csv_row(s.groups[0]);
+  // The CSV row has as many cells as the header, with the headline's and the milestones'.
+  const std::string header = group_csv_header(s), row = group_csv_row(s.groups[0], s);
+  EXPECT_NE(header.find(",test_score_iqm,"), std::string::npos);
+  EXPECT_NE(header.find(",steps_to_return_-400_mean,reached_return_-400,"), std::string::npos);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
 }
 

@@ -38,6 +38,9 @@ struct EnvSpec {
   int max_steps = 0;                            ///< steps before truncation (or the terminal step)
   std::vector<float> action_scale;              ///< env action = clip(a, -1, 1) * action_scale
   Headline headline = Headline::kCleanSuccess;  ///< what the report ranks policies by
+  /// For an env ranked by return: the returns whose first sustained reach on the curve the
+  /// report gives in env steps (as "env steps to 80 %" for success), in increasing order.
+  std::vector<double> return_milestones;
 };
 
 /// What the agent sees at one instant.

@@ -88,6 +88,9 @@ struct Improvement {
 /// The whole comparison.
 struct ComparisonStats {
   envs::Headline headline = envs::Headline::kCleanSuccess;  ///< every trial's
+  /// The milestone levels of GroupStats::milestones: kMilestoneLevels (shares) for success,
+  /// the env's return_milestones for return.
+  std::vector<double> milestone_levels;
   std::vector<GroupStats> groups;
   std::vector<Improvement> improvements;  ///< each pair (X listed before Y) with held-out scores
   std::vector<double> profile_taus;
@@ -107,9 +110,11 @@ void reconcile_with_slurm(const std::string& run_dir, const ExperimentConfig& e,
 /// Groups are the distinct TrialScores::group values in order of first appearance. The trials
 /// must share one headline (an Error names the groups otherwise); the probability of
 /// improvement and the performance profiles are on it (profile thresholds: 0 to 1 for
-/// success, 101 points over the scores' range for return). Milestones are for success only.
+/// success, 101 points over the scores' range for return). Milestones: kMilestoneLevels of the
+/// success curve, or `return_milestones` (envs::EnvSpec) of the return curve.
 ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
-                               const core::BootstrapOptions& bootstrap);
+                               const core::BootstrapOptions& bootstrap,
+                               const std::vector<double>& return_milestones = {});
 
 /// "83.9 [82.3, 85.6]"-style cells (percent) and the tables: the headline table and the
 /// probability of improvement, in markdown.
@@ -173,10 +178,10 @@ std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
 /// pair (improvement.csv), one per group and threshold (profile.csv).
 /// Ranked by success or return, the header and row end with the headline's columns
-/// (test_score_iqm ... final_score_max); ranked by clean success they are the clean ones.
-std::string group_csv_header(envs::Headline headline = envs::Headline::kCleanSuccess);
-std::string group_csv_row(const GroupStats& g,
-                          envs::Headline headline = envs::Headline::kCleanSuccess);
+/// (test_score_iqm ... final_score_max, and for return steps_to_return_<level>_mean,
+/// reached_return_<level> per milestone); ranked by clean success they are the clean ones.
+std::string group_csv_header(const ComparisonStats& stats);
+std::string group_csv_row(const GroupStats& g, const ComparisonStats& stats);
 std::string improvement_csv(const ComparisonStats& stats);
 std::string profile_csv(const ComparisonStats& stats);
 
