@@ -3,7 +3,8 @@
 # 10k env steps, the first 100 uniformly random, then one update per step (9,900 updates),
 # actor and critics 64 x 64 (ReLU), batch 100, Adam 1e-3, gamma 0.99, tau 0.005, temperature
 # learned from 0.5 towards -dim(A), replay of 10k transitions. For the speed figure: the
-# whole command is timed (scripts/bench.sh standard rows); one seed, no plots, no tensorboard.
+# whole command is timed (scripts/bench_standard.py); one seed, no plots, no tensorboard, 10
+# held-out episodes.
 name: pendulum_rltools
 env:
   name: pendulum
@@ -24,7 +25,7 @@ train:
   tensorboard: false
 evaluation:
   episodes: 10
-  test_episodes: 100
+  test_episodes: 10
 report:
   plots: false
   paths: 0
