@@ -565,13 +565,13 @@ std::string interval_notes_md(const ComparisonStats& s) {
         "own noise. "
         "Milestones: the first evaluation at which the mean of the last "
      << kMilestoneWindow << " evaluations of "
-     << (s.headline == envs::Headline::kSuccess ? "success" : "clean success")
+     << (s.headline == envs::Headline::kSuccess  ? "success"
+         : s.headline == envs::Headline::kReturn ? "the mean return"
+                                                 : "clean success")
      << " on the fixed tasks reaches the level.";
   if (s.headline == envs::Headline::kReturn)
-    md << " Ranked by return: the milestones are the env's return levels, reached by the mean of "
-          "the last "
-       << kMilestoneWindow << " evaluations of the return; the profile's thresholds span the "
-       << "held-out returns.";
+    md << " Ranked by return: the levels are the env's; the profile's thresholds span the "
+          "held-out returns.";
   size_t fewest = SIZE_MAX;
   for (const auto& g : s.groups)
     if (g.with_heldout > 0) fewest = std::min(fewest, static_cast<size_t>(g.with_heldout));

@@ -1,0 +1,7 @@
+state: done
+epoch: 20
+epochs: 20
+eval_success: 0
+wall_time_s: 235.991980865
+eta_s: 0
+error: ""
