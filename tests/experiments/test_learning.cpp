@@ -141,5 +141,47 @@ TEST(Learning, SacherFlipsTheBitsThatPlainSacCannot) {
   EXPECT_LE(*std::max_element(plain.begin(), plain.end()), 0.1);
 }
 
+TEST(Learning, SacherLearnsToPark) {
+  // parking-v0 (2021): at most 20k env steps, one update per step, small networks. Random
+  // actions park about 1 % of the time (the report's reference row).
+  const auto curve = learn_curve(
+      "parking_sacher",
+      "name: p\nenv: {name: parking}\nalgorithms:\n  - name: sacher\n"
+      "    agent: {hidden: [64, 64], batch_size: 256, gamma: 0.98, lr_actor: 1.0e-3,\n"
+      "            lr_critic: 1.0e-3, lr_alpha: 1.0e-3}\n"
+      "    replay: {her_strategy: future, her_k: 4, her_variant: sampled}\n"
+      "seeds: [0]\n"
+      "train: {epochs: 10, episodes_per_epoch: 20, schedule: per_step, random_steps: 100,\n"
+      "        learning_starts: 100, checkpoint_every: 100, tensorboard: false}\n"
+      "evaluation: {episodes: 50, test_episodes: 10}\n",
+      "eval_success");
+  EXPECT_LE(curve.front(), 0.1);
+  EXPECT_GE(*std::max_element(curve.end() - 3, curve.end()), 0.2);
+}
+
+TEST(Learning, OrnsteinUhlenbeckNoiseFindsTheMountainCarGoal) {
+  // MountainCarContinuous: the goal needs momentum, which temporally correlated noise builds
+  // and independent noise of the same std (0.5) does not. 12 training episodes of TD3 each.
+  const auto episodes_at_goal = [](const std::string& noise) {
+    const auto curve = learn_curve(
+        "mountain_car_" + noise,
+        "name: m\nenv: {name: mountain_car}\nalgorithms:\n  - name: td3\n"
+        "    agent: {hidden: [64, 64], batch_size: 100, lr_actor: 1.0e-3, lr_critic: 1.0e-3,\n"
+        "            exploration_noise: 0.5, noise_type: " +
+            noise +
+            "}\n"
+            "seeds: [0]\n"
+            "train: {epochs: 4, episodes_per_epoch: 3, schedule: per_step, random_steps: 100,\n"
+            "        learning_starts: 100, checkpoint_every: 100, tensorboard: false}\n"
+            "evaluation: {episodes: 3, test_episodes: 3}\n",
+        "train_success");
+    double episodes = 0;
+    for (double share : curve) episodes += 3 * share;
+    return episodes;
+  };
+  EXPECT_GE(episodes_at_goal("ornstein_uhlenbeck"), 1.0);
+  EXPECT_EQ(episodes_at_goal("normal"), 0.0);
+}
+
 }  // namespace
 }  // namespace sacher::experiments
