@@ -138,6 +138,7 @@ void write_held_out(const std::string& trial_dir, const HeldOut& r, const std::s
   y["collision"] = r.collision();
   y["clean_success"] = r.clean_success();
   y["clean_success_ci95"] = interval_node(r.clean_success(), n);
+  y["mean_return"] = r.mean_return();
   if (std::isfinite(r.forced())) {
     y["collision_forced"] = r.forced();
     y["clean_success_unforced"] = r.clean_success_unforced();

@@ -1,6 +1,8 @@
 # SAC on Pendulum-v1 at RLtools' benchmark configuration (rl-tools/rl-tools,
 # src/rl/environments/pendulum/sac/cpu/training.h with the library's SAC and loop defaults):
-# 10k env steps, the first 100 uniformly random, then one update per step (9,900 updates),
+# 10k env steps, the first 100 uniformly random, then one update per step (RLtools: 9,900
+# updates; sacher 9,800: it stores an episode when the episode ends, so its first update comes
+# after the first 200-step episode),
 # actor and critics 64 x 64 (ReLU), batch 100, Adam 1e-3, gamma 0.99, tau 0.005, temperature
 # learned from 0.5 towards -dim(A), replay of 10k transitions. For the speed figure: the
 # whole command is timed (scripts/bench_standard.py); one seed, no plots, no tensorboard, 10
