@@ -316,6 +316,15 @@ std::string held_out_line(const HeldOut& r, envs::Headline headline) {
     std::snprintf(buf, sizeof buf, "%.1f %% [%.1f, %.1f]", 100 * share, 100 * ci.lo, 100 * ci.hi);
     return std::string(buf);
   };
+  if (headline == envs::Headline::kSuccess) {
+    // No collisions to tell apart; the return beside, as the field's tables give it.
+    const ReturnSpread ret = return_spread(r);
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  " (95 %% Wilson interval, %zu tasks, seed %llu); mean return %.2f, std %.2f",
+                  r.tasks.size(), static_cast<unsigned long long>(r.seed), ret.mean, ret.std);
+    return "success " + pct_ci(r.success()) + buf;
+  }
   std::ostringstream out;
   out << "clean success " << pct_ci(r.clean_success()) << ", success " << pct_ci(r.success())
       << ", collision " << pct_ci(r.collision()) << " (95 % Wilson intervals, " << r.tasks.size()

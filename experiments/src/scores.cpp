@@ -167,7 +167,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
     g.group = names[gi];
     g.milestones.resize(out.milestone_levels.size());
     std::vector<double> success, collision, unforced, final_clean, final_success, final_collision,
-        final_score;
+        final_score, returns;
     std::array<std::vector<double>, 3> unforced_failed;  // per seed, as unforced_failures
     std::vector<std::vector<double>> per_task;           // held-out clean per seed and task
     std::vector<std::vector<double>> per_task_score;     // held-out headline per seed and task
@@ -195,6 +195,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
         ++g.with_heldout;
         g.clean_scores.push_back(t.heldout->clean_success());
         success.push_back(t.heldout->success());
+        returns.push_back(t.heldout->mean_return());
         collision.push_back(t.heldout->collision());
         unforced.push_back(t.heldout->clean_success_unforced());
         const auto failed = unforced_failures(*t.heldout);
@@ -241,6 +242,7 @@ ComparisonStats compare_groups(const std::vector<TrialScores>& trials,
     else
       g.clean_iqm_tasks = {NAN, {NAN, NAN}};
     g.collision_mean = core::mean(collision);
+    g.return_mean = core::mean(returns);
     g.clean_unforced_mean = core::mean(unforced);
     g.unforced_arrived_collided_mean = core::mean(unforced_failed[0]);
     g.unforced_not_arrived_mean = core::mean(unforced_failed[1]);
@@ -317,10 +319,17 @@ std::string score_table_md(const ComparisonStats& s) {
   const std::string words = score_words(h);
   std::ostringstream md;
   md << "| algorithm | seeds | held-out " << words << " IQM [95 % CI over seeds] | [CI given the "
-     << "seeds] | curve " << words << " mean (min-max) | ";
+     << "seeds] | ";
+  const bool with_return = h == envs::Headline::kSuccess;  // as the field's tables give it
+  if (with_return) md << "held-out mean return, mean over seeds | ";
+  md << "curve " << words << " mean (min-max) | ";
   for (size_t m = 0; m < s.milestone_levels.size(); ++m)
-    md << (m == 0 ? "env steps to " : "to ") << score_text(s.milestone_levels[m], h) << " | ";
-  md << "wall time per trial [min] | env steps per trial |\n|---|---|---|---|---|";
+    md << (m == 0 ? "env steps to " : "to ")
+       << (h == envs::Headline::kReturn ? score_text(s.milestone_levels[m], h)
+                                        : core::format_number(100 * s.milestone_levels[m]) + " %")
+       << " | ";
+  md << "wall time per trial [min] | env steps per trial |\n|---|---|---|---|---|"
+     << (with_return ? "---|" : "");
   for (size_t m = 0; m < s.milestone_levels.size(); ++m) md << "---|";
   md << "---|---|\n";
   for (const auto& g : s.groups) {
@@ -329,8 +338,10 @@ std::string score_table_md(const ComparisonStats& s) {
                ? "[" + score_text(g.score_iqm_tasks.ci.lo, h) + ", " +
                      score_text(g.score_iqm_tasks.ci.hi, h) + "]"
                : "-")
-       << " | " << score_text(g.final_score_mean, h) << " (" << score_text(g.final_score_min, h)
-       << " to " << score_text(g.final_score_max, h) << ") | ";
+       << " | ";
+    if (with_return) md << score_text(g.return_mean, envs::Headline::kReturn) << " | ";
+    md << score_text(g.final_score_mean, h) << " (" << score_text(g.final_score_min, h) << " to "
+       << score_text(g.final_score_max, h) << ") | ";
     for (size_t m = 0; m < g.milestones.size(); ++m)
       md << milestone_cell(g.milestones[m], g.with_curve, g.max_env_steps) << " | ";
     char wall[32];

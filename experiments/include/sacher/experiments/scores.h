@@ -58,6 +58,7 @@ struct GroupStats {
   core::Estimate clean_iqm, success_iqm;  ///< held-out, over seeds
   core::Estimate clean_iqm_tasks;         ///< held-out, the interval given the seeds
   double collision_mean = 0, clean_unforced_mean = 0;
+  double return_mean = 0;  ///< held-out mean return, mean over seeds
   /// How the held-out tasks without a forced collision failed, mean over seeds (with
   /// clean_unforced_mean they add up to 1; NaN where the env cannot tell which are forced):
   /// arrived after a collision, not arrived without one, not arrived after one.
