@@ -277,6 +277,18 @@ std::string reference_table_md(const std::vector<ReferenceResult>& references,
     }
     return md.str();
   }
+  if (headline == envs::Headline::kSuccess) {
+    md << "| reference controller | what it does | held-out success % [95 % CI] | held-out mean "
+          "return | fixed tasks: success % |\n|---|---|---|---|---|\n";
+    for (const auto& r : references) {
+      const double n = static_cast<double>(r.test.tasks.size());
+      const auto ci = core::wilson_interval(std::round(r.test.success() * n), n);
+      md << "| " << r.name << " | " << r.description << " | " << fixed1(100 * r.test.success())
+         << " [" << fixed1(100 * ci.lo) << ", " << fixed1(100 * ci.hi) << "] | "
+         << fixed1(r.test.mean_return()) << " | " << fixed1(100 * r.fixed.success) << " |\n";
+    }
+    return md.str();
+  }
   md << "| reference controller | what it does | held-out clean success % [95 % CI] | success % | "
         "collision % | "
         "clean on unforced tasks % | fixed tasks: clean success % | success % |\n"
