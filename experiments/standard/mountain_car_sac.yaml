@@ -4,8 +4,10 @@
 # Zoo (benchmark.md, one agent each): SAC with gSDE 94.7 +/- 1.1 at 50k steps; TD3 93.5 +/- 0.1
 # and DDPG 93.5 +/- 0.05 at 300k steps with Ornstein-Uhlenbeck noise.
 #
-# - SAC (this file): gSDE (use_sde, log_std_init -3.67, the noise matrix drawn once per episode:
-#   sde_sample_freq -1), [64, 64], lr 3e-4, batch 512, buffer 5e4, a fixed temperature 0.1
+# - SAC (this file): gSDE (use_sde, log_std_init -3.67; the zoo's sde_sample_freq -1 draws
+#   SB3's noise matrix at every rollout, which with train_freq 32 is every 32 env steps, and the
+#   updates draw it again: here sde_sample_freq 32. With one matrix per episode (-1 here) no
+#   training episode of 4 seeds x 50k steps reached the goal), [64, 64], lr 3e-4, batch 512, buffer 5e4, a fixed temperature 0.1
 #   (ent_coef 0.1), gamma 0.9999, tau 0.01, 32 updates every 32 env steps (train_freq 32,
 #   gradient_steps 32), learning_starts 0; 50k env steps (10 epochs x 5 episodes of at most
 #   999 steps).
@@ -19,7 +21,7 @@ algorithms:
   - name: sac
     agent: {hidden: [64, 64], lr_actor: 3.0e-4, lr_critic: 3.0e-4, batch_size: 512,
             gamma: 0.9999, tau: 0.01, learn_alpha: false, initial_alpha: 0.1,
-            use_sde: true, log_std_init: -3.67, sde_sample_freq: -1}
+            use_sde: true, log_std_init: -3.67, sde_sample_freq: 32}
     replay: {capacity: 50000}
     train: {train_freq: 32, random_steps: 0, learning_starts: 0}
 seeds: [0, 1, 2, 3]
