@@ -61,7 +61,9 @@ TrialStatus read_status(const std::string& trial_dir) {
 
 std::string eval_cell(const TrialStatus& s, envs::Headline headline) {
   char buf[64];
-  if (headline == envs::Headline::kReturn)
+  if (headline == envs::Headline::kReturn && !std::isfinite(s.eval_return))
+    std::snprintf(buf, sizeof buf, "eval return %8s", "-");  // no evaluation yet
+  else if (headline == envs::Headline::kReturn)
     std::snprintf(buf, sizeof buf, "eval return %8.1f", s.eval_return);
   else
     std::snprintf(buf, sizeof buf, "eval success %5.1f %%", 100.0 * s.eval_success);

@@ -8,6 +8,7 @@
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
 #include "sacher/experiments/scores.h"
+#include "sacher/experiments/status.h"
 #include "test_helpers.h"
 
 namespace sacher::experiments {
@@ -161,6 +162,20 @@ TEST(Scores, ReturnHeadlineByHand) {
   EXPECT_NE(header.find(",test_score_iqm,"), std::string::npos);
   EXPECT_NE(header.find(",steps_to_return_-400_mean,reached_return_-400,"), std::string::npos);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+}
+
+TEST(Scores, StatusKeepsTheEvaluationReturnForTheProgressViews) {
+  const std::string dir = testing::fresh_dir("status_return");
+  TrialStatus st;
+  st.state = "running";
+  st.eval_success = 0.25;
+  st.eval_return = -146.54;
+  write_status(dir, st);
+  const TrialStatus back = read_status(dir);
+  EXPECT_DOUBLE_EQ(back.eval_return, -146.54);
+  EXPECT_EQ(eval_cell(back, envs::Headline::kReturn), "eval return   -146.5");
+  EXPECT_EQ(eval_cell(back, envs::Headline::kSuccess), "eval success  25.0 %");
+  EXPECT_EQ(eval_cell(TrialStatus(), envs::Headline::kReturn), "eval return        -");
 }
 
 TEST(Scores, TrialsOfDifferentHeadlinesAreNotCompared) {
