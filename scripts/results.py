@@ -189,16 +189,17 @@ def documents():
     return docs
 
 
-def result_names(base):
-    """The experiments under BASE: NAME for BASE/NAME/config.yaml, and GROUP/NAME for
-    BASE/GROUP/NAME/config.yaml (docs/results/standard/pendulum)."""
+def result_names(base, marker="config.yaml"):
+    """The experiments under BASE: NAME for BASE/NAME/MARKER, and GROUP/NAME for
+    BASE/GROUP/NAME/MARKER (docs/results/standard/pendulum). MARKER: the experiment's
+    config.yaml in docs/results, its report folder in a folder of generated reports."""
     names = []
     for entry in sorted(os.listdir(base)):
-        if os.path.isfile(os.path.join(base, entry, "config.yaml")):
+        if os.path.exists(os.path.join(base, entry, marker)):
             names.append(entry)
         elif os.path.isdir(os.path.join(base, entry)):
             names += [f"{entry}/{sub}" for sub in sorted(os.listdir(os.path.join(base, entry)))
-                      if os.path.isfile(os.path.join(base, entry, sub, "config.yaml"))]
+                      if os.path.exists(os.path.join(base, entry, sub, marker))]
     return names
 
 
@@ -206,7 +207,7 @@ def report_figures(base):
     """Every number of the generated tables under BASE, per report folder ("NAME/report"):
     markdown as printed, CSV fractions also as percentages."""
     figures = {}
-    for name in result_names(base):
+    for name in result_names(base, "report"):
         report, numbers = os.path.join(base, name, "report"), set()
         for table in os.listdir(report) if os.path.isdir(report) else []:
             if table.endswith((".md", ".csv")) and table != "profile.csv":
