@@ -56,27 +56,11 @@ double HeldOut::mean_return() const {
 }
 
 double TaskOutcome::score(envs::Headline headline) const {
-  switch (headline) {
-    case envs::Headline::kCleanSuccess:
-      return clean();
-    case envs::Headline::kSuccess:
-      return success;
-    case envs::Headline::kReturn:
-      return episode_return;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
+  return envs::by_headline<double>(headline, clean(), success, episode_return);
 }
 
 double HeldOut::score(envs::Headline headline) const {
-  switch (headline) {
-    case envs::Headline::kCleanSuccess:
-      return clean_success();
-    case envs::Headline::kSuccess:
-      return success();
-    case envs::Headline::kReturn:
-      return mean_return();
-  }
-  return std::numeric_limits<double>::quiet_NaN();
+  return envs::by_headline(headline, clean_success(), success(), mean_return());
 }
 
 double HeldOut::forced() const {

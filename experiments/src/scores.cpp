@@ -68,27 +68,11 @@ std::vector<std::string> group_names(const std::vector<TrialScores>& trials) {
 }  // namespace
 
 const std::vector<double>& TrialScores::score_curve() const {
-  switch (headline) {
-    case envs::Headline::kSuccess:
-      return eval_success;
-    case envs::Headline::kReturn:
-      return eval_return;
-    case envs::Headline::kCleanSuccess:
-      break;
-  }
-  return eval_clean_success;
+  return envs::by_headline(headline, eval_clean_success, eval_success, eval_return);
 }
 
 double TrialScores::final_score() const {
-  switch (headline) {
-    case envs::Headline::kSuccess:
-      return final_success;
-    case envs::Headline::kReturn:
-      return final_return;
-    case envs::Headline::kCleanSuccess:
-      break;
-  }
-  return final_clean_success;
+  return envs::by_headline(headline, final_clean_success, final_success, final_return);
 }
 
 TrialScores read_trial_scores(const std::string& dir, const std::string& group, uint64_t seed,

@@ -29,6 +29,15 @@ enum class Headline { kCleanSuccess, kSuccess, kReturn };
 /// "clean_success", "success" or "return".
 const char* headline_name(Headline headline);
 
+/// The one of three figures that `headline` ranks by.
+template <class T>
+const T& by_headline(Headline headline, const T& clean_success, const T& success,
+                     const T& episode_return) {
+  if (headline == Headline::kSuccess) return success;
+  if (headline == Headline::kReturn) return episode_return;
+  return clean_success;
+}
+
 /// Sizes and limits of an environment.
 struct EnvSpec {
   std::string id;                               ///< e.g. "uav-landing-v0"
