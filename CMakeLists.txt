@@ -11,6 +11,7 @@ endif()
 
 option(SACHER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SACHER_BUILD_BENCH "Build the benchmark program" ON)
+option(SACHER_BUILD_PYTHON "Build the Python package (pybind11)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SacherCcache)
@@ -21,6 +22,10 @@ include(SacherDeps)
 foreach(module core envs control agents experiments)
   add_subdirectory(${module})
 endforeach()
+
+if(SACHER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SACHER_BUILD_TESTS)
   enable_testing()

@@ -5,3 +5,5 @@ add_library(sacher::core ALIAS sacher_core)
 target_include_directories(sacher_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sacher_core PUBLIC yaml-cpp spdlog::spdlog Threads::Threads)
 sacher_warnings(sacher_core)
+# Position-independent: the Python package's module links it.
+set_target_properties(sacher_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

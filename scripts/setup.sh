@@ -25,6 +25,7 @@ packages=(
   libtorch-dev libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev libgtest-dev
   libopenblas0-pthread   # without it LibTorch uses the reference BLAS (~13x slower here)
   python3 python3-torch python3-numpy python3-matplotlib python3-yaml
+  python3-dev pybind11-dev python3-pybind11 python3-pytest   # the Python package and its tests
   protobuf-compiler      # protoc --decode_raw checks the TensorBoard event files in the tests
   clang-format           # scripts/check_format.sh: the sources keep .clang-format's layout
 )

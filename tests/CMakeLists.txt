@@ -1,6 +1,6 @@
 # One folder of suites per module, each registered through sacher_add_test (cmake/SacherTest.cmake).
 # Torch tests are grouped into few executables: each torch translation unit costs ~30 s to parse.
-foreach(module core envs control replay agents slurm experiments plots)
+foreach(module core envs control replay agents slurm experiments plots python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

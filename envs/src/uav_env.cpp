@@ -64,6 +64,7 @@ UavEnv::UavEnv(UavConfig config)
   spec_.action_dim = 1;
   spec_.max_steps = config_.max_steps;
   spec_.action_scale = {static_cast<float>(config_.tau_max)};
+  spec_.reward_reads_observation = true;  // eq. (9)'s altitude term; touchdown reads z too
   for (GoalObs* o : {&obs_, &result_.obs}) {
     o->observation.assign(kObsDim, 0.0f);
     o->achieved_goal.assign(kGoalDim, 0.0f);

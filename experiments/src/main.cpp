@@ -1,5 +1,6 @@
 // The `sacher` command: run experiments, report them, evaluate and track policies.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -119,6 +120,31 @@ void write_episodes_csv(const std::string& file,
   core::write_file_atomic(file, out.str());
 }
 
+// The figures `eval` prints, as one JSON object (sacher.eval in Python reads it).
+void write_summary_json(const std::string& file, const sacher::experiments::EvalStats& s,
+                        const std::vector<sacher::experiments::RolloutPath>& flown,
+                        const std::vector<std::optional<bool>>& forced_by_task, uint64_t seed,
+                        const envs::EnvSpec& spec) {
+  auto number = [](double v) { return std::isfinite(v) ? core::format_number(v) : "null"; };
+  std::ostringstream out;
+  out << "{\"env_id\": \"" << spec.id << "\", \"headline\": \""
+      << envs::headline_name(spec.headline) << "\", \"episodes\": " << flown.size()
+      << ", \"seed\": " << seed << ", \"success\": " << number(s.success)
+      << ", \"collision\": " << number(s.collision)
+      << ", \"clean_success\": " << number(s.clean_success)
+      << ", \"mean_return\": " << number(s.mean_return)
+      << ", \"final_distance\": " << number(s.final_distance)
+      << ", \"length\": " << number(s.length) << ", \"collision_forced\": ";
+  int forced = 0;
+  bool known = !forced_by_task.empty();
+  for (const auto& f : forced_by_task) {
+    known = known && f.has_value();
+    forced += f.value_or(false);
+  }
+  out << (known ? number(static_cast<double>(forced) / forced_by_task.size()) : "null") << "}\n";
+  core::write_file_atomic(file, out.str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -227,7 +253,10 @@ int main(int argc, char** argv) {
       "--test-set", test_set,
       "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
       "trials' heldout.csv; --episodes and --seed then come from the config");
-  std::string episodes_csv, paths_csv;
+  std::string episodes_csv, paths_csv, summary_json;
+  eval_cmd->add_option("--json", summary_json,
+                       "write the figures printed (success, collision, clean success, return, "
+                       "final distance, length, forced share) as a JSON object");
   eval_cmd->add_option(
       "--episodes-csv", episodes_csv,
       "write one row per episode: task, success, collision, collision_forced, length, return");
@@ -329,6 +358,10 @@ int main(int argc, char** argv) {
           held.tasks.push_back({flown[i].success, flown[i].collision, forced[i], flown[i].length,
                                 flown[i].episode_return});
         std::printf("%s\n", sacher::experiments::held_out_line(held, env->spec().headline).c_str());
+        if (!summary_json.empty()) {
+          write_summary_json(summary_json, s, flown, forced, seed, env->spec());
+          std::printf("wrote %s\n", summary_json.c_str());
+        }
         if (!episodes_csv.empty()) {
           write_episodes_csv(episodes_csv, flown, forced);
           std::printf("wrote %s\n", episodes_csv.c_str());

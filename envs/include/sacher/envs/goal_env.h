@@ -50,6 +50,10 @@ struct EnvSpec {
   /// For an env ranked by return: the returns whose first sustained reach on the curve the
   /// report gives in env steps (as "env steps to 80 %" for success), in increasing order.
   std::vector<double> return_milestones;
+  /// Whether compute_reward / compute_terminated read `next_obs` beyond the goals (the UAV's
+  /// altitude term of eq. 9): a caller that relabels with the goals alone (Gymnasium's
+  /// compute_reward(achieved, desired, info)) must then also pass the reached observation.
+  bool reward_reads_observation = false;
 };
 
 /// What the agent sees at one instant.
