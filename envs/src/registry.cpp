@@ -122,6 +122,20 @@ std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes) {
                                  r.obs.desired_goal.data(), 1, &term);
           if ((term != 0) != r.terminated)
             problem(where + ": terminated differs from compute_terminated");
+          if (!spec.reward_reads_observation) {
+            // The goals alone must then decide (Gymnasium's compute_reward has no observation).
+            const std::vector<float> zeros(spec.obs_dim, 0.0f);
+            float from_goals = 0;
+            uint8_t term_from_goals = 0;
+            env.compute_reward(zeros.data(), r.obs.achieved_goal.data(), r.obs.desired_goal.data(),
+                               1, &from_goals);
+            env.compute_terminated(zeros.data(), r.obs.achieved_goal.data(),
+                                   r.obs.desired_goal.data(), 1, &term_from_goals);
+            if (from_goals != r.reward || (term_from_goals != 0) != r.terminated)
+              problem(where +
+                      ": the reward or termination reads the observation beyond the goals; the "
+                      "spec must say so (reward_reads_observation)");
+          }
         }
         if (r.terminated && r.truncated) problem(where + ": both terminated and truncated");
         if (r.truncated && t != spec.max_steps) problem(where + ": truncated before max_steps");

@@ -13,7 +13,7 @@ With Gymnasium importable, the envs are gymnasium.Env subclasses registered as
 "sacher/<name>" (gymnasium.make("sacher/uav")); without it they stand alone with small space
 stand-ins."""
 from ._sacher import Error
-from .envs import SacherEnv, env_names, env_options, make
+from .envs import SacherEnv, SacherGoalEnv, env_names, env_options, make
 from .experiments import Report, evaluate, read_table, report, run
 from .policy import Policy, load_policy
 from .spaces import HAVE_GYMNASIUM
@@ -23,7 +23,7 @@ eval = evaluate  # sacher.eval(...), as the command is named (shadows the builti
 
 __version__ = "0.1.0"
 
-__all__ = ["Error", "HAVE_GYMNASIUM", "Policy", "Report", "SacherEnv", "VectorEnv", "env_names",
+__all__ = ["Error", "HAVE_GYMNASIUM", "Policy", "Report", "SacherEnv", "SacherGoalEnv", "VectorEnv", "env_names",
            "env_options", "eval", "evaluate", "load_policy", "make", "read_table", "report",
            "run"]
 
@@ -39,7 +39,7 @@ def _register_with_gymnasium():
     for name in env_names():
         env_id = f"sacher/{name}"
         if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=functools.partial(SacherEnv, name))
+            gymnasium.register(id=env_id, entry_point=functools.partial(make, name))
 
 
 _register_with_gymnasium()

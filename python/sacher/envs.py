@@ -17,16 +17,25 @@ _EnvBase = gymnasium.Env if HAVE_GYMNASIUM else object
 
 class SacherEnv(_EnvBase):
     """One env of sacher's registry. Actions are agent units in [-1, 1]^action_dim (the env
-    scales them by `action_scale` and clips); observations are float32 numpy arrays."""
+    scales them by `action_scale` and clips); observations are float32 numpy arrays. An env
+    without a goal (Pendulum, MountainCar) is this class: it has no compute_reward, so that
+    SB3 does not take it for a goal env; goal envs are SacherGoalEnv."""
 
     metadata = {"render_modes": []}
 
     def __init__(self, name="uav", render_mode=None, **options):
+        core = _sacher.Env(name, options)
+        if type(self) is SacherEnv and core.goal_dim > 0:
+            raise Error(f"{name} env ({core.id}) has a goal: build it with sacher.make or "
+                        "SacherGoalEnv, whose compute_reward HER relabels with")
+        self._setup(name, core, render_mode)
+
+    def _setup(self, name, core, render_mode):
         if render_mode is not None:
             raise ValueError(f"sacher.make('{name}'): render_mode {render_mode!r}: sacher's envs "
                              "do not render (the report draws the paths)")
         self.render_mode = None
-        self._core = _sacher.Env(name, options)
+        self._core = core
         self.name = name
         self.observation_space, self.action_space = env_spaces(self._core)
         self.reward_range = (-float("inf"), float("inf"))
@@ -86,6 +95,26 @@ class SacherEnv(_EnvBase):
         is_success), collision and distance, and reached_observation where the reward needs it."""
         return self._core.step(action)
 
+    def render(self):
+        return None
+
+    def close(self):
+        pass
+
+    def __repr__(self):
+        return f"<{type(self).__name__} {self.name} ({self.env_id})>"
+
+
+class SacherGoalEnv(SacherEnv):
+    """A goal env of sacher's registry: dict observations and Gymnasium-Robotics' goal
+    functions, vectorised for relabelling."""
+
+    def __init__(self, name="uav", render_mode=None, **options):
+        super().__init__(name, render_mode, **options)
+        if not self._goal:
+            raise Error(f"{name} env ({self.env_id}) has no goal (goal_dim 0): use SacherEnv "
+                        "or sacher.make")
+
     def compute_reward(self, achieved_goal, desired_goal, info):
         """The reward of reaching `achieved_goal` when the goal is `desired_goal` (any leading
         batch shape; info a dict, or a sequence / array of dicts, one per row)."""
@@ -103,20 +132,8 @@ class SacherEnv(_EnvBase):
         _, _, lead = self._goal_rows(achieved_goal, desired_goal)
         return np.zeros(lead, dtype=bool) if lead else False
 
-    def render(self):
-        return None
-
-    def close(self):
-        pass
-
-    def __repr__(self):
-        return f"<SacherEnv {self.name} ({self.env_id})>"
-
     # Relabelling's inputs as [n, dim] rows.
     def _goal_rows(self, achieved_goal, desired_goal):
-        if not self._goal:
-            raise Error(f"{self.name} env ({self.env_id}) has no goal (goal_dim 0): there is "
-                        "nothing to relabel")
         achieved = np.asarray(achieved_goal, dtype=np.float32)
         desired = np.asarray(desired_goal, dtype=np.float32)
         g = self._core.goal_dim
@@ -147,16 +164,21 @@ class SacherEnv(_EnvBase):
             raise ValueError(
                 f"compute_reward: the {self.name} env's reward reads the reached observation "
                 f"beyond the goals (its altitude, eq. 9): pass each step's info, which carries "
-                f"it as info['{key}'] (SB3: HerReplayBuffer(copy_info_dict=True)); got "
-                f"{type(info).__name__}") from None
+                f"it as info['{key}'] (SB3: HerReplayBuffer(copy_info_dict=True)); got a "
+                f"{type(info).__name__} without it") from None
         return reached.reshape(rows, self._core.obs_dim)
 
 
 def make(name="uav", **options):
     """The registry's env `name` with its YAML keys as options, e.g.
     make("uav", goal_radius=0.5) or make("bit_flipping", n_bits=20). An unknown option is an
-    error naming the options on offer."""
-    return SacherEnv(name, **options)
+    error naming the options on offer. A goal env is a SacherGoalEnv, the others SacherEnv."""
+    render_mode = options.pop("render_mode", None)
+    core = _sacher.Env(name, options)
+    cls = SacherGoalEnv if core.goal_dim > 0 else SacherEnv
+    env = cls.__new__(cls)
+    env._setup(name, core, render_mode)
+    return env
 
 
 def env_names():

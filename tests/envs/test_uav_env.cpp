@@ -283,6 +283,43 @@ TEST(UavSeeding, SameSeedSameEpisodeDifferentSeedDifferent) {
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
+// The UAV env with a spec that hides that its reward reads the altitude (eq. 9).
+class SpecHidesObservation final : public GoalEnv {
+ public:
+  SpecHidesObservation() : spec_(uav_.spec()) { spec_.reward_reads_observation = false; }
+  const EnvSpec& spec() const override { return spec_; }
+  void seed(uint64_t s) override { uav_.seed(s); }
+  Task sample_task(core::Rng& rng) const override { return uav_.sample_task(rng); }
+  const GoalObs& reset() override { return uav_.reset(); }
+  const GoalObs& reset(const Task& task) override { return uav_.reset(task); }
+  const StepResult& step(const float* action) override { return uav_.step(action); }
+  void compute_reward(const float* o, const float* a, const float* g, int n,
+                      float* r) const override {
+    uav_.compute_reward(o, a, g, n, r);
+  }
+  void compute_terminated(const float* o, const float* a, const float* g, int n,
+                          uint8_t* t) const override {
+    uav_.compute_terminated(o, a, g, n, t);
+  }
+  EnvLayout layout() const override { return uav_.layout(); }
+  PathState path_state() const override { return uav_.path_state(); }
+  std::string rng_state() const override { return uav_.rng_state(); }
+  void set_rng_state(const std::string& s) override { uav_.set_rng_state(s); }
+
+ private:
+  UavEnv uav_;
+  EnvSpec spec_;
+};
+
+TEST(UavSeeding, CheckEnvFindsARewardThatReadsTheObservationUnsaid) {
+  EXPECT_TRUE(UavEnv().spec().reward_reads_observation);
+  SpecHidesObservation env;
+  const auto problems = check_env(env, 11, 2);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(problems.front().find("reward_reads_observation"), std::string::npos)
+      << problems.front();
+}
+
 TEST(UavSeeding, RngStateRoundTrip) {
   UavEnv env;
   env.seed(3);

@@ -52,9 +52,14 @@ def test_python_steps_are_the_cpp_steps(env_name):
 def test_compute_reward_reproduces_every_step_reward(env_name):
     env = make(env_name)
     if env._core.goal_dim == 0:
+        # No goal functions at all: SB3 takes any env with compute_reward for a goal env.
+        assert type(env) is sacher.SacherEnv and not hasattr(env, "compute_reward")
         with pytest.raises(sacher.Error, match="no goal"):
-            env.compute_reward(np.zeros(1), np.zeros(1), {})
+            sacher.SacherGoalEnv(env_name)
         return
+    assert isinstance(env, sacher.SacherGoalEnv)
+    with pytest.raises(sacher.Error, match="has a goal"):
+        sacher.SacherEnv(env_name)
     episodes = cpp_trace(env_name, SEED, episodes_of(env_name), ACTION_SEED, ENVS[env_name])
     achieved, desired, infos, rewards = [], [], [], []
     for step, (obs, reward, terminated, _, info) in replay(env, episodes):

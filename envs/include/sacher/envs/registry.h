@@ -27,8 +27,10 @@ std::unique_ptr<GoalEnv> make_env(core::Config& node);
 /// Checks an environment against the GoalEnv contract over `episodes` random-action
 /// episodes: sizes, finite values, step reward == compute_reward and terminated ==
 /// compute_terminated for the reached state, batched == row by row, truncation only at
-/// max_steps, same seed -> same episode, step after the end refused. An env with goal_dim 0
-/// (no goal to relabel) is checked without the compute_reward / compute_terminated comparisons.
+/// max_steps, same seed -> same episode, step after the end refused, and, unless the spec says
+/// the reward reads the observation (reward_reads_observation), the goals alone give the
+/// reward. An env with goal_dim 0 (no goal to relabel) is checked without the compute_reward /
+/// compute_terminated comparisons.
 /// Returns the problems found (empty when none).
 std::vector<std::string> check_env(GoalEnv& env, uint64_t seed, int episodes = 5);
 
