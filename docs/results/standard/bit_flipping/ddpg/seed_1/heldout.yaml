@@ -1,0 +1,9 @@
+epoch: 40
+seed: 1
+episodes: 1000
+success: 0.001
+success_ci95: [0.00017654637062607852, 0.0056425585979579355]
+collision: 0
+clean_success: 0.001
+clean_success_ci95: [0.00017654637062607852, 0.0056425585979579355]
+mean_return: -19.994
