@@ -22,7 +22,7 @@ train:
   checkpoint_every: 2
 evaluation:
   episodes: 10
-  test_episodes: 200     # the held-out test set (1000 by default)
+  validation_episodes: 200     # the validation set (1000 by default)
 report:
   best_algorithm: sacher
   paths: 4

@@ -55,17 +55,19 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
       curves.push_back(group + "=" + dirs);
     }
     // The reference controllers once per distinct environment and test set.
-    const std::string key = e.env_yaml + "|" + std::to_string(e.evaluation.test_seed) + "|" +
-                            std::to_string(e.evaluation.test_episodes) + "|" +
+    const std::string key = e.env_yaml + "|" + std::to_string(e.evaluation.validation_seed) + "|" +
+                            std::to_string(e.evaluation.validation_episodes) + "|" +
                             std::to_string(e.evaluation.seed) + "|" +
                             std::to_string(e.evaluation.episodes);
     if (reference_sets.insert(key).second) {
       auto env = e.make_env();
       const auto refs = evaluate_references(
-          *env, evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes),
-          e.evaluation.test_seed, evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
-      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.test_episodes
-                    << " test tasks, seed " << e.evaluation.test_seed << "):\n\n"
+          *env,
+          evaluation_tasks(*env, e.evaluation.validation_seed, e.evaluation.validation_episodes),
+          e.evaluation.validation_seed,
+          evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
+      references_md << "\nOn the tasks of " << run << " (" << e.evaluation.validation_episodes
+                    << " test tasks, seed " << e.evaluation.validation_seed << "):\n\n"
                     << reference_table_md(refs, headline);
       std::string text = reference_csv(refs, headline);
       std::istringstream lines(text);

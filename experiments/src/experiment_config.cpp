@@ -345,6 +345,38 @@ ExperimentConfig load_experiment(const std::string& path,
   return parse_experiment(core::read_file(path), path, overrides);
 }
 
+EvalConfig load_eval_config(core::Config& evaluation) {
+  EvalConfig ev;
+  ev.episodes = evaluation.get("episodes", ev.episodes, core::at_least(1));
+  ev.seed = evaluation.get("seed", ev.seed);
+  ev.final_fraction =
+      evaluation.get("final_fraction", ev.final_fraction, core::in_open_closed(0.0, 1.0));
+  // The validation set was called the (held-out) test set: its old keys still read.
+  for (const auto& [old_key, key] :
+       {std::pair<std::string, std::string>{"test_episodes", "validation_episodes"},
+        {"test_seed", "validation_seed"}}) {
+    if (!evaluation.has(old_key)) continue;
+    if (evaluation.has(key))
+      evaluation.fail(old_key, "give " + key + " or its old name " + old_key + ", not both");
+    evaluation.set_default(key, evaluation.take(old_key));
+  }
+  ev.validation_episodes =
+      evaluation.get("validation_episodes", ev.validation_episodes, core::at_least(1));
+  ev.validation_seed = evaluation.get("validation_seed", ev.validation_seed);
+  ev.test_split_episodes =
+      evaluation.get("test_split_episodes", ev.test_split_episodes, core::at_least(1));
+  ev.test_split_seed = evaluation.get("test_split_seed", ev.test_split_seed);
+  if (ev.validation_seed == ev.seed)
+    evaluation.fail("validation_seed",
+                    "expected a seed other than evaluation.seed (" + std::to_string(ev.seed) +
+                        "): the validation tasks are held out from the fixed ones");
+  if (ev.test_split_seed == ev.seed || ev.test_split_seed == ev.validation_seed)
+    evaluation.fail("test_split_seed",
+                    "expected a seed other than evaluation.seed and validation_seed: the test "
+                    "split is held out from both");
+  return ev;
+}
+
 ExperimentConfig parse_experiment(const std::string& yaml_text, const std::string& source,
                                   const std::vector<std::string>& overrides) {
   auto root = core::Config::from_string(yaml_text, source, overrides);
@@ -439,17 +471,7 @@ ExperimentConfig parse_experiment(const std::string& yaml_text, const std::strin
   for (size_t i = 0; i < e.algorithms.size(); ++i)
     e.algorithms[i].train = load_train(entry_trains[i], e.train, true);
   auto evaluation = root.child("evaluation");
-  e.evaluation.episodes = evaluation.get("episodes", e.evaluation.episodes, core::at_least(1));
-  e.evaluation.seed = evaluation.get("seed", e.evaluation.seed);
-  e.evaluation.final_fraction =
-      evaluation.get("final_fraction", e.evaluation.final_fraction, core::in_open_closed(0.0, 1.0));
-  e.evaluation.test_episodes =
-      evaluation.get("test_episodes", e.evaluation.test_episodes, core::at_least(1));
-  e.evaluation.test_seed = evaluation.get("test_seed", e.evaluation.test_seed);
-  if (e.evaluation.test_seed == e.evaluation.seed)
-    evaluation.fail("test_seed", "expected a seed other than evaluation.seed (" +
-                                     std::to_string(e.evaluation.seed) +
-                                     "): the test tasks are held out from the fixed ones");
+  e.evaluation = load_eval_config(evaluation);
 
   auto runner = root.child("runner");
   e.runner.workers = runner.get("workers", e.runner.workers, core::at_least(0));

@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
       "  sacher report runs/reduced                     tables and figures again\n"
       "  sacher compare runs/paper runs/tuned --out runs/cmp   runs side by side\n"
       "  sacher eval runs/reduced/best_policy.pt --episodes 1000\n"
-      "  sacher eval runs/reduced/sacher/seed_0/policy.pt --test-set   the held-out tasks of its "
-      "run\n"
+      "  sacher eval runs/reduced/sacher/seed_0/policy.pt --test-set   the validation tasks of "
+      "its run\n"
       "  sacher config experiments/comparison/tuning.yaml   a file resolved, variants expanded\n"
       "  sacher track runs/reduced/best_policy.pt --seed 3\n"};
   app.require_subcommand(1);
@@ -218,6 +218,11 @@ int main(int argc, char** argv) {
   report_cmd->add_option("run_dir", run_dir, "run folder")->required();
   report_cmd->add_flag("--no-plots", no_plots, "tables only");
   report_cmd->add_flag("--no-tracking", no_tracking, "skip the tracking stage");
+  bool report_test_split = false;
+  report_cmd->add_flag("--test-split", report_test_split,
+                       "fly each finished trial's final policy on the test split "
+                       "(evaluation.test_split_seed, test_split_episodes) where it lacks "
+                       "test_split.csv, and write the test-split tables");
   std::string report_out;
   report_cmd->add_option("--out", report_out,
                          "folder for summary.csv/.md, best_policy.pt, paths.csv, the figures and "
@@ -248,11 +253,14 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--seed", seed, "task seed (default 0)");
   eval_cmd->add_option("--set", overrides, "override env keys: --set env.success_mode=touchdown")
       ->allow_extra_args(false);
-  bool test_set = false;
-  eval_cmd->add_flag(
-      "--test-set", test_set,
-      "the held-out test tasks of the config (evaluation.test_seed, test_episodes), as the "
-      "trials' heldout.csv; --episodes and --seed then come from the config");
+  bool test_set = false, test_split = false;
+  eval_cmd->add_flag("--test-set,--validation-set", test_set,
+                     "the validation tasks of the config (evaluation.validation_seed, "
+                     "validation_episodes), as the trials' heldout.csv; --episodes and --seed then "
+                     "come from the config");
+  eval_cmd->add_flag("--test-split", test_split,
+                     "the test split of the config (evaluation.test_split_seed, "
+                     "test_split_episodes), as the trials' test_split.csv");
   std::string episodes_csv, paths_csv, summary_json;
   eval_cmd->add_option("--json", summary_json,
                        "write the figures printed (success, collision, clean success, return, "
@@ -302,7 +310,7 @@ int main(int argc, char** argv) {
     }
     if (*status_cmd) return sacher::experiments::show_status(run_dir);
     if (*report_cmd) {
-      sacher::experiments::write_report(run_dir, {!no_plots, report_out});
+      sacher::experiments::write_report(run_dir, {!no_plots, report_out, report_test_split});
       if (!no_tracking) sacher::experiments::track_best_policy(run_dir, report_out, !no_plots);
       std::cout << core::read_file(
           sacher::experiments::run_folder::summary_md(report_out.empty() ? run_dir : report_out));
@@ -326,14 +334,15 @@ int main(int argc, char** argv) {
       tracking_node.get("path", 0);
       control::load_tracking_config(tracking_node);
       auto evaluation = root.child("evaluation");
-      if (test_set) {
-        // The test set of the config the policy came from, read as the experiment reads it.
-        const sacher::experiments::EvalConfig defaults;
-        episodes = evaluation.get("test_episodes", defaults.test_episodes);
-        seed = evaluation.get("test_seed", defaults.test_seed);
+      const sacher::experiments::EvalConfig ev = sacher::experiments::load_eval_config(evaluation);
+      SACHER_CHECK(!(test_set && test_split), "eval: give --test-set or --test-split, not both");
+      if (test_set) {  // the config's own task sets, read as the experiment reads them
+        episodes = ev.validation_episodes;
+        seed = ev.validation_seed;
+      } else if (test_split) {
+        episodes = ev.test_split_episodes;
+        seed = ev.test_split_seed;
       }
-      for (const auto& key : evaluation.keys())
-        if (!test_set || (key != "test_episodes" && key != "test_seed")) (void)evaluation.take(key);
       root.finish();
       const auto policy_fn = sacher::experiments::load_policy_fn(policy, env->spec());
       if (*eval_cmd) {

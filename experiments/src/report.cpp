@@ -80,10 +80,12 @@ void write_paths_csv(const std::string& path, const std::vector<RolloutPath>& pa
   core::write_file_atomic(path, out.str());
 }
 
-// Held-out evaluations the trials lack (a trial killed after its last epoch, a run folder from
-// an earlier build): the final policy of each finished trial on the test set. A failure is
-// recorded in the trial's status (heldout_error); the report goes on.
-void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
+// Evaluations of the final policies the trials lack, on task set `name` ("heldout": the
+// validation set, which a trial flies when it ends, so only a trial killed after its last epoch
+// or a run folder of an earlier build lacks it; "test_split": the test split, flown here only).
+// A failure is recorded in the trial's status (heldout_error); the report goes on.
+void complete_evaluations(const ExperimentConfig& e, const std::string& run_dir,
+                          const std::string& name, uint64_t seed, int episodes) {
   std::unique_ptr<envs::GoalEnv> env;
   std::vector<envs::Task> tasks;
   for (const auto& t : e.trials()) {
@@ -91,23 +93,41 @@ void complete_held_out(const ExperimentConfig& e, const std::string& run_dir) {
     const std::string policy = run_folder::policy(dir);
     const TrialStatus st = read_status(dir);
     if (st.state != "done" || !core::path_exists(policy)) continue;
-    const auto existing = read_held_out(dir);
-    if (existing && existing->epoch == st.epoch && existing->seed == e.evaluation.test_seed &&
-        static_cast<int>(existing->tasks.size()) == e.evaluation.test_episodes)
+    const auto existing = read_held_out(dir, name);
+    if (existing && existing->epoch == st.epoch && existing->seed == seed &&
+        static_cast<int>(existing->tasks.size()) == episodes)
       continue;
     if (!env) {
       env = e.make_env();
-      tasks = evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
+      tasks = evaluation_tasks(*env, seed, episodes);
     }
     try {
-      write_held_out(dir, evaluate_held_out(*env, tasks, load_policy_fn(policy, env->spec()),
-                                            st.epoch, e.evaluation.test_seed));
+      write_held_out(
+          dir, evaluate_held_out(*env, tasks, load_policy_fn(policy, env->spec()), st.epoch, seed),
+          name);
     } catch (const std::exception& ex) {
       TrialStatus failed = read_status(dir);
-      failed.heldout_error = ex.what();
+      failed.heldout_error = (name == "heldout" ? "" : name + ": ") + ex.what();
       write_status(dir, failed);
     }
   }
+}
+
+// The trials with their test split (test_split.csv) in place of the validation set, where they
+// have one; empty when none has.
+std::vector<TrialSummary> on_test_split(const std::vector<TrialSummary>& trials,
+                                        const ExperimentConfig& e, const std::string& run_dir) {
+  std::vector<TrialSummary> out = trials;
+  bool any = false;
+  for (auto& t : out) {
+    auto split = read_held_out(run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed)),
+                               "test_split");
+    const bool current = split && split->seed == e.evaluation.test_split_seed &&
+                         static_cast<int>(split->tasks.size()) == e.evaluation.test_split_episodes;
+    t.heldout = current ? split : std::nullopt;
+    any = any || current;
+  }
+  return any ? out : std::vector<TrialSummary>{};
 }
 
 std::string test_set_note(const ExperimentConfig& e, const std::vector<ReferenceResult>& references,
@@ -116,19 +136,19 @@ std::string test_set_note(const ExperimentConfig& e, const std::vector<Reference
   if (headline != envs::Headline::kCleanSuccess) {
     out << "Headline: **"
         << (headline == envs::Headline::kReturn ? "mean return (undiscounted)" : "success")
-        << "** of each trial's final policy on the held-out test set, "
-        << e.evaluation.test_episodes << " episodes from seed " << e.evaluation.test_seed
-        << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
-        << " fixed episodes of the curves (seed " << e.evaluation.seed
+        << "** of each trial's final policy on the held-out validation set, "
+        << e.evaluation.validation_episodes << " episodes from seed "
+        << e.evaluation.validation_seed << " (evaluation.validation_seed), apart from the "
+        << e.evaluation.episodes << " fixed episodes of the curves (seed " << e.evaluation.seed
         << "), which tuning decisions read.\n";
     return out.str();
   }
   out << "Headline: **clean success** (arrival without any collision) of each trial's final policy "
          "on the "
-         "held-out test set, "
-      << e.evaluation.test_episodes << " tasks drawn from seed " << e.evaluation.test_seed
-      << " (evaluation.test_seed), apart from the " << e.evaluation.episodes
-      << " fixed tasks of the curves (seed " << e.evaluation.seed
+         "held-out validation set, "
+      << e.evaluation.validation_episodes << " tasks drawn from seed "
+      << e.evaluation.validation_seed << " (evaluation.validation_seed), apart from the "
+      << e.evaluation.episodes << " fixed tasks of the curves (seed " << e.evaluation.seed
       << "), which tuning decisions read.";
   // Only an env with obstacles has the forced-collision search and the obstacle-blind pursuit.
   const bool obstacles = !references.empty() && std::isfinite(references.front().test.forced());
@@ -152,7 +172,11 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const ExperimentConfig e = load_experiment(run_folder::config(run_dir));
   const std::string out = options.out_dir.empty() ? run_dir : options.out_dir;
   core::make_dirs(out);
-  complete_held_out(e, run_dir);
+  complete_evaluations(e, run_dir, "heldout", e.evaluation.validation_seed,
+                       e.evaluation.validation_episodes);
+  if (options.test_split)
+    complete_evaluations(e, run_dir, "test_split", e.evaluation.test_split_seed,
+                         e.evaluation.test_split_episodes);
   auto env = e.make_env();
   const envs::Headline headline = env->spec().headline;
   const bool by_clean = headline == envs::Headline::kCleanSuccess;
@@ -166,9 +190,9 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   const ComparisonStats stats =
       compare_groups(trials, report_bootstrap(), env->spec().return_milestones);
   const auto test_tasks =
-      evaluation_tasks(*env, e.evaluation.test_seed, e.evaluation.test_episodes);
+      evaluation_tasks(*env, e.evaluation.validation_seed, e.evaluation.validation_episodes);
   const auto references =
-      evaluate_references(*env, test_tasks, e.evaluation.test_seed,
+      evaluate_references(*env, test_tasks, e.evaluation.validation_seed,
                           evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
   std::vector<std::optional<int>> margins;
   for (const auto& task : test_tasks) margins.push_back(env->start_margin(task, kMarginMaxSteps));
@@ -182,6 +206,21 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
      << headline_table_md(stats) << "\n"
      << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
      << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n";
+  const std::vector<TrialSummary> split_trials = on_test_split(trials, e, run_dir);
+  std::optional<ComparisonStats> split_stats;
+  if (!split_trials.empty()) {
+    split_stats = compare_groups(split_trials, report_bootstrap(), env->spec().return_milestones);
+    md << "## Test split\n\n"
+       << "The same final policies on the test split: " << e.evaluation.test_split_episodes
+       << " tasks drawn from seed " << e.evaluation.test_split_seed
+       << " (evaluation.test_split_seed), fixed before any policy was flown on them and read by "
+          "no choice; each policy flown once (`sacher report --test-split`). The curve columns "
+          "repeat the fixed tasks'.\n\n"
+       << headline_table_md(*split_stats) << "\n";
+    if (!split_stats->improvements.empty())
+      md << "Probability of improvement on the test split:\n\n"
+         << improvement_table_md(*split_stats) << "\n";
+  }
   if (const std::string failures = failure_table_md(stats); !failures.empty())
     md << "## How the held-out tasks without a forced collision end (mean over seeds)\n\n"
        << failures << "\n";
@@ -280,6 +319,13 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
     }
   }
   core::write_file_atomic(run_folder::summary_csv(out), csv.str());
+  if (split_stats) {
+    std::ostringstream split_csv;
+    split_csv << "algorithm," << group_csv_header(*split_stats) << "\n";
+    for (const auto& g : split_stats->groups)
+      split_csv << g.group << "," << group_csv_row(g, *split_stats) << "\n";
+    core::write_file_atomic(out + "/test_split.csv", split_csv.str());
+  }
   core::failpoint("report_write");
   core::write_file_atomic(out + "/reference.csv", reference_csv(references, headline));
   core::write_file_atomic(out + "/improvement.csv", improvement_csv(stats));

@@ -189,10 +189,11 @@ struct Trainer::State {
     };
     const EvalConfig& ev = experiment.evaluation;
     try {
-      const auto tasks = evaluation_tasks(*eval_env, ev.test_seed, ev.test_episodes);
+      const auto tasks = evaluation_tasks(*eval_env, ev.validation_seed, ev.validation_episodes);
       if (!done("heldout")) {
         const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
-        const HeldOut result = evaluate_held_out(*eval_env, tasks, policy, epoch, ev.test_seed);
+        const HeldOut result =
+            evaluate_held_out(*eval_env, tasks, policy, epoch, ev.validation_seed);
         write_held_out(dir, result);
         log->info("held-out test set: {}", held_out_line(result, eval_env->spec().headline));
       }
@@ -205,7 +206,7 @@ struct Trainer::State {
           agent->act(in, 1, false, out);
         };
         const HeldOut stochastic =
-            evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.test_seed);
+            evaluate_held_out(*eval_env, tasks, sampled, epoch, ev.validation_seed);
         write_held_out(dir, stochastic, "heldout_stochastic");
         log->info("held-out test set, stochastic policy: {}",
                   held_out_line(stochastic, eval_env->spec().headline));

@@ -39,7 +39,7 @@ train:
 evaluation:
   episodes: 5
   final_fraction: 0.1
-  test_episodes: 200
+  validation_episodes: 200
 report:
   best_algorithm: td3
   paths: 0

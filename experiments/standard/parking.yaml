@@ -36,7 +36,7 @@ train:
 evaluation:
   episodes: 100
   final_fraction: 0.1
-  test_episodes: 1000
+  validation_episodes: 1000
 report:
   best_algorithm: sacher
   paths: 4

@@ -47,7 +47,7 @@ train:
 evaluation:
   episodes: 10
   final_fraction: 0.1
-  test_episodes: 1000
+  validation_episodes: 1000
 report:
   best_algorithm: sac
   paths: 4

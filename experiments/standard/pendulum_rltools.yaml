@@ -27,7 +27,7 @@ train:
   tensorboard: false
 evaluation:
   episodes: 10
-  test_episodes: 10
+  validation_episodes: 10
 report:
   plots: false
   paths: 0

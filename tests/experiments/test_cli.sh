@@ -234,6 +234,21 @@ if grep -q "on 1000 episodes (task seed 1" <<<"$ev" && grep -q "^clean success $
 else
   echo "FAIL: held-out evaluation ($held %)"; echo "$ev" | tail -3; fails=$((fails + 1))
 fi
+# The test split: `sacher report --test-split` flies each final policy once on its own tasks
+# (test_split.csv per trial, the report's test_split.csv and section), `eval --test-split` the same.
+cp -r "$tmp/uav" "$tmp/uav_split"
+sed -i 's/test_split_episodes: [0-9]*/test_split_episodes: 40/' "$tmp/uav_split/config.yaml" "$tmp"/uav_split/*/seed_*/config.yaml
+"$sacher" report "$tmp/uav_split" --test-split --no-plots --no-tracking >/dev/null 2>&1
+ev=$("$sacher" eval "$tmp/uav_split/sacher/seed_0/policy.pt" --test-split --episodes-csv "$tmp/split_eval.csv" 2>&1)
+if [ "$(($(grep -c '^' "$tmp/uav_split/sacher/seed_0/test_split.csv") - 1))" -eq 40 ] \
+   && grep -q "on 40 episodes (task seed 20261224" <<<"$ev" \
+   && [ "$(cut -d, -f7- "$tmp/split_eval.csv" | tail -n +2 | cut -d, -f1-4 | md5sum)" = "$(cut -d, -f2-5 "$tmp/uav_split/sacher/seed_0/test_split.csv" | tail -n +2 | md5sum)" ] \
+   && grep -q "^## Test split" "$tmp/uav_split/summary.md" && [ -f "$tmp/uav_split/test_split.csv" ] \
+   && ! grep -q "^## Test split" "$tmp/uav/summary.md" && [ ! -f "$tmp/uav/test_split.csv" ]; then
+  echo "ok: report --test-split flies the 40 test-split tasks once per policy, as eval --test-split; a report without it has no test split"
+else
+  echo "FAIL: the test split"; echo "$ev" | tail -3; head -3 "$tmp/uav_split/sacher/seed_0/test_split.csv"; fails=$((fails + 1))
+fi
 # A held-out evaluation that fails marks the evaluation failed; the curve stands.
 cp -r "$tmp/uav" "$tmp/uav_bad_policy"
 rm "$tmp/uav_bad_policy/sacher/seed_0/heldout.yaml"
@@ -262,7 +277,7 @@ variants:
     algorithms: [ddpg]
 seeds: [0, 1]
 train: {epochs: 2, episodes_per_epoch: 2, updates_per_episode: 2, random_steps: 20, learning_starts: 20, checkpoint_every: 1}
-evaluation: {episodes: 3, test_episodes: 20}
+evaluation: {episodes: 3, validation_episodes: 20}
 report: {plots: false}
 YAML
 out=$("$sacher" run "$tmp/sweep.yaml" --out "$tmp/sweep" 2>&1); rc=$?
@@ -289,9 +304,9 @@ expect_error "algorithms[0].agent.policy_noise: algorithm sac has no key policy_
 # (here the held-out test set) and lists every algorithm's keys (as builds before the key sets
 # did) resumes and is rewritten in this build's form.
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/older" --set train.epochs=1 > /dev/null 2>&1
-sed -i '/test_episodes\|test_seed/d; s/device: cpu}/device: cpu, policy_noise: 0.2}/' "$tmp/older/config.yaml"
+sed -i '/validation_episodes\|validation_seed\|test_split_episodes\|test_split_seed/d; s/device: cpu}/device: cpu, policy_noise: 0.2}/' "$tmp/older/config.yaml"
 older_out=$("$sacher" run "$tmp/tiny.yaml" --out "$tmp/older" --resume --set train.epochs=2 2>&1); older_rc=$?
-if [ "$older_rc" -eq 0 ] && grep -q "extending" <<<"$older_out" && grep -q "test_episodes" "$tmp/older/config.yaml" \
+if [ "$older_rc" -eq 0 ] && grep -q "extending" <<<"$older_out" && grep -q "validation_episodes" "$tmp/older/config.yaml" \
    && [ "$(grep -c '^' "$tmp/older/sac/seed_0/progress.csv")" -eq 3 ]; then
   echo "ok: a config.yaml of an earlier build (no test-set keys, every algorithm's keys) resumes and extends"
 else

@@ -398,12 +398,33 @@ TEST(Modes, ParsedWhenLoadedWithTheAcceptedNamesInTheError) {
 
 TEST(HeldOutConfig, TheTestSetIsItsOwnAndAtLeastOneTask) {
   const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
-  EXPECT_EQ(e.evaluation.test_episodes, 1000);
-  EXPECT_NE(e.evaluation.test_seed, e.evaluation.seed);
-  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_episodes=0"}),
-                  "evaluation.test_episodes: expected a value >= 1, got 0");
-  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_seed=20220614"}),
-                  "evaluation.test_seed: expected a seed other than evaluation.seed");
+  EXPECT_EQ(e.evaluation.validation_episodes, 1000);
+  EXPECT_NE(e.evaluation.validation_seed, e.evaluation.seed);
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.validation_episodes=0"}),
+                  "evaluation.validation_episodes: expected a value >= 1, got 0");
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.validation_seed=20220614"}),
+                  "evaluation.validation_seed: expected a seed other than evaluation.seed");
+}
+
+TEST(HeldOutConfig, TheValidationSetKeepsItsOldNamesAndTheTestSplitItsOwnSeed) {
+  // The validation set was the held-out test set: test_seed and test_episodes still read.
+  const ExperimentConfig old = parse_experiment(
+      kMinimal, "exp.yaml", {"evaluation.test_seed=7", "evaluation.test_episodes=30"});
+  EXPECT_EQ(old.evaluation.validation_seed, 7u);
+  EXPECT_EQ(old.evaluation.validation_episodes, 30);
+  EXPECT_NE(old.resolved_yaml.find("validation_seed: 7"), std::string::npos);
+  EXPECT_EQ(old.resolved_yaml.find("test_seed"), std::string::npos);
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_seed=7", "evaluation.validation_seed=8"}),
+                  "evaluation.test_seed: give validation_seed or its old name test_seed, not both");
+  const ExperimentConfig e = parse_experiment(kMinimal, "exp.yaml");
+  EXPECT_EQ(e.evaluation.test_split_seed, 20261224u);
+  EXPECT_EQ(e.evaluation.test_split_episodes, 5000);
+  for (const char* seed : {"evaluation.test_split_seed=1", "evaluation.test_split_seed=20220614"})
+    EXPECT_CONTAINS(error_of(kMinimal, {seed}),
+                    "evaluation.test_split_seed: expected a seed other than evaluation.seed and "
+                    "validation_seed");
+  EXPECT_CONTAINS(error_of(kMinimal, {"evaluation.test_split_episodes=0"}),
+                  "evaluation.test_split_episodes: expected a value >= 1, got 0");
 }
 
 }  // namespace

@@ -186,7 +186,7 @@ TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
 TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
   const ExperimentConfig e =
       parse_experiment(kUavLeversExperiment, "levers.yaml",
-                       {"evaluation.test_episodes=60", "evaluation.test_seed=9"});
+                       {"evaluation.validation_episodes=60", "evaluation.validation_seed=9"});
   const std::string dir = testing::fresh_dir("trainer_heldout");
   train(e, 1, dir);
   const auto held = read_held_out(dir);
@@ -228,7 +228,7 @@ TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
 // policy and write what is missing, as the straight run did.
 TEST(HeldOut, AKillBeforeTheFinalExportOrEvaluationIsRepairedOnTheNextRun) {
   const ExperimentConfig e =
-      parse_experiment(kUavLeversExperiment, "levers.yaml", {"evaluation.test_episodes=40"});
+      parse_experiment(kUavLeversExperiment, "levers.yaml", {"evaluation.validation_episodes=40"});
   const std::string dir = testing::fresh_dir("trainer_final_export");
   train(e, 0, dir);  // SACHER: a deterministic and a stochastic evaluation
   const std::string policy = core::read_file(dir + "/policy.pt");

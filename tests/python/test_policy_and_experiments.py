@@ -71,7 +71,7 @@ def test_run_and_report_return_the_summary_tables(tmp_path):
     out = tmp_path / "run"
     report = sacher.run(os.path.join(SOURCE_DIR, "experiments", "smoke.yaml"), out=out,
                         set=["train.epochs=1", "train.episodes_per_epoch=2",
-                             "evaluation.episodes=5", "evaluation.test_episodes=10",
+                             "evaluation.episodes=5", "evaluation.validation_episodes=10",
                              "report.plots=false", "tracking.enabled=false"])
     algorithms = [row["algorithm"] for row in report.summary]
     assert algorithms and all(row["trials"] >= 1 and row["failed"] == 0 for row in report.summary)

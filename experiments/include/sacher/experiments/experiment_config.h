@@ -78,16 +78,28 @@ struct TrainConfig {
 /// 1 while epoch / epochs <= lr_decay_start, then linear towards lr_final_scale at epochs.
 double lr_scale_at_epoch(const TrainConfig& train, int epoch);
 
-/// Evaluation after each epoch on a fixed set of tasks (uav-env.md, evaluation protocol), and
-/// of the final policy on a held-out test set drawn from its own seed. Tuning decisions read
-/// the curve on the fixed tasks; reported results read the test set.
+/// The three task splits of an experiment (uav-env.md, evaluation protocol), each drawn from
+/// its own seed:
+///   - the fixed tasks: every trial's curve, after each epoch (tuning reads them);
+///   - the validation set: each final policy at the trial's end (heldout.csv); development
+///     choices were made on it (it was called the held-out test set, evaluation.test_seed);
+///   - the test split: each final policy once, by `sacher report --test-split`
+///     (test_split.csv); the confirmatory figures, read by no choice.
 struct EvalConfig {
   int episodes = 100;
-  uint64_t seed = 20220614;     ///< draws the fixed tasks; the same for every trial
-  double final_fraction = 0.1;  ///< "final" success = mean over the last fraction of epochs
-  int test_episodes = 1000;     ///< held-out test tasks, one episode each, at the trial's end
-  uint64_t test_seed = 1;       ///< draws the test tasks (evaluation_tasks), != seed
+  uint64_t seed = 20220614;        ///< draws the fixed tasks; the same for every trial
+  double final_fraction = 0.1;     ///< "final" success = mean over the last fraction of epochs
+  int validation_episodes = 1000;  ///< validation tasks, one episode each, at the trial's end
+  uint64_t validation_seed = 1;    ///< draws the validation tasks (evaluation_tasks), != seed
+  /// The test split's seed, fixed in docs/results.md before any policy was flown on it.
+  uint64_t test_split_seed = 20261224;
+  int test_split_episodes = 5000;
 };
+
+/// Reads an `evaluation` mapping: episodes, seed, final_fraction, validation_episodes,
+/// validation_seed (the old names test_episodes and test_seed still read), test_split_seed,
+/// test_split_episodes; the seeds must differ.
+EvalConfig load_eval_config(core::Config& evaluation);
 
 /// Local and cluster execution.
 struct RunnerConfig {

@@ -1,8 +1,8 @@
 #pragma once
 // The held-out evaluation of a trial's final policy: one episode on each task of the test set
-// (evaluation.test_episodes tasks drawn from evaluation.test_seed, apart from the fixed tasks
-// the curve is measured on). Written by the trial when it ends, by the report for a trial that
-// lacks it, and read by report and compare:
+// (evaluation.validation_episodes tasks drawn from evaluation.validation_seed, apart from the fixed
+// tasks the curve is measured on). Written by the trial when it ends, by the report for a trial
+// that lacks it, and read by report and compare:
 //   <trial>/heldout.csv    one row per task: task,success,collision,collision_forced,length,return
 //   <trial>/heldout.yaml   epoch, seed, episodes, the counts and their 95 % Wilson intervals
 // `sacher eval <policy> --test-set` flies the same tasks.

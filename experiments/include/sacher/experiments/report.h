@@ -20,13 +20,18 @@ using TrialSummary = TrialScores;
 struct ReportOptions {
   bool plots = true;    ///< draw the figures (when the experiment enables them)
   std::string out_dir;  ///< folder of everything the report writes (default: the run folder)
+  /// Fly each finished trial's final policy on the test split where it lacks test_split.csv
+  /// (`sacher report --test-split`); without it the report only reads the files it finds.
+  bool test_split = false;
 };
 
-/// Reads every trial of the run folder (first evaluating, on the held-out test set, the final
-/// policy of each finished trial that lacks it) and writes summary.csv, summary.md (held-out
+/// Reads every trial of the run folder (first evaluating, on the validation set, the final
+/// policy of each finished trial that lacks it; with `test_split` also on the test split) and
+/// writes summary.csv, summary.md (held-out
 /// clean success IQM with bootstrap intervals first, the curves, the reference controllers,
 /// the probability of improvement for each pair), reference.csv, improvement.csv,
-/// profile.csv, best_policy.pt (the best trial of report.best_algorithm by the curve's final
+/// profile.csv, test_split.csv and a test-split section where the trials have test_split.csv
+/// files, best_policy.pt (the best trial of report.best_algorithm by the curve's final
 /// clean success on the fixed tasks), paths.csv (+ obstacles.csv, arena.csv where the env has
 /// an arena) and the figures (Fig. 2 with the reference controllers as lines, Fig. 3, the
 /// performance profile). Returns the trial summaries.
