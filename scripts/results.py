@@ -2,8 +2,7 @@
 """The committed results (docs/results/) and everything made from them.
 
     scripts/results.py collect RUN_DIR --experiment FILE --into docs/results/NAME [--policies all] [--sacher BIN]
-    scripts/results.py regenerate [--check] [--sacher BIN]
-    scripts/results.py paired NAME_A[:ALG] NAME_B[:ALG] [--algorithm ALG]
+    scripts/results.py regenerate [--check] [--replays sample|all] [--sacher BIN]
 
 collect: copies the small files of each finished trial of a run folder (config.yaml,
 status.yaml, progress.csv, heldout*.csv/.yaml; no checkpoint; policy.pt for the trials of the
@@ -24,22 +23,21 @@ GitHub makes anchors: "Probability of improvement" is probability-of-improvement
 blocks gives must be one of those tables' figures, as written (prose quoting other sources sits
 between `<!-- not regenerated: SOURCE -->` and `<!-- end not regenerated -->`). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
-(figures are not compared: matplotlib's bytes differ between machines). Either way every
-committed policy.pt is flown again on its held-out tasks (`sacher eval --test-set`), and a task
-that ends otherwise than its trial's heldout.csv says is an error.
+(figures are not compared: matplotlib's bytes differ between machines). Without --check the
+reports also fly every committed policy that lacks it on the test split (`sacher report
+--test-split`, test_split.csv per trial). Either way committed policies are flown again
+(--replays sample: the first of each experiment on its validation tasks, `sacher eval
+--test-set`, and that of the comparison and each standard task on the test split too;
+--replays all: every one on both), and a task that ends otherwise than its trial's
+heldout.csv or test_split.csv says is an error.
 
-paired: compares two experiments' final policies task by task on the held-out tasks without a
-forced collision, seed by seed (the seeds both have; ALG names the algorithm's label in NAME,
-sacher unless --algorithm says otherwise): how many tasks B flies cleanly that A does not, and
-the other way round, per seed and pooled, with the exact two-sided sign test over the tasks
-whose outcome changed. Read from the committed heldout.csv files.
+Paired task-by-task comparisons are `sacher compare --paired docs/results/A docs/results/B`.
 """
 
 import argparse
 import concurrent.futures
 import csv
 import difflib
-import math
 import os
 import re
 import shutil
@@ -55,9 +53,11 @@ except ImportError:  # pragma: no cover - Debian's python3-yaml is in scripts/se
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "docs", "results")
 TRIAL_FILES = ("config.yaml", "status.yaml", "progress.csv", "heldout.csv", "heldout.yaml",
-               "heldout_stochastic.csv", "heldout_stochastic.yaml")
+               "heldout_stochastic.csv", "heldout_stochastic.yaml", "test_split.csv",
+               "test_split.yaml")
 TABLES = ("summary.md", "summary.csv", "reference.csv", "improvement.csv", "profile.csv",
-          "margin.csv")  # margin.csv only where the env can tell a start's margin
+          "margin.csv",  # margin.csv only where the env can tell a start's margin
+          "test_split.csv")  # test_split.csv where the trials have been flown on the test split
 BLOCK = re.compile(r"(<!-- results: (?P<path>[^ ]+) -->\n)(?P<body>.*?)(<!-- end results -->)", re.S)
 # Prose that cites figures not made from docs/results (the paper's, a benchmark's, an appendix
 # whose run folders were not kept) sits between these markers, which say where its figures are from.
@@ -139,8 +139,9 @@ def collect(args):
     print(f"results: {copied} trial(s) of {args.run_dir} collected into {into} (seeds {sorted(seeds)})")
 
 
-def run_report(sacher, run_dir, out, plots):
+def run_report(sacher, run_dir, out, plots, test_split=False):
     args = [sacher, "report", run_dir, "--out", out] + ([] if plots else ["--no-plots"])
+    args += ["--test-split"] if test_split else []
     run = subprocess.run(args, capture_output=True, text=True)
     if run.returncode != 0:
         raise ResultsError(f"sacher report {run_dir}: {run.stderr.strip()}")
@@ -265,26 +266,46 @@ def same_episode(flown, stored):
         and abs(float(flown["return"]) - float(stored["return"])) <= 1e-5 * max(1.0, abs(float(stored["return"])))
 
 
-def replay_problem(sacher, trial_dir):
-    """One committed policy.pt flown again on its trial's held-out tasks: None where every
-    task ends as heldout.csv says, else the problem."""
-    policy, heldout = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, "heldout.csv")
+SPLITS = {"validation": ("--test-set", "heldout.csv"), "test": ("--test-split", "test_split.csv")}
+
+
+def replay_problem(sacher, trial_dir, split="validation"):
+    """One committed policy.pt flown again on its trial's tasks of SPLIT (validation: heldout.csv,
+    test: test_split.csv): None where every task ends as the file says, else the problem."""
+    flag, name = SPLITS[split]
+    policy, stored_csv = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, name)
     with tempfile.TemporaryDirectory() as tmp:
         episodes = os.path.join(tmp, "episodes.csv")
-        run = subprocess.run([sacher, "eval", policy, "--test-set", "--config",
+        run = subprocess.run([sacher, "eval", policy, flag, "--config",
                               os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes],
                              capture_output=True, text=True)
         if run.returncode != 0:
             return f"sacher eval {os.path.relpath(policy, ROOT)}: {run.stderr.strip()}"
-        with open(episodes) as a, open(heldout) as b:
+        with open(episodes) as a, open(stored_csv) as b:
             flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
     differ = sum(not same_episode(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
     if differ:
-        return (f"{os.path.relpath(policy, ROOT)}: sacher eval --test-set differs from heldout.csv on "
+        return (f"{os.path.relpath(policy, ROOT)}: sacher eval {flag} differs from {name} on "
                 f"{differ} of {len(stored)} tasks")
-    print(f"results: {os.path.relpath(policy, ROOT)}: sacher eval --test-set repeats heldout.csv "
+    print(f"results: {os.path.relpath(policy, ROOT)}: sacher eval {flag} repeats {name} "
           f"({len(stored)} tasks)")
     return None
+
+
+def replays(names, which):
+    """The (trial folder, split) pairs to fly again: with WHICH "all", every committed policy on
+    both splits; with "sample", the first committed policy of each experiment on the validation
+    set, and on the test split that of the comparison and of each standard task."""
+    pairs = []
+    for name in names:
+        trials = committed_policies(name)
+        chosen = trials if which == "all" else trials[:1]
+        for trial in chosen:
+            pairs.append((trial, "validation"))
+            if os.path.isfile(os.path.join(trial, "test_split.csv")) and (
+                    which == "all" or name == "comparison" or name.startswith("standard/")):
+                pairs.append((trial, "test"))
+    return pairs
 
 
 def committed_policies(name):
@@ -313,9 +334,9 @@ def regenerate(args):
             out = os.path.join(base, name, "report")
             os.makedirs(out, exist_ok=True)
             reports[name] = pool.submit(run_report, args.sacher, os.path.join(RESULTS, name), out,
-                                        not args.check)
-        replays = [pool.submit(replay_problem, args.sacher, trial)
-                   for name in names for trial in committed_policies(name)]
+                                        not args.check, not args.check)
+        flown = [pool.submit(replay_problem, args.sacher, trial, split)
+                 for trial, split in replays(names, args.replays)]
         for name in names:
             reports[name].result()
             out = os.path.join(base, name, "report")
@@ -328,7 +349,7 @@ def regenerate(args):
                             open(new).read() != open(old).read():
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
-        problems += [problem for replay in replays if (problem := replay.result())]
+        problems += [problem for replay in flown if (problem := replay.result())]
         figures = report_figures(base)
         for doc in documents():
             with open(doc) as stream:
@@ -350,55 +371,6 @@ def regenerate(args):
                            "regenerate):\n" + "\n".join(problems))
 
 
-def clean_unforced(path):
-    """{task: flown cleanly} over the tasks of a heldout.csv without a forced collision."""
-    with open(path, newline="") as stream:
-        rows = list(csv.DictReader(stream))
-    if not rows or not {"task", "success", "collision", "collision_forced"} <= set(rows[0]):
-        raise ResultsError(f"{path}: expected the columns task, success, collision, collision_forced")
-    return {int(r["task"]): r["success"] == "1" and r["collision"] == "0"
-            for r in rows if r["collision_forced"] == "0"}
-
-
-def sign_test(a, b):
-    """Exact two-sided sign test: the probability of a split at least this uneven of a + b changes."""
-    n, k = a + b, min(a, b)
-    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
-
-
-def p_text(p):
-    return f"{p:.2f}" if p >= 0.01 else f"{p:.1e}"
-
-
-def paired(args):
-    def seeds(spec):
-        name, _, algorithm = spec.partition(":")
-        algorithm = algorithm or args.algorithm
-        folder = os.path.join(RESULTS, name, algorithm)
-        if not os.path.isdir(folder):
-            raise ResultsError(f"{folder}: no such folder (experiment {name}, algorithm {algorithm})")
-        return {int(s[len("seed_"):]): os.path.join(folder, s, "heldout.csv")
-                for s in os.listdir(folder) if s.startswith("seed_")}
-    a_seeds, b_seeds = seeds(args.a), seeds(args.b)
-    common = sorted(set(a_seeds) & set(b_seeds))
-    if not common:
-        raise ResultsError(f"{args.a} and {args.b} have no seed in common")
-    total_a = total_b = 0
-    print(f"{args.a} (A) against {args.b} (B), unforced held-out tasks (default algorithm {args.algorithm})")
-    for seed in common:
-        a, b = clean_unforced(a_seeds[seed]), clean_unforced(b_seeds[seed])
-        if set(a) != set(b):
-            raise ResultsError(f"seed {seed}: {args.a} and {args.b} were evaluated on different tasks")
-        only_b = sum(b[t] and not a[t] for t in a)
-        only_a = sum(a[t] and not b[t] for t in a)
-        total_a, total_b = total_a + only_a, total_b + only_b
-        print(f"seed {seed}: {len(a)} tasks, clean A {100 * sum(a.values()) / len(a):.2f} %, "
-              f"B {100 * sum(b.values()) / len(b):.2f} %; clean only in B {only_b}, only in A {only_a}, "
-              f"sign test p = {p_text(sign_test(only_a, only_b))}")
-    print(f"pooled over seeds {common}: clean only in B {total_b}, only in A {total_a}, "
-          f"sign test p = {p_text(sign_test(total_a, total_b))}")
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sacher", default=os.path.join(ROOT, "build", "experiments", "sacher"))
@@ -411,13 +383,11 @@ def main(argv=None):
                    help="whose policy.pt to keep: the report's best algorithm's trials (default) or every trial's")
     r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
-    p = sub.add_parser("paired", help="two experiments' policies task by task on the unforced held-out tasks")
-    p.add_argument("a", help="NAME[:ALGORITHM]: docs/results/NAME, and the algorithm's label there")
-    p.add_argument("b", help="NAME[:ALGORITHM] of the second")
-    p.add_argument("--algorithm", default="sacher", help="the label where NAME has none (default sacher)")
+    r.add_argument("--replays", choices=("sample", "all"), default="sample",
+                   help="which committed policies to fly again: one per experiment (default) or all")
     args = parser.parse_args(argv)
     try:
-        {"collect": collect, "regenerate": regenerate, "paired": paired}[args.command](args)
+        {"collect": collect, "regenerate": regenerate}[args.command](args)
     except (ResultsError, OSError, subprocess.CalledProcessError) as error:
         print(f"results: error: {error}", file=sys.stderr)
         return 1

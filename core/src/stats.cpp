@@ -210,4 +210,41 @@ std::optional<double> sustained_milestone(const std::vector<double>& steps,
   return std::nullopt;
 }
 
+double sign_test_two_sided(int64_t a, int64_t b) {
+  SACHER_CHECK(a >= 0 && b >= 0, "sign_test_two_sided: negative counts " << a << ", " << b);
+  const int64_t n = a + b, k = std::min(a, b);
+  if (n == 0) return 1.0;
+  // P(X <= k) summed in log space: the binomial coefficients of thousands of tasks overflow.
+  const double log_half_n = static_cast<double>(n) * std::log(0.5);
+  double largest = -std::numeric_limits<double>::infinity();
+  std::vector<double> logs;
+  for (int64_t i = 0; i <= k; ++i) {
+    const double l = std::lgamma(static_cast<double>(n) + 1) -
+                     std::lgamma(static_cast<double>(i) + 1) -
+                     std::lgamma(static_cast<double>(n - i) + 1) + log_half_n;
+    logs.push_back(l);
+    largest = std::max(largest, l);
+  }
+  double sum = 0;
+  for (double l : logs) sum += std::exp(l - largest);
+  return std::min(1.0, 2.0 * std::exp(largest + std::log(sum)));
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  for (double v : p)
+    SACHER_CHECK(v >= 0 && v <= 1, "holm_adjust: " << v << " is not a p-value in [0, 1]");
+  std::vector<size_t> order(p.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&p](size_t x, size_t y) { return p[x] < p[y]; });
+  std::vector<double> adjusted(p.size());
+  double running = 0;
+  const size_t m = p.size();
+  for (size_t rank = 0; rank < m; ++rank) {
+    const size_t i = order[rank];
+    running = std::max(running, std::min(1.0, p[i] * static_cast<double>(m - rank)));
+    adjusted[i] = running;
+  }
+  return adjusted;
+}
+
 }  // namespace sacher::core

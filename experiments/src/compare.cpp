@@ -1,10 +1,14 @@
 // `sacher compare`: several run folders side by side, with the report's statistics.
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "sacher/core/check.h"
+#include "sacher/core/csv.h"
 #include "sacher/core/files.h"
+#include "sacher/core/stats.h"
 #include "sacher/experiments/heldout.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/run_folder.h"
@@ -115,6 +119,115 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
                       {"--profile", out_dir + "/profile.csv", "--out-dir", out_dir, "--headline",
                        envs::headline_name(stats.headline)});
   }
+}
+
+PairedSide parse_paired_side(const std::string& text, const std::string& default_algorithm) {
+  PairedSide side;
+  const size_t colon = text.rfind(':');
+  side.run_dir = colon == std::string::npos ? text : text.substr(0, colon);
+  side.algorithm = colon == std::string::npos ? default_algorithm : text.substr(colon + 1);
+  SACHER_CHECK(!side.run_dir.empty() && !side.algorithm.empty(),
+               "compare --paired: '" << text << "': expected RUN_DIR or RUN_DIR:ALGORITHM");
+  return side;
+}
+
+namespace {
+
+// Per seed: the tasks' clean outcomes on the tasks without a forced collision (all tasks where
+// the env cannot tell).
+std::map<uint64_t, std::vector<int>> clean_by_seed(const PairedSide& side,
+                                                   const std::string& file) {
+  const std::string folder = side.run_dir + "/" + side.algorithm;
+  SACHER_CHECK(core::path_exists(folder), side.label() << ": no such algorithm folder " << folder);
+  std::map<uint64_t, std::vector<int>> out;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("seed_", 0) != 0) continue;
+    const auto held = read_held_out(entry.path().string(), file);
+    if (!held) continue;
+    std::vector<int> clean;  // -1: forced, left out
+    for (const auto& t : held->tasks)
+      clean.push_back(t.collision_forced.value_or(false) ? -1 : (t.clean() ? 1 : 0));
+    out[std::stoull(name.substr(5))] = clean;
+  }
+  SACHER_CHECK(!out.empty(), side.label() << ": no trial with " << file << ".csv");
+  return out;
+}
+
+std::string p_text(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, p >= 0.01 ? "%.2f" : "%.1e", p);
+  return buf;
+}
+
+}  // namespace
+
+std::string paired_comparison(const std::vector<std::pair<PairedSide, PairedSide>>& pairs,
+                              const std::string& split) {
+  SACHER_CHECK(split == "validation" || split == "test",
+               "compare --paired: --split " << split << ": expected validation or test");
+  SACHER_CHECK(!pairs.empty(), "compare --paired: give the run folders in pairs (A B [C D ...])");
+  const std::string file = split == "validation" ? "heldout" : "test_split";
+  std::ostringstream md;
+  std::vector<double> pooled_p;
+  std::vector<std::string> rows;
+  for (const auto& [a_side, b_side] : pairs) {
+    const auto a = clean_by_seed(a_side, file), b = clean_by_seed(b_side, file);
+    md << "## " << a_side.label() << " (A) against " << b_side.label() << " (B)\n\n"
+       << "| seed | tasks | clean A % | clean B % | clean only in B | clean only in A | sign test "
+          "p |\n|---|---|---|---|---|---|---|\n";
+    int64_t total_a = 0, total_b = 0;
+    std::vector<uint64_t> common;
+    for (const auto& [seed, outcomes] : a) {
+      const auto other = b.find(seed);
+      if (other == b.end()) continue;
+      common.push_back(seed);
+      SACHER_CHECK(other->second.size() == outcomes.size(),
+                   "seed " << seed << ": " << a_side.label() << " and " << b_side.label()
+                           << " were flown on different tasks (" << outcomes.size() << " and "
+                           << other->second.size() << ")");
+      int64_t tasks = 0, clean_a = 0, clean_b = 0, only_a = 0, only_b = 0;
+      for (size_t i = 0; i < outcomes.size(); ++i) {
+        SACHER_CHECK((outcomes[i] < 0) == (other->second[i] < 0),
+                     "seed " << seed << ": " << a_side.label() << " and " << b_side.label()
+                             << " were flown on different tasks (task " << i << ")");
+        if (outcomes[i] < 0) continue;
+        ++tasks;
+        clean_a += outcomes[i];
+        clean_b += other->second[i];
+        only_a += outcomes[i] && !other->second[i];
+        only_b += other->second[i] && !outcomes[i];
+      }
+      total_a += only_a;
+      total_b += only_b;
+      char shares[64];
+      std::snprintf(shares, sizeof shares, "%.2f | %.2f", 100.0 * clean_a / tasks,
+                    100.0 * clean_b / tasks);
+      md << "| " << seed << " | " << tasks << " | " << shares << " | " << only_b << " | " << only_a
+         << " | " << p_text(core::sign_test_two_sided(only_a, only_b)) << " |\n";
+    }
+    SACHER_CHECK(!common.empty(), a_side.label()
+                                      << " and " << b_side.label() << " have no seed in common");
+    const double p = core::sign_test_two_sided(total_a, total_b);
+    pooled_p.push_back(p);
+    md << "| pooled (" << common.size() << " seeds) | | | | " << total_b << " | " << total_a
+       << " | " << p_text(p) << " |\n\n";
+    rows.push_back(a_side.label() + " | " + b_side.label() + " | " + std::to_string(total_b) +
+                   " | " + std::to_string(total_a) + " | " + p_text(p));
+  }
+  if (pairs.size() > 1) {
+    const auto adjusted = core::holm_adjust(pooled_p);
+    md << "## The family (" << pairs.size()
+       << " paired tests, Holm-adjusted)\n\n| A | B | clean only in B | clean only in A | p | "
+          "Holm-adjusted p |\n|---|---|---|---|---|---|\n";
+    for (size_t i = 0; i < rows.size(); ++i)
+      md << "| " << rows[i] << " | " << p_text(adjusted[i]) << " |\n";
+  }
+  md << "\nTasks of the "
+     << (split == "validation" ? "validation set (heldout.csv)" : "test split (test_split.csv)")
+     << " without a forced collision; exact two-sided sign test over the tasks whose outcome "
+        "changed.\n";
+  return md.str();
 }
 
 }  // namespace sacher::experiments

@@ -229,17 +229,28 @@ int main(int argc, char** argv) {
                          "tracking.* (default: the run folder)");
 
   std::vector<std::string> compare_dirs;
-  std::string compare_out;
+  std::string compare_out, paired_split = "validation", paired_algorithm = "sacher";
+  bool paired = false;
   auto* compare_cmd = app.add_subcommand(
-      "compare", "Compare run folders: one Fig. 2-style figure and one table over all of them");
-  compare_cmd->add_option("run_dirs", compare_dirs, "run folders")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+      "compare",
+      "Compare run folders: one Fig. 2-style figure and one table over all of them; or, with "
+      "--paired, pairs of them task by task");
   compare_cmd
-      ->add_option("--out", compare_out,
-                   "folder for comparison.csv/.md, milestones.md and success_rate.png/.svg")
+      ->add_option("run_dirs", compare_dirs,
+                   "run folders (with --paired: RUN[:ALGORITHM] in pairs)")
       ->required();
+  compare_cmd->add_option("--out", compare_out,
+                          "folder for comparison.csv/.md, milestones.md and success_rate.png/.svg "
+                          "(with --paired: write paired.md there)");
   compare_cmd->add_flag("--no-plots", no_plots, "tables only");
+  compare_cmd->add_flag("--paired", paired,
+                        "pairs A B [C D ...]: final policies task by task on the unforced tasks, "
+                        "per seed and pooled, exact sign test; several pairs Holm-adjusted");
+  compare_cmd->add_option("--split", paired_split, "with --paired: validation (default) or test")
+      ->check(CLI::IsMember({"validation", "test"}));
+  compare_cmd->add_option(
+      "--algorithm", paired_algorithm,
+      "with --paired: the algorithm of a side without :ALGORITHM (default sacher)");
 
   std::string policy, config;
   int episodes = 1000;
@@ -317,6 +328,28 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*compare_cmd) {
+      if (paired) {
+        SACHER_CHECK(compare_dirs.size() % 2 == 0,
+                     "compare --paired: give the run folders in pairs (A B [C D ...]), got "
+                         << compare_dirs.size());
+        std::vector<std::pair<sacher::experiments::PairedSide, sacher::experiments::PairedSide>>
+            pairs;
+        for (size_t i = 0; i < compare_dirs.size(); i += 2)
+          pairs.emplace_back(
+              sacher::experiments::parse_paired_side(compare_dirs[i], paired_algorithm),
+              sacher::experiments::parse_paired_side(compare_dirs[i + 1], paired_algorithm));
+        const std::string md = sacher::experiments::paired_comparison(pairs, paired_split);
+        std::cout << md;
+        if (!compare_out.empty()) {
+          core::make_dirs(compare_out);
+          core::write_file_atomic(compare_out + "/paired.md", md);
+          std::printf("wrote %s/paired.md\n", compare_out.c_str());
+        }
+        return 0;
+      }
+      SACHER_CHECK(!compare_out.empty(), "compare: --out is required (a folder for the tables)");
+      for (const auto& dir : compare_dirs)
+        SACHER_CHECK(fs::is_directory(dir), "compare: " << dir << ": no such folder");
       sacher::experiments::compare_runs(compare_dirs, compare_out, !no_plots);
       std::cout << core::read_file(compare_out + "/comparison.md");
       if (!no_plots) std::cout << "\n" << core::read_file(compare_out + "/milestones.md");

@@ -119,3 +119,31 @@ TEST(Stats, SustainedMilestoneNeedsAFullWindowAtTheLevel) {
   EXPECT_EQ(sc::sustained_milestone({10, 20}, {1, 1}, 0.5, 5),
             std::nullopt);  // shorter than a window
 }
+
+TEST(Stats, SignTestByHand) {
+  // 0 vs 5 changes: 2 * (1/32) = 0.0625; 1 vs 5: 2 * (1 + 6) / 64 = 0.21875; 3 vs 3: 1.
+  EXPECT_NEAR(sc::sign_test_two_sided(0, 5), 0.0625, 1e-12);
+  EXPECT_NEAR(sc::sign_test_two_sided(5, 1), 0.21875, 1e-12);
+  EXPECT_DOUBLE_EQ(sc::sign_test_two_sided(3, 3), 1.0);
+  EXPECT_DOUBLE_EQ(sc::sign_test_two_sided(0, 0), 1.0);
+  // 2 vs 10: 2 * (1 + 12 + 66) / 4096 = 0.0385742...
+  EXPECT_NEAR(sc::sign_test_two_sided(2, 10), 158.0 / 4096.0, 1e-12);
+  // A thousand changes stay finite: 400 vs 600, whose exact value in integers (Python's
+  // 2 * sum(comb(1000, i) for i in range(401)) / 2**1000) is 2.7284641560660184e-10.
+  EXPECT_NEAR(sc::sign_test_two_sided(400, 600) / 2.7284641560660184e-10, 1.0, 1e-9);
+  EXPECT_THROW(sc::sign_test_two_sided(-1, 2), sc::Error);
+}
+
+TEST(Stats, HolmAdjustmentByHand) {
+  // p = (0.01, 0.04, 0.03, 0.20), m = 4: sorted 0.01 * 4 = 0.04, 0.03 * 3 = 0.09, 0.04 * 2 =
+  // 0.08 -> 0.09 (monotone), 0.20 * 1 = 0.20; back in input order.
+  const auto a = sc::holm_adjust({0.01, 0.04, 0.03, 0.20});
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_NEAR(a[0], 0.04, 1e-12);
+  EXPECT_NEAR(a[1], 0.09, 1e-12);
+  EXPECT_NEAR(a[2], 0.09, 1e-12);
+  EXPECT_NEAR(a[3], 0.20, 1e-12);
+  EXPECT_DOUBLE_EQ(sc::holm_adjust({0.5, 0.6})[1], 1.0);  // capped at 1
+  EXPECT_TRUE(sc::holm_adjust({}).empty());
+  EXPECT_THROW(sc::holm_adjust({1.5}), sc::Error);
+}

@@ -1,9 +1,6 @@
 #!/usr/bin/env python3
 """scripts/results.py's prose check on a made-up report folder and document."""
 
-import argparse
-import contextlib
-import io
 import os
 import sys
 import tempfile
@@ -83,58 +80,6 @@ class BlockParts(unittest.TestCase):
                                         "probability-of-improvement, trials-all-of-them"):
                 results.fill_blocks("<!-- results: demo/report/summary.md#nope -->\n"
                                     "<!-- end results -->\n", tmp)
-
-class Paired(unittest.TestCase):
-    """scripts/results.py paired on two made-up experiments' heldout.csv files."""
-
-    def write(self, base, name, seed, outcomes):
-        folder = os.path.join(base, name, "sacher", f"seed_{seed}")
-        os.makedirs(folder)
-        with open(os.path.join(folder, "heldout.csv"), "w") as stream:
-            stream.write("task,success,collision,collision_forced,length,return\n")
-            for task, (success, collision, forced) in enumerate(outcomes):
-                stream.write(f"{task},{success},{collision},{forced},100,-1\n")
-
-    def test_counts_and_sign_test_by_hand(self):
-        self.assertEqual(results.sign_test(0, 5), 2 / 32)
-        self.assertEqual(results.sign_test(1, 9), 2 * 11 / 1024)
-        self.assertEqual(results.sign_test(3, 3), 1.0)
-        self.assertEqual(results.sign_test(0, 0), 1.0)
-        with tempfile.TemporaryDirectory() as tmp:
-            # Task 3 is forced (left out); A flies tasks 0 and 1 cleanly, B tasks 1 and 2.
-            self.write(tmp, "a", 0, [(1, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 1)])
-            self.write(tmp, "b", 0, [(0, 0, 0), (1, 0, 0), (1, 0, 0), (1, 0, 1)])
-            self.write(tmp, "a", 1, [(0, 0, 0), (0, 0, 0), (0, 0, 0), (0, 0, 0)])
-            self.write(tmp, "b", 1, [(1, 0, 0), (1, 0, 0), (1, 0, 0), (1, 0, 0)])
-            self.write(tmp, "b", 2, [(1, 0, 0)] * 4)  # a seed only B has is left out
-            self.assertEqual(results.clean_unforced(os.path.join(tmp, "a", "sacher", "seed_0", "heldout.csv")),
-                             {0: True, 1: True, 2: False})
-            saved, results.RESULTS = results.RESULTS, tmp
-            try:
-                out = io.StringIO()
-                with contextlib.redirect_stdout(out):
-                    results.paired(argparse.Namespace(a="a", b="b", algorithm="sacher"))
-                lines = out.getvalue().splitlines()
-                self.assertIn("seed 0: 3 tasks, clean A 66.67 %, B 66.67 %; clean only in B 1, only in A 1, "
-                              "sign test p = 1.00", lines)
-                self.assertIn("seed 1: 4 tasks, clean A 0.00 %, B 100.00 %; clean only in B 4, only in A 0, "
-                              "sign test p = 0.12", lines)
-                self.assertEqual(lines[-1], "pooled over seeds [0, 1]: clean only in B 5, only in A 1, "
-                                 "sign test p = 0.22")
-                self.write(tmp, "c", 0, [(1, 0, 0)] * 5)
-                with self.assertRaisesRegex(results.ResultsError, "seed 0: a and c were evaluated on different"):
-                    results.paired(argparse.Namespace(a="a", b="c", algorithm="sacher"))
-                with self.assertRaisesRegex(results.ResultsError, "no such folder"):
-                    results.paired(argparse.Namespace(a="a", b="a", algorithm="sac"))
-                # NAME:ALGORITHM pairs two labels; the same files give the same counts.
-                os.rename(os.path.join(tmp, "b", "sacher"), os.path.join(tmp, "b", "sacher+x"))
-                out = io.StringIO()
-                with contextlib.redirect_stdout(out):
-                    results.paired(argparse.Namespace(a="a", b="b:sacher+x", algorithm="sacher"))
-                self.assertEqual(out.getvalue().splitlines()[-1], lines[-1])
-            finally:
-                results.RESULTS = saved
-
 
 if __name__ == "__main__":
     unittest.main()

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 
 #include "sacher/core/check.h"
 #include "sacher/core/files.h"
+#include "sacher/experiments/report.h"
 #include "sacher/experiments/scores.h"
 #include "sacher/experiments/status.h"
 #include "test_helpers.h"
@@ -339,6 +341,55 @@ TEST(Scores, ReadsATrialFolder) {
   EXPECT_DOUBLE_EQ(t.heldout->clean_success(), 1.0 / 3);
   EXPECT_FALSE(t.heldout->tasks[2].collision_forced.has_value());
   EXPECT_TRUE(std::isnan(t.heldout->forced()));  // one task the env could not tell
+}
+
+// A trial folder RUN/sacher/seed_K whose heldout.csv holds `outcomes`: (success, collision,
+// forced) per task.
+void write_outcomes(const std::string& run, const std::string& algorithm, uint64_t seed,
+                    const std::vector<std::array<int, 3>>& outcomes) {
+  HeldOut h;
+  h.epoch = 1;
+  h.seed = 1;
+  for (const auto& [success, collision, forced] : outcomes)
+    h.tasks.push_back({success == 1, collision == 1, forced == 1, 100, -1.0});
+  const std::string dir = run + "/" + algorithm + "/seed_" + std::to_string(seed);
+  core::make_dirs(dir);
+  write_held_out(dir, h);
+}
+
+TEST(Paired, CountsAndSignTestsByHand) {
+  const std::string base = testing::fresh_dir("paired");
+  const std::string a = base + "/a", b = base + "/b", c = base + "/c";
+  // Task 3 is forced (left out); A flies tasks 0 and 1 cleanly, B tasks 1 and 2.
+  write_outcomes(a, "sacher", 0, {{1, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 1}});
+  write_outcomes(b, "sacher", 0, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 1}});
+  write_outcomes(a, "sacher", 1, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}});
+  write_outcomes(b, "sacher", 1, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
+  write_outcomes(b, "sacher", 2, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}});  // B's alone
+  const auto side = [](const std::string& text) { return parse_paired_side(text, "sacher"); };
+  const std::string md = paired_comparison({{side(a), side(b)}}, "validation");
+  // Seed 0: 3 tasks, 2 clean each, one change each way (p = 1); seed 1: 4 changes to B
+  // (p = 2/16 = 0.125); pooled 5 against 1: 2 * (1 + 6) / 64 = 0.21875.
+  EXPECT_NE(md.find("| 0 | 3 | 66.67 | 66.67 | 1 | 1 | 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | 4 | 0.00 | 100.00 | 4 | 0 | 0.12 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| pooled (2 seeds) | | | | 5 | 1 | 0.22 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Holm"), std::string::npos);
+  // Two pairs are a family: pooled p 0.21875 and, for A against itself, 1; Holm: 0.4375, 1.
+  const std::string family =
+      paired_comparison({{side(a), side(b)}, {side(a), side(a)}}, "validation");
+  EXPECT_NE(family.find("| 0.22 | 0.44 |"), std::string::npos) << family;
+  EXPECT_NE(family.find("| 1.00 | 1.00 |"), std::string::npos) << family;
+  // ALGORITHM after a colon picks the label; errors name the side.
+  write_outcomes(c, "sacher+x", 0, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
+  EXPECT_EQ(side(c + ":sacher+x").algorithm, "sacher+x");
+  try {
+    paired_comparison({{side(a), side(c + ":sacher+x")}}, "validation");
+    ADD_FAILURE() << "different tasks accepted";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("were flown on different tasks"), std::string::npos);
+  }
+  EXPECT_THROW(paired_comparison({{side(a), side(a + ":sac")}}, "validation"), core::Error);
+  EXPECT_THROW(paired_comparison({{side(a), side(b)}}, "test"), core::Error);  // no test_split
 }
 
 }  // namespace

@@ -91,4 +91,15 @@ std::optional<double> sustained_milestone(const std::vector<double>& steps,
                                           const std::vector<double>& values, double level,
                                           int window);
 
+/// The exact two-sided sign test of a paired comparison in which `a` items changed one way and
+/// `b` the other (ties dropped): the probability, with each change either way at 1/2, of a
+/// split of a + b at least as uneven, min(1, 2 P(X <= min(a, b))), X ~ Binomial(a + b, 1/2);
+/// 1 when nothing changed.
+double sign_test_two_sided(int64_t a, int64_t b);
+
+/// Holm's step-down adjustment of a family of p-values (the family-wise error controlled at
+/// any level): in increasing order, p_(i) * (m - i + 1), made monotone and capped at 1; returned
+/// in the input order.
+std::vector<double> holm_adjust(const std::vector<double>& p);
+
 }  // namespace sacher::core

@@ -54,6 +54,24 @@ std::string track_best_policy(const std::string& run_dir, const std::string& out
 /// Throws Error naming a folder that is not a run folder.
 void compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir, bool plots);
 
+/// One side of a paired comparison: the trials of `algorithm` in the run folder `run_dir`
+/// (parsed from "RUN_DIR[:ALGORITHM]").
+struct PairedSide {
+  std::string run_dir, algorithm;
+  std::string label() const { return run_dir + ":" + algorithm; }
+};
+PairedSide parse_paired_side(const std::string& text, const std::string& default_algorithm);
+
+/// `sacher compare --paired`: each pair's final policies task by task on the tasks of `split`
+/// ("validation": heldout.csv, or "test": test_split.csv) without a forced collision (all tasks
+/// where the env cannot tell), seed by seed over the seeds both have: how many tasks B flies
+/// cleanly that A does not and the other way round, per seed and pooled, with the exact
+/// two-sided sign test over the tasks whose outcome changed (core::sign_test_two_sided). With
+/// several pairs they are one family: the pooled p-values also Holm-adjusted. Returns the
+/// markdown. Throws Error naming a side without trials, or two sides flown on different tasks.
+std::string paired_comparison(const std::vector<std::pair<PairedSide, PairedSide>>& pairs,
+                              const std::string& split);
+
 /// Flies `path` (an env rollout) with the hexarotor of `tracking_yaml` and writes
 /// <out_prefix>.csv, .md and the figure (.png/.svg); returns the tracking.md text.
 std::string run_tracking(const RolloutPath& path, double dt, const std::string& tracking_yaml,
