@@ -218,6 +218,14 @@ def report_figures(base):
                         if table.endswith(".csv"):
                             numbers.add(100.0 * float(number))
         figures[f"{name}/report"] = numbers
+    # The overview tables (overview_tables), whose blocks hold other reports' figures.
+    overview = os.path.join(base, "overview")
+    if os.path.isdir(overview):
+        numbers = set()
+        for table in os.listdir(overview):
+            with open(os.path.join(overview, table)) as stream:
+                numbers.update(float(n) for n in re.findall(DECIMAL, stream.read()))
+        figures["overview"] = numbers
     return figures
 
 
@@ -322,6 +330,189 @@ def committed_policies(name):
     return trials
 
 
+def read_rows(path):
+    """A CSV file's rows as dicts; [] where the file does not exist."""
+    if not os.path.isfile(path):
+        return []
+    with open(path, newline="") as stream:
+        return list(csv.DictReader(stream))
+
+
+def pct_ci(row, prefix):
+    """'IQM [lo, hi]' in percent of a summary.csv row's PREFIX_iqm / _ci_lo / _ci_hi."""
+    if not row or not row.get(prefix + "_iqm"):
+        return "-"
+    v = [100 * float(row[prefix + k]) for k in ("_iqm", "_ci_lo", "_ci_hi")]
+    return f"{v[0]:.1f} [{v[1]:.1f}, {v[2]:.1f}]"
+
+
+def pct_cell(row, key):
+    return f"{100 * float(row[key]):.1f}" if row and row.get(key) else "-"
+
+
+def uav_experiments(base):
+    """The experiments of the UAV task (ranked by clean success), in name order."""
+    names = []
+    for name in result_names(RESULTS):
+        with open(os.path.join(RESULTS, name, "config.yaml")) as stream:
+            env = (yaml.safe_load(stream) or {}).get("env") or {}
+        if env.get("name", "uav") == "uav" and os.path.isfile(os.path.join(base, name, "report", "summary.csv")):
+            names.append(name)
+    return names
+
+
+def family(label):
+    """The algorithm of a report label: 'sac+one_critic_...' is sac's, 'ddpg_her' DDPG+HER's."""
+    return label.split("+")[0]
+
+
+# The paired tests of SACHER's development, one family (Holm-adjusted): A against B, each
+# docs/results/NAME[:ALGORITHM], in the order the development ran them.
+DEVELOPMENT_PAIRS = (
+    ("comparison", "sacher_lr_decay"),
+    ("sacher_600", "sacher_800"),
+    ("sacher_800", "sacher_800_lr_decay"),
+    ("sacher_600", "sacher_800_lr_decay"),
+    ("sacher_600", "sacher_600_lr_decay"),
+    ("sacher_800_lr_decay", "sacher_600_lr_decay"),
+    ("ablations:sacher+alpha_1", "sacher_normalizer"),
+)
+
+
+# The README's claims table: the best recipe to date, then the comparison's four algorithms.
+CLAIM_ROWS = (
+    ("sacher_600_lr_decay", "sacher", "SACHER, best recipe: 600 epochs, rates decayed over 402-600"),
+    ("comparison", "sacher", "SACHER (comparison: 400 epochs)"),
+    ("comparison", "ddpg", "DDPG"),
+    ("comparison", "ddpg_her", "DDPG+HER"),
+    ("comparison", "sac", "SAC"),
+)
+
+
+def claims_table(base):
+    """The final policies of CLAIM_ROWS on the test split: clean success IQM [CI], clean on the
+    unforced tasks, success, budget."""
+    lines = []
+    for name, algorithm, what in CLAIM_ROWS:
+        report = os.path.join(base, name, "report")
+        test = {r["algorithm"]: r for r in read_rows(os.path.join(report, "test_split.csv"))}
+        summary = {r["algorithm"]: r for r in read_rows(os.path.join(report, "summary.csv"))}
+        t, r = test.get(algorithm), summary.get(algorithm)
+        if not r:
+            raise ResultsError(f"docs/results/{name}: no algorithm {algorithm} in its summary.csv")
+        lines.append(f"| {what} | {r['heldout_trials']} x {r['epochs']} | "
+                     f"{float(r['env_steps_mean']) / 1e3:.0f}k | {pct_ci(t, 'test_clean_success')} | "
+                     f"{pct_cell(t, 'test_clean_success_unforced_mean')} | "
+                     f"{pct_ci(t, 'test_success')} | `{name}` |")
+    return ("# The claims' figures\n\n"
+            "Final policies on the test split (5000 tasks, seed 20261224, read by no choice): "
+            "clean success % IQM [95 % CI over seeds], clean success on the tasks without a forced "
+            "collision (mean over seeds) and success % IQM [CI].\n\n"
+            "| policies | seeds x epochs | env steps per trial | clean success % | clean on unforced "
+            "tasks % | success % | data (docs/results/) |\n|---|---|---|---|---|---|---|\n" +
+            "\n".join(lines) + "\n")
+
+
+def comparison_budget(base):
+    """The comparison's budget per algorithm: updates, episodes and env steps per trial, and
+    how many env steps its replay holds (capacity over the rows stored per env step: 1 + k
+    with HER's stored copies)."""
+    with open(os.path.join(RESULTS, "comparison", "config.yaml")) as stream:
+        config = yaml.safe_load(stream)
+    rows = {r["algorithm"]: r for r in read_rows(os.path.join(base, "comparison", "report", "summary.csv"))}
+    episodes = config["train"]["epochs"] * config["train"]["episodes_per_epoch"]
+    lines = []
+    for a in config["algorithms"]:
+        replay, r = a["replay"], rows.get(a["name"])
+        stored = replay["sampler"] == "her" and replay["her_variant"] == "stored"
+        per_step = 1 + replay["her_k"] if stored else 1
+        lines.append(f"| {a['name']} | {float(r['updates_mean']) / 1e3:.0f}k | {episodes:,} | "
+                     f"{float(r['env_steps_mean']) / 1e3:.0f}k | {replay['capacity']:,} rows, "
+                     f"{per_step} per env step | {replay['capacity'] / per_step / 1e3:.0f}k |")
+    return ("# The comparison's budget per trial\n\n"
+            "Means over the four seeds; an episode ends at arrival or after 200 steps, so an agent "
+            "that fails more flies more env steps. The replay holds its capacity in rows; HER's "
+            "stored copies take 1 + k rows per env step.\n\n"
+            "| algorithm | updates | episodes | env steps | replay | replay memory in env steps "
+            "|\n|---|---|---|---|---|---|\n" + "\n".join(lines) + "\n")
+
+
+def paired_family(sacher):
+    """`sacher compare --paired` over DEVELOPMENT_PAIRS on the validation set (the family)."""
+    args = [sacher, "compare", "--paired"]
+    for a, b in DEVELOPMENT_PAIRS:
+        args += [os.path.join(RESULTS, a), os.path.join(RESULTS, b)]
+    run = subprocess.run(args, capture_output=True, text=True)
+    if run.returncode != 0:
+        raise ResultsError(f"sacher compare --paired: {run.stderr.strip()}")
+    text = run.stdout.replace(RESULTS + "/", "")
+    return ("# The paired tests of the development (validation set)\n\n" +
+            text[text.index("## The family"):])
+
+
+def overview_tables(base, sacher=None):
+    """The generated overview of the UAV experiments, BASE/overview/: development.md (every
+    experiment's algorithms on the validation set and the test split) and budget.md (the
+    trial-epochs each algorithm got across the experiments, and what its variants changed)."""
+    rows, budget, counted = [], {}, set()
+    for name in uav_experiments(base):
+        report = os.path.join(base, name, "report")
+        test = {r["algorithm"]: r for r in read_rows(os.path.join(report, "test_split.csv"))}
+        for r in read_rows(os.path.join(report, "summary.csv")):
+            if not r["heldout_trials"] or int(r["heldout_trials"]) == 0:
+                continue
+            trials, epochs = int(r["heldout_trials"]), int(r["epochs"])
+            t = test.get(r["algorithm"])
+            rows.append(f"| {name} | {r['algorithm']} | {trials} x {epochs} | "
+                        f"{float(r['env_steps_mean']) / 1e3:.0f}k | "
+                        f"{pct_ci(r, 'test_clean_success')} | {pct_cell(r, 'test_clean_success_unforced_mean')} | "
+                        f"{pct_ci(t, 'test_clean_success')} | {pct_cell(t, 'test_clean_success_unforced_mean')} |")
+            # An experiment that reuses another's trials (sacher_alpha_1 holds the comparison's
+            # SACHER) counts once: the same algorithm, wall time and env steps.
+            key = (family(r["algorithm"]), r["wall_time_s_mean"], r["env_steps_mean"])
+            if key in counted:
+                continue
+            counted.add(key)
+            b = budget.setdefault(family(r["algorithm"]), {"trial_epochs": 0, "variants": set(),
+                                                          "experiments": set()})
+            b["trial_epochs"] += trials * epochs
+            b["experiments"].add(name)
+            b["variants"].add(r["algorithm"].split("+", 1)[1] if "+" in r["algorithm"] else name)
+    out = os.path.join(base, "overview")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "development.md"), "w") as stream:
+        stream.write("# Every UAV experiment's final policies\n\n"
+                     "Clean success % of each algorithm's final policies: IQM [95 % CI over seeds] "
+                     "and the mean over seeds on the tasks without a forced collision, on the "
+                     "validation set (1000 tasks, seed 1; development choices read it) and on the "
+                     "test split (5000 tasks, seed 20261224; read by no choice).\n\n"
+                     "| experiment | algorithm | seeds x epochs | env steps per trial | validation: "
+                     "clean % IQM [CI] | validation: clean on unforced % | test split: clean % IQM "
+                     "[CI] | test split: clean on unforced % |\n|---|---|---|---|---|---|---|---|\n")
+        stream.write("\n".join(rows) + "\n")
+    with open(os.path.join(out, "budget.md"), "w") as stream:
+        stream.write("# The tuning budget per algorithm\n\n"
+                     "Trial-epochs (trials x epochs, 20 episodes each) of the committed UAV "
+                     "experiments, per algorithm (an experiment that reuses another's trials counted "
+                     "once), with its variants: the experiments it ran in, or the variant's label "
+                     "within one.\n\n"
+                     "| algorithm | trial-epochs | experiments | variants |\n|---|---|---|---|\n")
+        for fam, b in sorted(budget.items(), key=lambda kv: -kv[1]["trial_epochs"]):
+            stream.write(f"| {fam} | {b['trial_epochs']:,} | {len(b['experiments'])} | "
+                         f"{', '.join(sorted(b['variants'])) or '-'} |\n")
+    with open(os.path.join(out, "comparison_budget.md"), "w") as stream:
+        stream.write(comparison_budget(base))
+    with open(os.path.join(out, "claims.md"), "w") as stream:
+        stream.write(claims_table(base))
+    if sacher:
+        with open(os.path.join(out, "paired.md"), "w") as stream:
+            stream.write(paired_family(sacher))
+
+
+OVERVIEW = ("overview/development.md", "overview/budget.md", "overview/comparison_budget.md",
+            "overview/claims.md", "overview/paired.md")
+
+
 def regenerate(args):
     names = result_names(RESULTS)
     problems = []
@@ -350,6 +541,12 @@ def regenerate(args):
                         problems.append(f"docs/results/{name}/report/{table} differs from its data")
             print(f"results: docs/results/{name}/report/ from {name}'s trials")
         problems += [problem for replay in flown if (problem := replay.result())]
+        overview_tables(base, args.sacher)
+        if args.check:
+            for table in OVERVIEW:
+                new, old = os.path.join(base, table), os.path.join(RESULTS, table)
+                if not os.path.isfile(old) or open(new).read() != open(old).read():
+                    problems.append(f"docs/results/{table} differs from its data")
         figures = report_figures(base)
         for doc in documents():
             with open(doc) as stream:

@@ -215,8 +215,16 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
        << " tasks drawn from seed " << e.evaluation.test_split_seed
        << " (evaluation.test_split_seed), fixed before any policy was flown on them and read by "
           "no choice; each policy flown once (`sacher report --test-split`). The curve columns "
-          "repeat the fixed tasks'.\n\n"
-       << headline_table_md(*split_stats) << "\n";
+          "repeat the fixed tasks'.";
+    // The cap of clean success on these tasks, where the env can tell which force a collision.
+    for (const auto& t : split_trials)
+      if (t.heldout && std::isfinite(t.heldout->forced())) {
+        md << " A collision is forced from the start in " << pct(t.heldout->forced())
+           << " % of them, so clean success can reach at most " << pct(1.0 - t.heldout->forced())
+           << " % there.";
+        break;
+      }
+    md << "\n\n" << headline_table_md(*split_stats) << "\n";
     if (!split_stats->improvements.empty())
       md << "Probability of improvement on the test split:\n\n"
          << improvement_table_md(*split_stats) << "\n";

@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.4308
+success_ci95: [0.41713262715983096, 0.44457362278936513]
+collision: 0.1524
+clean_success: 0.3822
+clean_success_ci95: [0.36882639474601614, 0.3957544758322394]
+mean_return: -28.946559398161668
+collision_forced: 0.0908
+clean_success_unforced: 0.4203695556533216

@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.3412
+success_ci95: [0.32818490719296667, 0.35445891494478354]
+collision: 0.1614
+clean_success: 0.2918
+clean_success_ci95: [0.2793632775545869, 0.3045563935353349]
+mean_return: -31.912433253563965
+collision_forced: 0.0908
+clean_success_unforced: 0.3209414870215574

@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.3842
+success_ci95: [0.3708115565734658, 0.39776624319700943]
+collision: 0.1398
+clean_success: 0.3364
+clean_success_ci95: [0.3234338525035358, 0.34961733957288693]
+mean_return: -26.211303438326368
+collision_forced: 0.0908
+clean_success_unforced: 0.3699956005279367

@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.3454
+success_ci95: [0.3323433079488894, 0.3586940654925223]
+collision: 0.1862
+clean_success: 0.3012
+clean_success_ci95: [0.2886401019880359, 0.31406513630531896]
+mean_return: -34.627976755028335
+collision_forced: 0.0908
+clean_success_unforced: 0.33128024637043557

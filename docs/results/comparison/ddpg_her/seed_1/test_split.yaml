@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.2956
+success_ci95: [0.28311270957655266, 0.3084011269785867]
+collision: 0.2068
+clean_success: 0.2514
+clean_success_ci95: [0.23956935223808443, 0.26361234916899806]
+mean_return: -39.28143579730145
+collision_forced: 0.0908
+clean_success_unforced: 0.27650681918169817

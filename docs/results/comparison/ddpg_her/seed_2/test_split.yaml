@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.2656
+success_ci95: [0.25354157756154694, 0.2780183211102959]
+collision: 0.1582
+clean_success: 0.2276
+clean_success_ci95: [0.21618998336703324, 0.23942826065263392]
+mean_return: -31.445284897853877
+collision_forced: 0.0908
+clean_success_unforced: 0.2503299604047514

@@ -1,0 +1,11 @@
+epoch: 400
+seed: 20261224
+episodes: 5000
+success: 0.2028
+success_ci95: [0.19188508742306348, 0.21417123461307852]
+collision: 0.1182
+clean_success: 0.1716
+clean_success_ci95: [0.1614024705731862, 0.18230175606432739]
+mean_return: -36.764136949785915
+collision_forced: 0.0908
+clean_success_unforced: 0.18873735151781787

@@ -1,0 +1,11 @@
+epoch: 120
+seed: 20261224
+episodes: 5000
+success: 0.312
+success_ci95: [0.29930638968571877, 0.32498226624562276]
+collision: 0.259
+clean_success: 0.2226
+clean_success_ci95: [0.21128492554730327, 0.23434099549181447]
+mean_return: -53.36393751616996
+collision_forced: 0.0908
+clean_success_unforced: 0.24483062032556094

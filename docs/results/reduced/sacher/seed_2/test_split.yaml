@@ -1,0 +1,11 @@
+epoch: 60
+seed: 20261224
+episodes: 5000
+success: 0.6082
+success_ci95: [0.5945912289305267, 0.6216426403685628]
+collision: 0.3606
+clean_success: 0.3926
+clean_success_ci95: [0.37915185523842215, 0.40621304713937617]
+mean_return: -62.820023574452826
+collision_forced: 0.0908
+clean_success_unforced: 0.43180818301803786

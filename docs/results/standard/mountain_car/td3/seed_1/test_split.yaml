@@ -1,0 +1,9 @@
+epoch: 30
+seed: 20261224
+episodes: 5000
+success: 0.9822
+success_ci95: [0.9781475738363508, 0.9855120544078362]
+collision: 0
+clean_success: 0.9822
+clean_success_ci95: [0.9781475738363508, 0.9855120544078362]
+mean_return: 90.68832514637482

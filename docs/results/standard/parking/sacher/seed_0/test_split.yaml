@@ -1,0 +1,9 @@
+epoch: 40
+seed: 20261224
+episodes: 5000
+success: 0.998
+success_ci95: [0.996322115723667, 0.9989132531390561]
+collision: 0
+clean_success: 0.998
+clean_success_ci95: [0.996322115723667, 0.9989132531390561]
+mean_return: -7.840952173779905

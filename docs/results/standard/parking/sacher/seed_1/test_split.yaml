@@ -1,0 +1,9 @@
+epoch: 40
+seed: 20261224
+episodes: 5000
+success: 0.9922
+success_ci95: [0.9893555304144359, 0.9942887437908499]
+collision: 0
+clean_success: 0.9922
+clean_success_ci95: [0.9893555304144359, 0.9942887437908499]
+mean_return: -7.8720572242520745

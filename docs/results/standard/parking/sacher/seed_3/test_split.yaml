@@ -1,0 +1,9 @@
+epoch: 40
+seed: 20261224
+episodes: 5000
+success: 0.9968
+success_ci95: [0.9948079391692937, 0.9980292721780977]
+collision: 0
+clean_success: 0.9968
+clean_success_ci95: [0.9948079391692937, 0.9980292721780977]
+mean_return: -7.5732780695065856

@@ -1,0 +1,11 @@
+epoch: 60
+seed: 20261224
+episodes: 5000
+success: 0.0448
+success_ci95: [0.03940712743434635, 0.05089178841643366]
+collision: 0.2628
+clean_success: 0.03
+clean_success_ci95: [0.025620533254951595, 0.035101106573402104]
+mean_return: -75.44235195588469
+collision_forced: 0.0908
+clean_success_unforced: 0.032996040475142985
