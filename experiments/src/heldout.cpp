@@ -1,11 +1,14 @@
 #include "sacher/experiments/heldout.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "sacher/core/check.h"
+#include "sacher/core/config.h"
 #include "sacher/core/csv.h"
 #include "sacher/core/failpoint.h"
 #include "sacher/core/files.h"

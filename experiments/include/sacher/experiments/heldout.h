@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sacher/envs/goal_env.h"
-#include "sacher/experiments/trainer.h"
+#include "sacher/experiments/evaluation.h"
 
 namespace sacher::experiments {
 
