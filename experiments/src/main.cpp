@@ -1,151 +1,19 @@
 // The `sacher` command: run experiments, report them, evaluate and track policies.
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <optional>
-#include <sstream>
 
-#include "sacher/control/tracking.h"
 #include "sacher/core/check.h"
-#include "sacher/core/csv.h"
 #include "sacher/core/files.h"
-#include "sacher/envs/registry.h"
 #include "sacher/experiments/experiment_config.h"
-#include "sacher/experiments/heldout.h"
+#include "sacher/experiments/policy_commands.h"
 #include "sacher/experiments/report.h"
 #include "sacher/experiments/run_folder.h"
 #include "sacher/experiments/runner.h"
 
 namespace fs = std::filesystem;
 using namespace sacher;
-
-namespace {
-
-// The nearest config.yaml at or above the policy's folder (a trial's or a run's).
-std::string find_config_for(const std::string& policy) {
-  fs::path dir = fs::absolute(policy).parent_path();
-  for (int i = 0; i < 4 && !dir.empty(); ++i, dir = dir.parent_path()) {
-    if (fs::exists(dir / "config.yaml")) return (dir / "config.yaml").string();
-    if (dir == dir.parent_path()) break;
-  }
-  return "";
-}
-
-// The env and tracking mappings of a config file (an experiment, a run or a trial config),
-// with overrides, strictly read: {env: ..., tracking: ...}.
-core::Config env_and_tracking(const std::string& config_path,
-                              const std::vector<std::string>& overrides) {
-  YAML::Node picked(YAML::NodeType::Map);
-  if (!config_path.empty()) {
-    YAML::Node file;
-    try {
-      file = YAML::Load(core::read_file(config_path));
-    } catch (const YAML::Exception& e) {
-      SACHER_CHECK(false, config_path << ": malformed YAML: " << e.what());
-    }
-    for (const char* key : {"env", "tracking", "evaluation"})
-      if (file[key]) picked[key] = file[key];
-  }
-  return core::Config::from_string(core::to_yaml_text(picked),
-                                   config_path.empty() ? "(defaults)" : config_path, overrides);
-}
-
-std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& flag) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  for (std::string part; std::getline(ss, part, ',');) {
-    char* end = nullptr;
-    out.push_back(std::strtod(part.c_str(), &end));
-    SACHER_CHECK(end != part.c_str() && *end == '\0', flag << ": '" << part << "' is not a number");
-  }
-  SACHER_CHECK(out.size() == n,
-               flag << ": expected " << n << " comma-separated numbers, got '" << text << "'");
-  return out;
-}
-
-// Where the env can tell which tasks force a collision (GoalEnv::collision_forced), how many
-// do and what the policy made of the others: the forced share bounds the clean success.
-// forced_by_task[i] is GoalEnv::collision_forced of flown[i]'s task.
-void print_forced_collisions(const std::vector<sacher::experiments::RolloutPath>& flown,
-                             const std::vector<std::optional<bool>>& forced_by_task) {
-  int forced = 0, others = 0, others_success = 0, others_clean = 0, others_collision = 0;
-  for (size_t i = 0; i < flown.size(); ++i) {
-    const auto& path = flown[i];
-    const auto& f = forced_by_task[i];
-    if (!f) return;
-    if (*f) {
-      ++forced;
-      continue;
-    }
-    ++others;
-    others_success += path.success;
-    others_collision += path.collision;
-    others_clean += path.success && !path.collision;
-  }
-  if (flown.empty()) return;
-  const double n = static_cast<double>(flown.size());
-  std::printf(
-      "collision forced from the start in %.2f %% of the tasks (clean success can reach at most "
-      "%.2f %%)\n",
-      100 * forced / n, 100 * (n - forced) / n);
-  if (others > 0) {
-    std::printf(
-        "on the other %d tasks: success %.2f %%  collision %.2f %%  clean success %.2f %%\n",
-        others, 100.0 * others_success / others, 100.0 * others_collision / others,
-        100.0 * others_clean / others);
-  }
-}
-
-// One row per flown episode: the task's numbers, the outcome and whether a collision was forced
-// (empty where the env cannot tell).
-void write_episodes_csv(const std::string& file,
-                        const std::vector<sacher::experiments::RolloutPath>& flown,
-                        const std::vector<std::optional<bool>>& forced_by_task) {
-  const size_t task_size = flown.empty() ? 0 : flown.front().task.size();
-  std::ostringstream out;
-  out << "episode";
-  for (size_t i = 0; i < task_size; ++i) out << ",task_" << i;
-  out << ",success,collision,collision_forced,length,return\n";
-  for (size_t e = 0; e < flown.size(); ++e) {
-    const auto& path = flown[e];
-    out << e;
-    for (double v : path.task) out << "," << core::format_number(v);
-    const auto& forced = forced_by_task[e];
-    out << "," << path.success << "," << path.collision << ","
-        << (forced ? std::to_string(*forced) : "") << "," << path.length << ","
-        << core::format_number(path.episode_return) << "\n";
-  }
-  core::write_file_atomic(file, out.str());
-}
-
-// The figures `eval` prints, as one JSON object (sacher.eval in Python reads it).
-void write_summary_json(const std::string& file, const sacher::experiments::EvalStats& s,
-                        const std::vector<sacher::experiments::RolloutPath>& flown,
-                        const std::vector<std::optional<bool>>& forced_by_task, uint64_t seed,
-                        const envs::EnvSpec& spec) {
-  auto number = [](double v) { return std::isfinite(v) ? core::format_number(v) : "null"; };
-  std::ostringstream out;
-  out << "{\"env_id\": \"" << spec.id << "\", \"headline\": \""
-      << envs::headline_name(spec.headline) << "\", \"episodes\": " << flown.size()
-      << ", \"seed\": " << seed << ", \"success\": " << number(s.success)
-      << ", \"collision\": " << number(s.collision)
-      << ", \"clean_success\": " << number(s.clean_success)
-      << ", \"mean_return\": " << number(s.mean_return)
-      << ", \"final_distance\": " << number(s.final_distance)
-      << ", \"length\": " << number(s.length) << ", \"collision_forced\": ";
-  int forced = 0;
-  bool known = !forced_by_task.empty();
-  for (const auto& f : forced_by_task) {
-    known = known && f.has_value();
-    forced += f.value_or(false);
-  }
-  out << (known ? number(static_cast<double>(forced) / forced_by_task.size()) : "null") << "}\n";
-  core::write_file_atomic(file, out.str());
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -357,92 +225,25 @@ int main(int argc, char** argv) {
                   no_plots ? "" : ", milestones.md, success_rate.png/.svg");
       return 0;
     }
-    if (*eval_cmd || *track_cmd) {
-      if (config.empty()) config = find_config_for(policy);
-      auto root = env_and_tracking(config, overrides);
-      auto env_node = root.child("env");
-      auto env = envs::make_env(env_node);
-      auto tracking_node = root.child("tracking");
-      tracking_node.get("enabled", false);
-      tracking_node.get("path", 0);
-      control::load_tracking_config(tracking_node);
-      auto evaluation = root.child("evaluation");
-      const sacher::experiments::EvalConfig ev = sacher::experiments::load_eval_config(evaluation);
+    if (*eval_cmd) {
       SACHER_CHECK(!(test_set && test_split), "eval: give --test-set or --test-split, not both");
-      if (test_set) {  // the config's own task sets, read as the experiment reads them
-        episodes = ev.validation_episodes;
-        seed = ev.validation_seed;
-      } else if (test_split) {
-        episodes = ev.test_split_episodes;
-        seed = ev.test_split_seed;
-      }
-      root.finish();
-      const auto policy_fn = sacher::experiments::load_policy_fn(policy, env->spec());
-      if (*eval_cmd) {
-        const auto tasks = sacher::experiments::evaluation_tasks(*env, seed, episodes);
-        std::vector<sacher::experiments::RolloutPath> flown;
-        const auto s = sacher::experiments::evaluate(*env, tasks, policy_fn, &flown);
-        std::printf("%s on %d episodes (task seed %llu, env from %s)\n", policy.c_str(), episodes,
-                    static_cast<unsigned long long>(seed),
-                    config.empty() ? "defaults" : config.c_str());
-        std::printf(
-            "success %.2f %%  collision %.2f %%  clean success %.2f %%  return %.3f  final "
-            "distance %.3f  "
-            "length %.1f\n",
-            100 * s.success, 100 * s.collision, 100 * s.clean_success, s.mean_return,
-            s.final_distance, s.length);
-        std::vector<std::optional<bool>> forced;  // the search runs once per task
-        for (const auto& path : flown) forced.push_back(env->collision_forced(path.task));
-        print_forced_collisions(flown, forced);
-        sacher::experiments::HeldOut held;
-        held.seed = seed;
-        for (size_t i = 0; i < flown.size(); ++i)
-          held.tasks.push_back({flown[i].success, flown[i].collision, forced[i], flown[i].length,
-                                flown[i].episode_return});
-        std::printf("%s\n", sacher::experiments::held_out_line(held, env->spec().headline).c_str());
-        if (!summary_json.empty()) {
-          write_summary_json(summary_json, s, flown, forced, seed, env->spec());
-          std::printf("wrote %s\n", summary_json.c_str());
-        }
-        if (!episodes_csv.empty()) {
-          write_episodes_csv(episodes_csv, flown, forced);
-          std::printf("wrote %s\n", episodes_csv.c_str());
-        }
-        if (!paths_csv.empty()) {
-          sacher::experiments::write_paths_csv(paths_csv, flown, env->layout());
-          std::printf("wrote %s\n", paths_csv.c_str());
-        }
-        return 0;
-      }
-      const envs::EnvLayout layout = env->layout();
-      SACHER_CHECK(layout.flight_dt,
-                   "track: the tracking stage flies vehicle paths; the paths of environment "
-                       << env->spec().id << " are not flights");
-      envs::Task task;
-      if (!start.empty() || !goal.empty()) {
-        SACHER_CHECK(!start.empty() && !goal.empty(),
-                     "track: give both --start x,y,psi and --goal gx,gy");
-        const auto s = parse_numbers(start, 3, "--start");
-        const auto g = parse_numbers(goal, 2, "--goal");
-        task = {s[0], s[1], s[2], g[0], g[1]};
-      } else {
-        task = sacher::experiments::evaluation_tasks(*env, seed, 1).front();
-      }
-      std::vector<sacher::experiments::RolloutPath> paths;
-      const auto stats = sacher::experiments::evaluate(*env, {task}, policy_fn, &paths);
-      if (out.empty()) out = fs::absolute(policy).parent_path().string();
-      core::make_dirs(out);
-      out = sacher::experiments::run_folder::tracking_prefix(out);
-      const std::string tracking_yaml = core::to_yaml_text(root.resolved()["tracking"]);
-      const std::string md = sacher::experiments::run_tracking(paths.front(), *layout.flight_dt,
-                                                               tracking_yaml, out, plots);
-      std::printf("path: start (%.2f, %.2f) goal (%.2f, %.2f), %zu samples, %s%s\n", task[0],
-                  task[1], task[3], task[4], paths.front().states.size(),
-                  stats.success > 0 ? "reached the goal" : "missed the goal",
-                  stats.collision > 0 ? ", with a collision" : "");
-      std::cout << md;
-      std::printf("wrote %s.csv, %s.md%s\n", out.c_str(), out.c_str(),
-                  plots ? (", " + out + ".png/.svg").c_str() : "");
+      sacher::experiments::EvalRequest r;
+      r.policy = policy;
+      r.config = config;
+      r.overrides = overrides;
+      r.episodes = episodes;
+      r.seed = seed;
+      r.tasks = test_set     ? sacher::experiments::EvalTasks::kValidation
+                : test_split ? sacher::experiments::EvalTasks::kTestSplit
+                             : sacher::experiments::EvalTasks::kDrawn;
+      r.episodes_csv = episodes_csv;
+      r.paths_csv = paths_csv;
+      r.summary_json = summary_json;
+      sacher::experiments::eval_policy(r);
+      return 0;
+    }
+    if (*track_cmd) {
+      sacher::experiments::track_policy({policy, config, overrides, start, goal, seed, out, plots});
       return 0;
     }
   } catch (const core::Error& e) {
