@@ -27,7 +27,7 @@ tables are made in a temporary folder and any difference from the committed ones
 reports also fly every committed policy that lacks it on the test split (`sacher report
 --test-split`, test_split.csv per trial). Either way committed policies are flown again
 (--replays sample: the first of each experiment on its validation tasks, `sacher eval
---test-set`, and that of the comparison and each standard task on the test split too;
+--test-set`, and that of the comparison and of parking on the test split too;
 --replays all: every one on both), and a task that ends otherwise than its trial's
 heldout.csv or test_split.csv says is an error.
 
@@ -300,10 +300,15 @@ def replay_problem(sacher, trial_dir, split="validation"):
     return None
 
 
+# The experiments whose sampled policy is also flown again on the test split by --replays
+# sample: the comparison (the UAV) and one standard task, each a few tens of seconds.
+TEST_SPLIT_REPLAYS = ("comparison", "standard/parking")
+
+
 def replays(names, which):
     """The (trial folder, split) pairs to fly again: with WHICH "all", every committed policy on
     both splits; with "sample", the first committed policy of each experiment on the validation
-    set, and on the test split that of the comparison and of each standard task."""
+    set, and on the test split that of TEST_SPLIT_REPLAYS."""
     pairs = []
     for name in names:
         trials = committed_policies(name)
@@ -311,7 +316,7 @@ def replays(names, which):
         for trial in chosen:
             pairs.append((trial, "validation"))
             if os.path.isfile(os.path.join(trial, "test_split.csv")) and (
-                    which == "all" or name == "comparison" or name.startswith("standard/")):
+                    which == "all" or name in TEST_SPLIT_REPLAYS):
                 pairs.append((trial, "test"))
     return pairs
 
