@@ -123,17 +123,23 @@ def report(folder, out=None, plots=True, tracking=True, quiet=True):
     return Report(folder if out is None else out)
 
 
-def evaluate(policy, episodes=1000, seed=0, config=None, set=(), test_set=False, quiet=True):
+def evaluate(policy, episodes=1000, seed=0, config=None, set=(), test_set=False,
+             test_split=False, quiet=True):
     """`sacher eval`: flies the policy file on fresh tasks of its env (from `config`, by
-    default the nearest config.yaml above the policy). Returns a dict of the figures eval
+    default the nearest config.yaml above the policy); test_set=True flies the config's
+    validation set (heldout.csv's tasks), test_split=True its test split. Returns a dict of the figures eval
     prints (success, collision, clean_success, mean_return, final_distance, length,
     collision_forced: fractions, None where unknown) with "episodes_table": one dict per
     episode (task, success, collision, collision_forced, length, return)."""
     with tempfile.TemporaryDirectory(prefix="sacher_eval_") as tmp:
         summary, episodes_csv = Path(tmp) / "summary.json", Path(tmp) / "episodes.csv"
         args = ["eval", policy, "--json", summary, "--episodes-csv", episodes_csv]
+        if test_set and test_split:
+            raise ValueError("eval: test_set or test_split, not both")
         if test_set:
             args.append("--test-set")
+        elif test_split:
+            args.append("--test-split")
         else:
             args += ["--episodes", int(episodes), "--seed", int(seed)]
         if config is not None:

@@ -43,6 +43,14 @@ def test_a_policy_in_python_flies_sacher_evals_episodes():
     assert result["success"] == np.mean([r["success"] for r in result["episodes_table"]])
 
 
+def test_eval_flies_the_test_split_of_the_config():
+    result = sacher.eval(POLICY, test_split=True, set=["evaluation.test_split_episodes=7"])
+    assert result["episodes"] == 7 and result["seed"] == 20261224
+    assert len(result["episodes_table"]) == 7
+    with pytest.raises(ValueError, match="not both"):
+        sacher.eval(POLICY, test_set=True, test_split=True)
+
+
 def test_policy_batches_equal_rows():
     policy = sacher.load_policy(POLICY)
     env = sacher.make("uav")
