@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages, build) and runs the whole test suite: every GoogleTest suite,
-# the command-line and resume checks and the figure script tests through ctest, then the
+# the command-line and resume checks, the figure script tests and the Python package's pytest
+# suite (tests/python, ctest python_package) through ctest, then the
 # Slurm check on a single-node Slurm started on this machine (needs root; skipped with
 # SACHER_SKIP_SLURM=1).
 #   scripts/run_tests.sh [ctest options...]

@@ -15,6 +15,19 @@ Error = _sacher.Error
 _EnvBase = gymnasium.Env if HAVE_GYMNASIUM else object
 
 
+def reset_arguments(where, seed, options):
+    """(seed as int or None, options["task"] or None) of a reset; ValueError naming `where` for
+    a seed that is not a non-negative integer or an option other than "task"."""
+    options = dict(options or {})
+    task = options.pop("task", None)
+    if options:
+        raise ValueError(f"{where}: unknown option(s) {sorted(options)}; the option on offer is "
+                         "'task'")
+    if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise ValueError(f"{where}: seed must be a non-negative integer, got {seed!r}")
+    return (None if seed is None else int(seed)), task
+
+
 class SacherEnv(_EnvBase):
     """One env of sacher's registry. Actions are agent units in [-1, 1]^action_dim (the env
     scales them by `action_scale` and clips); observations are float32 numpy arrays. An env
@@ -79,16 +92,10 @@ class SacherEnv(_EnvBase):
         options={"task": [...]} (the C++ reset(task); e.g. the UAV's [x0, y0, psi0, gx, gy])."""
         if HAVE_GYMNASIUM:
             super().reset(seed=seed)
-        options = dict(options or {})
-        task = options.pop("task", None)
-        if options:
-            raise ValueError(f"reset: unknown option(s) {sorted(options)}; the option on offer is "
-                             "'task'")
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
+        seed, task = reset_arguments("reset", seed, options)
         if task is not None:
             task = [float(v) for v in np.asarray(task, dtype=np.float64).ravel()]
-        return self._core.reset(None if seed is None else int(seed), task), {}
+        return self._core.reset(seed, task), {}
 
     def step(self, action):
         """(obs, reward, terminated, truncated, info); info holds success (also as

@@ -8,6 +8,7 @@ action)."""
 import numpy as np
 
 from . import _sacher
+from .envs import reset_arguments
 from .spaces import env_spaces
 
 
@@ -32,21 +33,14 @@ class VectorEnv:
     def reset(self, *, seed=None, options=None):
         """Resets every env; env i is seeded with seed + i (Gymnasium's rule);
         options={"task": [[...], ...]} gives one task per env."""
-        options = dict(options or {})
-        tasks = options.pop("task", None)
-        if options:
-            raise ValueError(f"VectorEnv.reset: unknown option(s) {sorted(options)}; the option "
-                             "on offer is 'task'")
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"VectorEnv.reset: seed must be a non-negative integer, got "
-                             f"{seed!r}")
+        seed, tasks = reset_arguments("VectorEnv.reset", seed, options)
         if tasks is not None:
             tasks = np.asarray(tasks, dtype=np.float64)
             if tasks.ndim != 2:
                 raise ValueError(f"VectorEnv.reset: options['task'] must hold one task per env "
                                  f"(shape ({self.num_envs}, task size)), got {tasks.shape}")
             tasks = tasks.tolist()
-        return self._core.reset(None if seed is None else int(seed), tasks)
+        return self._core.reset(seed, tasks)
 
     def step(self, actions):
         """(obs, rewards, terminated, truncated, infos) for actions [num_envs, action_dim]."""

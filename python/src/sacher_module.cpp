@@ -446,21 +446,19 @@ class PyVectorEnv {
       std::memcpy(rows.desired + at, obs.desired_goal.data(), sizeof(float) * spec_.goal_dim);
     }
   }
-  py::object observation() const {
-    if (spec_.goal_dim == 0) return obs_;
+  // The buffers as Gymnasium's observation: the array, or a goal env's dict of three.
+  py::object as_observation(const py::array_t<float>& o, const py::array_t<float>& ag,
+                            const py::array_t<float>& dg) const {
+    if (spec_.goal_dim == 0) return o;
     py::dict d;
-    d["observation"] = obs_;
-    d["achieved_goal"] = achieved_;
-    d["desired_goal"] = desired_;
+    d["observation"] = o;
+    d["achieved_goal"] = ag;
+    d["desired_goal"] = dg;
     return std::move(d);
   }
+  py::object observation() const { return as_observation(obs_, achieved_, desired_); }
   py::object final_observation() const {
-    if (spec_.goal_dim == 0) return final_obs_;
-    py::dict d;
-    d["observation"] = final_obs_;
-    d["achieved_goal"] = final_achieved_;
-    d["desired_goal"] = final_desired_;
-    return std::move(d);
+    return as_observation(final_obs_, final_achieved_, final_desired_);
   }
 
   std::string name_;
