@@ -528,6 +528,11 @@ def plot_paths(run_dir, out_dir, max_paths):
     obstacle_file = os.path.join(run_dir, "obstacles.csv")
     obstacles = read_numbers(obstacle_file, ("x", "y", "r")) if os.path.isfile(obstacle_file) \
         else []
+    # A random layout names each path's own obstacles (column "path"); else one map for all.
+    per_path = {}
+    if os.path.isfile(obstacle_file) and "path" in (read_rows(obstacle_file) or [{}])[0]:
+        for row, circle in zip(read_rows(obstacle_file), obstacles):
+            per_path.setdefault(row["path"].strip(), []).append(circle)
     arena_file = os.path.join(run_dir, "arena.csv")
     arena = read_arena(arena_file) if os.path.isfile(arena_file) else None
 
@@ -547,7 +552,7 @@ def plot_paths(run_dir, out_dir, max_paths):
                 x_min, x_max, y_min, y_max = arena
                 axes.add_patch(patches.Rectangle((x_min, y_min), x_max - x_min, y_max - y_min,
                                                  fill=False, ec="0.3", lw=0.8, zorder=1))
-            for x, y, r in obstacles:
+            for x, y, r in (per_path.get(entry["id"], []) if per_path else obstacles):
                 axes.add_patch(patches.Circle((x, y), r, fc="#d62728", ec="#8b0000", lw=0.6,
                                               zorder=2))
             gx, gy = entry["goal"]

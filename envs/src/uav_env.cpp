@@ -9,9 +9,11 @@
 namespace sacher::envs {
 
 namespace {
-constexpr int kObsDim = 5;
 constexpr int kGoalDim = 2;
 constexpr int kMaxSampleTries = 100000;
+constexpr int kMaxObstacleTries = 1000;
+
+float as_float(double v) { return static_cast<float>(v); }
 }  // namespace
 
 UavConfig::UavConfig() {
@@ -50,7 +52,73 @@ UavConfig load_uav_config(core::Config& node) {
       node.get("min_start_goal_distance", c.min_start_goal_distance, core::at_least(0.0));
   c.goal_radius = node.get("goal_radius", c.goal_radius, core::greater_than(0.0));
   c.success_mode = node.get("success_mode", c.success_mode, core::one_of({"arrival", "touchdown"}));
+  c.walls = node.get("walls", c.walls);
+  c.wall_margin = node.get("wall_margin", c.wall_margin, core::at_least(0.0));
+  c.layout = node.get("layout", c.layout, core::one_of({"fixed", "random"}));
+  const auto count =
+      node.get("obstacle_count", std::vector<int>{c.obstacle_count_min, c.obstacle_count_max});
+  if (count.size() != 2 || count[0] < 0 || count[1] < count[0] || count[1] > 64)
+    node.fail("obstacle_count", "expected [min, max] with 0 <= min <= max <= 64");
+  c.obstacle_count_min = count[0], c.obstacle_count_max = count[1];
+  const auto radius = node.get("obstacle_radius",
+                               std::vector<double>{c.obstacle_radius_min, c.obstacle_radius_max});
+  if (radius.size() != 2 || !(radius[0] > 0) || !(radius[1] >= radius[0]))
+    node.fail("obstacle_radius", "expected [min, max] with 0 < min <= max");
+  c.obstacle_radius_min = radius[0], c.obstacle_radius_max = radius[1];
+  c.obstacle_gap = node.get("obstacle_gap", c.obstacle_gap, core::at_least(0.0));
+  c.layout_seed = node.get("layout_seed", c.layout_seed);
+  c.sensed_obstacles = node.get("sensed_obstacles", c.sensed_obstacles, core::at_least(1));
+  if (c.sensed_obstacles > 64) node.fail("sensed_obstacles", "expected at most 64");
+  c.rays = node.get("rays", c.rays, core::at_least(1));
+  c.sensor_range = node.get("sensor_range", c.sensor_range, core::greater_than(0.0));
   return c;
+}
+
+bool UavMap::collides(double x, double y) const {
+  if (walls && (x < x_min || x > x_max || y < y_min || y > y_max)) return true;
+  for (const auto& o : obstacles) {
+    const double dx = x - o.x, dy = y - o.y;
+    if (dx * dx + dy * dy - o.r * o.r <= 0.0) return true;
+  }
+  return false;
+}
+
+UavMap uav_map(const UavConfig& c, const Task& task) {
+  const size_t size = 5 + 3 * static_cast<size_t>(c.layout_slots());
+  SACHER_CHECK(task.size() == size,
+               "uav env: a task is [x0, y0, psi0, gx, gy"
+                   << (c.random_layout() ? ", (ox, oy, r) x env.obstacle_count max" : "")
+                   << "]: " << size << " numbers, got " << task.size());
+  UavMap map;
+  map.walls = c.walls;
+  map.x_min = c.x_min, map.x_max = c.x_max, map.y_min = c.y_min, map.y_max = c.y_max;
+  if (!c.random_layout()) {
+    map.obstacles = c.obstacles;
+    return map;
+  }
+  for (size_t k = 5; k < size; k += 3)
+    if (task[k + 2] > 0) map.obstacles.push_back({task[k], task[k + 1], task[k + 2]});
+  return map;
+}
+
+std::vector<Obstacle> draw_uav_layout(const UavConfig& c, core::Rng& rng) {
+  const int span = c.obstacle_count_max - c.obstacle_count_min + 1;
+  const int count = c.obstacle_count_min + static_cast<int>(core::uniform_index(rng, span));
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < count; ++i) {
+    for (int attempt = 0; attempt < kMaxObstacleTries; ++attempt) {
+      const Obstacle o{as_float(core::uniform(rng, c.x_min, c.x_max)),
+                       as_float(core::uniform(rng, c.y_min, c.y_max)),
+                       as_float(core::uniform(rng, c.obstacle_radius_min, c.obstacle_radius_max))};
+      const bool apart = std::all_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& p) {
+        return std::hypot(o.x - p.x, o.y - p.y) - o.r - p.r >= c.obstacle_gap;
+      });
+      if (!apart) continue;
+      obstacles.push_back(o);
+      break;
+    }
+  }
+  return obstacles;
 }
 
 UavEnv::UavEnv(UavConfig config)
@@ -59,33 +127,37 @@ UavEnv::UavEnv(UavConfig config)
       arrival_mode_ || config_.success_mode == "touchdown",
       "env.success_mode: expected one of {arrival, touchdown}, got " << config_.success_mode);
   spec_.id = "uav-landing-v0";
-  spec_.obs_dim = kObsDim;
+  SACHER_CHECK(!config_.random_layout() || config_.obstacle_count_max >= 1,
+               "env.obstacle_count: a random layout needs max >= 1");
+  spec_.obs_dim = kStateDim + 3 * config_.layout_slots();
   spec_.goal_dim = kGoalDim;
   spec_.action_dim = 1;
   spec_.max_steps = config_.max_steps;
   spec_.action_scale = {static_cast<float>(config_.tau_max)};
   spec_.reward_reads_observation = true;  // eq. (9)'s altitude term; touchdown reads z too
   for (GoalObs* o : {&obs_, &result_.obs}) {
-    o->observation.assign(kObsDim, 0.0f);
+    o->observation.assign(spec_.obs_dim, 0.0f);
     o->achieved_goal.assign(kGoalDim, 0.0f);
     o->desired_goal.assign(kGoalDim, 0.0f);
   }
+  map_ = uav_map(config_, Task(5 + 3 * config_.layout_slots(), 0.0));
 }
 
 void UavEnv::seed(uint64_t seed) { rng_.seed(seed); }
 
 std::vector<ReferenceController> UavEnv::reference_controllers() const {
   const double tau_max = config_.tau_max;
+  const int goal_at = spec_.obs_dim;  // the raw row is [observation, gx, gy]
   ReferenceController straight{"straight", "zero torque: the start heading held",
                                [](uint64_t) -> ControllerFn {
                                  return [](const float*, float* action) { action[0] = 0.0f; };
                                }};
   ReferenceController pursuit{
       "pursuit", "tau = e - psi_dot toward the goal (e: bearing error), obstacles ignored",
-      [tau_max](uint64_t) -> ControllerFn {
-        return [tau_max](const float* in, float* action) {
-          // in = [x, y, z, psi, psi_dot, gx, gy]
-          const double bearing = std::atan2(in[6] - in[1], in[5] - in[0]);
+      [tau_max, goal_at](uint64_t) -> ControllerFn {
+        return [tau_max, goal_at](const float* in, float* action) {
+          // in = [x, y, z, psi, psi_dot, (the map), gx, gy]
+          const double bearing = std::atan2(in[goal_at + 1] - in[1], in[goal_at] - in[0]);
           const double e = wrap_angle(bearing - in[3]);
           const double tau = std::clamp(1.0 * e - 1.0 * in[4], -tau_max, tau_max);
           action[0] = static_cast<float>(tau / tau_max);
@@ -108,7 +180,7 @@ EnvLayout UavEnv::layout() const {
   EnvLayout layout;
   layout.goal_radius = config_.goal_radius;
   layout.arena = std::array<double, 4>{config_.x_min, config_.x_max, config_.y_min, config_.y_max};
-  for (const auto& o : config_.obstacles) layout.obstacles.push_back({o.x, o.y, o.r});
+  for (const auto& o : map_.obstacles) layout.obstacles.push_back({o.x, o.y, o.r});
   layout.flight_dt = config_.dt;
   return layout;
 }
@@ -119,19 +191,23 @@ PathState UavEnv::path_state() const {
   return {o[0], o[1], o[2], state_.psi};
 }
 
-bool UavEnv::in_collision(double x, double y) const {
-  for (const auto& o : config_.obstacles) {
-    const double dx = x - o.x, dy = y - o.y;
-    if (dx * dx + dy * dy - o.r * o.r <= 0.0) return true;
-  }
-  return false;
-}
-
 Task UavEnv::sample_task(core::Rng& rng) const {
+  // A random layout comes first, from a stream of its own: one draw of the task stream mixed
+  // with layout_seed, so that another layout_seed gives other maps for the same stream.
+  std::vector<Obstacle> drawn;
+  if (config_.random_layout()) {
+    core::Rng layout_rng(core::splitmix64(rng() ^ core::splitmix64(config_.layout_seed)));
+    drawn = draw_uav_layout(config_, layout_rng);
+  }
+  const std::vector<Obstacle>& obstacles = config_.random_layout() ? drawn : config_.obstacles;
+  const double clearance = config_.obstacle_clearance, margin = config_.wall_margin;
   auto clear_of_obstacles = [&](double x, double y) {
-    for (const auto& o : config_.obstacles) {
-      if (std::hypot(x - o.x, y - o.y) <= o.r + config_.obstacle_clearance) return false;
+    for (const auto& o : obstacles) {
+      if (std::hypot(x - o.x, y - o.y) <= o.r + clearance) return false;
     }
+    if (config_.walls && (x < config_.x_min + margin || x > config_.x_max - margin ||
+                          y < config_.y_min + margin || y > config_.y_max - margin))
+      return false;
     return true;
   };
   for (int attempt = 0; attempt < kMaxSampleTries; ++attempt) {
@@ -142,7 +218,15 @@ Task UavEnv::sample_task(core::Rng& rng) const {
     const double psi0 = core::uniform(rng, -M_PI, M_PI);
     if (!clear_of_obstacles(x0, y0) || !clear_of_obstacles(gx, gy)) continue;
     if (std::hypot(gx - x0, gy - y0) < config_.min_start_goal_distance) continue;
-    return {x0, y0, psi0, gx, gy};
+    Task task = {x0, y0, psi0, gx, gy};
+    if (!config_.random_layout()) return task;
+    task.resize(5 + 3 * config_.layout_slots(), 0.0);
+    for (size_t k = 0; k < drawn.size(); ++k) {
+      task[5 + 3 * k] = drawn[k].x;
+      task[6 + 3 * k] = drawn[k].y;
+      task[7 + 3 * k] = drawn[k].r;
+    }
+    return task;
   }
   SACHER_CHECK(false, "env: no start/goal pair satisfies the sampling rules after "
                           << kMaxSampleTries << " draws (arena too small or obstacles too many?)");
@@ -154,6 +238,15 @@ void UavEnv::write_obs(GoalObs& obs) const {
   obs.observation[2] = static_cast<float>(state_.z);
   obs.observation[3] = static_cast<float>(wrap_angle(state_.psi));
   obs.observation[4] = static_cast<float>(state_.psi_dot);
+  if (config_.random_layout()) {
+    float* slots = obs.observation.data() + kStateDim;
+    std::fill(slots, slots + 3 * config_.layout_slots(), 0.0f);
+    for (size_t k = 0; k < map_.obstacles.size(); ++k) {
+      slots[3 * k] = static_cast<float>(map_.obstacles[k].x);
+      slots[3 * k + 1] = static_cast<float>(map_.obstacles[k].y);
+      slots[3 * k + 2] = static_cast<float>(map_.obstacles[k].r);
+    }
+  }
   obs.achieved_goal[0] = obs.observation[0];
   obs.achieved_goal[1] = obs.observation[1];
   obs.desired_goal[0] = static_cast<float>(gx_);
@@ -163,8 +256,7 @@ void UavEnv::write_obs(GoalObs& obs) const {
 const GoalObs& UavEnv::reset() { return reset(sample_task(rng_)); }
 
 const GoalObs& UavEnv::reset(const Task& task) {
-  SACHER_CHECK(task.size() == 5,
-               "uav env: a task is [x0, y0, psi0, gx, gy], got " << task.size() << " numbers");
+  map_ = uav_map(config_, task);
   state_ = {task[0], task[1], config_.z0, task[2], config_.psi_dot0};
   gx_ = task[3];
   gy_ = task[4];
@@ -206,16 +298,20 @@ const StepResult& UavEnv::step(const float* action) {
 
 void UavEnv::compute_reward(const float* next_obs, const float* next_achieved, const float* goal,
                             int n, float* reward) const {
-  // Eq. (9): r = -k1 |p_xy - g|^2 - k2 z^2 + sum_i p_i, p_i = -c1 inside obstacle i's c2 margin.
+  // Eq. (9): r = -k1 |p_xy - g|^2 - k2 z^2 + sum_i p_i, p_i = -c1 inside obstacle i's c2 margin;
+  // with walls, outside the arena costs c1 as well.
+  const UavConfig& c = config_;
   for (int i = 0; i < n; ++i) {
+    const float* obs_row = next_obs + static_cast<size_t>(spec_.obs_dim) * i;
     const double x = next_achieved[2 * i], y = next_achieved[2 * i + 1];
-    const double z = next_obs[kObsDim * i + 2];
+    const double z = obs_row[2];
     const double dx = x - goal[2 * i], dy = y - goal[2 * i + 1];
-    double r = -config_.k1 * (dx * dx + dy * dy) - config_.k2 * z * z;
-    for (const auto& o : config_.obstacles) {
-      const double ox = x - o.x, oy = y - o.y;
-      if (ox * ox + oy * oy - o.r * o.r <= config_.c2) r -= config_.c1;
-    }
+    double r = -c.k1 * (dx * dx + dy * dy) - c.k2 * z * z;
+    for_each_obstacle(obs_row, [&](double cx, double cy, double cr) {
+      const double ox = x - cx, oy = y - cy;
+      if (ox * ox + oy * oy - cr * cr <= c.c2) r -= c.c1;
+    });
+    if (c.walls && (x < c.x_min || x > c.x_max || y < c.y_min || y > c.y_max)) r -= c.c1;
     reward[i] = static_cast<float>(r);
   }
 }
@@ -227,7 +323,8 @@ void UavEnv::compute_terminated(const float* next_obs, const float* next_achieve
   const double touchdown_z = 0.5 * config_.v2 * config_.dt;
   const double r2 = config_.goal_radius * config_.goal_radius;
   for (int i = 0; i < n; ++i) {
-    const bool touchdown = config_.v2 > 0 && next_obs[kObsDim * i + 2] <= touchdown_z;
+    const float z = next_obs[static_cast<size_t>(spec_.obs_dim) * i + 2];
+    const bool touchdown = config_.v2 > 0 && z <= touchdown_z;
     const double dx = next_achieved[2 * i] - goal[2 * i];
     const double dy = next_achieved[2 * i + 1] - goal[2 * i + 1];
     terminated[i] = touchdown || (arrival_mode_ && dx * dx + dy * dy <= r2);

@@ -10,18 +10,10 @@
 namespace sacher::envs {
 namespace {
 
-bool inside_obstacle(const UavConfig& c, double x, double y) {
-  for (const auto& o : c.obstacles) {
-    const double dx = x - o.x, dy = y - o.y;
-    if (dx * dx + dy * dy - o.r * o.r <= 0.0) return true;
-  }
-  return false;
-}
-
 // Appends to `actions` a sequence of `hold`-step constant actions in {+1, -1, 0} that stays
-// clear of every obstacle for `steps_left` more steps; false (actions unchanged) if none does.
-bool find_clear_path(const UavConfig& c, const UavState& k, int steps_left, int hold,
-                     std::vector<double>& actions) {
+// clear of the map for `steps_left` more steps; false (actions unchanged) if none does.
+bool find_clear_path(const UavConfig& c, const UavMap& map, const UavState& k, int steps_left,
+                     int hold, std::vector<double>& actions) {
   if (steps_left <= 0) return true;
   const int n = std::min(hold, steps_left);
   for (double a : {1.0, -1.0, 0.0}) {
@@ -29,11 +21,11 @@ bool find_clear_path(const UavConfig& c, const UavState& k, int steps_left, int 
     bool hit = false;
     for (int i = 0; i < n && !hit; ++i) {
       next = uav_kinematics_step(c, next, c.tau_max * a);
-      hit = inside_obstacle(c, next.x, next.y);
+      hit = map.collides(next.x, next.y);
     }
     if (hit) continue;
     actions.insert(actions.end(), n, a);
-    if (find_clear_path(c, next, steps_left - n, hold, actions)) return true;
+    if (find_clear_path(c, map, next, steps_left - n, hold, actions)) return true;
     actions.resize(actions.size() - n);
   }
   return false;
@@ -43,15 +35,14 @@ bool find_clear_path(const UavConfig& c, const UavState& k, int steps_left, int 
 
 std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
                                                    int horizon_steps, int hold_steps) {
-  SACHER_CHECK(task.size() == 5, "uav_clear_start: a task is [x0, y0, psi0, gx, gy], got "
-                                     << task.size() << " numbers");
+  const UavMap map = uav_map(config, task);
   SACHER_CHECK(horizon_steps >= 1 && hold_steps >= 1,
                "uav_clear_start: horizon and hold must be >= 1 step, got "
                    << horizon_steps << " and " << hold_steps);
   const UavState start{task[0], task[1], config.z0, task[2], config.psi_dot0};
   std::vector<double> actions;
   actions.reserve(horizon_steps);
-  if (!find_clear_path(config, start, horizon_steps, hold_steps, actions)) return std::nullopt;
+  if (!find_clear_path(config, map, start, horizon_steps, hold_steps, actions)) return std::nullopt;
   return actions;
 }
 
@@ -59,13 +50,14 @@ int uav_start_margin(const UavConfig& config, const Task& task, int max_steps, i
                      int hold_steps) {
   SACHER_CHECK(max_steps >= 0, "uav_start_margin: max_steps must be >= 0, got " << max_steps);
   if (!uav_clear_start(config, task, horizon_steps, hold_steps)) return -1;
+  const UavMap map = uav_map(config, task);
   UavState state{task[0], task[1], config.z0, task[2], config.psi_dot0};
   std::vector<double> actions;
   for (int k = 1; k <= max_steps; ++k) {
     state = uav_kinematics_step(config, state, 0.0);
     actions.clear();
-    if (inside_obstacle(config, state.x, state.y) ||
-        !find_clear_path(config, state, horizon_steps, hold_steps, actions))
+    if (map.collides(state.x, state.y) ||
+        !find_clear_path(config, map, state, horizon_steps, hold_steps, actions))
       return k - 1;
   }
   return max_steps;

@@ -29,12 +29,36 @@ std::string pct(double v) {
   return buf;
 }
 
-// obstacles.csv and arena.csv for Fig. 3, where the env has an arena.
-void write_layout(const std::string& out_dir, const envs::EnvLayout& layout) {
+// obstacles.csv and arena.csv for Fig. 3, where the env has an arena. `tasks` are the paths'
+// tasks: where their maps differ (a random layout) obstacles.csv names each path's obstacles
+// (path,x,y,r), else it lists the one map (x,y,r).
+void write_layout(const std::string& out_dir, envs::GoalEnv& env,
+                  const std::vector<envs::Task>& tasks) {
+  const envs::EnvLayout layout = env.layout();
   if (!layout.arena) return;
+  std::vector<std::vector<envs::Circle>> maps;
+  bool one_map = true;
+  for (const auto& task : tasks) {
+    env.reset(task);
+    maps.push_back(env.layout().obstacles);
+    const auto& first = maps.front();
+    const auto& last = maps.back();
+    one_map =
+        one_map && first.size() == last.size() &&
+        std::equal(first.begin(), first.end(), last.begin(), [](const auto& a, const auto& b) {
+          return a.x == b.x && a.y == b.y && a.r == b.r;
+        });
+  }
   std::ostringstream obstacles;
-  obstacles << "x,y,r\n";
-  for (const auto& o : layout.obstacles) obstacles << o.x << "," << o.y << "," << o.r << "\n";
+  if (one_map) {
+    obstacles << "x,y,r\n";
+    for (const auto& o : layout.obstacles) obstacles << o.x << "," << o.y << "," << o.r << "\n";
+  } else {
+    obstacles << "path,x,y,r\n";
+    for (size_t p = 0; p < maps.size(); ++p)
+      for (const auto& o : maps[p])
+        obstacles << p << "," << o.x << "," << o.y << "," << o.r << "\n";
+  }
   core::write_file_atomic(run_folder::obstacles_csv(out_dir), obstacles.str());
   const auto& a = *layout.arena;
   std::ostringstream arena;
@@ -323,7 +347,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
       std::vector<RolloutPath> paths;
       evaluate(*env, tasks, load_policy_fn(run_folder::best_policy(out), env->spec()), &paths);
       write_paths_csv(run_folder::paths_csv(out), paths, env->layout());
-      write_layout(out, env->layout());
+      write_layout(out, *env, tasks);
     }
   }
   core::write_file_atomic(run_folder::summary_csv(out), csv.str());

@@ -345,6 +345,50 @@ TEST(InputFeatures, TorchScriptTwinMatchesTheCppFeatures) {
   }
 }
 
+// Raw rows [observation, desired_goal] flown by random actions in `env`.
+std::vector<float> flown_rows(envs::GoalEnv& env, int n) {
+  std::vector<float> rows;
+  core::Rng rng(5);
+  env.seed(6);
+  const envs::GoalObs* obs = &env.reset();
+  for (int i = 0; i < n; ++i) {
+    rows.insert(rows.end(), obs->observation.begin(), obs->observation.end());
+    rows.insert(rows.end(), obs->desired_goal.begin(), obs->desired_goal.end());
+    const float action = static_cast<float>(core::uniform(rng, -1.0, 1.0));
+    const envs::StepResult& r = env.step(&action);
+    obs = (r.terminated || r.truncated) ? &env.reset() : &r.obs;
+  }
+  return rows;
+}
+
+TEST(InputFeatures, TorchScriptTwinMatchesOnRandomLayoutsAndSensedSets) {
+  envs::UavConfig random;
+  random.layout = "random";
+  random.walls = true;
+  envs::UavConfig fixed_walls;
+  fixed_walls.walls = true;
+  for (const envs::UavConfig& config : {random, fixed_walls, envs::UavConfig()}) {
+    envs::UavEnv env(config);
+    const int n = 600;
+    std::vector<float> x = flown_rows(env, n);
+    const int width = env.spec().obs_dim + env.spec().goal_dim;
+    for (const std::string& name : env.input_feature_sets()) {
+      if (name == "raw") continue;
+      const core::InputFeatures f = env.input_features(name);
+      torch::jit::Module module("Features");
+      module.define(f.torchscript);
+      std::vector<float> want(static_cast<size_t>(n) * f.output_dim);
+      f.compute(x.data(), n, want.data());
+      const torch::Tensor input = torch::from_blob(x.data(), {n, width}, torch::kFloat32);
+      const torch::Tensor got = module.run_method("features", input).toTensor();
+      ASSERT_EQ(got.sizes(), (std::vector<int64_t>{n, f.output_dim})) << name;
+      const torch::Tensor ref = torch::from_blob(want.data(), {n, f.output_dim}, torch::kFloat32);
+      EXPECT_LE((got - ref).abs().max().item<double>(), 1e-5)
+          << name << " (layout " << config.layout << ", walls " << config.walls << ")";
+    }
+  }
+}
+
 TEST(InputFeatures, MismatchedFeatureSetsAreRefused) {
   const core::InputFeatures features = envs::UavEnv().input_features("goal_relative");
   AgentConfig config = small_config("sac");

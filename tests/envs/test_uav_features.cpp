@@ -20,10 +20,16 @@ const float kRow[7] = {2.0f, 3.0f, 8.0f, 0.5f, 0.1f, 17.0f, 16.0f};
 TEST(UavFeatures, OffersRawGoalRelativeAndObstacleSets) {
   UavEnv env;
   EXPECT_EQ(env.input_feature_sets(),
-            (std::vector<std::string>{"raw", "goal_relative", "goal_obstacle", "goal_obstacles2"}));
+            (std::vector<std::string>{"raw", "goal_relative", "goal_obstacle", "goal_obstacles2",
+                                      "sensed_nearest", "range_sensor"}));
   UavConfig empty;
   empty.obstacles.clear();
-  EXPECT_EQ(UavEnv(empty).input_feature_sets(), (std::vector<std::string>{"raw", "goal_relative"}));
+  EXPECT_EQ(UavEnv(empty).input_feature_sets(),
+            (std::vector<std::string>{"raw", "goal_relative", "range_sensor"}));
+  UavConfig random;
+  random.layout = "random";
+  EXPECT_EQ(UavEnv(random).input_feature_sets(),
+            (std::vector<std::string>{"raw", "goal_relative", "sensed_nearest", "range_sensor"}));
   EXPECT_EQ(PointEnv().input_feature_sets(), (std::vector<std::string>{"raw"}));
 }
 
@@ -98,7 +104,7 @@ TEST(UavFeatures, UnknownSetNamesWhatIsOffered) {
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find(
                   "input features 'polar': env uav-landing-v0 offers {raw, goal_relative, "
-                  "goal_obstacle, goal_obstacles2}"),
+                  "goal_obstacle, goal_obstacles2, sensed_nearest, range_sensor}"),
               std::string::npos)
         << e.what();
   }

@@ -5,6 +5,13 @@
 //
 // observation = [x, y, z, psi (wrapped to [-pi, pi)), psi_dot], achieved goal = [x, y],
 // desired goal = [gx, gy], action a in [-1, 1] -> yaw torque tau = tau_max * clip(a).
+//
+// Layouts: `layout: fixed` (the default) flies the paper's map (`obstacles`); `layout: random`
+// draws a map per episode, and the observation and the task then carry it: observation =
+// [x, y, z, psi, psi_dot, (ox, oy, r) x obstacle_count_max], task = [x0, y0, psi0, gx, gy,
+// (ox, oy, r) x obstacle_count_max], an unused slot with r = 0. So reward and termination stay
+// pure functions of the reached observation (HER relabels within the episode's own map), and a
+// task replays exactly. With `walls: true` a point outside the arena is a collision as well.
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,10 +43,44 @@ struct UavConfig {
   double min_start_goal_distance = 2.0;  ///< start-goal pairs closer than this are redrawn
   double goal_radius = 1.0;              ///< landing area radius [m]
   std::string success_mode =
-      "arrival";  ///< "arrival" (reach the area, episode ends) or "touchdown"
+      "arrival";                     ///< "arrival" (reach the area, episode ends) or "touchdown"
+  bool walls = false;                ///< leaving the arena is a collision (reward penalty c1)
+  double wall_margin = 4.0;          ///< with walls: starts and goals lie this far inside [m]
+  std::string layout = "fixed";      ///< "fixed": `obstacles`; "random": a map drawn per episode
+  int obstacle_count_min = 6;        ///< random layouts: obstacles per map, uniform in [min, max]
+  int obstacle_count_max = 12;       ///< (also the observation's obstacle slots)
+  double obstacle_radius_min = 0.5;  ///< random layouts: radius uniform in [min, max] [m]
+  double obstacle_radius_max = 1.5;
+  double obstacle_gap = 1.0;  ///< random layouts: least surface-to-surface gap [m]
+  uint64_t layout_seed = 0;   ///< mixed into each map's draw: another seed, other maps
+  int sensed_obstacles = 3;   ///< k of the "sensed_nearest" feature set
+  int rays = 16;              ///< rays of the "range_sensor" feature set, evenly round the body
+  double sensor_range = 5.0;  ///< range of both sensed feature sets [m]
 
   UavConfig();
+  bool random_layout() const { return layout == "random"; }
+  /// Obstacle slots in the observation and the task: obstacle_count_max, or 0 (fixed layout).
+  int layout_slots() const { return random_layout() ? obstacle_count_max : 0; }
 };
+
+/// The obstacles and walls one episode flies among, and what counts as a collision there.
+struct UavMap {
+  std::vector<Obstacle> obstacles;
+  bool walls = false;
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+  /// Inside an obstacle (eq. 8 set: d^2 - r^2 <= 0), or outside the arena with walls.
+  bool collides(double x, double y) const;
+};
+
+/// The map of a task: the config's obstacles (fixed layout) or the task's own (random), with
+/// the config's arena and walls. Throws Error naming the expected size for a task of any other.
+UavMap uav_map(const UavConfig& config, const Task& task);
+
+/// A random layout as the env draws one: obstacle_count_min..max circles with centres uniform in
+/// the arena and radii uniform in [radius_min, radius_max], each at least obstacle_gap from the
+/// others' surfaces (a candidate that is not is redrawn, up to 1000 times, then dropped), all
+/// values rounded to float so that the observation carries them exactly.
+std::vector<Obstacle> draw_uav_layout(const UavConfig& config, core::Rng& rng);
 
 /// The UAV's state in eq. (7): position, altitude, yaw (unwrapped) and yaw rate.
 struct UavState {
@@ -58,6 +99,8 @@ UavConfig load_uav_config(core::Config& node);
 /// The UAV landing environment.
 class UavEnv final : public GoalEnv {
  public:
+  static constexpr int kStateDim = 5;  ///< x, y, z, psi, psi_dot: the observation before the map
+
   explicit UavEnv(UavConfig config = UavConfig());
 
   const EnvSpec& spec() const override { return spec_; }
@@ -74,10 +117,17 @@ class UavEnv final : public GoalEnv {
   /// altitude, yaw rate, position scaled to [-1, 1], cos psi, sin psi; "goal_obstacle" and
   /// "goal_obstacles2": the same plus the centre of the nearest (two nearest) obstacles in the
   /// body frame (forward, left). Distances are divided by the arena's half size L (10 m by
-  /// default), obstacle offsets by L / 2, the altitude by z0.
+  /// default), obstacle offsets by L / 2, the altitude by z0. Sensed sets (no map: what
+  /// sensors on the vehicle see within sensor_range R): "sensed_nearest": goal_relative plus,
+  /// for each of the k = sensed_obstacles nearest obstacles by surface distance within R,
+  /// cos b, sin b (b: bearing of its centre in the body frame), surface distance / R, radius /
+  /// (L / 2), nearest first, an unseen slot [0, 0, 1, 0]; "range_sensor": goal_relative plus
+  /// `rays` ranges / R (ray j at heading + 2 pi j / rays; an obstacle or, with walls, the
+  /// arena's edge; 1 where nothing lies within R, 0 from inside an obstacle).
   std::vector<std::string> input_feature_sets() const override;
   core::InputFeatures input_features(const std::string& name) const override;
-  /// True where uav_clear_start finds no clear path (a collision within 4 s is forced).
+  /// True where uav_clear_start finds no clear path (a collision within 4 s is forced) on the
+  /// task's map.
   std::optional<bool> collision_forced(const Task& task) const override;
   /// uav_start_margin: the start heading held with zero torque.
   std::optional<int> start_margin(const Task& task, int max_steps) const override;
@@ -85,7 +135,8 @@ class UavEnv final : public GoalEnv {
   /// "pursuit": tau = kp * e - kd * psi_dot with kp = kd = 1, e the bearing to the goal minus
   /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles.
   std::vector<ReferenceController> reference_controllers() const override;
-  /// Arena, obstacles, goal radius; the paths are flights with dt seconds per step.
+  /// Arena, obstacles (the current episode's with a random layout), goal radius; the paths are
+  /// flights with dt seconds per step.
   EnvLayout layout() const override;
   /// [x, y, z] as observed (float) and the unwrapped yaw.
   PathState path_state() const override;
@@ -93,15 +144,32 @@ class UavEnv final : public GoalEnv {
   void set_rng_state(const std::string& state) override;
 
   const UavConfig& config() const { return config_; }
-  /// Whether the xy point lies inside any obstacle (eq. 8 set).
-  bool in_collision(double x, double y) const;
+  /// Whether the xy point collides in the current episode's map (an obstacle, or a wall).
+  bool in_collision(double x, double y) const { return map_.collides(x, y); }
+  /// The current episode's map.
+  const UavMap& map() const { return map_; }
   /// The unwrapped yaw of the current state [rad] (the observation wraps it).
   double psi_unwrapped() const { return state_.psi; }
 
  private:
   void write_obs(GoalObs& obs) const;
 
+  /// Calls f(x, y, r) for each obstacle of the map an observation row flies in: the config's
+  /// (fixed layout) or the row's own slots (random).
+  template <class F>
+  void for_each_obstacle(const float* obs_row, F f) const {
+    if (!config_.random_layout()) {
+      for (const auto& o : config_.obstacles) f(o.x, o.y, o.r);
+      return;
+    }
+    for (int k = 0; k < config_.obstacle_count_max; ++k) {
+      const float* slot = obs_row + kStateDim + 3 * k;
+      if (slot[2] > 0.0f) f(slot[0], slot[1], slot[2]);
+    }
+  }
+
   UavConfig config_;
+  UavMap map_;  // the current episode's (the config's for a fixed layout)
   EnvSpec spec_;
   core::Rng rng_;
   bool arrival_mode_;
@@ -115,12 +183,12 @@ class UavEnv final : public GoalEnv {
 };
 
 /// A yaw-torque sequence (agent units, one per step) that keeps the UAV out of every obstacle
-/// for `horizon_steps` from the task's start, or nullopt if none exists: the yaw rate starts
-/// at `psi_dot0` and changes by at most tau_max * dt per step, so a UAV that starts close to
-/// an obstacle and heads for it cannot turn away in time. Searched depth first over actions
-/// +1, -1, 0 held for `hold_steps` steps each (an extreme turn is what a dodge needs; one-step
-/// holds find clear paths in the same tasks, tests/envs). 40 steps = 4 s, after which the yaw
-/// rate can be anything up to 2 rad/s.
+/// (and inside the walls) of the task's map for `horizon_steps` from the task's start, or nullopt
+/// if none exists: the yaw rate starts at `psi_dot0` and changes by at most tau_max * dt per step,
+/// so a UAV that starts close to an obstacle and heads for it cannot turn away in time. Searched
+/// depth first over actions +1, -1, 0 held for `hold_steps` steps each (an extreme turn is what a
+/// dodge needs; one-step holds find clear paths in the same tasks, tests/envs). 40 steps = 4 s,
+/// after which the yaw rate can be anything up to 2 rad/s.
 std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
                                                    int horizon_steps = 40, int hold_steps = 2);
 
