@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 #include "sacher/core/check.h"
+#include "sacher/envs/uav_planner.h"
 
 namespace sacher::envs {
 
@@ -55,6 +58,7 @@ UavConfig load_uav_config(core::Config& node) {
   c.walls = node.get("walls", c.walls);
   c.wall_margin = node.get("wall_margin", c.wall_margin, core::at_least(0.0));
   c.layout = node.get("layout", c.layout, core::one_of({"fixed", "random"}));
+  c.planner_reference = node.get("planner_reference", c.random_layout());
   const auto count =
       node.get("obstacle_count", std::vector<int>{c.obstacle_count_min, c.obstacle_count_max});
   if (count.size() != 2 || count[0] < 0 || count[1] < count[0] || count[1] > 64)
@@ -130,6 +134,7 @@ UavEnv::UavEnv(UavConfig config)
   SACHER_CHECK(!config_.random_layout() || config_.obstacle_count_max >= 1,
                "env.obstacle_count: a random layout needs max >= 1");
   spec_.obs_dim = kStateDim + 3 * config_.layout_slots();
+  if (config_.random_layout()) spec_.state_dim = kStateDim;
   spec_.goal_dim = kGoalDim;
   spec_.action_dim = 1;
   spec_.max_steps = config_.max_steps;
@@ -163,7 +168,40 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
           action[0] = static_cast<float>(tau / tau_max);
         };
       }};
-  return {random_controller(spec_.action_dim), straight, pursuit};
+  if (!config_.offers_planner()) return {random_controller(spec_.action_dim), straight, pursuit};
+  const UavConfig config = config_;
+  const int obs_dim = spec_.obs_dim;
+  ReferenceController planner{
+      "planner",
+      "map-aware: a shortest path round the inflated obstacles (A* on a 0.25 m grid, leaving "
+      "along the start heading), flown by pure pursuit",
+      [config, obs_dim](uint64_t) -> ControllerFn {
+        // The plan of the current episode, made again whenever the goal or the map changes or
+        // the UAV is not where the last step left it (a new episode).
+        struct Plan {
+          std::vector<float> key;  // the map slots and the goal the plan was made for
+          double x = 0, y = 0;     // where the last step was
+          std::optional<WaypointPursuit> follower;
+        };
+        auto plan = std::make_shared<Plan>();
+        return [config, obs_dim, plan](const float* in, float* action) {
+          std::vector<float> key(in + UavEnv::kStateDim, in + obs_dim + 2);
+          const double step = config.v1 * config.dt;
+          const bool moved_on = std::hypot(in[0] - plan->x, in[1] - plan->y) <= 1.5 * step;
+          if (!plan->follower || key != plan->key || !moved_on) {
+            Task task = {in[0], in[1], in[3], in[obs_dim], in[obs_dim + 1]};
+            task.insert(task.end(), in + UavEnv::kStateDim, in + obs_dim);
+            const PlannerMap map = planner_map(uav_map(config, task));
+            const Point2 start{in[0], in[1]}, goal{in[obs_dim], in[obs_dim + 1]};
+            auto path = plan_flight_path(map, start, in[3], goal);
+            plan->follower.emplace(path ? *path : std::vector<Point2>{start, goal}, config);
+            plan->key = std::move(key);
+          }
+          plan->x = in[0], plan->y = in[1];
+          action[0] = static_cast<float>(plan->follower->action(in[0], in[1], in[3], in[4]));
+        };
+      }};
+  return {random_controller(spec_.action_dim), straight, pursuit, planner};
 }
 
 UavState uav_kinematics_step(const UavConfig& c, UavState s, double tau) {

@@ -6,6 +6,7 @@
 
 #include "sacher/core/check.h"
 #include "sacher/envs/uav_env.h"
+#include "sacher/envs/uav_planner.h"
 
 namespace sacher::envs {
 namespace {
@@ -64,7 +65,10 @@ int uav_start_margin(const UavConfig& config, const Task& task, int max_steps, i
 }
 
 std::optional<bool> UavEnv::collision_forced(const Task& task) const {
-  return !uav_clear_start(config_, task).has_value();
+  if (!uav_clear_start(config_, task)) return true;
+  if (!config_.random_layout()) return false;
+  return !goal_reachable(planner_map(uav_map(config_, task)), {task[0], task[1]},
+                         {task[3], task[4]});
 }
 
 std::optional<int> UavEnv::start_margin(const Task& task, int max_steps) const {

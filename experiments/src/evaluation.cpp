@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "sacher/agents/policy_file.h"
 #include "sacher/core/check.h"
@@ -80,15 +81,32 @@ EvalStats evaluate(envs::GoalEnv& env, const std::vector<envs::Task>& tasks, con
 
 PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spec) {
   auto policy = std::make_shared<agents::PolicyFile>(policy_path);
-  SACHER_CHECK(policy->env_id() == spec.id && policy->obs_dim() == spec.obs_dim &&
-                   policy->goal_dim() == spec.goal_dim && policy->action_dim() == spec.action_dim,
-               policy_path << ": the policy is for " << policy->env_id() << " ("
-                           << policy->obs_dim() << "+" << policy->goal_dim() << " inputs, "
-                           << policy->action_dim() << " actions), the environment is " << spec.id);
+  // A policy of the env's state alone (trained on a fixed map) flies an env whose observation
+  // adds the map: it is fed the state columns and the goal.
+  const bool state_only = spec.state_dim > 0 && policy->obs_dim() == spec.state_dim;
+  SACHER_CHECK(
+      policy->env_id() == spec.id && (policy->obs_dim() == spec.obs_dim || state_only) &&
+          policy->goal_dim() == spec.goal_dim && policy->action_dim() == spec.action_dim,
+      policy_path << ": the policy is for " << policy->env_id() << " (" << policy->obs_dim() << "+"
+                  << policy->goal_dim() << " inputs, " << policy->action_dim()
+                  << " actions), the environment is " << spec.id << " (" << spec.obs_dim << "+"
+                  << spec.goal_dim << " inputs"
+                  << (spec.state_dim > 0 ? ", or " + std::to_string(spec.state_dim) + "+" +
+                                               std::to_string(spec.goal_dim) + " without its map"
+                                         : "")
+                  << ", " << spec.action_dim << " actions)");
   const std::vector<float> scale = spec.action_scale;
-  return [policy, scale](const float* in, float* out) {
+  const int obs_dim = spec.obs_dim, goal_dim = spec.goal_dim;
+  const int state_dim = state_only ? spec.state_dim : 0;
+  return [policy, scale, obs_dim, goal_dim, state_dim](const float* in, float* out) {
+    if (state_dim > 0) {
+      std::vector<float> row(in, in + state_dim);
+      row.insert(row.end(), in + obs_dim, in + obs_dim + goal_dim);
+      policy->act(row.data(), 1, out);
+    } else {
+      policy->act(in, 1, out);
+    }
     // The file returns environment actions; the env takes agent units and scales them.
-    policy->act(in, 1, out);
     for (size_t i = 0; i < scale.size(); ++i) out[i] /= scale[i];
   };
 }

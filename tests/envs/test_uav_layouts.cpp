@@ -9,6 +9,7 @@
 #include "sacher/core/config.h"
 #include "sacher/envs/registry.h"
 #include "sacher/envs/uav_env.h"
+#include "sacher/envs/uav_planner.h"
 
 namespace sacher::envs {
 namespace {
@@ -162,6 +163,102 @@ TEST(UavLayouts, ForcedCollisionsReadTheTasksMap) {
   EXPECT_EQ(env.collision_forced(task), std::optional<bool>(true));
   EXPECT_EQ(env.collision_forced(empty), std::optional<bool>(false));
   EXPECT_THROW(env.collision_forced({3.5, 5.0, 0.0, 12.0, 12.0}), core::Error);  // no map
+}
+
+TEST(UavLayouts, AnEnclosedGoalIsUnsolvable) {
+  // GIVEN a goal at (10, 10) inside a ring of 8 circles of radius 1.2 whose centres lie 2 m
+  // from it, 45 degrees apart: neighbours are 2 * 2 sin(22.5 deg) = 1.53 m apart, less than
+  // 2.4, so they overlap and no path leads in; the start (3, 3) is clear of them.
+  UavEnv env(random_config());
+  Task task(5 + 3 * 12, 0.0);
+  task[0] = 3.0, task[1] = 3.0, task[2] = 0.0, task[3] = 10.0, task[4] = 10.0;
+  Task open = task;
+  for (int k = 0; k < 8; ++k) {
+    task[5 + 3 * k] = 10.0 + 2.0 * std::cos(k * M_PI / 4);
+    task[6 + 3 * k] = 10.0 + 2.0 * std::sin(k * M_PI / 4);
+    task[7 + 3 * k] = 1.2;
+    if (k != 2) {  // the same ring with the circle at 90 degrees left out: a way in
+      open[5 + 3 * k] = task[5 + 3 * k], open[6 + 3 * k] = task[6 + 3 * k], open[7 + 3 * k] = 1.2;
+    }
+  }
+  EXPECT_EQ(env.collision_forced(task), std::optional<bool>(true));
+  EXPECT_EQ(env.collision_forced(open), std::optional<bool>(false));
+}
+
+TEST(UavLayouts, EveryFixedMapGoalIsReachable) {
+  const UavConfig c;
+  const UavEnv env(c);
+  core::Rng rng(2);
+  for (int i = 0; i < 300; ++i) {
+    const Task t = env.sample_task(rng);
+    EXPECT_TRUE(goal_reachable(planner_map(c), {t[0], t[1]}, {t[3], t[4]}));
+  }
+}
+
+// Flies `controller` on `tasks`; the number of arrivals without any collision.
+int clean_arrivals(UavEnv& env, const ReferenceController& controller,
+                   const std::vector<Task>& tasks) {
+  const ControllerFn act = controller.make(0);
+  const int width = env.spec().obs_dim + env.spec().goal_dim;
+  std::vector<float> row(width);
+  int clean = 0;
+  for (const Task& task : tasks) {
+    const GoalObs* obs = &env.reset(task);
+    bool collided = false;
+    for (;;) {
+      std::copy(obs->observation.begin(), obs->observation.end(), row.begin());
+      std::copy(obs->desired_goal.begin(), obs->desired_goal.end(), row.end() - 2);
+      float action = 0;
+      act(row.data(), &action);
+      const StepResult& r = env.step(&action);
+      collided = collided || r.info.collision;
+      if (r.terminated || r.truncated) {
+        clean += r.info.success && !collided;
+        break;
+      }
+      obs = &r.obs;
+    }
+  }
+  return clean;
+}
+
+const ReferenceController& controller_named(const std::vector<ReferenceController>& all,
+                                            const std::string& name) {
+  for (const auto& c : all)
+    if (c.name == name) return c;
+  throw core::Error("no controller " + name);
+}
+
+TEST(UavLayouts, ThePlannerReferenceIsOfferedWithRandomLayoutsAndBeatsPursuit) {
+  // The map-aware planner is a reference of random layouts by default, of the fixed map on
+  // request; through the controller interface it flies what plan_flight_path + WaypointPursuit
+  // fly directly (tests/envs/test_uav_planner.cpp: 165 of these 200 fixed tasks clean).
+  EXPECT_EQ(UavEnv().reference_controllers().size(), 3u);
+  EXPECT_EQ(UavEnv(random_config()).reference_controllers().back().name, "planner");
+  UavConfig fixed;
+  fixed.planner_reference = true;
+  UavEnv env(fixed);
+  core::Rng rng(20220614);
+  std::vector<Task> tasks;
+  for (int i = 0; i < 200; ++i) tasks.push_back(env.sample_task(rng));
+  const auto controllers = env.reference_controllers();
+  const int planner = clean_arrivals(env, controller_named(controllers, "planner"), tasks);
+  const int pursuit = clean_arrivals(env, controller_named(controllers, "pursuit"), tasks);
+  EXPECT_GE(planner, 156);
+  EXPECT_GT(planner, pursuit + 60);
+  // AND on random layouts it beats pursuit as well (the same 100 tasks for both)
+  UavEnv random(random_config());
+  core::Rng rng2(20220614);
+  std::vector<Task> random_tasks;
+  for (int i = 0; i < 100; ++i) random_tasks.push_back(random.sample_task(rng2));
+  const auto random_controllers = random.reference_controllers();
+  const int random_planner =
+      clean_arrivals(random, controller_named(random_controllers, "planner"), random_tasks);
+  const int random_pursuit =
+      clean_arrivals(random, controller_named(random_controllers, "pursuit"), random_tasks);
+  std::printf("planner: fixed %d / 200 clean (pursuit %d); random layouts %d / 100 (pursuit %d)\n",
+              planner, pursuit, random_planner, random_pursuit);
+  EXPECT_GT(random_planner, random_pursuit + 20);
 }
 
 TEST(UavLayouts, KeysAreReadAndCheckedByName) {

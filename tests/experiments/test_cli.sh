@@ -187,6 +187,29 @@ YAML
 "$sacher" track "$tmp/uav/best_policy.pt" --out "$tmp/track_out" --no-plots > /dev/null 2>&1
 expect_folder "track --out" "$tmp/track_out" tracking.csv tracking.md
 
+# Random layouts with walls and a sensed feature set: a short run whose Fig. 3 data name each
+# path's own map; the fixed-map policy flies random layouts, fed its state columns and the goal.
+cat > "$tmp/layouts.yaml" <<'YAML'
+name: layouts
+env: {name: uav, layout: random, walls: true}
+algorithms:
+  - name: sacher
+    agent: {hidden: [16, 16], batch_size: 16, input_features: range_sensor}
+seeds: [0]
+train: {epochs: 1, episodes_per_epoch: 2, updates_per_episode: 2, random_steps: 100, learning_starts: 100}
+evaluation: {episodes: 10, validation_episodes: 20}
+report: {plots: false, paths: 2}
+YAML
+"$sacher" run "$tmp/layouts.yaml" --out "$tmp/layouts" > /dev/null 2>&1
+fixed_on_random=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 20 --set env.layout=random 2>&1)
+if head -1 "$tmp/layouts/obstacles.csv" | grep -q "^path,x,y,r$" \
+   && [ "$(cut -d, -f1 "$tmp/layouts/obstacles.csv" | sort -u | wc -l)" -eq 3 ] \
+   && grep -q "^sacher," "$tmp/layouts/summary.csv" && grep -q "clean success" <<<"$fixed_on_random"; then
+  echo "ok: a random-layout run writes each path's map; a fixed-map policy flies random layouts"
+else
+  echo "FAIL: random layouts"; head -3 "$tmp/layouts/obstacles.csv"; echo "$fixed_on_random" | tail -3; fails=$((fails + 1))
+fi
+
 # eval: one row per episode, and on the UAV env the forced-collision line whose share matches
 # the csv's collision_forced column.
 out=$("$sacher" eval "$tmp/uav/best_policy.pt" --episodes 50 --episodes-csv "$tmp/episodes.csv" --paths-csv "$tmp/eval_paths.csv" 2>&1)

@@ -204,9 +204,10 @@ TEST(ExperimentConfig, LearningLeversAreKeysWithThePapersDefaults) {
 
 TEST(ExperimentConfig, BadLeversAreNamed) {
   const std::string head = "name: t\nalgorithms:\n  - name: sacher\n";
-  EXPECT_CONTAINS(error_of(head + "    agent: {input_features: polar}\n"),
-                  "exp.yaml:4: algorithms[0].agent.input_features: env uav-landing-v0 offers {raw, "
-                  "goal_relative, goal_obstacle, goal_obstacles2}, got 'polar'");
+  EXPECT_CONTAINS(
+      error_of(head + "    agent: {input_features: polar}\n"),
+      "exp.yaml:4: algorithms[0].agent.input_features: env uav-landing-v0 offers {raw, "
+      "goal_relative, goal_obstacle, goal_obstacles2, sensed_nearest, range_sensor}, got 'polar'");
   EXPECT_CONTAINS(error_of("name: t\nenv: {name: point}\nalgorithms:\n  - name: sac\n"
                            "    agent: {input_features: goal_relative}\n"),
                   "agent.input_features: env point-goal-v0 offers {raw}, got 'goal_relative'");

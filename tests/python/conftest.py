@@ -10,9 +10,11 @@ import sacher
 SOURCE_DIR = os.environ.get("SACHER_SOURCE_DIR",
                             os.path.dirname(os.path.dirname(os.path.dirname(__file__))))
 
-# Every registry env, with options that keep the runs short where the defaults are long.
+# Every registry env, with options that keep the runs short where the defaults are long; a
+# case "env+label" is the env with other options (the UAV's random layouts with walls).
 ENVS = {
     "uav": {},
+    "uav+random_walls": {"layout": "random", "walls": True},
     "point": {},
     "pendulum": {},
     "mountain_car": {},
@@ -27,7 +29,7 @@ def cpp_trace(name, seed, episodes, action_seed, options=None):
     exe = os.environ.get("SACHER_ENV_TRACE")
     if not exe:
         pytest.skip("SACHER_ENV_TRACE is not set (ctest sets it)")
-    args = [exe, name, str(seed), str(episodes), str(action_seed)]
+    args = [exe, env_of(name), str(seed), str(episodes), str(action_seed)]
     args += [f"{k}={v}" for k, v in (options or {}).items()]
     out = subprocess.run(args, capture_output=True, text=True, check=True).stdout
     episodes_out = {}
@@ -46,5 +48,10 @@ def env_name(request):
     return request.param
 
 
-def make(name, **extra):
-    return sacher.make(name, **{**ENVS[name], **extra})
+def env_of(case):
+    """The registry name of a case of ENVS."""
+    return case.split("+")[0]
+
+
+def make(case, **extra):
+    return sacher.make(env_of(case), **{**ENVS[case], **extra})

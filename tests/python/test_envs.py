@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import sacher
-from conftest import ENVS, cpp_trace, make
+from conftest import ENVS, cpp_trace, env_of, make
 
 SEED, ACTION_SEED = 7, 11
 
@@ -55,11 +55,11 @@ def test_compute_reward_reproduces_every_step_reward(env_name):
         # No goal functions at all: SB3 takes any env with compute_reward for a goal env.
         assert type(env) is sacher.SacherEnv and not hasattr(env, "compute_reward")
         with pytest.raises(sacher.Error, match="no goal"):
-            sacher.SacherGoalEnv(env_name)
+            sacher.SacherGoalEnv(env_of(env_name))
         return
     assert isinstance(env, sacher.SacherGoalEnv)
     with pytest.raises(sacher.Error, match="has a goal"):
-        sacher.SacherEnv(env_name)
+        sacher.SacherEnv(env_of(env_name))
     episodes = cpp_trace(env_name, SEED, episodes_of(env_name), ACTION_SEED, ENVS[env_name])
     achieved, desired, infos, rewards = [], [], [], []
     for step, (obs, reward, terminated, _, info) in replay(env, episodes):
@@ -219,7 +219,7 @@ def test_step_after_the_end_of_an_episode_is_refused():
 def test_every_registry_env_is_offered():
     assert sacher.env_names() == ["uav", "point", "pendulum", "mountain_car", "bit_flipping",
                                   "parking"]
-    assert set(ENVS) == set(sacher.env_names())
+    assert {env_of(case) for case in ENVS} == set(sacher.env_names())
     assert "n_bits" in sacher.env_options("bit_flipping")
 
 
@@ -245,6 +245,6 @@ def test_gymnasium_takes_the_envs_as_they_are(env_name):
     env = make(env_name)
     assert isinstance(env, gymnasium.Env)
     check_env(env, skip_render_check=True)
-    wrapped = gymnasium.make(f"sacher/{env_name}", **ENVS[env_name])
+    wrapped = gymnasium.make(f"sacher/{env_of(env_name)}", **ENVS[env_name])
     obs, _ = wrapped.reset(seed=0)
     assert wrapped.observation_space.contains(obs)

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import sacher
-from conftest import ENVS, make
+from conftest import ENVS, env_of, make
 
 N = 5
 
@@ -17,7 +17,7 @@ def test_vector_env_equals_n_single_envs(env_name, mode):
     options = dict(ENVS[env_name])
     if env_name == "mountain_car":
         options["max_steps"] = 60  # episodes end within the test
-    vec = sacher.VectorEnv(env_name, N, autoreset_mode=mode, **options)
+    vec = sacher.VectorEnv(env_of(env_name), N, autoreset_mode=mode, **options)
     singles = [make(env_name, **options) for _ in range(N)]
     obs, infos = vec.reset(seed=10)
     expected = [s.reset(seed=10 + i)[0] for i, s in enumerate(singles)]

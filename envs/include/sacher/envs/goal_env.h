@@ -54,6 +54,10 @@ struct EnvSpec {
   /// altitude term of eq. 9): a caller that relabels with the goals alone (Gymnasium's
   /// compute_reward(achieved, desired, info)) must then also pass the reached observation.
   bool reward_reads_observation = false;
+  /// Where the observation ends with a description of the map (the UAV's random layouts): the
+  /// leading columns that hold the vehicle's own state, so that a policy trained on a fixed map
+  /// (which saw only those) can fly this env; 0 where the observation is all state.
+  int state_dim = 0;
 };
 
 /// What the agent sees at one instant.

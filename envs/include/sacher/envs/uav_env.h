@@ -53,12 +53,16 @@ struct UavConfig {
   double obstacle_radius_max = 1.5;
   double obstacle_gap = 1.0;  ///< random layouts: least surface-to-surface gap [m]
   uint64_t layout_seed = 0;   ///< mixed into each map's draw: another seed, other maps
+  /// Offer the map-aware reference controller "planner" (uav_planner.h); unset: with random
+  /// layouts only, so the fixed map's reports keep their reference rows.
+  std::optional<bool> planner_reference;
   int sensed_obstacles = 3;   ///< k of the "sensed_nearest" feature set
   int rays = 16;              ///< rays of the "range_sensor" feature set, evenly round the body
   double sensor_range = 5.0;  ///< range of both sensed feature sets [m]
 
   UavConfig();
   bool random_layout() const { return layout == "random"; }
+  bool offers_planner() const { return planner_reference.value_or(random_layout()); }
   /// Obstacle slots in the observation and the task: obstacle_count_max, or 0 (fixed layout).
   int layout_slots() const { return random_layout() ? obstacle_count_max : 0; }
 };
@@ -127,13 +131,16 @@ class UavEnv final : public GoalEnv {
   std::vector<std::string> input_feature_sets() const override;
   core::InputFeatures input_features(const std::string& name) const override;
   /// True where uav_clear_start finds no clear path (a collision within 4 s is forced) on the
-  /// task's map.
+  /// task's map, or, with a random layout, where no collision-free path joins start and goal
+  /// (goal_reachable: an unsolvable task). Every fixed-map goal is reachable (tests/envs).
   std::optional<bool> collision_forced(const Task& task) const override;
   /// uav_start_margin: the start heading held with zero torque.
   std::optional<int> start_margin(const Task& task, int max_steps) const override;
   /// "random" (uniform torque), "straight" (zero torque: the start heading held) and
   /// "pursuit": tau = kp * e - kd * psi_dot with kp = kd = 1, e the bearing to the goal minus
-  /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles.
+  /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles. With
+  /// planner_reference, "planner" (map-aware): plan_flight_path on the episode's map when the
+  /// episode starts, flown by WaypointPursuit (a straight line to the goal where none exists).
   std::vector<ReferenceController> reference_controllers() const override;
   /// Arena, obstacles (the current episode's with a random layout), goal radius; the paths are
   /// flights with dt seconds per step.

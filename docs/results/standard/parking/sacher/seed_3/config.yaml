@@ -25,5 +25,7 @@ evaluation:
   episodes: 100
   seed: 20220614
   final_fraction: 0.1
-  test_episodes: 1000
-  test_seed: 1
+  validation_episodes: 1000
+  validation_seed: 1
+  test_split_episodes: 5000
+  test_split_seed: 20261224
