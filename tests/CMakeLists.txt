@@ -8,3 +8,5 @@ endforeach()
 
 # The sources keep .clang-format's layout (clang-format from scripts/setup.sh).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+# agents/ and experiments/ in layers whose includes run one way (scripts/check_layers.py).
+add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)

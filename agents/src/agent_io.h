@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "flat_update.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/replay.h"
@@ -33,10 +32,6 @@ void make_critics(size_t count, const std::vector<int64_t>& sizes, Activation ac
 /// Throws Error naming the mismatch unless the batch's dims are the agent's and its arrays are
 /// sized for batch.size rows (discount: none or one per row).
 void check_batch(const core::Batch& batch, const AgentDims& dims);
-/// The bootstrap discount of each row: batch.discount[i], or gamma when the batch has none.
-inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
-  return batch.discount.empty() ? gamma : batch.discount[i];
-}
 
 /// action[i] = clip(action[i] + std * normal01(rng), -1, 1) for i in [0, count).
 void add_exploration_noise(float* action, int64_t count, double std, core::Rng& rng);

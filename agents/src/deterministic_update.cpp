@@ -1,12 +1,13 @@
 // The DDPG and TD3 learner (flat_update.h) with the backward passes written out; the autograd
 // learner it is checked against is tests/agents/autograd_learners.cpp. Notation as
 // sac_update.cpp; the critics are stacked networks 0 (Q or Q1) and 1 (Q2, TD3 only).
+#include "deterministic_update.h"
+
 #include <algorithm>
 
 #include "agent_io.h"
 #include "checkpoint.h"
 #include "flat_internal.h"
-#include "flat_update.h"
 #include "losses.h"
 #include "sacher/core/check.h"
 

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "agent_io.h"
-
 namespace sacher::agents::losses {
 
 namespace {
@@ -36,8 +34,7 @@ double squared_error(const float* q, const float* y, int64_t n, float weight, fl
 
 void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y) {
   for (int64_t i = 0; i < batch.size; ++i)
-    y[i] = batch.reward[i] +
-           detail::row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * next_value[i];
+    y[i] = batch.reward[i] + row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * next_value[i];
 }
 
 void twin_min(const float* q1, const float* q2, int64_t n, float* min_q) {

@@ -10,6 +10,11 @@
 
 namespace sacher::agents::losses {
 
+/// The bootstrap discount of each row: batch.discount[i], or gamma when the batch has none.
+inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
+  return batch.discount.empty() ? gamma : batch.discount[i];
+}
+
 /// The mean of x [n], summed in double (the updates' statistics).
 double mean(const float* x, int64_t n);
 

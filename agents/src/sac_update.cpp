@@ -3,6 +3,8 @@
 // tests/agents/autograd_learners.cpp. Notation: B batch
 // rows, D = obs_dim + goal_dim, A = action_dim, C = D + A critic inputs; the critics are stacked
 // networks 0 (Q1) and 1 (Q2; with agent.critics: 1, network 0 alone, Q, and min_j Q_j is Q).
+#include "sac_update.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -10,7 +12,6 @@
 #include "agent_io.h"
 #include "checkpoint.h"
 #include "flat_internal.h"
-#include "flat_update.h"
 #include "losses.h"
 #include "sacher/core/check.h"
 

@@ -19,7 +19,9 @@
 #include "algorithms.h"
 #include "autograd_learners.h"
 #include "checkpoint.h"
+#include "deterministic_update.h"
 #include "flat_update.h"
+#include "sac_update.h"
 #include "sacher/core/check.h"
 
 namespace sacher::agents {

@@ -1,0 +1,63 @@
+#pragma once
+// DDPG's and TD3's learner (learner layer): TD3's update with DDPG as its configuration, on the
+// engine's flat buffers and stacked networks (flat_update.h), its loss terms from the
+// operations (losses.h).
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "flat_update.h"
+#include "learner.h"
+#include "losses.h"
+#include "networks.h"
+#include "sacher/agents/agent.h"
+#include "sacher/core/replay.h"
+
+namespace sacher::agents {
+
+/// DDPG's and TD3's learner: TD3's update (twin critics, target smoothing, the actor and
+/// targets every actor_update_interval / target_update_interval updates) with DDPG as its
+/// configuration (DeterministicRule::ddpg()), on the agent's own networks. CPU only.
+class DeterministicUpdate final : public Learner {
+ public:
+  /// `networks`: rule.critics critics and target critics; binds them to the buffers.
+  DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, DeterministicRule rule,
+                      DeterministicNetworks& networks);
+
+  /// Target smoothing draws noise [B, A] from `generator`, as the autograd learner.
+  UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
+                     const ObsNormalizer& normalizer, at::Generator& generator) override;
+  /// The deterministic action tanh(mu(s)) whether `deterministic` or not (the shell adds the
+  /// exploration noise); draws nothing.
+  void act(const float* obs_goal, int n, bool deterministic, float* action,
+           const ObsNormalizer& normalizer, at::Generator& generator) override;
+  void set_learning_rate_scale(double scale) override;
+  /// actor_optimizer, critic_optimizer (in the critics' order).
+  void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
+  void optimizer(const std::string& key, detail::CheckpointReader& in) override;
+
+  const FlatParameters& actor_parameters() const { return actor_.parameters(); }
+  const FlatParameters& critic_parameters() const { return critics_.parameters(); }
+
+ private:
+  AdamSlot adam_slot(const std::string& key);
+  void ensure_workspace(int64_t batch);
+
+  AgentConfig config_;
+  AgentDims dims_;
+  DeterministicRule rule_;
+  int64_t in_dim_, action_dim_, critic_in_;
+  StackedMlps actor_, target_actor_, critics_, target_critics_;
+  FlatAdam actor_adam_, critic_adam_;
+  std::vector<torch::Tensor> actor_order_, critic_order_;  // the modules' parameter orders
+
+  int64_t batch_ = 0;
+  StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;
+  torch::Tensor in_, next_in_, pi_in_;       // [B, D + A]
+  torch::Tensor noise_;                      // [B, A], target smoothing
+  std::vector<float> y_, min_q_, d_action_;  // [B], [B], [B, A]
+  std::vector<float> act_in_;                // act(): [n, D]
+};
+
+}  // namespace sacher::agents
