@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -78,8 +79,10 @@ struct Trainer::State {
 
   std::unique_ptr<core::EventWriter> events;  // TensorBoard log (train.tensorboard)
 
-  // Per-epoch sums of update statistics.
-  double critic_loss_sum = 0, actor_loss_sum = 0, entropy_sum = 0, alpha_last = 0;
+  // Per-epoch sums of the update statistics, one per UpdateStats::fields() entry (a statistic
+  // added there reaches progress.csv and TensorBoard with no edit here), and the last alpha.
+  std::vector<double> stat_sums = std::vector<double>(agents::UpdateStats::fields().size(), 0.0);
+  double alpha_last = 0;
   int64_t epoch_updates = 0;
   // Per-epoch policy diagnostics over the steps the agent chose (not the warm-up's): actions
   // with |a| > 0.95 (bang-bang behaviour), and SAC's Gaussian (mean |mu|, mean sigma).
@@ -105,9 +108,8 @@ struct Trainer::State {
     SACHER_CHECK(std::isfinite(u.critic_loss) && std::isfinite(u.actor_loss),
                  "update " << agent->update_count() << ": non-finite loss (critic " << u.critic_loss
                            << ", actor " << u.actor_loss << "); the trial stops here");
-    critic_loss_sum += u.critic_loss;
-    actor_loss_sum += u.actor_loss;
-    entropy_sum += u.entropy;
+    const auto& fields = agents::UpdateStats::fields();
+    for (size_t i = 0; i < fields.size(); ++i) stat_sums[i] += u.*(fields[i].value);
     alpha_last = u.alpha;
     ++epoch_updates;
   }
@@ -355,7 +357,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
   export_info.env_id = s.env->spec().id;
   export_info.action_scale = s.env->spec().action_scale;
   while (s.epoch < train.epochs) {
-    s.critic_loss_sum = s.actor_loss_sum = s.entropy_sum = 0;
+    std::fill(s.stat_sums.begin(), s.stat_sums.end(), 0.0);
     s.epoch_updates = 0;
     s.policy_steps = s.saturated_actions = s.action_count = 0;
     s.abs_mu_sum = s.sigma_sum = 0;
@@ -393,15 +395,27 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     r.add("eval", "return", ev.mean_return);
     r.add("eval", "final_distance", ev.final_distance);
     r.add("eval", "length", ev.length);
-    r.add("losses", "critic_loss", s.critic_loss_sum / nu);
-    r.add("losses", "actor_loss", s.actor_loss_sum / nu);
-    r.add("losses", "alpha", s.alpha_last);
-    r.add("losses", "entropy", s.entropy_sum / nu);
+    const auto& stat_fields = agents::UpdateStats::fields();
+    auto stat_mean = [&](const std::string& name) {
+      for (size_t i = 0; i < stat_fields.size(); ++i)
+        if (name == stat_fields[i].name) return s.stat_sums[i] / nu;
+      return nan;
+    };
+    // The columns of earlier builds keep their places (a run resumes across versions only when
+    // its progress.csv header is a prefix of this one's); every other statistic comes at the end.
+    const std::vector<std::string> placed = {"critic_loss", "actor_loss", "alpha", "entropy"};
+    r.add("losses", "critic_loss", stat_mean("critic_loss"));
+    r.add("losses", "actor_loss", stat_mean("actor_loss"));
+    r.add("losses", "alpha", s.alpha_last);  // the temperature at the epoch's end, not a mean
+    r.add("losses", "entropy", stat_mean("entropy"));
     r.add("policy", "saturation",
           s.action_count ? static_cast<double>(s.saturated_actions) / s.action_count : nan);
     r.add("policy", "abs_mu", s.policy_steps ? s.abs_mu_sum / s.policy_steps : nan);
     r.add("policy", "sigma", s.policy_steps ? s.sigma_sum / s.policy_steps : nan);
-    r.add("train", "lr_scale", lr_scale);  // last: progress.csv of earlier builds resume
+    r.add("train", "lr_scale", lr_scale);  // after the columns of earlier builds
+    for (const auto& f : stat_fields)
+      if (std::find(placed.begin(), placed.end(), f.name) == placed.end())
+        r.add("losses", f.name, stat_mean(f.name));
     s.append_progress(r);
     if (s.events) {
       s.events->scalars(s.env_steps, r.tags());

@@ -92,6 +92,10 @@ TEST(Trainer, SameSeedGivesTheSameProgress) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows, progress_without_time(b));
   EXPECT_GT(rows.back()[2], 0);  // updates happened
+  // Every update statistic by name (UpdateStats::fields()) is a column, each finite
+  const auto table = core::read_csv(a + "/progress.csv");
+  for (const auto& f : agents::UpdateStats::fields())
+    EXPECT_TRUE(std::isfinite(table.rows.back()[table.column(f.name)])) << f.name;
   EXPECT_TRUE(core::path_exists(a + "/policy.pt"));
   EXPECT_TRUE(core::path_exists(a + "/checkpoint/latest"));
   // With the learning rates decayed after half the epochs, the epochs at scale 1 (progress
