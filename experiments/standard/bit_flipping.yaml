@@ -8,7 +8,8 @@
 # DQN fails beyond n ~ 13-15 (HER paper, Fig. 1). Other n: --set env.n_bits=40 (and a budget).
 #
 # Settings: SB3's SAC / DDPG defaults ([256, 256], batch 256, lr 3e-4 for SAC, 1e-3 for DDPG,
-# tau 0.005), the HER paper's gamma 0.98, HER future with k = 4 sampled at update time (SB3's
+# tau 0.005) except SAC's target entropy, the agent's default -1 where SB3 takes -dim(A) = -20
+# (bit_flipping_calibration.yaml: -20 does worse), the HER paper's gamma 0.98, HER future with k = 4 sampled at update time (SB3's
 # HerReplayBuffer), one update per env step after 1000 random steps. One choice made here, on
 # the fixed tasks' curve of a calibration seed (100, not one of the study's): SAC's initial
 # temperature 0.05 instead of SB3's 1.0. From 1.0 the entropy bonus outweighs the -1 rewards:
