@@ -78,6 +78,11 @@ UavConfig load_uav_config(core::Config& node) {
   return c;
 }
 
+bool outside_arena(const UavConfig& c, double x, double y, double margin) {
+  return x < c.x_min + margin || x > c.x_max - margin || y < c.y_min + margin ||
+         y > c.y_max - margin;
+}
+
 bool UavMap::collides(double x, double y) const {
   if (walls && (x < x_min || x > x_max || y < y_min || y > y_max)) return true;
   for (const auto& o : obstacles) {
@@ -185,17 +190,18 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
         };
         auto plan = std::make_shared<Plan>();
         return [config, obs_dim, plan](const float* in, float* action) {
-          std::vector<float> key(in + UavEnv::kStateDim, in + obs_dim + 2);
+          const float *key = in + UavEnv::kStateDim, *key_end = in + obs_dim + 2;
           const double step = config.v1 * config.dt;
           const bool moved_on = std::hypot(in[0] - plan->x, in[1] - plan->y) <= 1.5 * step;
-          if (!plan->follower || key != plan->key || !moved_on) {
+          const bool same_key = std::equal(key, key_end, plan->key.begin(), plan->key.end());
+          if (!plan->follower || !same_key || !moved_on) {
             Task task = {in[0], in[1], in[3], in[obs_dim], in[obs_dim + 1]};
             task.insert(task.end(), in + UavEnv::kStateDim, in + obs_dim);
             const PlannerMap map = planner_map(uav_map(config, task));
             const Point2 start{in[0], in[1]}, goal{in[obs_dim], in[obs_dim + 1]};
             auto path = plan_flight_path(map, start, in[3], goal);
             plan->follower.emplace(path ? *path : std::vector<Point2>{start, goal}, config);
-            plan->key = std::move(key);
+            plan->key.assign(key, key_end);
           }
           plan->x = in[0], plan->y = in[1];
           action[0] = static_cast<float>(plan->follower->action(in[0], in[1], in[3], in[4]));
@@ -243,9 +249,7 @@ Task UavEnv::sample_task(core::Rng& rng) const {
     for (const auto& o : obstacles) {
       if (std::hypot(x - o.x, y - o.y) <= o.r + clearance) return false;
     }
-    if (config_.walls && (x < config_.x_min + margin || x > config_.x_max - margin ||
-                          y < config_.y_min + margin || y > config_.y_max - margin))
-      return false;
+    if (config_.walls && outside_arena(config_, x, y, margin)) return false;
     return true;
   };
   for (int attempt = 0; attempt < kMaxSampleTries; ++attempt) {
@@ -349,7 +353,7 @@ void UavEnv::compute_reward(const float* next_obs, const float* next_achieved, c
       const double ox = x - cx, oy = y - cy;
       if (ox * ox + oy * oy - cr * cr <= c.c2) r -= c.c1;
     });
-    if (c.walls && (x < c.x_min || x > c.x_max || y < c.y_min || y > c.y_max)) r -= c.c1;
+    if (c.walls && outside_arena(c, x, y)) r -= c.c1;
     reward[i] = static_cast<float>(r);
   }
 }

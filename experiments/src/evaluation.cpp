@@ -98,10 +98,11 @@ PolicyFn load_policy_fn(const std::string& policy_path, const envs::EnvSpec& spe
   const std::vector<float> scale = spec.action_scale;
   const int obs_dim = spec.obs_dim, goal_dim = spec.goal_dim;
   const int state_dim = state_only ? spec.state_dim : 0;
-  return [policy, scale, obs_dim, goal_dim, state_dim](const float* in, float* out) {
+  std::vector<float> row(static_cast<size_t>(state_dim + goal_dim));  // the state-only input
+  return [policy, scale, obs_dim, goal_dim, state_dim, row](const float* in, float* out) mutable {
     if (state_dim > 0) {
-      std::vector<float> row(in, in + state_dim);
-      row.insert(row.end(), in + obs_dim, in + obs_dim + goal_dim);
+      std::copy(in, in + state_dim, row.begin());
+      std::copy(in + obs_dim, in + obs_dim + goal_dim, row.begin() + state_dim);
       policy->act(row.data(), 1, out);
     } else {
       policy->act(in, 1, out);

@@ -22,10 +22,7 @@ UavConfig random_config() {
 
 // The obstacles of a random-layout task: its used slots.
 std::vector<Obstacle> task_obstacles(const Task& task) {
-  std::vector<Obstacle> out;
-  for (size_t k = 5; k + 2 < task.size(); k += 3)
-    if (task[k + 2] > 0) out.push_back({task[k], task[k + 1], task[k + 2]});
-  return out;
+  return uav_map(random_config(), task).obstacles;
 }
 
 TEST(UavLayouts, FixedLayoutKeepsThePapersSizes) {

@@ -67,6 +67,9 @@ struct UavConfig {
   int layout_slots() const { return random_layout() ? obstacle_count_max : 0; }
 };
 
+/// Whether (x, y) lies outside the config's arena shrunk by `margin` on every side.
+bool outside_arena(const UavConfig& config, double x, double y, double margin = 0.0);
+
 /// The obstacles and walls one episode flies among, and what counts as a collision there.
 struct UavMap {
   std::vector<Obstacle> obstacles;
