@@ -9,11 +9,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -157,8 +159,35 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
   std::printf("%s: %zu trials (%zu to run), %d workers, folder %s\n", e.name.c_str(), trials.size(),
               pending_trials.size(), workers, run_dir.c_str());
   catch_stop_signals();
-  int forwarded = 0;  // the stop signal passed on to the running trials
   draw(true);
+  if (pending_trials.size() == 1) {
+    // One trial to run: it runs in this process. A process of its own would load LibTorch a
+    // second time (about 0.5 s, most of a short trial's fixed cost), and nothing runs beside it
+    // that its crash could take down. A thread redraws the progress view meanwhile.
+    std::mutex mutex;
+    std::condition_variable wake;
+    bool trial_over = false;
+    std::thread view([&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!wake.wait_for(lock, std::chrono::seconds(tty ? 1 : 30), [&] { return trial_over; }))
+        draw(false);
+    });
+    const int code = run_trial(run_dir, pending_trials.front());
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      trial_over = true;
+    }
+    wake.notify_one();
+    view.join();
+    draw(true);
+    if (g_stop_signal != 0 || code == kInterruptedExit) {
+      std::printf("stopped by signal %d: the trial kept its checkpoint; --resume continues\n",
+                  static_cast<int>(g_stop_signal));
+      return -1;
+    }
+    return code == 0 ? 0 : 1;
+  }
+  int forwarded = 0;  // the stop signal passed on to the running trials
   auto last_draw = std::chrono::steady_clock::now();
   while ((next < pending_trials.size() && g_stop_signal == 0) || !running.empty()) {
     if (g_stop_signal != 0 && forwarded == 0) {
@@ -228,7 +257,9 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
       draw(false);
       last_draw = std::chrono::steady_clock::now();
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // Short enough that a finished run's report follows at once (the view redraws on its own
+    // clock above).
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   draw(true);
   if (g_stop_signal != 0) {

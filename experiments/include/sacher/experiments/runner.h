@@ -1,7 +1,8 @@
 #pragma once
 // The experiment runner: prepares a run folder from an experiment file, runs its trials in
 // parallel local processes (or submits them as a Slurm job array) and shows progress. A trial
-// is run by `sacher run-trial <run_dir> --trial <i>`. The report and tracking stages that
+// is run by `sacher run-trial <run_dir> --trial <i>`; a local run with one trial to run runs it
+// in its own process instead (LibTorch is loaded once). The report and tracking stages that
 // follow a local run are report.h's, called by `sacher run`.
 #include <string>
 #include <vector>

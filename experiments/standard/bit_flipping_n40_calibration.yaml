@@ -1,0 +1,31 @@
+# Calibration of SACHER on bit flipping at n = 40, seed 100 (none of the study's seeds 0-3), read
+# on its curve over the 100 fixed tasks: how many env steps the n = 20 setting
+# (bit_flipping_budget.yaml: two gradient steps per env step, target entropy -1, initial
+# temperature 0.05, HER future k = 4) needs at twice the bits. An episode lasts n = 40 steps, so
+# 100 epochs of 50 episodes are at most 200k env steps; a solved episode ends early. The study's
+# budget at n = 40 is stated from this curve, then run on seeds 0-3.
+name: bit_flipping_n40_calibration
+env:
+  name: bit_flipping
+  n_bits: 40
+algorithms:
+  - name: sacher
+    agent: {gamma: 0.98, initial_alpha: 0.05}
+    replay: {her_strategy: future, her_k: 4, her_variant: sampled}
+seeds: [100]
+train:
+  epochs: 100
+  episodes_per_epoch: 50
+  schedule: per_step
+  updates_per_step: 2
+  random_steps: 1000
+  learning_starts: 1000
+  checkpoint_every: 5
+  tensorboard: false
+evaluation:
+  episodes: 100
+  final_fraction: 0.1
+  validation_episodes: 1000
+report:
+  best_algorithm: sacher
+  paths: 0
