@@ -14,11 +14,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Lowest layer first. Names are file stems: x.h and x.cpp sit in the same layer.
 LAYERS = {
     "agents/src": [
-        # operations: loss terms and kernels on float arrays, torch-free
+        # operations: loss operations and kernels on float arrays, torch-free
         ("operations", ["losses", "flat_kernels"]),
         # engine: networks, flat buffers, Adam, stacked MLPs and their GEMMs, checkpoints of them,
         # the shared network helpers (construction, batch checks, exploration noise, export)
         ("engine", ["networks", "flat_update", "flat_internal", "checkpoint", "agent_io"]),
+        # loss terms: what a critic or actor step adds beside its algorithm's own loss
+        ("loss terms", ["loss_terms", "cql_penalty", "action_penalty"]),
         # learners: one update per algorithm family on the engine
         ("learners", ["learner", "sac_update", "deterministic_update"]),
         # shells: the Agent classes that own networks, learner, replay-facing state

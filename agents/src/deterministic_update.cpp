@@ -26,7 +26,9 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
       rule_(rule),
       in_dim_(detail::input_dim(dims)),
       action_dim_(dims.action_dim),
-      critic_in_(detail::input_dim(dims) + dims.action_dim) {
+      critic_in_(detail::input_dim(dims) + dims.action_dim),
+      critic_terms_(critic_terms(config)),
+      actor_terms_(actor_terms(config)) {
   Mlp &actor = networks.actor, &target_actor = networks.target_actor;
   const std::vector<Mlp>&critics = networks.critics, &target_critics = networks.target_critics;
   SACHER_DEMAND((rule.critics == 1 || rule.critics == 2) &&
@@ -92,6 +94,8 @@ void DeterministicUpdate::ensure_workspace(int64_t batch) {
   target_actor_.prepare(target_actor_ws_, batch);
   critics_.prepare(critic_ws_, batch);
   target_critics_.prepare(target_ws_, batch);
+  const CriticStep sizes{nullptr, batch, in_dim_, action_dim_, &critics_, nullptr};
+  for (auto& term : critic_terms_) term->prepare(sizes);
 }
 
 UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update_index,
@@ -128,19 +132,24 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
 
   // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG).
   critics_.parameters().zero_grads();  // the backward passes add into the gradients
-  double sum_sq = 0.0;
+  const CriticStep critic_step{ptr(in_), B, D, A, &critics_, &generator};
+  double bellman = 0.0;
+  for (auto& term : critic_terms_) stats.*term->stat() = 0.0;
   for (int c = 0; c < n_critics; ++c) {
     critics_.forward(c, ptr(in_), C, critic_ws_);
-    sum_sq += losses::squared_error(critics_.output(c, critic_ws_), y_.data(), B, 1.0f,
-                                    critics_.output_grad(c, critic_ws_));
+    const float* q = critics_.output(c, critic_ws_);
+    float* dq = critics_.output_grad(c, critic_ws_);
+    std::fill(dq, dq + B, 0.0f);
+    bellman += losses::squared_error(q, y_.data(), B, 1.0f, dq);
+    for (auto& term : critic_terms_) stats.*term->stat() += term->add(critic_step, c, q, dq);
     critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
   }
-  stats.critic_loss = sum_sq / static_cast<double>(B);
+  stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
   critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
 
   // Actor step every actor_update_interval updates (TD3's policy delay): J_mu = -mean Q_1(s,
-  // tanh(mu(s))) through the updated first critic, to its action only (+ the action penalty).
+  // tanh(mu(s))) through the updated first critic, to its action only (+ the actor terms).
   if (update_index % config_.actor_update_interval == 0) {
     const float* obs = ptr(in_);
     float* action = ptr(pi_in_) + D;
@@ -151,15 +160,15 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     float* dq = critics_.output_grad(0, critic_ws_);
     std::fill(dq, dq + B, -1.0f / static_cast<float>(B));
     critics_.backward(0, ptr(pi_in_), C, /*weights=*/false, critic_ws_, d_action_.data(), D, A);
-    const float penalty = static_cast<float>(config_.action_penalty);
-    const double penalty_sum =
-        penalty > 0 ? losses::action_penalty(action, C, B, A, penalty, d_action_.data()) : 0.0;
-    losses::squash_backward(action, C, d_action_.data(), B, A, actor_.output_grad(0, actor_ws_));
+    const ActorStep actor_step{action, B, A, C};
+    for (auto& term : actor_terms_) stats.*term->stat() = term->add(actor_step, d_action_.data());
+    float* d_mu = actor_.output_grad(0, actor_ws_);
+    std::fill(d_mu, d_mu + B * A, 0.0f);
+    losses::squash_backward(action, C, d_action_.data(), B, A, d_mu);
     actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
     stats.actor_loss = -losses::mean(critics_.output(0, critic_ws_), B);
-    if (penalty > 0) stats.actor_loss += penalty * penalty_sum / static_cast<double>(B);
   }
 
   // Targets every target_update_interval updates (TD3: with its delayed actor step, both 2):

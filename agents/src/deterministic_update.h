@@ -9,6 +9,7 @@
 
 #include "flat_update.h"
 #include "learner.h"
+#include "loss_terms.h"
 #include "losses.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
@@ -48,6 +49,8 @@ class DeterministicUpdate final : public Learner {
   AgentDims dims_;
   DeterministicRule rule_;
   int64_t in_dim_, action_dim_, critic_in_;
+  std::vector<std::unique_ptr<CriticTerm>> critic_terms_;  // loss_terms.h
+  std::vector<std::unique_ptr<ActorTerm>> actor_terms_;
   StackedMlps actor_, target_actor_, critics_, target_critics_;
   FlatAdam actor_adam_, critic_adam_;
   std::vector<torch::Tensor> actor_order_, critic_order_;  // the modules' parameter orders

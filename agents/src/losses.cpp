@@ -27,9 +27,9 @@ double squared_error(const float* q, const float* y, int64_t n, float weight, fl
   for (int64_t i = 0; i < n; ++i) {
     const float e = q[i] - y[i];
     sum_sq += static_cast<double>(e) * e;
-    dq[i] = e * scale;
+    dq[i] += e * scale;
   }
-  return sum_sq;
+  return weight * sum_sq / static_cast<double>(n);
 }
 
 void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y) {
@@ -45,8 +45,8 @@ void twin_min_backward(const float* q1, const float* q2, int64_t n, float d_min,
                        float* dq2) {
   for (int64_t i = 0; i < n; ++i) {
     const float w1 = q1[i] < q2[i] ? 1.0f : (q1[i] > q2[i] ? 0.0f : 0.5f);
-    dq1[i] = w1 * d_min;
-    dq2[i] = (1.0f - w1) * d_min;
+    dq1[i] += w1 * d_min;
+    dq2[i] += (1.0f - w1) * d_min;
   }
 }
 
@@ -83,8 +83,8 @@ void SquashedGaussian::backward(const float* head, const float* noise, const flo
       const float du = d_action[i * A + j] * (1.0f - a * a) + d_log_prob * 2.0f * a;
       const float raw = head[i * 2 * A + A + j];
       const float d_log_std = du * std[i * A + j] * noise[i * A + j] - d_log_prob;
-      d_head[i * 2 * A + j] = du;
-      d_head[i * 2 * A + A + j] = (raw >= log_std_min && raw <= log_std_max) ? d_log_std : 0.0f;
+      d_head[i * 2 * A + j] += du;
+      if (raw >= log_std_min && raw <= log_std_max) d_head[i * 2 * A + A + j] += d_log_std;
     }
 }
 
@@ -142,7 +142,6 @@ void StateDependentNoise::backward(const float* mean, const float* latent, int64
   for (int64_t r = 0; r < rows; ++r) {
     const float* h = latent + r * latent_stride;
     float* dh = d_latent + r * H;
-    std::fill(dh, dh + H, 0.0f);
     for (int64_t j = 0; j < A; ++j) {
       const int64_t k = r * A + j;
       const float mu = kept.mu[k], sigma = kept.sigma[k], x = kept.x[k];
@@ -160,7 +159,7 @@ void StateDependentNoise::backward(const float* mean, const float* latent, int64
       const float du = da * (1.0f - a * a);  // u = mu + h E, a = tanh(u)
       dmu += du;
       const float m = mean[k];
-      d_mean[k] = (m > -clip_mean && m < clip_mean) ? dmu : 0.0f;
+      if (m > -clip_mean && m < clip_mean) d_mean[k] += dmu;
       // The noise h E and the variance h^2 S^2, in h and in log_std (dS/dlog_std = S and
       // dE/dlog_std = E, as E = S z).
       const float dvar = dsigma / (2.0f * sigma);
@@ -190,7 +189,7 @@ double action_penalty(const float* action, int64_t action_stride, int64_t rows, 
       sum_sq += static_cast<double>(a) * a;
       d_action[i * dim + j] += scale * a;
     }
-  return sum_sq;
+  return weight * sum_sq / static_cast<double>(rows);
 }
 
 double logsumexp_penalty(const float* q, int64_t samples, int64_t n, float weight, float* dq) {
@@ -202,10 +201,10 @@ double logsumexp_penalty(const float* q, int64_t samples, int64_t n, float weigh
     float exp_sum = 0.0f;
     for (int64_t k = 0; k < samples; ++k) exp_sum += std::exp(q[k * n + i] - max_q);
     for (int64_t k = 0; k < samples; ++k)
-      dq[k * n + i] = scale * (std::exp(q[k * n + i] - max_q) / exp_sum);
+      dq[k * n + i] += scale * (std::exp(q[k * n + i] - max_q) / exp_sum);
     sum += static_cast<double>(max_q) + std::log(static_cast<double>(exp_sum));
   }
-  return sum;
+  return weight * sum / static_cast<double>(n);
 }
 
 void squash(const float* mu, int64_t rows, int64_t dim, float* action, int64_t action_stride) {
@@ -218,7 +217,7 @@ void squash_backward(const float* action, int64_t action_stride, const float* d_
   for (int64_t i = 0; i < rows; ++i)
     for (int64_t j = 0; j < dim; ++j) {
       const float a = action[i * action_stride + j];
-      d_mu[i * dim + j] = d_action[i * dim + j] * (1.0f - a * a);
+      d_mu[i * dim + j] += d_action[i * dim + j] * (1.0f - a * a);
     }
 }
 

@@ -3,6 +3,10 @@
 // row-major float arrays; private to the library. An update is one block of these calls per
 // equation, between the networks' forward and backward passes. Each computes what the autograd
 // learner (tests/agents/autograd_learners.cpp) computes, in the same float operations.
+//
+// One convention: an operation ADDS its gradient into its output arrays (the caller zeroes them
+// once per step, so several terms can add into the same gradient in any order) and returns its
+// value as a MEAN over the rows, in double.
 #include <cstdint>
 #include <vector>
 
@@ -18,9 +22,8 @@ inline float row_discount(const core::Batch& batch, int64_t i, float gamma) {
 /// The mean of x [n], summed in double (the updates' statistics).
 double mean(const float* x, int64_t n);
 
-/// Part of a loss weight * mean_i (q_i - y_i)^2 over n rows: writes its gradient
-/// dq_i = 2 weight (q_i - y_i) / n and returns sum_i (q_i - y_i)^2 in double (the caller adds
-/// several critics' sums before dividing by n).
+/// The loss weight * mean_i (q_i - y_i)^2 over n rows: adds its gradient
+/// 2 weight (q_i - y_i) / n into dq_i and returns its value.
 double squared_error(const float* q, const float* y, int64_t n, float weight, float* dq);
 
 /// The temporal-difference target y_i = r_i + discount_i (1 - done_i) next_value_i, where
@@ -30,7 +33,7 @@ void td_target(const core::Batch& batch, float gamma, const float* next_value, f
 /// The smaller of two critics' values: min_q_i = min(q1_i, q2_i).
 void twin_min(const float* q1, const float* q2, int64_t n, float* min_q);
 /// twin_min's backward with torch::min's rule: d_min (the same for every row) goes to the smaller
-/// input, split in half on a tie; writes dq1 and dq2 [n].
+/// input, split in half on a tie; adds into dq1 and dq2 [n].
 void twin_min_backward(const float* q1, const float* q2, int64_t n, float d_min, float* dq1,
                        float* dq2);
 
@@ -48,7 +51,7 @@ struct SquashedGaussian {
   /// Back-propagates dJ/da (d_action [rows, dim]) and dJ/dlog pi (d_log_prob, the same for every
   /// row) through a = tanh(u), u = mean + std noise and log pi to the head: writes d_head
   /// [rows, 2 dim]. dlog pi/du = 2 tanh(u), dlog pi/dlog_std = -1 (direct), and the clamp passes
-  /// the log std's gradient inside its bounds only.
+  /// the log std's gradient inside its bounds only; adds into d_head.
   void backward(const float* head, const float* noise, const float* std, const float* action,
                 int64_t action_stride, const float* d_action, float d_log_prob, int64_t rows,
                 float* d_head) const;
@@ -82,8 +85,8 @@ struct StateDependentNoise {
               float* log_prob, Kept& kept) const;
   /// Back-propagates dJ/da (d_action [rows, dim]) and dJ/dlog pi (d_log_prob, the same for every
   /// row) through sample()'s function of m, h and log_std (S = exp(log_std), E = S z: both the
-  /// noise and the variance depend on log_std): writes d_mean [rows, dim] and d_latent [rows,
-  /// latent_dim], and adds into d_log_std [latent_dim, dim]. hardtanh passes the mean's gradient
+  /// noise and the variance depend on log_std): adds into d_mean [rows, dim], d_latent [rows,
+  /// latent_dim] and d_log_std [latent_dim, dim]. hardtanh passes the mean's gradient
   /// strictly inside its bounds, the action's clamp inside or on them (torch's rules).
   void backward(const float* mean, const float* latent, int64_t latent_stride, const float* std,
                 const float* matrix, const float* action, int64_t action_stride,
@@ -96,21 +99,21 @@ struct StateDependentNoise {
 /// log alpha.
 float temperature_loss(const float* log_prob, int64_t n, float alpha, double target_entropy);
 
-/// Part of the action penalty weight * mean_i sum_j a_ij^2 over the policy's actions a [rows, dim]
-/// (row stride action_stride): adds its gradient 2 weight a_ij / rows into d_action [rows, dim]
-/// and returns sum_ij a_ij^2 in double.
+/// The action penalty weight * mean_i sum_j a_ij^2 over the policy's actions a [rows, dim] (row
+/// stride action_stride): adds its gradient 2 weight a_ij / rows into d_action [rows, dim] and
+/// returns its value.
 double action_penalty(const float* action, int64_t action_stride, int64_t rows, int64_t dim,
                       float weight, float* d_action);
 
-/// Part of CQL's penalty weight * mean_i logsumexp_k q[k, i] over q [samples, n] (block k: the
-/// values at the k-th sampled action of each row): writes its gradient dq[k, i] = weight
-/// softmax_k(q[., i]) / n and returns sum_i logsumexp_k q[k, i] in double.
+/// CQL's penalty weight * mean_i logsumexp_k q[k, i] over q [samples, n] (block k: the values at
+/// the k-th sampled action of each row): adds its gradient weight softmax_k(q[., i]) / n into
+/// dq[k, i] and returns its value.
 double logsumexp_penalty(const float* q, int64_t samples, int64_t n, float weight, float* dq);
 
 /// A deterministic head's action a = tanh(mu) for mu [rows, dim], into action (row stride
 /// action_stride).
 void squash(const float* mu, int64_t rows, int64_t dim, float* action, int64_t action_stride);
-/// squash's backward: d_mu = d_action (1 - a^2); d_action, d_mu: [rows, dim].
+/// squash's backward: adds d_action (1 - a^2) into d_mu; d_action, d_mu: [rows, dim].
 void squash_backward(const float* action, int64_t action_stride, const float* d_action,
                      int64_t rows, int64_t dim, float* d_mu);
 /// TD3's target policy smoothing: a = clip(tanh(mu) + clip(scale noise, -clip, clip), -1, 1).

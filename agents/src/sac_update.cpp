@@ -56,6 +56,8 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
   const torch::Device device = networks.log_alpha.device();
   SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
   sde_ = config.sac.use_sde;
+  critic_terms_ = critic_terms(config);
+  actor_terms_ = actor_terms(config);
   SACHER_DEMAND(actor->state_dependent() == sde_ && networks.sde_log_std.defined() == sde_,
                 "a gSDE actor and log-std matrix exactly when config.sac.use_sde");
   const Activation activation = config.activation;
@@ -135,12 +137,8 @@ void SacUpdate::ensure_workspace(int64_t batch) {
     sde_kept_.resize(batch, action_dim_);
     d_latent_.assign(static_cast<size_t>(batch * latent_dim_), 0.0f);
   }
-  if (config_.sac.cql_weight > 0) {
-    const int64_t rows = config_.sac.cql_actions * batch;
-    cql_actions_ = torch::zeros({rows, action_dim_}, f32);
-    cql_in_.assign(rows * critic_in_, 0.0f);
-    critics_.prepare(cql_ws_, rows);
-  }
+  const CriticStep sizes{nullptr, batch, in_dim_, action_dim_, &critics_, nullptr};
+  for (auto& term : critic_terms_) term->prepare(sizes);
 }
 
 void SacUpdate::sample_policy(at::Generator& generator, float* action_out, int64_t action_stride,
@@ -197,27 +195,28 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   for (int64_t i = 0; i < B; ++i) min_q_[i] -= alpha * next_log_prob_[i];
   losses::td_target(batch, static_cast<float>(config_.gamma), min_q_.data(), y_.data());
 
-  // Critic step, eq. (4): J_Q = 1/2 sum_j mean (Q_j(s, a) - y)^2, and CQL's penalty when set.
+  // Critic step, eq. (4): J_Q = 1/2 sum_j mean (Q_j(s, a) - y)^2, and the critic terms.
   critics_.parameters().zero_grads();  // the backward passes add into the gradients
-  const float cql_weight = static_cast<float>(config_.sac.cql_weight);
-  double sum_sq = 0.0;
+  const CriticStep critic_step{obs, B, D, A, &critics_, &generator};
+  double bellman = 0.0;
+  for (auto& term : critic_terms_) stats.*term->stat() = 0.0;
   for (int c = 0; c < n_critics; ++c) {
     critics_.forward(c, ptr(in_), C, critic_ws_);
+    const float* q = critics_.output(c, critic_ws_);
     float* dq = critics_.output_grad(c, critic_ws_);
-    sum_sq += losses::squared_error(critics_.output(c, critic_ws_), y_.data(), B, 0.5f, dq);
-    if (cql_weight > 0)  // CQL's data term, -cql_weight mean_i Q_j(s_i, a_i)
-      for (int64_t i = 0; i < B; ++i) dq[i] -= cql_weight * inv_b;
+    std::fill(dq, dq + B, 0.0f);
+    bellman += losses::squared_error(q, y_.data(), B, 0.5f, dq);
+    for (auto& term : critic_terms_) stats.*term->stat() += term->add(critic_step, c, q, dq);
     critics_.backward(c, ptr(in_), C, /*weights=*/true, critic_ws_);
   }
-  if (cql_weight > 0) add_cql_gradients(generator);
-  stats.critic_loss = 0.5 * sum_sq / static_cast<double>(B);
+  stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
   critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
 
   if (update_index % config_.actor_update_interval == 0) {
     // Actor step, eq. (5): J_pi = mean(alpha log pi(a | s) - min_j Q_j(s, a)) through the
     // updated critics, a reparameterised; back-propagated to the action only in the critics
-    // (+ the action penalty).
+    // (+ the actor terms).
     pi_in_.narrow(1, 0, D).copy_(in_.narrow(1, 0, D));
     actor_.forward(0, obs, C, actor_ws_);
     if (sde_)
@@ -226,6 +225,10 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
       sample_policy(generator, pi_action, C, log_prob_.data());
     for (int c = 0; c < n_critics; ++c) critics_.forward(c, ptr(pi_in_), C, critic_ws_);
     const float* q1 = critics_.output(0, critic_ws_);
+    for (int c = 0; c < n_critics; ++c) {
+      float* dq = critics_.output_grad(c, critic_ws_);
+      std::fill(dq, dq + B, 0.0f);
+    }
     if (n_critics == 2) {
       const float* q2 = critics_.output(1, critic_ws_);
       losses::twin_min(q1, q2, B, min_q_.data());
@@ -234,7 +237,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     } else {
       std::copy_n(q1, B, min_q_.data());
       float* dq = critics_.output_grad(0, critic_ws_);
-      std::fill(dq, dq + B, -inv_b);
+      for (int64_t i = 0; i < B; ++i) dq[i] -= inv_b;
     }
     for (int c = 0; c < n_critics; ++c)
       critics_.backward(c, ptr(pi_in_), C, /*weights=*/false, critic_ws_,
@@ -243,14 +246,16 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
       d_action_[k] = d_critic_action_[k];
       if (n_critics == 2) d_action_[k] += d_critic_action_[B * A + k];
     }
-    const float penalty = static_cast<float>(config_.action_penalty);
-    const double penalty_sum =
-        penalty > 0 ? losses::action_penalty(pi_action, C, B, A, penalty, d_action_.data()) : 0.0;
+    const ActorStep actor_step{pi_action, B, A, C};
+    for (auto& term : actor_terms_) stats.*term->stat() = term->add(actor_step, d_action_.data());
     actor_.parameters().zero_grads();
     if (sde_) {
       // gSDE: the means, the latent features (SB3's SAC learns them: its gradient enters the
       // trunk below the mean head) and the log-std matrix, through the noise and the variance.
       sde_log_std_.zero_grads();
+      std::fill(d_latent_.begin(), d_latent_.end(), 0.0f);
+      float* d_mean = actor_.output_grad(0, actor_ws_);
+      std::fill(d_mean, d_mean + B * A, 0.0f);
       sde_noise_.backward(actor_.output(0, actor_ws_), actor_.last_hidden(0, actor_ws_),
                           latent_dim_, sde_std_.data(), sde_e_.data(), pi_action, C,
                           d_action_.data(), /*d_log_prob=*/alpha * inv_b, B, sde_kept_,
@@ -259,6 +264,8 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
       actor_.backward(0, obs, C, /*weights=*/true, actor_ws_, nullptr, 0, 0, d_latent_.data());
       sde_adam_.step(sde_log_std_.values(), sde_log_std_.grads());
     } else {
+      float* d_head = actor_.output_grad(0, actor_ws_);
+      std::fill(d_head, d_head + B * 2 * A, 0.0f);
       squashed_gaussian(config_, A)
           .backward(actor_.output(0, actor_ws_), ptr(noise_), ptr(std_), pi_action, C,
                     d_action_.data(), /*d_log_prob=*/alpha * inv_b, B,
@@ -269,7 +276,6 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     double loss_sum = 0.0;
     for (int64_t i = 0; i < B; ++i) loss_sum += alpha * log_prob_[i] - min_q_[i];
     stats.actor_loss = loss_sum / static_cast<double>(B);
-    if (penalty > 0) stats.actor_loss += penalty * penalty_sum / static_cast<double>(B);
     stats.entropy = -losses::mean(log_prob_.data(), B);
 
     // Temperature step, eq. (6), on log alpha.
@@ -286,26 +292,6 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   if (update_index % config_.target_update_interval == 0)
     polyak_average(targets_.parameters(), critics_.parameters(), config_.tau);
   return stats;
-}
-
-void SacUpdate::add_cql_gradients(at::Generator& generator) {
-  // CQL's penalty at actions the batch does not hold: cql_weight sum_j mean_i logsumexp_k
-  // Q_j(s_i, u_ik), u_ik ~ U(-1, 1)^A drawn as [K * B, A] (row k * B + i).
-  const int64_t B = batch_, K = config_.sac.cql_actions, D = in_dim_, A = action_dim_;
-  const int64_t C = critic_in_;
-  cql_actions_.uniform_(-1.0, 1.0, generator);
-  const float* u = ptr(cql_actions_);
-  for (int64_t r = 0; r < K * B; ++r) {
-    std::copy_n(ptr(in_) + (r % B) * C, D, cql_in_.data() + r * C);
-    std::copy_n(u + r * A, A, cql_in_.data() + r * C + D);
-  }
-  for (int c = 0; c < critics_.count(); ++c) {
-    critics_.forward(c, cql_in_.data(), C, cql_ws_);
-    losses::logsumexp_penalty(critics_.output(c, cql_ws_), K, B,
-                              static_cast<float>(config_.sac.cql_weight),
-                              critics_.output_grad(c, cql_ws_));
-    critics_.backward(c, cql_in_.data(), C, /*weights=*/true, cql_ws_);
-  }
 }
 
 const float* SacUpdate::actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer) {

@@ -8,6 +8,7 @@
 
 #include "flat_update.h"
 #include "learner.h"
+#include "loss_terms.h"
 #include "losses.h"
 #include "networks.h"
 #include "sacher/agents/agent.h"
@@ -69,11 +70,8 @@ class SacUpdate final : public Learner {
   std::vector<float> log_prob_, next_log_prob_, min_q_, y_;  // [B]
   std::vector<float> d_critic_action_;                       // [critics, B, A]: per critic
   std::vector<float> d_action_;                              // [B, A]: their sum
-  // CQL's penalty (cql_weight > 0): critic inputs at K = cql_actions uniform actions per row.
-  void add_cql_gradients(at::Generator& generator);
-  torch::Tensor cql_actions_;  // [K * B, A]
-  std::vector<float> cql_in_;  // [K * B, C]
-  StackedMlps::Workspace cql_ws_;
+  std::vector<std::unique_ptr<CriticTerm>> critic_terms_;    // loss_terms.h
+  std::vector<std::unique_ptr<ActorTerm>> actor_terms_;
   // The actor's head rows [n, 2A] (mean, log-std) for raw inputs: act() and policy_stats().
   const float* actor_head(const float* obs_goal, int n, const ObsNormalizer& normalizer);
   std::vector<float> act_in_;  // act(): [n, D]

@@ -239,6 +239,7 @@ class AutogradSacLearner final : public AutogradLearner {
       bellman_loss = bellman_loss + 0.5 * torch::mse_loss(q.back(), target_q);
     }
     torch::Tensor critic_loss = bellman_loss;
+    torch::Tensor cql_penalty = torch::zeros({});
     if (config_.sac.cql_weight > 0) {
       // CQL's penalty with uniform actions: w sum_j mean_i [logsumexp_k Q_j(s_i, u_ik) -
       // Q_j(s_i, a_i)], u drawn as [K * B, A] (row k * B + i).
@@ -249,8 +250,10 @@ class AutogradSacLearner final : public AutogradLearner {
       for (size_t j = 0; j < n_.critics.size(); ++j) {
         const torch::Tensor lse =
             torch::logsumexp(n_.critics[j]->forward(cql_in).view({k, rows}), 0);
-        critic_loss = critic_loss + config_.sac.cql_weight * (lse - q[j].squeeze(1)).mean();
+        cql_penalty = cql_penalty + config_.sac.cql_weight * (lse - q[j].squeeze(1)).mean();
       }
+      critic_loss = critic_loss + cql_penalty;
+      stats.cql_penalty = cql_penalty.item<double>();
     }
     adam_step(adam("critic_optimizer"), critic_loss);
     stats.critic_loss = bellman_loss.item<double>();
@@ -265,9 +268,13 @@ class AutogradSacLearner final : public AutogradLearner {
         const SquashedSample pi = policy_sample(obs);
         const torch::Tensor pi_in = torch::cat({obs, pi.action}, 1);
         const torch::Tensor min_q_pi = min_q(n_.critics, pi_in);
-        torch::Tensor actor_loss = (alpha * pi.log_prob - min_q_pi).mean();
-        if (config_.action_penalty > 0)
-          actor_loss = actor_loss + config_.action_penalty * pi.action.pow(2).sum(1).mean();
+        const torch::Tensor sac_loss = (alpha * pi.log_prob - min_q_pi).mean();
+        torch::Tensor actor_loss = sac_loss;
+        if (config_.action_penalty > 0) {
+          const torch::Tensor penalty = config_.action_penalty * pi.action.pow(2).sum(1).mean();
+          actor_loss = actor_loss + penalty;
+          stats.action_penalty = penalty.item<double>();
+        }
         if (sde()) {  // the actor's parameters and log_std: one backward, two optimisers
           adam("actor_optimizer").zero_grad();
           adam("sde_optimizer").zero_grad();
@@ -278,7 +285,7 @@ class AutogradSacLearner final : public AutogradLearner {
           adam_step(adam("actor_optimizer"), actor_loss);
         }
         log_prob = pi.log_prob.detach();
-        stats.actor_loss = actor_loss.item<double>();
+        stats.actor_loss = sac_loss.item<double>();
         stats.entropy = -log_prob.mean().item<double>();
       }
 
@@ -388,11 +395,15 @@ class AutogradDeterministicLearner final : public AutogradLearner {
     if (update_index % config_.actor_update_interval == 0) {
       FrozenParameters frozen_critic(n_.critics[0]->parameters());
       const torch::Tensor pi_action = torch::tanh(n_.actor->forward(obs));
-      torch::Tensor actor_loss = -n_.critics[0]->forward(torch::cat({obs, pi_action}, 1)).mean();
-      if (config_.action_penalty > 0)
-        actor_loss = actor_loss + config_.action_penalty * pi_action.pow(2).sum(1).mean();
+      const torch::Tensor q_loss = -n_.critics[0]->forward(torch::cat({obs, pi_action}, 1)).mean();
+      torch::Tensor actor_loss = q_loss;
+      if (config_.action_penalty > 0) {
+        const torch::Tensor penalty = config_.action_penalty * pi_action.pow(2).sum(1).mean();
+        actor_loss = actor_loss + penalty;
+        stats.action_penalty = penalty.item<double>();
+      }
       adam_step(adam("actor_optimizer"), actor_loss);
-      stats.actor_loss = actor_loss.item<double>();
+      stats.actor_loss = q_loss.item<double>();
     }
 
     // Targets: theta_target <- (1 - tau) theta_target + tau theta, critics and actor.

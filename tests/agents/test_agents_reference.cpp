@@ -77,16 +77,11 @@ std::vector<torch::Tensor> deltas(const std::vector<torch::Tensor>& before,
 }
 
 void expect_close_stats(const UpdateStats& fast, const UpdateStats& ref, double rtol) {
-  const auto near = [rtol](double a, double b) {
-    return std::abs(a - b) <= rtol * (1 + std::abs(b));
-  };
-  EXPECT_TRUE(near(fast.critic_loss, ref.critic_loss))
-      << fast.critic_loss << " vs " << ref.critic_loss;
-  EXPECT_TRUE(near(fast.actor_loss, ref.actor_loss)) << fast.actor_loss << " vs " << ref.actor_loss;
-  EXPECT_TRUE(near(fast.alpha, ref.alpha)) << fast.alpha << " vs " << ref.alpha;
-  EXPECT_TRUE(near(fast.alpha_loss, ref.alpha_loss)) << fast.alpha_loss << " vs " << ref.alpha_loss;
-  EXPECT_TRUE(near(fast.entropy, ref.entropy)) << fast.entropy << " vs " << ref.entropy;
-  EXPECT_TRUE(near(fast.q_mean, ref.q_mean)) << fast.q_mean << " vs " << ref.q_mean;
+  // Every statistic by name, the loss terms' too.
+  for (const UpdateStats::Field& f : UpdateStats::fields()) {
+    const double a = fast.*f.value, b = ref.*f.value;
+    EXPECT_LE(std::abs(a - b), rtol * (1 + std::abs(b))) << f.name << ": " << a << " vs " << b;
+  }
 }
 
 /// An agent with the library's learner and one with the autograd learner, made alike (same

@@ -14,16 +14,17 @@
 namespace sacher::agents::losses {
 namespace {
 
-TEST(Losses, SquaredErrorGivesItsSumAndGradient) {
+TEST(Losses, SquaredErrorGivesItsMeanAndAddsItsGradient) {
   const std::vector<float> q = {1, 2, 4}, y = {0, 2, 1};
   std::vector<float> dq(3);
   // weight 0.5: J = 1/2 mean (q - y)^2 = 10 / 6, dJ/dq = (q - y) / 3.
-  EXPECT_DOUBLE_EQ(squared_error(q.data(), y.data(), 3, 0.5f, dq.data()), 10.0);
+  EXPECT_DOUBLE_EQ(squared_error(q.data(), y.data(), 3, 0.5f, dq.data()), 10.0 / 6.0);
   EXPECT_FLOAT_EQ(dq[0], 1.0f / 3.0f);
   EXPECT_FLOAT_EQ(dq[1], 0.0f);
   EXPECT_FLOAT_EQ(dq[2], 1.0f);
-  squared_error(q.data(), y.data(), 3, 1.0f, dq.data());  // J = mean (q - y)^2
-  EXPECT_FLOAT_EQ(dq[2], 2.0f);
+  // J = mean (q - y)^2 = 10 / 3; its gradient 2 (q - y) / 3 adds to the one already there.
+  EXPECT_DOUBLE_EQ(squared_error(q.data(), y.data(), 3, 1.0f, dq.data()), 10.0 / 3.0);
+  EXPECT_FLOAT_EQ(dq[2], 3.0f);
 }
 
 TEST(Losses, TdTargetUsesThePerRowDiscountWhenTheBatchHasOne) {
@@ -50,6 +51,9 @@ TEST(Losses, TwinMinSendsTheGradientToTheSmallerAndSplitsTies) {
   twin_min_backward(q1.data(), q2.data(), 3, -1.0f, dq1.data(), dq2.data());
   EXPECT_EQ(dq1, (std::vector<float>{-1, 0, -0.5}));
   EXPECT_EQ(dq2, (std::vector<float>{0, -1, -0.5}));
+  twin_min_backward(q1.data(), q2.data(), 3, 2.0f, dq1.data(), dq2.data());  // adds
+  EXPECT_EQ(dq1, (std::vector<float>{1, 0, 0.5}));
+  EXPECT_EQ(dq2, (std::vector<float>{0, 1, 0.5}));
 }
 
 // log pi(a) of the squashed Gaussian by its textbook form: log N(u; mean, std) - log(1 - a^2).
@@ -224,8 +228,9 @@ TEST(Losses, SquashAndSmoothedActions) {
   squash(mu.data(), 3, 1, action.data(), 1);
   EXPECT_FLOAT_EQ(action[2], std::tanh(-0.3f));
   const std::vector<float> d_action = {1.0f, 1.0f, 2.0f};
+  d_mu[0] = 0.5f;  // squash_backward adds to what is there
   squash_backward(action.data(), 1, d_action.data(), 3, 1, d_mu.data());
-  EXPECT_FLOAT_EQ(d_mu[0], 1.0f);
+  EXPECT_FLOAT_EQ(d_mu[0], 1.5f);
   EXPECT_FLOAT_EQ(d_mu[2], 2.0f * (1.0f - action[2] * action[2]));
   // Noise 10 * 0.2 clipped to 0.5; tanh(5) + 0.2 clipped to 1; -0.3 noise 0.
   const std::vector<float> noise = {10.0f, 1.0f, 0.0f};
@@ -239,7 +244,8 @@ TEST(Losses, ActionPenaltyAddsItsGradient) {
   const std::vector<float> action = {0.5f, -1.0f, 0.0f, 0.25f};  // 2 rows, stride 2
   std::vector<float> d_action = {1.0f, 1.0f, 1.0f, 1.0f};
   // weight 0.3: J = 0.3 (0.25 + 1 + 0 + 0.0625) / 2, dJ/da = 0.3 a (added to what was there).
-  EXPECT_DOUBLE_EQ(action_penalty(action.data(), 2, 2, 2, 0.3f, d_action.data()), 1.3125);
+  EXPECT_NEAR(action_penalty(action.data(), 2, 2, 2, 0.3f, d_action.data()), 0.3 * 1.3125 / 2,
+              1e-7);
   EXPECT_FLOAT_EQ(d_action[0], 1.0f + 0.3f * 0.5f);
   EXPECT_FLOAT_EQ(d_action[1], 1.0f - 0.3f);
   EXPECT_FLOAT_EQ(d_action[2], 1.0f);
@@ -249,9 +255,10 @@ TEST(Losses, LogSumExpPenaltyIsStableAndItsGradientIsTheSoftmax) {
   // Two rows, three samples each, q [3, 2]: row 0 values {1, 2, 3}, row 1 {1000, 1000, 1000}.
   const std::vector<float> q = {1, 1000, 2, 1000, 3, 1000};
   std::vector<float> dq(6);
-  const double sum = logsumexp_penalty(q.data(), 3, 2, 2.0f, dq.data());
+  // J = weight mean_i logsumexp_k q[k, i], weight 2 over 2 rows: the sum of the two.
+  const double value = logsumexp_penalty(q.data(), 3, 2, 2.0f, dq.data());
   const double lse0 = std::log(std::exp(1.0) + std::exp(2.0) + std::exp(3.0));
-  EXPECT_NEAR(sum, lse0 + 1000.0 + std::log(3.0), 1e-3);
+  EXPECT_NEAR(value, lse0 + 1000.0 + std::log(3.0), 1e-3);
   // dq = weight softmax / n: 2 / 2 * softmax.
   EXPECT_NEAR(dq[4], std::exp(3.0 - lse0), 1e-6);
   EXPECT_NEAR(dq[0], std::exp(1.0 - lse0), 1e-6);

@@ -35,11 +35,17 @@ struct AgentDims {
 /// What one update measured (losses before the optimiser steps of that update).
 struct UpdateStats {
   double critic_loss = 0.0;  ///< mean squared Bellman error (SAC: 1/2 sum over both critics)
-  double actor_loss = 0.0;   ///< of the latest actor step (delayed actors keep the last value)
-  double alpha = 0.0;        ///< SAC temperature used in this update; 0 for DDPG/TD3
-  double alpha_loss = 0.0;   ///< SAC temperature loss, eq. (6); 0 when not learned or DDPG/TD3
-  double entropy = 0.0;      ///< SAC estimate -E[log pi(a|s)] on the batch; 0 for DDPG/TD3
-  double q_mean = 0.0;       ///< mean of the (first) critic on the batch's (s, a)
+  /// The algorithm's own actor loss of the latest actor step (delayed actors keep the last
+  /// value); the actor's loss terms are reported apart, below.
+  double actor_loss = 0.0;
+  double alpha = 0.0;       ///< SAC temperature used in this update; 0 for DDPG/TD3
+  double alpha_loss = 0.0;  ///< SAC temperature loss, eq. (6); 0 when not learned or DDPG/TD3
+  double entropy = 0.0;     ///< SAC estimate -E[log pi(a|s)] on the batch; 0 for DDPG/TD3
+  double q_mean = 0.0;      ///< mean of the (first) critic on the batch's (s, a)
+  /// The loss terms' values (agents/src/loss_terms.h), 0 when a term is off: CQL's penalty,
+  /// summed over the critics, and the action penalty of the latest actor step.
+  double cql_penalty = 0.0;
+  double action_penalty = 0.0;
 
   /// Each statistic by name; checkpoints store them by these names, so adding one is a line
   /// here (a checkpoint without it reads 0). The first six are in the order the positional
@@ -54,7 +60,9 @@ struct UpdateStats {
                                             {"alpha", &UpdateStats::alpha},
                                             {"alpha_loss", &UpdateStats::alpha_loss},
                                             {"entropy", &UpdateStats::entropy},
-                                            {"q_mean", &UpdateStats::q_mean}};
+                                            {"q_mean", &UpdateStats::q_mean},
+                                            {"cql_penalty", &UpdateStats::cql_penalty},
+                                            {"action_penalty", &UpdateStats::action_penalty}};
     return list;
   }
 };
