@@ -145,6 +145,11 @@ UavEnv::UavEnv(UavConfig config)
   spec_.max_steps = config_.max_steps;
   spec_.action_scale = {static_cast<float>(config_.tau_max)};
   spec_.reward_reads_observation = true;  // eq. (9)'s altitude term; touchdown reads z too
+  spec_.forced_collision_cause =
+      "the UAV starts too close to an obstacle, heading for it, to turn away";
+  spec_.success_note =
+      "Success with collisions allowed comes second: a controller that ignores the obstacles "
+      "reaches most goals.";
   for (GoalObs* o : {&obs_, &result_.obs}) {
     o->observation.assign(spec_.obs_dim, 0.0f);
     o->achieved_goal.assign(kGoalDim, 0.0f);

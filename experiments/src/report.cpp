@@ -174,20 +174,17 @@ std::string test_set_note(const ExperimentConfig& e, const std::vector<Reference
       << e.evaluation.validation_seed << " (evaluation.validation_seed), apart from the "
       << e.evaluation.episodes << " fixed tasks of the curves (seed " << e.evaluation.seed
       << "), which tuning decisions read.";
-  // Only an env with obstacles has the forced-collision search and the obstacle-blind pursuit.
+  // Only an env with obstacles has the forced-collision search; the env words its notes.
+  const envs::EnvSpec spec = e.make_env()->spec();
   const bool obstacles = !references.empty() && std::isfinite(references.front().test.forced());
   if (obstacles) {
     const double forced = references.front().test.forced();
-    out << " A collision is forced from the start in " << pct(forced)
-        << " % of the test tasks (the UAV starts too close to an obstacle, heading for it, to turn "
-           "away), so "
-           "clean success can reach at most "
-        << pct(1.0 - forced) << " % there.";
+    out << " A collision is forced from the start in " << pct(forced) << " % of the test tasks";
+    if (!spec.forced_collision_cause.empty()) out << " (" << spec.forced_collision_cause << ")";
+    out << ", so clean success can reach at most " << pct(1.0 - forced) << " % there.";
   }
   out << forced_collision_note(e);
-  if (obstacles)
-    out << " Success with collisions allowed comes second: a controller that ignores "
-           "the obstacles reaches most goals.";
+  if (obstacles && !spec.success_note.empty()) out << " " << spec.success_note;
   out << "\n";
   return out.str();
 }
@@ -268,6 +265,15 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
        << table << "\n";
   md << "## Reference controllers (no learning), on the same tasks\n\n"
      << reference_table_md(references, headline);
+  for (const auto& r : references)
+    if (r.name == "planner")
+      if (const std::string table = path_ratio_md(path_ratio_table(trials, r.test, r.name));
+          !table.empty())
+        md << "\n## Path length against the planner's\n\n"
+           << "On the held-out tasks that a trial and the map-aware planner both fly cleanly: the "
+              "trial's path length over the planner's (episode lengths at the constant speed), "
+              "mean over those tasks, then over seeds.\n\n"
+           << table;
   if (!stats.improvements.empty())
     md << "\n## Probability of improvement\n\n" << improvement_table_md(stats);
   md << "\n" << interval_notes_md(stats);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <sstream>
 
 #include "sacher/core/check.h"
@@ -507,6 +508,53 @@ std::string failure_agreement_md(const FailureAgreement& agreement) {
     md << "| " << r.group << " | " << r.seeds << " | " << r.tasks << " | " << pct(r.none) << " | "
        << pct(r.one) << " | " << (std::isfinite(r.several) ? pct(r.several) : "-") << " | "
        << pct(r.all) << " |\n";
+  return md.str();
+}
+
+PathRatioTable path_ratio_table(const std::vector<TrialScores>& trials, const HeldOut& reference,
+                                const std::string& reference_name) {
+  PathRatioTable out{reference_name, {}};
+  for (const auto& group : group_names(trials)) {
+    PathRatioTable::Row row{group};
+    std::vector<double> ratios;  // per trial
+    double tasks = 0;
+    for (const auto& t : trials) {
+      if (t.group != group || !t.heldout || t.heldout->tasks.size() != reference.tasks.size())
+        continue;
+      double sum = 0;
+      int both = 0;
+      for (size_t i = 0; i < reference.tasks.size(); ++i) {
+        const TaskOutcome &mine = t.heldout->tasks[i], &theirs = reference.tasks[i];
+        if (!mine.clean() || !theirs.clean() || theirs.length <= 0) continue;
+        sum += static_cast<double>(mine.length) / theirs.length;
+        ++both;
+      }
+      if (both == 0) continue;
+      ratios.push_back(sum / both);
+      tasks += both;
+    }
+    if (ratios.empty()) continue;
+    row.seeds = static_cast<int>(ratios.size());
+    row.tasks = tasks / row.seeds;
+    row.mean = std::accumulate(ratios.begin(), ratios.end(), 0.0) / row.seeds;
+    row.min = *std::min_element(ratios.begin(), ratios.end());
+    row.max = *std::max_element(ratios.begin(), ratios.end());
+    out.rows.push_back(row);
+  }
+  return out;
+}
+
+std::string path_ratio_md(const PathRatioTable& table) {
+  if (table.rows.empty()) return "";
+  std::ostringstream md;
+  char buf[160];
+  md << "| algorithm | seeds | tasks both fly cleanly (mean over seeds) | path length / the "
+     << table.reference << "'s, mean (min-max) over seeds |\n|---|---|---|---|\n";
+  for (const auto& r : table.rows) {
+    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f | %.3f (%.3f-%.3f) |\n", r.group.c_str(),
+                  r.seeds, r.tasks, r.mean, r.min, r.max);
+    md << buf;
+  }
   return md.str();
 }
 

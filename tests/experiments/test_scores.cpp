@@ -281,6 +281,52 @@ TEST(Scores, MarginTableByHand) {
   EXPECT_EQ(margin_table_md(margin_table({}, blind)), "");
 }
 
+// Four tasks of lengths 10, 20, 40 and 50 for the reference, clean on tasks 0-2. Seed 0 of g is
+// clean on tasks 0, 1 and 3 with lengths 12 and 30 on the shared clean tasks 0 and 1: ratios 1.2
+// and 1.5, mean 1.35. Seed 1 of g is clean on task 2 alone, length 40: ratio 1.0. h has no task
+// clean with the reference (no row), k another task count (left out).
+TEST(Scores, PathRatioByHand) {
+  HeldOut reference;
+  reference.tasks = {{true, false, false, 10, 0},
+                     {true, false, false, 20, 0},
+                     {true, false, false, 40, 0},
+                     {false, true, false, 50, 0}};
+  auto flown = [](const std::string& group, uint64_t seed, std::vector<TaskOutcome> tasks) {
+    TrialScores t = trial(group, seed, 0.5, static_cast<int>(tasks.size()));
+    t.heldout->tasks = std::move(tasks);
+    return t;
+  };
+  const std::vector<TrialScores> trials = {flown("g", 0,
+                                                 {{true, false, false, 12, 0},
+                                                  {true, false, false, 30, 0},
+                                                  {true, true, false, 45, 0},
+                                                  {true, false, false, 60, 0}}),
+                                           flown("g", 1,
+                                                 {{false, true, false, 5, 0},
+                                                  {true, true, false, 25, 0},
+                                                  {true, false, false, 40, 0},
+                                                  {false, false, false, 80, 0}}),
+                                           flown("h", 0,
+                                                 {{false, false, false, 80, 0},
+                                                  {false, false, false, 80, 0},
+                                                  {false, false, false, 80, 0},
+                                                  {true, false, false, 30, 0}}),
+                                           flown("k", 0, {{true, false, false, 10, 0}})};
+  const PathRatioTable table = path_ratio_table(trials, reference, "planner");
+  ASSERT_EQ(table.rows.size(), 1u);
+  const auto& row = table.rows[0];
+  EXPECT_EQ(row.group, "g");
+  EXPECT_EQ(row.seeds, 2);
+  EXPECT_DOUBLE_EQ(row.tasks, 1.5);
+  EXPECT_DOUBLE_EQ(row.mean, (1.35 + 1.0) / 2);
+  EXPECT_DOUBLE_EQ(row.min, 1.0);
+  EXPECT_DOUBLE_EQ(row.max, 1.35);
+  const std::string md = path_ratio_md(table);
+  EXPECT_NE(md.find("| g | 2 | 1.5 | 1.175 (1.000-1.350) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("path length / the planner's"), std::string::npos) << md;
+  EXPECT_EQ(path_ratio_md(path_ratio_table({}, reference, "planner")), "");
+}
+
 // Six tasks, task 0 forced. Three seeds of g clean on the unforced tasks 1-5 as below: task 1
 // failed by no seed, tasks 2 and 3 by one, task 5 by two, task 4 by all three. Two seeds of k
 // (no "two or more, not all" with two), one of h (no row), one of m evaluated blind.

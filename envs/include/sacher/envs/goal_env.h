@@ -58,6 +58,10 @@ struct EnvSpec {
   /// leading columns that hold the vehicle's own state, so that a policy trained on a fixed map
   /// (which saw only those) can fly this env; 0 where the observation is all state.
   int state_dim = 0;
+  /// The report's words for this env's tasks, where it has obstacles (empty otherwise): why a
+  /// collision can be forced from the start, and what the success headline leaves out.
+  std::string forced_collision_cause;
+  std::string success_note;
 };
 
 /// What the agent sees at one instant.

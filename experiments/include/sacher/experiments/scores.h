@@ -174,6 +174,26 @@ struct FailureAgreement {
 FailureAgreement failure_agreement(const std::vector<TrialScores>& trials);
 /// The table in markdown ("" without rows).
 std::string failure_agreement_md(const FailureAgreement& agreement);
+/// Path length against a reference controller's (the map-aware planner's): per group, on the
+/// held-out tasks that a trial and the reference both fly cleanly, the mean of the trial's
+/// episode length over the reference's, then mean (min-max) over the seeds. The UAV flies at
+/// a constant horizontal speed, so a ratio of episode lengths is a ratio of path lengths.
+/// Trials whose held-out evaluation has another number of tasks than the reference's are left
+/// out, and so are trials with no task both fly cleanly.
+struct PathRatioTable {
+  std::string reference;  ///< the reference controller's name
+  struct Row {
+    std::string group;
+    int seeds = 0;
+    double tasks = 0;  ///< the tasks both fly cleanly, mean over seeds
+    double mean = 0, min = 0, max = 0;
+  };
+  std::vector<Row> rows;
+};
+PathRatioTable path_ratio_table(const std::vector<TrialScores>& trials, const HeldOut& reference,
+                                const std::string& reference_name);
+/// The table in markdown ("" without rows).
+std::string path_ratio_md(const PathRatioTable& table);
 /// Notes on what the intervals can and cannot say with these seeds.
 std::string interval_notes_md(const ComparisonStats& stats);
 /// The same as CSV: one row per group (summary.csv's columns after `prefix_columns`), one per
