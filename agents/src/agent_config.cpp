@@ -175,6 +175,24 @@ Field device_field() {
 }
 
 // log_std_max > log_std_min (read after both).
+Field target_order_field() {
+  return {"",
+          [](core::Config& node, AgentConfig& c) {
+            if (c.clips_target() && !(c.target_min < c.target_max))
+              node.fail("target_max", "expected a value > target_min (" +
+                                          core::rule_number(c.target_min) + "), got " +
+                                          core::rule_number(c.target_max));
+          },
+          [](const AgentConfig& c) {
+            SACHER_CHECK(!c.clips_target() || c.target_min < c.target_max,
+                         "agent.target_max: expected a value > target_min ("
+                             << core::rule_number(c.target_min) << "), got "
+                             << core::rule_number(c.target_max));
+          },
+          [](const AgentConfig&, const AgentConfig&) { return true; },
+          {}};
+}
+
 Field log_std_order_field() {
   return {"",
           [](core::Config& node, AgentConfig& c) {
@@ -240,6 +258,9 @@ const std::vector<Field>& fields() {
       field("policy_noise", &C::td3, &Td3Config::policy_noise, at_least(0.0)).only(td3),
       field("noise_clip", &C::td3, &Td3Config::noise_clip, at_least(0.0)).only(td3),
       field("action_penalty", &C::action_penalty, at_least(0.0)),
+      field("target_min", &C::target_min),
+      field("target_max", &C::target_max),
+      target_order_field(),
       field("normalize_observations", &C::normalize_observations),
       field("normalizer_clip", &C::normalizer_clip, greater_than(0.0)),
       field("normalizer_eps", &C::normalizer_eps, greater_than(0.0)),

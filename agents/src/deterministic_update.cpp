@@ -128,7 +128,8 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     losses::twin_min(next_q, target_critics_.output(1, target_ws_), B, min_q_.data());
     next_q = min_q_.data();
   }
-  losses::td_target(batch, static_cast<float>(config_.gamma), next_q, y_.data());
+  losses::td_target(batch, static_cast<float>(config_.gamma), next_q, y_.data(),
+                    static_cast<float>(config_.target_min), static_cast<float>(config_.target_max));
 
   // Critic step: J_Q = sum_j mean (Q_j(s, a) - y)^2 (one critic for DDPG).
   critics_.parameters().zero_grads();  // the backward passes add into the gradients

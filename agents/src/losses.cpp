@@ -32,9 +32,12 @@ double squared_error(const float* q, const float* y, int64_t n, float weight, fl
   return weight * sum_sq / static_cast<double>(n);
 }
 
-void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y) {
+void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y, float lo,
+               float hi) {
   for (int64_t i = 0; i < batch.size; ++i)
     y[i] = batch.reward[i] + row_discount(batch, i, gamma) * (1.0f - batch.done[i]) * next_value[i];
+  if (lo < hi)
+    for (int64_t i = 0; i < batch.size; ++i) y[i] = clamp(y[i], lo, hi);
 }
 
 void twin_min(const float* q1, const float* q2, int64_t n, float* min_q) {

@@ -27,8 +27,10 @@ double mean(const float* x, int64_t n);
 double squared_error(const float* q, const float* y, int64_t n, float weight, float* dq);
 
 /// The temporal-difference target y_i = r_i + discount_i (1 - done_i) next_value_i, where
-/// discount_i is the batch's per-row discount when it has one (n-step returns), gamma otherwise.
-void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y);
+/// discount_i is the batch's per-row discount when it has one (n-step returns), gamma otherwise;
+/// clipped to [lo, hi] when lo < hi (the HER paper's target clip).
+void td_target(const core::Batch& batch, float gamma, const float* next_value, float* y,
+               float lo = 0.0f, float hi = 0.0f);
 
 /// The smaller of two critics' values: min_q_i = min(q1_i, q2_i).
 void twin_min(const float* q1, const float* q2, int64_t n, float* min_q);

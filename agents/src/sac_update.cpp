@@ -193,7 +193,8 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   else
     std::copy_n(targets_.output(0, target_ws_), B, min_q_.data());
   for (int64_t i = 0; i < B; ++i) min_q_[i] -= alpha * next_log_prob_[i];
-  losses::td_target(batch, static_cast<float>(config_.gamma), min_q_.data(), y_.data());
+  losses::td_target(batch, static_cast<float>(config_.gamma), min_q_.data(), y_.data(),
+                    static_cast<float>(config_.target_min), static_cast<float>(config_.target_max));
 
   // Critic step, eq. (4): J_Q = 1/2 sum_j mean (Q_j(s, a) - y)^2, and the critic terms.
   critics_.parameters().zero_grads();  // the backward passes add into the gradients

@@ -7,7 +7,7 @@
 # The first attempt kept the n = 20 target entropy -1 and diverged: no arrival in 20 epochs
 # (40k env steps); from epoch 13 the entropy estimate fell below the target as the actions
 # saturated (the tanh correction of 40 saturated dimensions), the temperature rose from 0.02 to
-# 195 and the critic loss to 8e8 (docs/results/standard/bit_flipping_n40_diverged/progress.csv).
+# 195 and the critic loss to 8e8 (docs/results/standard/bit_flipping_n40_calibrations/target_entropy_-1/).
 # This one takes SB3's target entropy -dim(A) = -40, which leaves room for saturated actions.
 name: bit_flipping_n40_calibration
 env:

@@ -227,6 +227,7 @@ class AutogradSacLearner final : public AutogradLearner {
       const torch::Tensor next_in = torch::cat({next_obs, next.action}, 1);
       const torch::Tensor min_next_q = min_q(n_.target_critics, next_in);
       target_q = b.reward + b.discount * (1.0 - b.done) * (min_next_q - alpha * next.log_prob);
+      if (config_.clips_target()) target_q = target_q.clamp(config_.target_min, config_.target_max);
     }
 
     // Critic step, eq. (4): J_Q = 1/2 sum_j E[(Q_j(s, a) - y)^2] over the critics (one
@@ -375,6 +376,7 @@ class AutogradDeterministicLearner final : public AutogradLearner {
       for (size_t j = 1; j < n_.target_critics.size(); ++j)
         next_q = torch::min(next_q, n_.target_critics[j]->forward(next_in));
       target_q = b.reward + b.discount * (1.0 - b.done) * next_q;
+      if (config_.clips_target()) target_q = target_q.clamp(config_.target_min, config_.target_max);
     }
 
     // Critic step: J_Q = sum_j E[(Q_j(s, a) - y)^2] (one optimiser for every critic).

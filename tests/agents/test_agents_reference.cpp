@@ -250,6 +250,18 @@ const std::vector<UpdateCase>& update_cases() {
        false,
        2,
        false},
+      // The TD target clipped (agent.target_min, agent.target_max) to bounds inside the fake
+      // batch's rewards (uniform in [-1, 0]), so that rows below, inside and above occur.
+      {"TargetClipWithPerRowDiscount",
+       {},
+       [](AgentConfig& c) {
+         c.target_min = -0.6;
+         c.target_max = -0.3;
+       },
+       false,
+       uav_dims(),
+       false,
+       3},
       // SAC with one critic (agent.critics: 1): the minimum over critics is the critic itself.
       {"SingleCriticWithNormaliser",
        {"sac"},

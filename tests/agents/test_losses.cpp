@@ -41,6 +41,9 @@ TEST(Losses, TdTargetUsesThePerRowDiscountWhenTheBatchHasOne) {
   td_target(batch, 0.9f, next_value.data(), y.data());
   EXPECT_FLOAT_EQ(y[0], 6.0f);  // 1 + 0.5 * 10
   EXPECT_FLOAT_EQ(y[1], 2.0f);
+  td_target(batch, 0.9f, next_value.data(), y.data(), 2.5f, 4.0f);  // clipped to [2.5, 4]
+  EXPECT_FLOAT_EQ(y[0], 4.0f);
+  EXPECT_FLOAT_EQ(y[1], 2.5f);
 }
 
 TEST(Losses, TwinMinSendsTheGradientToTheSmallerAndSplitsTies) {

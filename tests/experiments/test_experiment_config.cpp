@@ -217,6 +217,8 @@ TEST(ExperimentConfig, BadLeversAreNamed) {
                   "algorithms[0].replay.n_step: expected at most the episode length 200, got 201");
   EXPECT_CONTAINS(error_of(head + "    replay: {n_step: 3}\n"),
                   "algorithms[0].replay.n_step: n-step returns need her_variant: sampled");
+  EXPECT_CONTAINS(error_of(head + "    agent: {target_min: 0, target_max: -50}\n"),
+                  "algorithms[0].agent.target_max: expected a value > target_min (0), got -50");
 }
 
 // Learning-rate decay by hand: constant to lr_decay_start of the epochs, then linear to

@@ -176,6 +176,11 @@ struct AgentConfig {
   /// Actor-side term: the actor loss adds action_penalty * mean_i |a_i|^2 of the policy's
   /// actions a in [-1, 1]^A (0: none; docs/extending.md).
   double action_penalty = 0.0;
+  /// The TD target clipped to [target_min, target_max], as the HER paper clips it to
+  /// [-1 / (1 - gamma), 0] for its -1 / 0 rewards; both 0 (the default): no clip.
+  double target_min = 0.0;
+  double target_max = 0.0;
+  bool clips_target() const { return target_min != 0.0 || target_max != 0.0; }
 
   SacConfig sac;  ///< SAC only
   Td3Config td3;  ///< TD3 only
