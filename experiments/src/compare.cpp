@@ -66,9 +66,7 @@ void compare_runs(const std::vector<std::string>& run_dirs, const std::string& o
     if (reference_sets.insert(key).second) {
       auto env = e.make_env();
       const auto refs = evaluate_references(
-          *env,
-          evaluation_tasks(*env, e.evaluation.validation_seed, e.evaluation.validation_episodes),
-          e.evaluation.validation_seed,
+          *env, validation_tasks(*env, e.evaluation), e.evaluation.validation_seed,
           evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));
       references_md << "\nOn the tasks of " << run << " (" << e.evaluation.validation_episodes
                     << " test tasks, seed " << e.evaluation.validation_seed << "):\n\n"

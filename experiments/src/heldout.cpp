@@ -338,4 +338,17 @@ std::string held_out_line(const HeldOut& r, envs::Headline headline) {
   return out.str();
 }
 
+std::vector<envs::Task> validation_tasks(const envs::GoalEnv& env, const EvalConfig& evaluation) {
+  return evaluation_tasks(env, evaluation.validation_seed, evaluation.validation_episodes);
+}
+
+std::vector<envs::Task> test_split_tasks(const envs::GoalEnv& env, const EvalConfig& evaluation) {
+  return evaluation_tasks(env, evaluation.test_split_seed, evaluation.test_split_episodes);
+}
+
+bool held_out_current(const std::optional<HeldOut>& held, int epoch, uint64_t seed, int episodes) {
+  return held && held->epoch == epoch && held->seed == seed &&
+         static_cast<int>(held->tasks.size()) == episodes;
+}
+
 }  // namespace sacher::experiments

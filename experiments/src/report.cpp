@@ -117,10 +117,7 @@ void complete_evaluations(const ExperimentConfig& e, const std::string& run_dir,
     const std::string policy = run_folder::policy(dir);
     const TrialStatus st = read_status(dir);
     if (st.state != "done" || !core::path_exists(policy)) continue;
-    const auto existing = read_held_out(dir, name);
-    if (existing && existing->epoch == st.epoch && existing->seed == seed &&
-        static_cast<int>(existing->tasks.size()) == episodes)
-      continue;
+    if (held_out_current(read_held_out(dir, name), st.epoch, seed, episodes)) continue;
     if (!env) {
       env = e.make_env();
       tasks = evaluation_tasks(*env, seed, episodes);
@@ -144,10 +141,11 @@ std::vector<TrialSummary> on_test_split(const std::vector<TrialSummary>& trials,
   std::vector<TrialSummary> out = trials;
   bool any = false;
   for (auto& t : out) {
-    auto split = read_held_out(run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed)),
-                               "test_split");
-    const bool current = split && split->seed == e.evaluation.test_split_seed &&
-                         static_cast<int>(split->tasks.size()) == e.evaluation.test_split_episodes;
+    const std::string dir = run_folder::trial(run_dir, run_folder::trial_name(t.group, t.seed));
+    auto split = read_held_out(dir, "test_split");
+    const bool current =
+        held_out_current(split, read_status(dir).epoch, e.evaluation.test_split_seed,
+                         e.evaluation.test_split_episodes);
     t.heldout = current ? split : std::nullopt;
     any = any || current;
   }
@@ -210,8 +208,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
 
   const ComparisonStats stats =
       compare_groups(trials, report_bootstrap(), env->spec().return_milestones);
-  const auto test_tasks =
-      evaluation_tasks(*env, e.evaluation.validation_seed, e.evaluation.validation_episodes);
+  const auto test_tasks = validation_tasks(*env, e.evaluation);
   const auto references =
       evaluate_references(*env, test_tasks, e.evaluation.validation_seed,
                           evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes));

@@ -185,13 +185,13 @@ struct Trainer::State {
   // Each evaluation is skipped when its files already hold this epoch, so a run killed between
   // the two repeats only the missing one.
   void evaluate_final_policy() {
-    const auto done = [this](const char* name) {
-      const auto existing = read_held_out(dir, name);
-      return existing && existing->epoch == epoch;
-    };
     const EvalConfig& ev = experiment.evaluation;
+    const auto done = [this, &ev](const char* name) {
+      return held_out_current(read_held_out(dir, name), epoch, ev.validation_seed,
+                              ev.validation_episodes);
+    };
     try {
-      const auto tasks = evaluation_tasks(*eval_env, ev.validation_seed, ev.validation_episodes);
+      const auto tasks = validation_tasks(*eval_env, ev);
       if (!done("heldout")) {
         const PolicyFn policy = load_policy_fn(run_folder::policy(dir), eval_env->spec());
         const HeldOut result =

@@ -12,6 +12,7 @@
 
 #include "sacher/envs/goal_env.h"
 #include "sacher/experiments/evaluation.h"
+#include "sacher/experiments/experiment_config.h"
 
 namespace sacher::experiments {
 
@@ -49,6 +50,17 @@ struct HeldOut {
   /// Clean success on the tasks without a forced collision; NaN where the env cannot tell.
   double clean_success_unforced() const;
 };
+
+/// The validation set: evaluation.validation_episodes tasks drawn from
+/// evaluation.validation_seed (what heldout.csv holds).
+std::vector<envs::Task> validation_tasks(const envs::GoalEnv& env, const EvalConfig& evaluation);
+/// The test split: evaluation.test_split_episodes tasks drawn from evaluation.test_split_seed
+/// (what test_split.csv holds).
+std::vector<envs::Task> test_split_tasks(const envs::GoalEnv& env, const EvalConfig& evaluation);
+/// The one rule for whether a held-out file is current: it holds the final policy of `epoch`,
+/// flown on each of the `episodes` tasks drawn from `seed`. The trial, the report and
+/// `sacher report --test-split` all decide by it.
+bool held_out_current(const std::optional<HeldOut>& held, int epoch, uint64_t seed, int episodes);
 
 /// Flies `policy` once on each task and asks the env which tasks force a collision.
 HeldOut evaluate_held_out(envs::GoalEnv& env, const std::vector<envs::Task>& tasks,
