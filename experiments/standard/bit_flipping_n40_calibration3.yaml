@@ -9,6 +9,8 @@
 # (agent.target_min, agent.target_max), with either target entropy:
 #   clip_entropy_-1: the n = 20 setting's target entropy
 #   clip_entropy_-40: SB3's -dim(A)
+# Both ran 40 epochs (60 and 23 % on the curve tasks at epoch 40); clip_entropy_-1, the better,
+# was then extended to 80 epochs (--resume --only sacher+clip_entropy_-1), so epochs: 80 here.
 name: bit_flipping_n40_calibration3
 env:
   name: bit_flipping
@@ -22,7 +24,7 @@ variants:
   - {label: clip_entropy_-40, set: {agent.target_entropy: -40}}
 seeds: [100]
 train:
-  epochs: 40
+  epochs: 80
   episodes_per_epoch: 50
   schedule: per_step
   updates_per_step: 2
