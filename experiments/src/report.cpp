@@ -68,12 +68,11 @@ void write_layout(const std::string& out_dir, envs::GoalEnv& env,
 
 // Where the env can tell (GoalEnv::collision_forced): how many of the fixed evaluation tasks
 // force a collision, which bounds the clean success every curve of the run can show.
-std::string forced_collision_note(const ExperimentConfig& e) {
-  const auto env = e.make_env();
+std::string forced_collision_note(const ExperimentConfig& e, const envs::GoalEnv& env) {
   int forced = 0;
-  const auto tasks = evaluation_tasks(*env, e.evaluation.seed, e.evaluation.episodes);
+  const auto tasks = evaluation_tasks(env, e.evaluation.seed, e.evaluation.episodes);
   for (const auto& task : tasks) {
-    const auto f = env->collision_forced(task);
+    const auto f = env.collision_forced(task);
     if (!f) return "";
     forced += *f;
   }
@@ -152,8 +151,10 @@ std::vector<TrialSummary> on_test_split(const std::vector<TrialSummary>& trials,
   return any ? out : std::vector<TrialSummary>{};
 }
 
-std::string test_set_note(const ExperimentConfig& e, const std::vector<ReferenceResult>& references,
-                          envs::Headline headline) {
+std::string test_set_note(const ExperimentConfig& e, const envs::GoalEnv& env,
+                          const std::vector<ReferenceResult>& references) {
+  const envs::EnvSpec& spec = env.spec();
+  const envs::Headline headline = spec.headline;
   std::ostringstream out;
   if (headline != envs::Headline::kCleanSuccess) {
     out << "Headline: **"
@@ -173,7 +174,6 @@ std::string test_set_note(const ExperimentConfig& e, const std::vector<Reference
       << e.evaluation.episodes << " fixed tasks of the curves (seed " << e.evaluation.seed
       << "), which tuning decisions read.";
   // Only an env with obstacles has the forced-collision search; the env words its notes.
-  const envs::EnvSpec spec = e.make_env()->spec();
   const bool obstacles = !references.empty() && std::isfinite(references.front().test.forced());
   if (obstacles) {
     const double forced = references.front().test.forced();
@@ -181,7 +181,7 @@ std::string test_set_note(const ExperimentConfig& e, const std::vector<Reference
     if (!spec.forced_collision_cause.empty()) out << " (" << spec.forced_collision_cause << ")";
     out << ", so clean success can reach at most " << pct(1.0 - forced) << " % there.";
   }
-  out << forced_collision_note(e);
+  out << forced_collision_note(e, env);
   if (obstacles && !spec.success_note.empty()) out << " " << spec.success_note;
   out << "\n";
   return out.str();
@@ -220,7 +220,7 @@ std::vector<TrialSummary> write_report(const std::string& run_dir, const ReportO
   csv << "algorithm," << group_csv_header(stats) << "\n";
   for (const auto& g : stats.groups) csv << g.group << "," << group_csv_row(g, stats) << "\n";
   md << "# " << e.name << "\n\n"
-     << test_set_note(e, references, headline) << "\n"
+     << test_set_note(e, *env, references) << "\n"
      << headline_table_md(stats) << "\n"
      << "Curve figures: the mean over the last " << pct(e.evaluation.final_fraction)
      << " % of each trial's evaluations on the fixed tasks, then mean (min-max) over seeds.\n\n";
