@@ -16,9 +16,11 @@ LAYERS = {
     "agents/src": [
         # operations: loss operations and kernels on float arrays, torch-free
         ("operations", ["losses", "flat_kernels"]),
-        # engine: networks, flat buffers, Adam, stacked MLPs and their GEMMs, checkpoints of them,
-        # the shared network helpers (construction, batch checks, exploration noise, export)
-        ("engine", ["networks", "flat_update", "flat_internal", "checkpoint", "agent_io"]),
+        # engine: networks, flat buffers, Adam, stacked MLPs and their GEMMs, the parameter store
+        # that owns them, checkpoints of them, the shared network helpers (construction, batch
+        # checks, exploration noise, export)
+        ("engine", ["networks", "flat_update", "parameter_store", "flat_internal", "checkpoint",
+                    "agent_io"]),
         # loss terms: what a critic or actor step adds beside its algorithm's own loss
         ("loss terms", ["loss_terms", "cql_penalty", "action_penalty"]),
         # learners: one update per algorithm family on the engine

@@ -23,9 +23,10 @@ class CheckpointReader;
 }  // namespace detail
 
 /// What both families' shells share: the checked config and dims, the device, the torch
-/// generator (from the trial seed), the observation normaliser, the learner, the update count
-/// and the last update's figures. It runs the policy and the update through the learner and
-/// writes and reads the checkpoint: the family's parts (checkpoint_parts), then its own.
+/// generator (from the trial seed), the observation normaliser, the parameter store, the
+/// learner, the update count and the last update's figures. It runs the policy and the update
+/// through the learner and writes and reads the checkpoint: the family's parts
+/// (checkpoint_parts), then its own, the store's Adams among them.
 class AgentShell : public Agent {
  public:
   ~AgentShell() override;
@@ -46,6 +47,8 @@ class AgentShell : public Agent {
   ObsNormalizer& normalizer() { return normalizer_; }
   /// The learner stepping the networks.
   const Learner& learner() const { return *learner_; }
+  /// The networks' values, gradients and Adam moments, by group.
+  const ParameterStore& parameters() const { return store_; }
 
  protected:
   AgentShell(const AgentConfig& config, const AgentDims& dims, uint64_t trial_seed);
@@ -59,7 +62,8 @@ class AgentShell : public Agent {
   const torch::Device device_;
   at::Generator generator_;
   ObsNormalizer normalizer_;
-  std::unique_ptr<Learner> learner_;  // keeps the optimiser states; set by the family
+  ParameterStore store_;              // built by the family from its networks, before the learner
+  std::unique_ptr<Learner> learner_;  // set by the family; declared after store_, gone before it
 
  private:
   template <class Archive>

@@ -26,6 +26,9 @@ std::string widths_text(const std::vector<int64_t>& w) {
 }
 }  // namespace
 
+namespace {
+// The state of a torch optimiser (one parameter group) as checkpoints store it (the version-1
+// reader's); throws Error naming `source` when its parameters have different step counts.
 AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source) {
   AdamMoments out;
   out.steps = -1;
@@ -47,6 +50,7 @@ AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::s
   out.steps = std::max<int64_t>(out.steps, 0);
   return out;
 }
+}  // namespace
 
 CheckpointWriter::CheckpointWriter(const std::string& algorithm, const AgentDims& dims,
                                    const AgentConfig& config) {
@@ -66,11 +70,8 @@ void CheckpointWriter::module(const std::string& key, const torch::nn::Module& m
   archive_.write(key, nested);
 }
 
-void CheckpointWriter::adam(const std::string& key, const AdamSlot& slot) {
-  adam_moments(key, slot.adam->moments(*slot.flat, slot.params));
-}
-
-void CheckpointWriter::adam_moments(const std::string& key, const AdamMoments& moments) {
+void CheckpointWriter::adam(const ParameterGroup& group) {
+  const AdamMoments moments = group.moments();
   torch::serialize::OutputArchive nested;
   nested.write("steps", c10::IValue(moments.steps));
   for (size_t i = 0; i < moments.exp_avg.size(); ++i) {
@@ -79,7 +80,7 @@ void CheckpointWriter::adam_moments(const std::string& key, const AdamMoments& m
     nested.write("exp_avg_sq_" + std::to_string(i), moments.exp_avg_sq[i].detach().to(torch::kCPU),
                  /*is_buffer=*/true);
   }
-  archive_.write(key, nested);
+  archive_.write(group.optimizer, nested);
 }
 
 void CheckpointWriter::tensor(const std::string& key, const torch::Tensor& tensor) {
@@ -208,8 +209,9 @@ void CheckpointReader::module(const std::string& key, torch::nn::Module& module)
   }
 }
 
-void CheckpointReader::adam(const std::string& key, const AdamSlot& slot) {
-  slot.adam->set_moments(*slot.flat, slot.params, adam_moments(key, slot.params),
+void CheckpointReader::adam(ParameterGroup& group) {
+  const std::string& key = group.optimizer;
+  group.adam.set_moments(group.flat, group.order, adam_moments(key, group.order),
                          path_ + " (entry '" + key + "')");
 }
 

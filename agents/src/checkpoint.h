@@ -8,6 +8,7 @@
 
 #include "flat_update.h"
 #include "networks.h"
+#include "parameter_store.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/rng.h"
 
@@ -19,10 +20,6 @@ inline std::string critic_entry(const std::string& base, size_t j, size_t count)
   return count == 1 ? base : base + std::to_string(j + 1);
 }
 
-/// The state of a torch optimiser (one parameter group) as checkpoints store it; throws Error
-/// naming `source` when its parameters have different step counts.
-AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source);
-
 /// A checkpoint being written: a header naming the algorithm, dims and network sizes, then
 /// the agent's entries; write() stores it atomically. Each agent lists its parts once, in a
 /// checkpoint_parts(archive) template that save() runs on a writer and load() on a reader.
@@ -32,10 +29,8 @@ class CheckpointWriter {
  public:
   CheckpointWriter(const std::string& algorithm, const AgentDims& dims, const AgentConfig& config);
   void module(const std::string& key, const torch::nn::Module& module);
-  /// An update's optimiser (its moments in the slot's parameter order).
-  void adam(const std::string& key, const AdamSlot& slot);
-  /// Adam moments as they are (for optimisers that are not an update's, e.g. the tests').
-  void adam_moments(const std::string& key, const AdamMoments& moments);
+  /// A stepped group's Adam under its optimiser key (its moments in the group's order).
+  void adam(const ParameterGroup& group);
   void tensor(const std::string& key, const torch::Tensor& tensor);
   void generator(const std::string& key, const at::Generator& generator);
   void integer(const std::string& key, int64_t value);
@@ -62,8 +57,9 @@ class CheckpointReader {
   CheckpointReader(const std::string& path, const std::string& algorithm, const AgentDims& dims,
                    const AgentConfig& config);
   void module(const std::string& key, torch::nn::Module& module);
-  /// Reads an update's optimiser into the slot's Adam (Error naming the file and the entry).
-  void adam(const std::string& key, const AdamSlot& slot);
+  /// Reads a stepped group's Adam from its optimiser key, in place (Error naming the file and
+  /// the entry).
+  void adam(ParameterGroup& group);
   /// The Adam moments stored under `key` for `params` (in the order they were written).
   AdamMoments adam_moments(const std::string& key, const std::vector<torch::Tensor>& params);
   /// Reads a tensor with the shape and dtype of `into` and copies it in (NoGradGuard).

@@ -34,7 +34,8 @@ DeterministicAgent::DeterministicAgent(DeterministicRule rule, const AgentConfig
   for (auto& p : n.target_actor->parameters()) p.requires_grad_(false);
   n.actor->to(device_);
   n.target_actor->to(device_);
-  learner_ = make_learner(config_, dims_, rule_, nets_);
+  build_deterministic_parameters(config_, nets_, store_);  // the modules' parameters: its views
+  learner_ = make_learner(config_, dims_, rule_, nets_, store_);
 }
 
 DeterministicAgent::~DeterministicAgent() = default;
@@ -61,9 +62,9 @@ void DeterministicAgent::act(const float* obs_goal, int n, bool deterministic, f
 
 void DeterministicAgent::start_episode() { ou_state_.clear(); }
 
-// The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
-// walk this one list. One critic is "critic", twin critics "critic1" and "critic2" (and their
-// targets; detail::critic_entry).
+// The family's checkpoint parts, in order (AgentShell adds its own, the optimisers among them):
+// save() and load() both walk this one list. One critic is "critic", twin critics "critic1" and
+// "critic2" (and their targets; detail::critic_entry).
 template <class Archive>
 void DeterministicAgent::checkpoint_parts(Archive& archive) {
   const size_t n = nets_.critics.size();
@@ -73,7 +74,6 @@ void DeterministicAgent::checkpoint_parts(Archive& archive) {
   archive.module("target_actor", *nets_.target_actor);
   for (size_t j = 0; j < n; ++j)
     archive.module(detail::critic_entry("target_critic", j, n), *nets_.target_critics[j]);
-  for (const char* key : {"actor_optimizer", "critic_optimizer"}) learner_->optimizer(key, archive);
   archive.rng("exploration_rng", exploration_);
   archive.numbers("ou_state", ou_state_);  // absent from older checkpoints: all at 0
 }

@@ -20,7 +20,8 @@ float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 }  // namespace
 
 DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentDims& dims,
-                                         DeterministicRule rule, DeterministicNetworks& networks)
+                                         DeterministicRule rule, DeterministicNetworks& networks,
+                                         ParameterStore& store)
     : config_(config),
       dims_(dims),
       rule_(rule),
@@ -29,54 +30,29 @@ DeterministicUpdate::DeterministicUpdate(const AgentConfig& config, const AgentD
       critic_in_(detail::input_dim(dims) + dims.action_dim),
       critic_terms_(critic_terms(config)),
       actor_terms_(actor_terms(config)) {
-  Mlp &actor = networks.actor, &target_actor = networks.target_actor;
   const std::vector<Mlp>&critics = networks.critics, &target_critics = networks.target_critics;
   SACHER_DEMAND((rule.critics == 1 || rule.critics == 2) &&
                     critics.size() == static_cast<size_t>(rule.critics) &&
                     target_critics.size() == critics.size(),
                 "the rule's critic count (1 or 2) and the networks given");
-  const torch::Device device = actor->layers().front()->weight.device();
-  SACHER_CHECK(device.is_cpu(), "the DDPG/TD3 update runs on the CPU only");
+  SACHER_CHECK(networks.actor->layers().front()->weight.device().is_cpu(),
+               "the DDPG/TD3 update runs on the CPU only");
   const Activation activation = config.activation;
-  actor_ = StackedMlps({network_parameters(actor)}, /*with_grads=*/true, activation);
-  target_actor_ = StackedMlps({network_parameters(target_actor)}, /*with_grads=*/false, activation);
-  critics_ = StackedMlps(network_parameters(critics), /*with_grads=*/true, activation);
-  target_critics_ =
-      StackedMlps(network_parameters(target_critics), /*with_grads=*/false, activation);
-  // From here on the modules' parameters are the views of the buffers.
-  actor_.parameters().place_into(*actor);
-  target_actor_.parameters().place_into(*target_actor);
-  for (Mlp q : critics) critics_.parameters().place_into(*q);  // holders share the module
-  for (Mlp q : target_critics) target_critics_.parameters().place_into(*q);
-  actor_order_ = actor->parameters();
-  for (const Mlp& q : critics)
-    for (const auto& p : q->parameters()) critic_order_.push_back(p);
-  actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
-  critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
-}
-
-AdamSlot DeterministicUpdate::adam_slot(const std::string& key) {
-  if (key == "actor_optimizer") return {&actor_adam_, &actor_.parameters(), actor_order_};
-  SACHER_DEMAND(key == "critic_optimizer", "a DDPG/TD3 optimiser key");
-  return {&critic_adam_, &critics_.parameters(), critic_order_};
-}
-
-void DeterministicUpdate::set_learning_rate_scale(double scale) {
-  for (FlatAdam* adam : {&actor_adam_, &critic_adam_}) adam->set_lr_scale(scale);
-}
-
-void DeterministicUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
-  out.adam(key, adam_slot(key));
-}
-
-void DeterministicUpdate::optimizer(const std::string& key, detail::CheckpointReader& in) {
-  in.adam(key, adam_slot(key));
+  actor_group_ = &store.group("actor");
+  critic_group_ = &store.group("critics");
+  actor_ = StackedMlps({network_parameters(networks.actor)}, actor_group_->flat, activation);
+  target_actor_ = StackedMlps({network_parameters(networks.target_actor)},
+                              store.group("target_actor").flat, activation);
+  critics_ = StackedMlps(network_parameters(critics), critic_group_->flat, activation);
+  target_critics_ = StackedMlps(network_parameters(target_critics),
+                                store.group("target_critics").flat, activation);
 }
 
 std::unique_ptr<Learner> flat_deterministic_learner(const AgentConfig& config,
                                                     const AgentDims& dims, DeterministicRule rule,
-                                                    DeterministicNetworks& networks) {
-  return std::make_unique<DeterministicUpdate>(config, dims, rule, networks);
+                                                    DeterministicNetworks& networks,
+                                                    ParameterStore& store) {
+  return std::make_unique<DeterministicUpdate>(config, dims, rule, networks, store);
 }
 
 void DeterministicUpdate::ensure_workspace(int64_t batch) {
@@ -147,7 +123,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   }
   stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
-  critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
+  critic_group_->adam.step(critics_.parameters().values(), critics_.parameters().grads());
 
   // Actor step every actor_update_interval updates (TD3's policy delay): J_mu = -mean Q_1(s,
   // tanh(mu(s))) through the updated first critic, to its action only (+ the actor terms).
@@ -168,7 +144,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     losses::squash_backward(action, C, d_action_.data(), B, A, d_mu);
     actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
-    actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
+    actor_group_->adam.step(actor_.parameters().values(), actor_.parameters().grads());
     stats.actor_loss = -losses::mean(critics_.output(0, critic_ws_), B);
   }
 

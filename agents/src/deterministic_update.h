@@ -12,6 +12,7 @@
 #include "loss_terms.h"
 #include "losses.h"
 #include "networks.h"
+#include "parameter_store.h"
 #include "sacher/agents/agent.h"
 #include "sacher/core/replay.h"
 
@@ -19,12 +20,14 @@ namespace sacher::agents {
 
 /// DDPG's and TD3's learner: TD3's update (twin critics, target smoothing, the actor and
 /// targets every actor_update_interval / target_update_interval updates) with DDPG as its
-/// configuration (DeterministicRule::ddpg()), on the agent's own networks. CPU only.
+/// configuration (DeterministicRule::ddpg()), on the agent's networks through the groups of its
+/// parameter store. CPU only.
 class DeterministicUpdate final : public Learner {
  public:
-  /// `networks`: rule.critics critics and target critics; binds them to the buffers.
+  /// `networks`: rule.critics critics and target critics, worked on through `store`'s groups
+  /// (build_deterministic_parameters); both must outlive it.
   DeterministicUpdate(const AgentConfig& config, const AgentDims& dims, DeterministicRule rule,
-                      DeterministicNetworks& networks);
+                      DeterministicNetworks& networks, ParameterStore& store);
 
   /// Target smoothing draws noise [B, A] from `generator`, as the autograd learner.
   UpdateStats update(const core::Batch& batch, int64_t update_index, UpdateStats stats,
@@ -33,16 +36,8 @@ class DeterministicUpdate final : public Learner {
   /// exploration noise); draws nothing.
   void act(const float* obs_goal, int n, bool deterministic, float* action,
            const ObsNormalizer& normalizer, at::Generator& generator) override;
-  void set_learning_rate_scale(double scale) override;
-  /// actor_optimizer, critic_optimizer (in the critics' order).
-  void optimizer(const std::string& key, detail::CheckpointWriter& out) override;
-  void optimizer(const std::string& key, detail::CheckpointReader& in) override;
-
-  const FlatParameters& actor_parameters() const { return actor_.parameters(); }
-  const FlatParameters& critic_parameters() const { return critics_.parameters(); }
 
  private:
-  AdamSlot adam_slot(const std::string& key);
   void ensure_workspace(int64_t batch);
 
   AgentConfig config_;
@@ -51,9 +46,8 @@ class DeterministicUpdate final : public Learner {
   int64_t in_dim_, action_dim_, critic_in_;
   std::vector<std::unique_ptr<CriticTerm>> critic_terms_;  // loss_terms.h
   std::vector<std::unique_ptr<ActorTerm>> actor_terms_;
+  ParameterGroup *actor_group_ = nullptr, *critic_group_ = nullptr;  // the store's, stepped here
   StackedMlps actor_, target_actor_, critics_, target_critics_;
-  FlatAdam actor_adam_, critic_adam_;
-  std::vector<torch::Tensor> actor_order_, critic_order_;  // the modules' parameter orders
 
   int64_t batch_ = 0;
   StackedMlps::Workspace actor_ws_, target_actor_ws_, critic_ws_, target_ws_, act_ws_;

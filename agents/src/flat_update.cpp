@@ -153,6 +153,13 @@ void FlatParameters::place_into(torch::nn::Module& module) const {
   }
 }
 
+size_t FlatParameters::index_of(const torch::Tensor& param) const {
+  for (size_t i = 0; i < params_.size(); ++i)
+    if (params_[i].unsafeGetTensorImpl() == param.unsafeGetTensorImpl()) return i;
+  SACHER_DEMAND(false, "FlatParameters: a parameter outside the buffer");
+  return 0;
+}
+
 torch::Tensor FlatParameters::values_at(size_t index, at::IntArrayRef shape) const {
   const int64_t n = c10::multiply_integers(shape);
   return values_.narrow(0, offsets_.at(index), n).view(shape);
@@ -201,17 +208,10 @@ void FlatAdam::step(const torch::Tensor& values, const torch::Tensor& grads) {
 }
 
 namespace {
-// Where each of `params` sits in `flat`: its index among flat's parameters (same TensorImpl).
+// Where each of `params` sits in `flat`: its index among flat's parameters.
 std::vector<size_t> slots_of(const FlatParameters& flat, const std::vector<torch::Tensor>& params) {
   std::vector<size_t> slots;
-  for (const torch::Tensor& p : params) {
-    size_t i = 0;
-    while (i < flat.params().size() &&
-           flat.params()[i].unsafeGetTensorImpl() != p.unsafeGetTensorImpl())
-      ++i;
-    SACHER_DEMAND(i < flat.params().size(), "FlatAdam: a parameter outside its flat buffer");
-    slots.push_back(i);
-  }
+  for (const torch::Tensor& p : params) slots.push_back(flat.index_of(p));
   return slots;
 }
 }  // namespace
@@ -270,42 +270,72 @@ std::vector<NetworkParameters> network_parameters(const std::vector<Mlp>& mlps) 
   return out;
 }
 
-StackedMlps::StackedMlps(const std::vector<NetworkParameters>& nets, bool with_grads,
-                         Activation activation)
-    : count_(static_cast<int>(nets.size())), activation_(activation) {
+namespace {
+// Where each layer's weights and biases start in the stacked order (layout()).
+struct StackedOffsets {
+  std::vector<size_t> weights_at, biases_at;
+};
+StackedOffsets stacked_order(const std::vector<NetworkParameters>& nets,
+                             std::vector<torch::Tensor>* params) {
   SACHER_DEMAND(!nets.empty() && !nets.front().empty(), "StackedMlps needs layers");
   const size_t n_layers = nets.front().size();
-  std::vector<torch::Tensor> params;
-  std::vector<size_t> weights_at(n_layers), biases_at(n_layers);
+  StackedOffsets at{std::vector<size_t>(n_layers), std::vector<size_t>(n_layers)};
+  size_t count = 0;
+  const auto add = [&](const torch::Tensor& p) {
+    if (params) params->push_back(p);
+    ++count;
+  };
   for (size_t l = 0; l < n_layers; ++l) {
-    Layer layer;
-    layer.in = nets.front()[l].weights.front().size(1);
-    for (const auto& w : nets.front()[l].weights) layer.out += w.size(0);
-    weights_at[l] = params.size();
+    const int64_t in = nets.front()[l].weights.front().size(1);
+    int64_t layer_out = 0;
+    for (const auto& w : nets.front()[l].weights) layer_out += w.size(0);
+    at.weights_at[l] = count;
     for (const auto& net : nets) {
       SACHER_DEMAND(net.size() == n_layers, "stacked networks differ in depth");
       int64_t out = 0;
       for (const auto& w : net[l].weights) {
-        SACHER_DEMAND(w.size(1) == layer.in, "stacked networks differ in layer sizes");
+        SACHER_DEMAND(w.size(1) == in, "stacked networks differ in layer sizes");
         out += w.size(0);
-        params.push_back(w);
+        add(w);
       }
-      SACHER_DEMAND(out == layer.out, "stacked networks differ in layer sizes");
+      SACHER_DEMAND(out == layer_out, "stacked networks differ in layer sizes");
     }
-    biases_at[l] = params.size();
+    at.biases_at[l] = count;
     for (const auto& net : nets)
-      for (const auto& b : net[l].biases) params.push_back(b);
-    layers_.push_back(layer);
+      for (const auto& b : net[l].biases) add(b);
   }
-  flat_ = FlatParameters(params, with_grads);
-  for (size_t l = 0; l < n_layers; ++l) {
-    Layer& layer = layers_[l];
-    layer.w = flat_.values_at(weights_at[l], {count_, layer.out, layer.in});
-    layer.b = flat_.values_at(biases_at[l], {count_, layer.out});
+  return at;
+}
+}  // namespace
+
+std::vector<torch::Tensor> StackedMlps::layout(const std::vector<NetworkParameters>& nets) {
+  std::vector<torch::Tensor> params;
+  stacked_order(nets, &params);
+  return params;
+}
+
+StackedMlps::StackedMlps(const std::vector<NetworkParameters>& nets, FlatParameters& flat,
+                         Activation activation)
+    : count_(static_cast<int>(nets.size())), activation_(activation), flat_(&flat) {
+  std::vector<torch::Tensor> params;
+  const StackedOffsets at = stacked_order(nets, &params);
+  SACHER_DEMAND(params.size() == flat.params().size(),
+                "StackedMlps: the buffer holds another list of parameters");
+  for (size_t i = 0; i < params.size(); ++i)
+    SACHER_DEMAND(params[i].is_same(flat.params()[i]),
+                  "StackedMlps: the networks do not hold the buffer's views in the stacked order");
+  const bool with_grads = flat.grads().defined();
+  for (size_t l = 0; l < nets.front().size(); ++l) {
+    Layer layer;
+    layer.in = nets.front()[l].weights.front().size(1);
+    for (const auto& w : nets.front()[l].weights) layer.out += w.size(0);
+    layer.w = flat.values_at(at.weights_at[l], {count_, layer.out, layer.in});
+    layer.b = flat.values_at(at.biases_at[l], {count_, layer.out});
     if (with_grads) {
-      layer.gw = flat_.grads_at(weights_at[l], {count_, layer.out, layer.in});
-      layer.gb = flat_.grads_at(biases_at[l], {count_, layer.out});
+      layer.gw = flat.grads_at(at.weights_at[l], {count_, layer.out, layer.in});
+      layer.gb = flat.grads_at(at.biases_at[l], {count_, layer.out});
     }
+    layers_.push_back(layer);
   }
 }
 

@@ -5,9 +5,9 @@
 // tests/agents/autograd_learners.cpp.
 //
 // - Each group of networks (the actor; the critics; the target critics; the target actor;
-//   log alpha) lives in one contiguous buffer of values and one of gradients. The module
-//   parameters stay the same tensors (same TensorImpl: modules, checkpoints, export and tests
-//   still see them) but become views of the buffers (FlatParameters).
+//   log alpha) lives in one contiguous buffer of values and one of gradients (FlatParameters),
+//   owned by the agent's parameter store (parameter_store.h). The module parameters become
+//   views of the buffers: modules, checkpoints, export and the autograd oracles see them.
 // - Networks of the same sizes are stacked layer by layer, [W_l(net 1), W_l(net 2), b_l(net 1),
 //   b_l(net 2)] (StackedMlps), so each layer of both critics is one [2, out, in] block; the
 //   targets share that layout, so Polyak averaging is one pass over whole buffers.
@@ -19,8 +19,8 @@
 //   through the critics to the action only (no critic weight gradients).
 // - Adam is one fused loop over each flat buffer (FlatAdam), torch::optim::Adam's formula;
 //   Polyak averaging one pass over the target and online buffers (polyak_average). The Adam
-//   states are the only ones: checkpoints store their moments per parameter in the modules'
-//   order (AdamMoments, AdamSlot), no torch optimiser in between.
+//   states are the store's: checkpoints store their moments per parameter in the modules'
+//   order (AdamMoments), no torch optimiser in between.
 // - The batch is copied once into preallocated inputs; nothing is allocated per update once
 //   the batch size has been seen. act() runs the actor the same way.
 // Random draws, their order and their generators are those of the autograd references.
@@ -62,6 +62,8 @@ class FlatParameters {
   const std::vector<torch::Tensor>& params() const { return params_; }
   /// Element offset of parameter `index` in the buffers.
   int64_t offset(size_t index) const { return offsets_.at(index); }
+  /// The index of `param` (one of the views, the same tensor) among params().
+  size_t index_of(const torch::Tensor& param) const;
   /// A view of the values starting at parameter `index`, shaped `shape`.
   torch::Tensor values_at(size_t index, at::IntArrayRef shape) const;
   /// A view of the gradients starting at parameter `index`, shaped `shape`.
@@ -98,8 +100,13 @@ class FlatAdam {
   void step(const torch::Tensor& values, const torch::Tensor& grads);
   /// The steps from now on use lr * scale (the moments are kept).
   void set_lr_scale(double scale) { lr_scale_ = scale; }
+  double lr() const { return lr_; }
+  double lr_scale() const { return lr_scale_; }
   /// Steps taken so far.
   int64_t steps() const { return steps_; }
+  /// Sets the count after a step another implementation of the formula took on these moments
+  /// in place (the tests' torch::optim::Adam, whose states are views of them).
+  void set_steps(int64_t steps) { steps_ = steps; }
   const torch::Tensor& exp_avg() const { return m_; }
   const torch::Tensor& exp_avg_sq() const { return v_; }
   /// The moments of `params` (each one of `flat`'s parameters, in any order), copied out.
@@ -113,14 +120,6 @@ class FlatAdam {
   double lr_ = 0, lr_scale_ = 1, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
   int64_t steps_ = 0;
   torch::Tensor m_, v_;
-};
-
-/// One optimiser of an update as a checkpoint sees it: its Adam, the buffer it steps, and the
-/// parameters in the order a checkpoint lists them (the modules' order, torch::optim::Adam's).
-struct AdamSlot {
-  FlatAdam* adam = nullptr;
-  const FlatParameters* flat = nullptr;
-  std::vector<torch::Tensor> params;
 };
 
 /// One linear layer's parameters; several modules side by side along the outputs act as one
@@ -137,8 +136,8 @@ NetworkParameters network_parameters(const Mlp& mlp);
 std::vector<NetworkParameters> network_parameters(const std::vector<Mlp>& mlps);
 
 /// `count` networks of the same layer sizes (an activation after every layer but the last) bound
-/// to one FlatParameters, stacked layer by layer: [W(net 0), ..., W(net count-1), b(net 0), ...].
-/// Forward and backward passes are written out (see the file comment). CPU only.
+/// to one FlatParameters, stacked layer by layer: [W(net 0), ..., W(net count-1), b(net 0), ...]
+/// (layout()). Forward and backward passes are written out (see the file comment). CPU only.
 class StackedMlps {
  public:
   /// The activations of the `count` networks for some number of rows.
@@ -148,12 +147,18 @@ class StackedMlps {
     std::vector<std::vector<float>> dh;  ///< per layer: dLoss/d(those outputs)
   };
 
-  StackedMlps() = default;
-  /// Binds `nets` (same sizes) to a new flat buffer, with gradient buffers when `with_grads`.
-  StackedMlps(const std::vector<NetworkParameters>& nets, bool with_grads, Activation activation);
+  /// The parameters of `nets` (same sizes) in the stacked order: a buffer laid out so binds.
+  static std::vector<torch::Tensor> layout(const std::vector<NetworkParameters>& nets);
 
-  FlatParameters& parameters() { return flat_; }
-  const FlatParameters& parameters() const { return flat_; }
+  StackedMlps() = default;
+  /// Binds `nets` (same sizes) to `flat`, a buffer of layout(nets) whose views the nets' layers
+  /// hold (the parameter store's group); with gradients when `flat` has them. `flat` must
+  /// outlive this.
+  StackedMlps(const std::vector<NetworkParameters>& nets, FlatParameters& flat,
+              Activation activation);
+
+  FlatParameters& parameters() { return *flat_; }
+  const FlatParameters& parameters() const { return *flat_; }
   int count() const { return count_; }
   int64_t in_dim() const { return layers_.front().in; }
   int64_t out_dim() const { return layers_.back().out; }
@@ -187,7 +192,7 @@ class StackedMlps {
   };
   int count_ = 0;
   Activation activation_ = Activation::kRelu;
-  FlatParameters flat_;
+  FlatParameters* flat_ = nullptr;
   std::vector<Layer> layers_;
   mutable std::vector<float> columns_;  // backward's gathered input columns of layer 0
 };

@@ -20,8 +20,8 @@ torch::Tensor activate(const torch::Tensor& x, Activation activation);
 
 /// A fully connected layer y = x W^T + b: torch::nn::Linear's parameters, names and product
 /// (functional::linear), zero until initialised (init_linear_layers). Its parameters can be
-/// replaced once, when the networks are built, by views of a flat buffer
-/// (FlatParameters::place_into, flat_update.h).
+/// replaced once, when the networks are built, by views of a flat buffer (the parameter
+/// store's; FlatParameters::place_into, flat_update.h).
 class DenseImpl : public torch::nn::Module {
  public:
   DenseImpl(int64_t in, int64_t out);
@@ -152,6 +152,26 @@ class ObsNormalizer {
   int64_t count_ = 0;
   torch::Tensor mean_;
   torch::Tensor std_;
+};
+
+/// A SAC agent's networks, as SacAgent builds them (module holders share their modules):
+/// config.sac.critics critics (1 or 2) and their target copies.
+struct SacNetworks {
+  SquashedGaussianActor actor{nullptr};
+  std::vector<Mlp> critics, target_critics;
+  torch::Tensor log_alpha;  ///< [1] float32, requires grad
+  /// gSDE (config.sac.use_sde; undefined otherwise), H the last hidden width: the learned log-std
+  /// matrix [H, A] float32 (requires grad; trained with the actor's learning rate, by its own
+  /// optimiser "sde_optimizer"), and the exploration matrix [H, A] float32 that stochastic acts
+  /// use, sampled by the shell (sample_sde_matrix) and read by the learner.
+  torch::Tensor sde_log_std, sde_matrix;
+};
+
+/// A DDPG or TD3 agent's networks: the actor (the policy is tanh(actor(s))), its target copy,
+/// rule.critics critics and their target copies.
+struct DeterministicNetworks {
+  Mlp actor{nullptr}, target_actor{nullptr};
+  std::vector<Mlp> critics, target_critics;
 };
 
 }  // namespace sacher::agents

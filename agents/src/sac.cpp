@@ -36,7 +36,8 @@ SacAgent::SacAgent(const AgentConfig& config, const AgentDims& dims, uint64_t tr
         torch::full({h, a}, config_.sac.log_std_init, on_device).requires_grad_(true);
     nets_.sde_matrix = torch::zeros({h, a}, on_device);  // sampled by the first noisy act
   }
-  learner_ = make_learner(config_, dims_, nets_);
+  build_sac_parameters(config_, nets_, store_);  // the modules' parameters become its views
+  learner_ = make_learner(config_, dims_, nets_, store_);
 }
 
 SacAgent::~SacAgent() = default;
@@ -63,9 +64,9 @@ void SacAgent::act(const float* obs_goal, int n, bool deterministic, float* acti
 
 double SacAgent::alpha() const { return std::exp(nets_.log_alpha.item<double>()); }
 
-// The family's checkpoint parts, in order (AgentShell adds its own): save() and load() both
-// walk this one list. Twin critics are "critic1" and "critic2" (and their targets), a single
-// one "critic" (detail::critic_entry).
+// The family's checkpoint parts, in order (AgentShell adds its own, the optimisers among them):
+// save() and load() both walk this one list. Twin critics are "critic1" and "critic2" (and their
+// targets), a single one "critic" (detail::critic_entry).
 template <class Archive>
 void SacAgent::checkpoint_parts(Archive& archive) {
   const size_t n = nets_.critics.size();
@@ -75,11 +76,8 @@ void SacAgent::checkpoint_parts(Archive& archive) {
   for (size_t j = 0; j < n; ++j)
     archive.module(detail::critic_entry("target_critic", j, n), *nets_.target_critics[j]);
   archive.tensor("log_alpha", nets_.log_alpha);
-  for (const char* key : {"actor_optimizer", "critic_optimizer", "alpha_optimizer"})
-    learner_->optimizer(key, archive);
   if (config_.sac.use_sde) {  // a checkpoint without these does not load into a gSDE agent
-    archive.tensor("sde_log_std", nets_.sde_log_std);
-    learner_->optimizer("sde_optimizer", archive);
+    archive.tensor("sde_log_std", nets_.sde_log_std);  // its Adam: the shell's store walk
     archive.tensor("sde_matrix", nets_.sde_matrix);
     archive.integer("sde_acts", sde_acts_);
   }

@@ -21,19 +21,6 @@ namespace {
 
 float* ptr(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-// The actor as one network: trunk layers, then the mean and log-std heads side by side (gSDE:
-// the mean head alone).
-NetworkParameters actor_network(const SquashedGaussianActor& actor) {
-  NetworkParameters net = network_parameters(actor->trunk());
-  if (actor->state_dependent()) {
-    net.push_back({{actor->mean_head()->weight}, {actor->mean_head()->bias}});
-    return net;
-  }
-  net.push_back({{actor->mean_head()->weight, actor->log_std_head()->weight},
-                 {actor->mean_head()->bias, actor->log_std_head()->bias}});
-  return net;
-}
-
 losses::SquashedGaussian squashed_gaussian(const AgentConfig& config, int64_t action_dim) {
   return {action_dim, static_cast<float>(config.sac.log_std_min),
           static_cast<float>(config.sac.log_std_max)};
@@ -41,7 +28,8 @@ losses::SquashedGaussian squashed_gaussian(const AgentConfig& config, int64_t ac
 
 }  // namespace
 
-SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
+SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks,
+                     ParameterStore& store)
     : config_(config),
       dims_(dims),
       in_dim_(detail::input_dim(dims)),
@@ -53,35 +41,24 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
                     critics.size() == static_cast<size_t>(config.sac.critics) &&
                     targets.size() == critics.size(),
                 "config.sac.critics (1 or 2) critics and as many targets");
-  const torch::Device device = networks.log_alpha.device();
-  SACHER_CHECK(device.is_cpu(), "the SAC update runs on the CPU only");
+  SACHER_CHECK(networks.log_alpha.device().is_cpu(), "the SAC update runs on the CPU only");
   sde_ = config.sac.use_sde;
   critic_terms_ = critic_terms(config);
   actor_terms_ = actor_terms(config);
   SACHER_DEMAND(actor->state_dependent() == sde_ && networks.sde_log_std.defined() == sde_,
                 "a gSDE actor and log-std matrix exactly when config.sac.use_sde");
   const Activation activation = config.activation;
-  actor_ = StackedMlps({actor_network(actor)}, /*with_grads=*/true, activation);
-  critics_ = StackedMlps(network_parameters(critics), /*with_grads=*/true, activation);
-  targets_ = StackedMlps(network_parameters(targets), /*with_grads=*/false, activation);
-  log_alpha_ = FlatParameters({networks.log_alpha}, /*with_grads=*/true);
-  // From here on the modules' parameters and log alpha are the views of the buffers.
-  actor_.parameters().place_into(*actor);
-  for (Mlp q : critics) critics_.parameters().place_into(*q);  // holders share the module
-  for (Mlp q : targets) targets_.parameters().place_into(*q);
-  networks.log_alpha = log_alpha();
-  actor_order_ = actor->parameters();
-  for (const Mlp& q : critics)
-    for (const auto& p : q->parameters()) critic_order_.push_back(p);
-  actor_adam_ = FlatAdam(actor_.parameters().size(), config_.lr_actor, device);
-  critic_adam_ = FlatAdam(critics_.parameters().size(), config_.lr_critic, device);
-  alpha_adam_ = FlatAdam(1, config_.sac.lr_alpha, device);
+  actor_group_ = &store.group("actor");
+  critic_group_ = &store.group("critics");
+  alpha_group_ = &store.group("log_alpha");
+  actor_ = StackedMlps({sac_actor_network(actor)}, actor_group_->flat, activation);
+  critics_ = StackedMlps(network_parameters(critics), critic_group_->flat, activation);
+  targets_ =
+      StackedMlps(network_parameters(targets), store.group("target_critics").flat, activation);
   if (sde_) {
+    sde_group_ = &store.group("sde_log_std");
     latent_dim_ = config.hidden.back();
     sde_noise_ = {action_dim_, latent_dim_, static_cast<float>(kSdeClipMean), 1e-6f};
-    sde_log_std_ = FlatParameters({networks.sde_log_std}, /*with_grads=*/true);
-    networks.sde_log_std = sde_log_std_.params().front();
-    sde_adam_ = FlatAdam(sde_log_std_.size(), config_.lr_actor, device);  // SB3: an actor parameter
     sde_matrix_ = networks.sde_matrix;  // the shell samples into it in place
     sde_z_ = torch::zeros({latent_dim_, action_dim_}, torch::kFloat32);
     sde_std_.assign(static_cast<size_t>(latent_dim_ * action_dim_), 0.0f);
@@ -89,30 +66,9 @@ SacUpdate::SacUpdate(const AgentConfig& config, const AgentDims& dims, SacNetwor
   }
 }
 
-AdamSlot SacUpdate::adam_slot(const std::string& key) {
-  if (key == "actor_optimizer") return {&actor_adam_, &actor_.parameters(), actor_order_};
-  if (key == "critic_optimizer") return {&critic_adam_, &critics_.parameters(), critic_order_};
-  if (key == "sde_optimizer" && sde_) return {&sde_adam_, &sde_log_std_, sde_log_std_.params()};
-  SACHER_DEMAND(key == "alpha_optimizer", "a SAC optimiser key");
-  return {&alpha_adam_, &log_alpha_, log_alpha_.params()};
-}
-
-void SacUpdate::set_learning_rate_scale(double scale) {
-  for (FlatAdam* adam : {&actor_adam_, &critic_adam_, &alpha_adam_, &sde_adam_})
-    adam->set_lr_scale(scale);
-}
-
-void SacUpdate::optimizer(const std::string& key, detail::CheckpointWriter& out) {
-  out.adam(key, adam_slot(key));
-}
-
-void SacUpdate::optimizer(const std::string& key, detail::CheckpointReader& in) {
-  in.adam(key, adam_slot(key));
-}
-
 std::unique_ptr<Learner> flat_sac_learner(const AgentConfig& config, const AgentDims& dims,
-                                          SacNetworks& networks) {
-  return std::make_unique<SacUpdate>(config, dims, networks);
+                                          SacNetworks& networks, ParameterStore& store) {
+  return std::make_unique<SacUpdate>(config, dims, networks, store);
 }
 
 void SacUpdate::ensure_workspace(int64_t batch) {
@@ -166,13 +122,13 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   detail::critic_inputs(batch, normalizer, ptr(in_), ptr(next_in_));
   const float* obs = ptr(in_);  // [B, D] with row stride C
   float* pi_action = ptr(pi_in_) + D;
-  const float alpha = std::exp(ptr(log_alpha_.values())[0]);
+  const float alpha = std::exp(ptr(alpha_group_->flat.values())[0]);
   stats.alpha = alpha;
   if (sde_) {
     // gSDE's exploration matrix of this update (SB3 resets the noise once per gradient step):
     // E = exp(log_std) z, z ~ N(0, 1) [H, A], for the next action and the policy sample alike.
     sde_z_.normal_(0.0, 1.0, generator);
-    const float* log_std = ptr(sde_log_std_.values());
+    const float* log_std = ptr(sde_group_->flat.values());
     for (size_t k = 0; k < sde_e_.size(); ++k) {
       sde_std_[k] = std::exp(log_std[k]);
       sde_e_[k] = ptr(sde_z_)[k] * sde_std_[k];
@@ -212,7 +168,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   }
   stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
-  critic_adam_.step(critics_.parameters().values(), critics_.parameters().grads());
+  critic_group_->adam.step(critics_.parameters().values(), critics_.parameters().grads());
 
   if (update_index % config_.actor_update_interval == 0) {
     // Actor step, eq. (5): J_pi = mean(alpha log pi(a | s) - min_j Q_j(s, a)) through the
@@ -253,7 +209,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     if (sde_) {
       // gSDE: the means, the latent features (SB3's SAC learns them: its gradient enters the
       // trunk below the mean head) and the log-std matrix, through the noise and the variance.
-      sde_log_std_.zero_grads();
+      sde_group_->flat.zero_grads();
       std::fill(d_latent_.begin(), d_latent_.end(), 0.0f);
       float* d_mean = actor_.output_grad(0, actor_ws_);
       std::fill(d_mean, d_mean + B * A, 0.0f);
@@ -261,9 +217,9 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
                           latent_dim_, sde_std_.data(), sde_e_.data(), pi_action, C,
                           d_action_.data(), /*d_log_prob=*/alpha * inv_b, B, sde_kept_,
                           actor_.output_grad(0, actor_ws_), d_latent_.data(),
-                          ptr(sde_log_std_.grads()));
+                          ptr(sde_group_->flat.grads()));
       actor_.backward(0, obs, C, /*weights=*/true, actor_ws_, nullptr, 0, 0, d_latent_.data());
-      sde_adam_.step(sde_log_std_.values(), sde_log_std_.grads());
+      sde_group_->adam.step(sde_group_->flat.values(), sde_group_->flat.grads());
     } else {
       float* d_head = actor_.output_grad(0, actor_ws_);
       std::fill(d_head, d_head + B * 2 * A, 0.0f);
@@ -273,7 +229,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
                     actor_.output_grad(0, actor_ws_));
       actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     }
-    actor_adam_.step(actor_.parameters().values(), actor_.parameters().grads());
+    actor_group_->adam.step(actor_.parameters().values(), actor_.parameters().grads());
     double loss_sum = 0.0;
     for (int64_t i = 0; i < B; ++i) loss_sum += alpha * log_prob_[i] - min_q_[i];
     stats.actor_loss = loss_sum / static_cast<double>(B);
@@ -283,8 +239,8 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
     if (config_.sac.learn_alpha) {
       const float alpha_loss =
           losses::temperature_loss(log_prob_.data(), B, alpha, config_.sac.target_entropy);
-      ptr(log_alpha_.grads())[0] = alpha_loss;
-      alpha_adam_.step(log_alpha_.values(), log_alpha_.grads());
+      ptr(alpha_group_->flat.grads())[0] = alpha_loss;
+      alpha_group_->adam.step(alpha_group_->flat.values(), alpha_group_->flat.grads());
       stats.alpha_loss = alpha_loss;
     }
   }
@@ -311,7 +267,7 @@ PolicyStats SacUpdate::policy_stats(const float* obs_goal, int n, const ObsNorma
   if (sde_) {
     // gSDE: |mu| of the clipped means and sigma_j = sqrt(sum_i h_i^2 exp(log_std_ij)^2 + eps).
     const float* h = actor_.last_hidden(0, act_ws_);
-    const float* log_std = ptr(sde_log_std_.values());
+    const float* log_std = ptr(sde_group_->flat.values());
     const int64_t H = latent_dim_;
     double mu = 0, sigma = 0;
     for (int64_t i = 0; i < n; ++i)

@@ -38,12 +38,15 @@ UpdateStats AgentShell::update(const core::Batch& batch) {
 void AgentShell::set_learning_rate_scale(double scale) {
   SACHER_CHECK(std::isfinite(scale) && scale >= 0,
                "learning rate scale " << scale << ": expected a finite number >= 0");
-  learner_->set_learning_rate_scale(scale);
+  store_.set_learning_rate_scale(scale);
 }
 
 // The shell's checkpoint parts, after the family's; save() and load() both walk this list.
+// Each stepped group's Adam under its optimiser key (actor_optimizer, critic_optimizer, ...).
 template <class Archive>
 void AgentShell::shell_parts(Archive& archive) {
+  for (ParameterGroup& group : store_.groups())
+    if (group.stepped()) archive.adam(group);
   archive.integer("updates", updates_);
   archive.stats("last_stats", last_);
   archive.generator("torch_generator", generator_);

@@ -280,6 +280,11 @@ RunOutcome run_experiment(const RunOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment, o.overrides);
   const std::string run_dir = o.out.empty() ? "runs/" + e.name : o.out;
   const Launcher launcher = o.launcher.empty() ? e.runner.launcher : parse_launcher(o.launcher);
+  // A local run has no script to print: without this it would train for real.
+  SACHER_CHECK(!o.dry_run || launcher == Launcher::kSlurm,
+               "--dry-run prints the Slurm batch script only: it needs --launcher slurm (or "
+               "runner.launcher: slurm in "
+                   << o.experiment << "); a local run would start training");
   std::string labels;  // --only names labels of the file: checked before anything is written
   for (const auto& a : e.algorithms) labels += (labels.empty() ? "" : ", ") + a.label;
   for (const auto& name : o.only) {

@@ -27,12 +27,6 @@ std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& 
   return std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr));
 }
 
-void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss) {
-  optimizer.zero_grad();
-  loss.backward();
-  optimizer.step();
-}
-
 FrozenParameters::FrozenParameters(std::vector<torch::Tensor> params) : params_(std::move(params)) {
   for (auto& p : params_) p.requires_grad_(false);
 }
@@ -71,61 +65,66 @@ void write_actions(const torch::Tensor& action, float* out) {
 
 namespace {
 
-// A torch optimiser's state set from moments as checkpoints store them (its parameter order).
-void set_torch_moments(torch::optim::Adam& optimizer, const AdamMoments& moments) {
-  const auto& params = optimizer.param_groups().at(0).params();
-  optimizer.state().clear();
-  if (moments.steps == 0) return;
-  for (size_t i = 0; i < params.size(); ++i) {
-    auto state = std::make_unique<torch::optim::AdamParamState>();
-    state->step(moments.steps);
-    state->exp_avg(moments.exp_avg.at(i).clone());
-    state->exp_avg_sq(moments.exp_avg_sq.at(i).clone());
-    optimizer.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(state);
-  }
-}
-
-// One optimiser as a checkpoint part: written from, or read into, the torch optimiser.
-void adam_part(detail::CheckpointWriter& out, const std::string& key,
-               torch::optim::Adam& optimizer) {
-  out.adam_moments(key, detail::torch_adam_moments(optimizer, key));
-}
-void adam_part(detail::CheckpointReader& in, const std::string& key,
-               torch::optim::Adam& optimizer) {
-  set_torch_moments(optimizer, in.adam_moments(key, optimizer.param_groups().at(0).params()));
-}
-
-// What both autograd learners share: a torch::optim::Adam per checkpoint key.
+// What both autograd learners share: a torch::optim::Adam per stepped group of the shell's
+// parameter store, over the group's parameters in the modules' order, whose per-parameter
+// states are views of the group's Adam moments. The store owns the moments (a checkpoint, the
+// learning-rate scale and a load reach them there), the torch optimiser computes the steps; the
+// step count, one per group in the store, is handed to torch before each step and back after.
 class AutogradLearner : public Learner {
- public:
-  void optimizer(const std::string& key, detail::CheckpointWriter& out) override {
-    adam_part(out, key, adam(key));
-  }
-  void optimizer(const std::string& key, detail::CheckpointReader& in) override {
-    adam_part(in, key, adam(key));
-  }
-  void set_learning_rate_scale(double scale) override {
-    for (auto& [key, optimizer] : optimizers_) {
-      auto& options =
-          static_cast<torch::optim::AdamOptions&>(optimizer->param_groups().at(0).options());
-      options.lr(base_lr_.at(key) * scale);
-    }
-  }
-
  protected:
-  void add_adam(const std::string& key, const std::vector<torch::Tensor>& params, double lr) {
-    optimizers_[key] = make_adam(params, lr);
-    base_lr_[key] = lr;
+  explicit AutogradLearner(ParameterStore& store) : store_(store) {}
+
+  /// A torch Adam for the group whose optimiser key is `key`.
+  void add_adam(const std::string& key) {
+    ParameterGroup* group = nullptr;
+    for (ParameterGroup& g : store_.groups())
+      if (g.optimizer == key) group = &g;
+    SACHER_DEMAND(group, "an optimiser key of the store");
+    auto optimizer = make_adam(group->order, group->adam.lr());
+    for (const torch::Tensor& p : group->order) {
+      const int64_t at = group->flat.offset(group->flat.index_of(p)), n = p.numel();
+      auto state = std::make_unique<torch::optim::AdamParamState>();
+      state->exp_avg(group->adam.exp_avg().narrow(0, at, n).view(p.sizes()));
+      state->exp_avg_sq(group->adam.exp_avg_sq().narrow(0, at, n).view(p.sizes()));
+      optimizer->state()[c10::guts::to_string(p.unsafeGetTensorImpl())] = std::move(state);
+    }
+    optimizers_[key] = {std::move(optimizer), group};
   }
-  torch::optim::Adam& adam(const std::string& key) {
-    const auto found = optimizers_.find(key);
-    SACHER_DEMAND(found != optimizers_.end(), "an optimiser key of the learner");
-    return *found->second;
+  /// Zeroes the group's gradient buffer, of which the parameters' grads are views (torch's own
+  /// zero_grad would detach them in place, which a view refuses); backward adds into them.
+  void zero_grad(const std::string& key) { optimizer(key).group->flat.zero_grads(); }
+  /// One step of `key`'s optimiser at the store's step count and learning rate (its configured
+  /// rate times the store's scale).
+  void step(const std::string& key) {
+    Optimizer& o = optimizer(key);
+    const int64_t steps = o.group->adam.steps();
+    for (auto& [id, state] : o.adam->state())
+      static_cast<torch::optim::AdamParamState&>(*state).step(steps);
+    static_cast<torch::optim::AdamOptions&>(o.adam->param_groups().at(0).options())
+        .lr(o.group->adam.lr() * o.group->adam.lr_scale());
+    o.adam->step();
+    o.group->adam.set_steps(steps + 1);
+  }
+  /// zero_grad, backward, step.
+  void adam_step(const std::string& key, const torch::Tensor& loss) {
+    zero_grad(key);
+    loss.backward();
+    step(key);
   }
 
  private:
-  std::map<std::string, std::unique_ptr<torch::optim::Adam>> optimizers_;
-  std::map<std::string, double> base_lr_;  // the configured learning rate of each
+  struct Optimizer {
+    std::unique_ptr<torch::optim::Adam> adam;
+    ParameterGroup* group = nullptr;
+  };
+  Optimizer& optimizer(const std::string& key) {
+    const auto found = optimizers_.find(key);
+    SACHER_DEMAND(found != optimizers_.end(), "an optimiser key of the learner");
+    return found->second;
+  }
+
+  ParameterStore& store_;
+  std::map<std::string, Optimizer> optimizers_;
 };
 
 // gSDE's policy as SB3 writes it: StateDependentNoiseDistribution with full_std, exp,
@@ -160,13 +159,14 @@ struct SdePolicy {
 // alpha = exp(log_alpha).
 class AutogradSacLearner final : public AutogradLearner {
  public:
-  AutogradSacLearner(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks)
-      : config_(config), dims_(dims), n_(networks) {
-    add_adam("actor_optimizer", n_.actor->parameters(), config.lr_actor);
-    add_adam("critic_optimizer", critic_parameters(), config.lr_critic);
-    add_adam("alpha_optimizer", {n_.log_alpha}, config.sac.lr_alpha);
+  AutogradSacLearner(const AgentConfig& config, const AgentDims& dims, SacNetworks& networks,
+                     ParameterStore& store)
+      : AutogradLearner(store), config_(config), dims_(dims), n_(networks) {
+    add_adam("actor_optimizer");
+    add_adam("critic_optimizer");
+    add_adam("alpha_optimizer");
     // SB3 steps log_std with the actor's optimiser; one Adam per tensor is the same steps.
-    if (sde()) add_adam("sde_optimizer", {n_.sde_log_std}, config.lr_actor);
+    if (sde()) add_adam("sde_optimizer");
   }
 
   void act(const float* obs_goal, int n, bool deterministic, float* action,
@@ -256,7 +256,7 @@ class AutogradSacLearner final : public AutogradLearner {
       critic_loss = critic_loss + cql_penalty;
       stats.cql_penalty = cql_penalty.item<double>();
     }
-    adam_step(adam("critic_optimizer"), critic_loss);
+    adam_step("critic_optimizer", critic_loss);
     stats.critic_loss = bellman_loss.item<double>();
     stats.q_mean = q.front().detach().mean().item<double>();
 
@@ -277,13 +277,13 @@ class AutogradSacLearner final : public AutogradLearner {
           stats.action_penalty = penalty.item<double>();
         }
         if (sde()) {  // the actor's parameters and log_std: one backward, two optimisers
-          adam("actor_optimizer").zero_grad();
-          adam("sde_optimizer").zero_grad();
+          zero_grad("actor_optimizer");
+          zero_grad("sde_optimizer");
           actor_loss.backward();
-          adam("actor_optimizer").step();
-          adam("sde_optimizer").step();
+          step("actor_optimizer");
+          step("sde_optimizer");
         } else {
-          adam_step(adam("actor_optimizer"), actor_loss);
+          adam_step("actor_optimizer", actor_loss);
         }
         log_prob = pi.log_prob.detach();
         stats.actor_loss = sac_loss.item<double>();
@@ -295,7 +295,7 @@ class AutogradSacLearner final : public AutogradLearner {
       if (config_.sac.learn_alpha) {
         const torch::Tensor alpha_loss =
             -(n_.log_alpha.exp() * (log_prob + config_.sac.target_entropy)).mean();
-        adam_step(adam("alpha_optimizer"), alpha_loss);
+        adam_step("alpha_optimizer", alpha_loss);
         stats.alpha_loss = alpha_loss.item<double>();
       }
     }
@@ -335,13 +335,11 @@ class AutogradSacLearner final : public AutogradLearner {
 class AutogradDeterministicLearner final : public AutogradLearner {
  public:
   AutogradDeterministicLearner(const AgentConfig& config, const AgentDims& dims,
-                               DeterministicRule rule, DeterministicNetworks& networks)
-      : config_(config), dims_(dims), rule_(rule), n_(networks) {
-    std::vector<torch::Tensor> critic_parameters;
-    for (Mlp& q : n_.critics)
-      for (const auto& p : q->parameters()) critic_parameters.push_back(p);
-    add_adam("actor_optimizer", n_.actor->parameters(), config_.lr_actor);
-    add_adam("critic_optimizer", critic_parameters, config_.lr_critic);
+                               DeterministicRule rule, DeterministicNetworks& networks,
+                               ParameterStore& store)
+      : AutogradLearner(store), config_(config), dims_(dims), rule_(rule), n_(networks) {
+    add_adam("actor_optimizer");
+    add_adam("critic_optimizer");
   }
 
   void act(const float* obs_goal, int n, bool /*deterministic*/, float* action,
@@ -388,7 +386,7 @@ class AutogradDeterministicLearner final : public AutogradLearner {
       critic_loss = j == 0 ? loss : critic_loss + loss;
       if (j == 0) q1 = q;
     }
-    adam_step(adam("critic_optimizer"), critic_loss);
+    adam_step("critic_optimizer", critic_loss);
     stats.critic_loss = critic_loss.item<double>();
     stats.q_mean = q1.detach().mean().item<double>();
 
@@ -404,7 +402,7 @@ class AutogradDeterministicLearner final : public AutogradLearner {
         actor_loss = actor_loss + penalty;
         stats.action_penalty = penalty.item<double>();
       }
-      adam_step(adam("actor_optimizer"), actor_loss);
+      adam_step("actor_optimizer", actor_loss);
       stats.actor_loss = q_loss.item<double>();
     }
 
@@ -427,15 +425,16 @@ class AutogradDeterministicLearner final : public AutogradLearner {
 }  // namespace
 
 std::unique_ptr<Learner> autograd_sac_learner(const AgentConfig& config, const AgentDims& dims,
-                                              SacNetworks& networks) {
-  return std::make_unique<AutogradSacLearner>(config, dims, networks);
+                                              SacNetworks& networks, ParameterStore& store) {
+  return std::make_unique<AutogradSacLearner>(config, dims, networks, store);
 }
 
 std::unique_ptr<Learner> autograd_deterministic_learner(const AgentConfig& config,
                                                         const AgentDims& dims,
                                                         DeterministicRule rule,
-                                                        DeterministicNetworks& networks) {
-  return std::make_unique<AutogradDeterministicLearner>(config, dims, rule, networks);
+                                                        DeterministicNetworks& networks,
+                                                        ParameterStore& store) {
+  return std::make_unique<AutogradDeterministicLearner>(config, dims, rule, networks, store);
 }
 
 std::unique_ptr<Agent> make_reference_agent(const AgentConfig& config, const AgentDims& dims,

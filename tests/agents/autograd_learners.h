@@ -26,8 +26,6 @@ void polyak_update(const std::vector<torch::Tensor>& target,
                    const std::vector<torch::Tensor>& source, double tau);
 /// Adam with torch's defaults (betas 0.9, 0.999, eps 1e-8) and learning rate `lr`.
 std::unique_ptr<torch::optim::Adam> make_adam(const std::vector<torch::Tensor>& params, double lr);
-/// One optimiser step on `loss`: zero_grad, backward, step.
-void adam_step(torch::optim::Adam& optimizer, const torch::Tensor& loss);
 
 /// Turns requires_grad off for `params` while alive (e.g. critics while the actor loss
 /// back-propagates through them: only the action gradient is needed).
@@ -58,14 +56,15 @@ torch::Tensor input_tensor(const float* obs_goal, int n, const AgentDims& dims);
 /// Copies action: [n, A] into out (row-major float32).
 void write_actions(const torch::Tensor& action, float* out);
 
-/// SAC's autograd learner over a SacAgent's networks (SacLearnerMaker).
+/// SAC's autograd learner over a SacAgent's networks and parameter store (SacLearnerMaker).
 std::unique_ptr<Learner> autograd_sac_learner(const AgentConfig& config, const AgentDims& dims,
-                                              SacNetworks& networks);
-/// DDPG's and TD3's autograd learner over a DeterministicAgent's networks.
+                                              SacNetworks& networks, ParameterStore& store);
+/// DDPG's and TD3's autograd learner over a DeterministicAgent's networks and store.
 std::unique_ptr<Learner> autograd_deterministic_learner(const AgentConfig& config,
                                                         const AgentDims& dims,
                                                         DeterministicRule rule,
-                                                        DeterministicNetworks& networks);
+                                                        DeterministicNetworks& networks,
+                                                        ParameterStore& store);
 
 /// The reference agent for config.algorithm: the shell make_agent makes from the same seed,
 /// with the autograd learner.

@@ -457,34 +457,72 @@ TEST_P(AgainstReference, CheckpointsCrossBetweenUpdateAndReference) {
 INSTANTIATE_TEST_SUITE_P(Agents, AgainstReference, ::testing::Values("sac", "ddpg", "td3"),
                          [](const auto& info) { return info.param; });
 
-TEST_F(AgentTest, FastSacParametersAliasTheFlatBuffers) {
+TEST_F(AgentTest, FastSacParametersAliasTheStoreBuffers) {
   SacAgent agent(testing::small_config("sac"), uav_dims(), 2);
-  const auto& fast = dynamic_cast<const SacUpdate&>(agent.learner());
+  const ParameterStore& store = agent.parameters();
+  std::vector<std::string> names;
+  for (const ParameterGroup& g : store.groups()) names.push_back(g.name + ":" + g.optimizer);
+  EXPECT_EQ(names, (std::vector<std::string>{"actor:actor_optimizer", "critics:critic_optimizer",
+                                             "target_critics:", "log_alpha:alpha_optimizer"}));
   // Module parameters are views of the buffers: a write through either shows in the other.
   {
     torch::NoGradGuard no_grad;
     agent.critic(1)->layers()[0]->bias.fill_(0.25f);
   }
-  const FlatParameters& critics = fast.critic_parameters();
+  const FlatParameters& critics = store.group("critics").flat;
   // Stacked layout: layer 0 is [W(Q1), W(Q2), b(Q1), b(Q2)].
   const int64_t w = agent.critic(0)->layers()[0]->weight.numel(), b = 16;
   EXPECT_TRUE(torch::equal(critics.values().narrow(0, 2 * w + b, b), torch::full({b}, 0.25f)));
   EXPECT_EQ(critics.size(), 2 * (8 * 16 + 16 + 16 * 16 + 16 + 16 + 1));
-  EXPECT_EQ(fast.actor_parameters().size(), 7 * 16 + 16 + 16 * 16 + 16 + 2 * (16 + 1));
-  EXPECT_EQ(fast.target_parameters().size(), critics.size());
-  // An update moves the flat buffers and so the modules.
+  EXPECT_EQ(store.group("actor").flat.size(), 7 * 16 + 16 + 16 * 16 + 16 + 2 * (16 + 1));
+  EXPECT_EQ(store.group("target_critics").flat.size(), critics.size());
+  EXPECT_FALSE(store.group("target_critics").flat.grads().defined());  // nothing steps targets
+  // An update moves the flat buffers and so the modules, and steps each group's Adam once.
   const auto before = snapshot(agent.critic(0)->parameters());
   agent.update(batch_for_step(0, 32, uav_dims()));
   EXPECT_TRUE(testing::all_moved(before, snapshot(agent.critic(0)->parameters())));
-  // The modules' parameters are the buffers' views themselves, log alpha too.
+  for (const char* name : {"actor", "critics", "log_alpha"})
+    EXPECT_EQ(store.group(name).adam.steps(), 1) << name;
+  // The modules' parameters are the buffers' views themselves, in the group's order (the
+  // checkpoint's); log alpha too.
   const std::vector<torch::Tensor> actor_params = agent.actor()->parameters();
-  ASSERT_EQ(actor_params.size(), fast.actor_parameters().params().size());
-  for (const torch::Tensor& p : actor_params) {
-    bool found = false;
-    for (const torch::Tensor& v : fast.actor_parameters().params()) found = found || p.is_same(v);
-    EXPECT_TRUE(found);
+  const std::vector<torch::Tensor>& order = store.group("actor").order;
+  ASSERT_EQ(actor_params.size(), order.size());
+  for (size_t i = 0; i < order.size(); ++i) EXPECT_TRUE(actor_params[i].is_same(order[i])) << i;
+  EXPECT_TRUE(agent.log_alpha().is_same(store.group("log_alpha").flat.params().front()));
+  // A learning-rate scale reaches every Adam of the store.
+  agent.set_learning_rate_scale(0.25);
+  for (const ParameterGroup& g : store.groups()) {
+    if (g.stepped()) {
+      EXPECT_EQ(g.adam.lr_scale(), 0.25) << g.name;
+    }
   }
-  EXPECT_TRUE(agent.log_alpha().is_same(fast.log_alpha()));
+}
+
+// The reference agent's torch optimisers keep their moments in the store: after the same
+// updates, each stepped group's moments and step count are those of the library's Adam, to
+// float rounding.
+TEST_P(AgainstReference, ReferenceMomentsLiveInTheStore) {
+  const AgentConfig config = testing::small_config(GetParam());
+  auto fast = make_agent(config, uav_dims(), 3), ref = make_reference_agent(config, uav_dims(), 3);
+  for (int step = 0; step < 3; ++step) {
+    const core::Batch b = batch_for_step(step, config.batch_size, uav_dims());
+    fast->update(b);
+    ref->update(b);
+  }
+  const ParameterStore& a = dynamic_cast<AgentShell&>(*fast).parameters();
+  const ParameterStore& r = dynamic_cast<AgentShell&>(*ref).parameters();
+  ASSERT_EQ(a.groups().size(), r.groups().size());
+  for (size_t i = 0; i < a.groups().size(); ++i) {
+    const ParameterGroup &ga = a.groups()[i], &gr = r.groups()[i];
+    if (!ga.stepped()) continue;
+    SCOPED_TRACE(ga.name);
+    EXPECT_EQ(gr.adam.steps(), ga.adam.steps());
+    EXPECT_GT(gr.adam.steps(), 0);
+    EXPECT_GT(gr.adam.exp_avg_sq().abs().sum().item<double>(), 0.0);
+    EXPECT_LT((gr.adam.exp_avg() - ga.adam.exp_avg()).abs().max().item<double>(), 1e-5);
+    EXPECT_LT((gr.adam.exp_avg_sq() - ga.adam.exp_avg_sq()).abs().max().item<double>(), 1e-6);
+  }
 }
 
 // A checkpoint loads by copying into the parameters: they keep their storage (the update's

@@ -43,6 +43,8 @@ expect_error "train.epocs: unknown key" run "$tmp/tiny.yaml" --set train.epocs=3
 expect_error "train.epochs: expected an integer, got 'many'" run "$tmp/tiny.yaml" --set train.epochs=many
 expect_error "expected key.path=value" run "$tmp/tiny.yaml" --set train.epochs
 expect_error "cannot create the folder" run "$tmp/tiny.yaml" --out /proc/sacher-not-here/run
+expect_error "--dry-run prints the Slurm batch script only: it needs --launcher slurm" run "$tmp/tiny.yaml" --out "$tmp/dry_local" --dry-run
+test ! -e "$tmp/dry_local" || { echo "a local --dry-run wrote $tmp/dry_local"; exit 1; }
 
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/run" > "$tmp/first.log" 2>&1 || { echo "FAIL: tiny run"; cat "$tmp/first.log"; fails=$((fails + 1)); }
 before=$(md5sum "$tmp/run/sac/seed_0/progress.csv")
