@@ -80,7 +80,15 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
     if (!only_present || node.has(key)) member = node.get<T>(key, member, rule...);
   };
   read("epochs", t.epochs, core::at_least(1));
-  read("episodes_per_epoch", t.episodes_per_epoch, core::at_least(1));
+  // With an env-step budget the episode count is not read, nor written to the resolved file.
+  read("steps_per_epoch", t.steps_per_epoch, core::at_least<int64_t>(0));
+  if (t.steps_per_epoch == 0)
+    read("episodes_per_epoch", t.episodes_per_epoch, core::at_least(1));
+  else if (node.has("episodes_per_epoch"))
+    node.fail(
+        "episodes_per_epoch",
+        "with steps_per_epoch " + std::to_string(t.steps_per_epoch) +
+            " an epoch ends at its env-step count, not an episode count: give one of the two");
   if (!only_present || node.has("schedule")) t.schedule = read_mode(node, "schedule", t.schedule);
   read("updates_per_episode", t.updates_per_episode, core::at_least(0));
   read("updates_per_step", t.updates_per_step, core::at_least(0));
@@ -99,9 +107,9 @@ TrainConfig load_train(core::Config& node, TrainConfig t, bool only_present) {
 // and threads are shared by every trial (resume and the runner read them once).
 const std::vector<std::string>& per_algorithm_train_keys() {
   static const std::vector<std::string> keys = {
-      "episodes_per_epoch", "schedule",       "updates_per_episode", "updates_per_step",
-      "train_freq",         "random_steps",   "learning_starts",     "checkpoint_every",
-      "lr_decay_start",     "lr_final_scale", "tensorboard"};
+      "episodes_per_epoch", "steps_per_epoch", "schedule",       "updates_per_episode",
+      "updates_per_step",   "train_freq",      "random_steps",   "learning_starts",
+      "checkpoint_every",   "lr_decay_start",  "lr_final_scale", "tensorboard"};
   return keys;
 }
 const std::vector<std::string>& replay_keys() {

@@ -340,9 +340,11 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
   State& s = *s_;
   const auto& train = s.train;
   if (!s.load_checkpoint()) {
-    s.log->info("trial {} ({}, seed {}): {} epochs x {} episodes, schedule {}", s.trial.index,
-                s.algo.label, s.trial.seed, train.epochs, train.episodes_per_epoch,
-                mode_name(train.schedule));
+    const std::string per_epoch = train.steps_per_epoch > 0
+                                      ? std::to_string(train.steps_per_epoch) + " env steps"
+                                      : std::to_string(train.episodes_per_epoch) + " episodes";
+    s.log->info("trial {} ({}, seed {}): {} epochs x {}, schedule {}", s.trial.index, s.algo.label,
+                s.trial.seed, train.epochs, per_epoch, mode_name(train.schedule));
   }
   const auto started = Clock::now();
   const double wall_before = s.wall_time;
@@ -364,7 +366,13 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     const double lr_scale = lr_scale_at_epoch(train, s.epoch);
     s.agent->set_learning_rate_scale(lr_scale);
     double train_success = 0, train_collision = 0, train_return = 0;
-    for (int e = 0; e < train.episodes_per_epoch; ++e) {
+    // The epoch's end: its episode count, or with an env-step budget the trial's step count
+    // at the epoch's share of it (whole episodes: the last one may pass it).
+    const int64_t steps_due = train.steps_per_epoch * (s.epoch + 1);
+    int episodes = 0;
+    for (;
+         train.steps_per_epoch > 0 ? s.env_steps < steps_due : episodes < train.episodes_per_epoch;
+         ++episodes) {
       double ok, hit, ret;
       s.run_episode(ok, hit, ret);
       train_success += ok, train_collision += hit, train_return += ret;
@@ -377,7 +385,7 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     const EvalStats ev = evaluate(*s.eval_env, s.eval_tasks, s.deterministic_policy());
     ++s.epoch;
     s.wall_time = wall_before + seconds_since(started);
-    const double n = train.episodes_per_epoch;
+    const double n = std::max(episodes, 1);
     const double nu = std::max<int64_t>(s.epoch_updates, 1);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     // The epoch's metrics, once: progress.csv, TensorBoard, the log line and status read them.

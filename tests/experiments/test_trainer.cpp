@@ -110,6 +110,36 @@ TEST(Trainer, SameSeedGivesTheSameProgress) {
   EXPECT_NE(decayed_rows[3], rows[3]);
 }
 
+// With an env-step budget (train.steps_per_epoch) each epoch runs whole episodes until the
+// trial has flown its share: epoch k ends at the first episode end at or after k * 45 steps
+// (the point env's episodes are at most 20 steps, so it passes by less than 20), whatever the
+// episodes' lengths. Giving episodes_per_epoch as well is an error naming both keys.
+TEST(Trainer, StepsPerEpochEndsEachEpochAtItsShareOfTheSteps) {
+  std::string text = kPointExperiment;
+  const std::string episodes = "episodes_per_epoch: 5, ";
+  text.replace(text.find(episodes), episodes.size(), "steps_per_epoch: 45, ");
+  const ExperimentConfig e = parse_experiment(text, "point.yaml");
+  EXPECT_EQ(e.train.steps_per_epoch, 45);
+  // The resolved file (a run's config.yaml, read again on --resume) reads back as itself.
+  EXPECT_EQ(parse_experiment(e.resolved_yaml, "config.yaml").resolved_yaml, e.resolved_yaml);
+  const std::string dir = testing::fresh_dir("trainer_steps_per_epoch");
+  train(e, 0, dir);
+  const std::vector<int64_t> steps = progress_steps(dir);
+  ASSERT_EQ(steps.size(), 4u);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_GE(steps[k], 45 * static_cast<int64_t>(k + 1)) << k;
+    EXPECT_LT(steps[k], 45 * static_cast<int64_t>(k + 1) + 20) << k;
+  }
+  try {
+    parse_experiment(kPointExperiment, "point.yaml", {"train.steps_per_epoch=45"});
+    ADD_FAILURE() << "expected an error";
+  } catch (const core::Error& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("train.episodes_per_epoch"), std::string::npos) << what;
+    EXPECT_NE(what.find("steps_per_epoch 45"), std::string::npos) << what;
+  }
+}
+
 // The UAV task with input features and n-step returns (relabelled when sampled) for SACHER,
 // and features with n-step uniform sampling for DDPG; the learning rates decay after the first
 // epoch, so a resumed trial must set the scale of the epoch it continues with.

@@ -54,6 +54,10 @@ struct ReplayConfig {
 struct TrainConfig {
   int epochs = 1000;
   int episodes_per_epoch = 50;
+  /// An env-step budget instead (SB3's total_timesteps, the zoo's n_timesteps, is epochs x
+  /// steps_per_epoch): with steps_per_epoch > 0, epoch k (1-based) runs whole episodes until the
+  /// trial has flown k * steps_per_epoch env steps, and episodes_per_epoch is not read. 0: off.
+  int64_t steps_per_epoch = 0;
   Schedule schedule = Schedule::kPerEpisode;  ///< per_episode (Algorithm 1) or per_step
   int updates_per_episode = 50;               ///< gradient steps after each episode (per_episode)
   int updates_per_step = 1;                   ///< gradient steps after each env step (per_step)
