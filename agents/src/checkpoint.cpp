@@ -24,9 +24,7 @@ std::string widths_text(const std::vector<int64_t>& w) {
   out << "]";
   return out.str();
 }
-}  // namespace
 
-namespace {
 // The state of a torch optimiser (one parameter group) as checkpoints store it (the version-1
 // reader's); throws Error naming `source` when its parameters have different step counts.
 AdamMoments torch_adam_moments(const torch::optim::Adam& optimizer, const std::string& source) {

@@ -123,7 +123,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
   }
   stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
-  critic_group_->adam.step(critics_.parameters().values(), critics_.parameters().grads());
+  critic_group_->step();
 
   // Actor step every actor_update_interval updates (TD3's policy delay): J_mu = -mean Q_1(s,
   // tanh(mu(s))) through the updated first critic, to its action only (+ the actor terms).
@@ -144,7 +144,7 @@ UpdateStats DeterministicUpdate::update(const core::Batch& batch, int64_t update
     losses::squash_backward(action, C, d_action_.data(), B, A, d_mu);
     actor_.parameters().zero_grads();
     actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
-    actor_group_->adam.step(actor_.parameters().values(), actor_.parameters().grads());
+    actor_group_->step();
     stats.actor_loss = -losses::mean(critics_.output(0, critic_ws_), B);
   }
 

@@ -271,46 +271,43 @@ std::vector<NetworkParameters> network_parameters(const std::vector<Mlp>& mlps) 
 }
 
 namespace {
-// Where each layer's weights and biases start in the stacked order (layout()).
-struct StackedOffsets {
-  std::vector<size_t> weights_at, biases_at;
+// One layer of the stacked order (layout()): its sizes and where its weights and biases start.
+struct StackedLayer {
+  int64_t in = 0, out = 0;
+  size_t weights_at = 0, biases_at = 0;
 };
-StackedOffsets stacked_order(const std::vector<NetworkParameters>& nets,
-                             std::vector<torch::Tensor>* params) {
+// The layers of `nets` (same sizes) in the stacked order, appending their parameters to `params`.
+std::vector<StackedLayer> stacked_order(const std::vector<NetworkParameters>& nets,
+                                        std::vector<torch::Tensor>& params) {
   SACHER_DEMAND(!nets.empty() && !nets.front().empty(), "StackedMlps needs layers");
   const size_t n_layers = nets.front().size();
-  StackedOffsets at{std::vector<size_t>(n_layers), std::vector<size_t>(n_layers)};
-  size_t count = 0;
-  const auto add = [&](const torch::Tensor& p) {
-    if (params) params->push_back(p);
-    ++count;
-  };
+  std::vector<StackedLayer> layers(n_layers);
   for (size_t l = 0; l < n_layers; ++l) {
-    const int64_t in = nets.front()[l].weights.front().size(1);
-    int64_t layer_out = 0;
-    for (const auto& w : nets.front()[l].weights) layer_out += w.size(0);
-    at.weights_at[l] = count;
+    StackedLayer& layer = layers[l];
+    layer.in = nets.front()[l].weights.front().size(1);
+    for (const auto& w : nets.front()[l].weights) layer.out += w.size(0);
+    layer.weights_at = params.size();
     for (const auto& net : nets) {
       SACHER_DEMAND(net.size() == n_layers, "stacked networks differ in depth");
       int64_t out = 0;
       for (const auto& w : net[l].weights) {
-        SACHER_DEMAND(w.size(1) == in, "stacked networks differ in layer sizes");
+        SACHER_DEMAND(w.size(1) == layer.in, "stacked networks differ in layer sizes");
         out += w.size(0);
-        add(w);
+        params.push_back(w);
       }
-      SACHER_DEMAND(out == layer_out, "stacked networks differ in layer sizes");
+      SACHER_DEMAND(out == layer.out, "stacked networks differ in layer sizes");
     }
-    at.biases_at[l] = count;
+    layer.biases_at = params.size();
     for (const auto& net : nets)
-      for (const auto& b : net[l].biases) add(b);
+      for (const auto& b : net[l].biases) params.push_back(b);
   }
-  return at;
+  return layers;
 }
 }  // namespace
 
 std::vector<torch::Tensor> StackedMlps::layout(const std::vector<NetworkParameters>& nets) {
   std::vector<torch::Tensor> params;
-  stacked_order(nets, &params);
+  stacked_order(nets, params);
   return params;
 }
 
@@ -318,22 +315,22 @@ StackedMlps::StackedMlps(const std::vector<NetworkParameters>& nets, FlatParamet
                          Activation activation)
     : count_(static_cast<int>(nets.size())), activation_(activation), flat_(&flat) {
   std::vector<torch::Tensor> params;
-  const StackedOffsets at = stacked_order(nets, &params);
+  const std::vector<StackedLayer> order = stacked_order(nets, params);
   SACHER_DEMAND(params.size() == flat.params().size(),
                 "StackedMlps: the buffer holds another list of parameters");
   for (size_t i = 0; i < params.size(); ++i)
     SACHER_DEMAND(params[i].is_same(flat.params()[i]),
                   "StackedMlps: the networks do not hold the buffer's views in the stacked order");
   const bool with_grads = flat.grads().defined();
-  for (size_t l = 0; l < nets.front().size(); ++l) {
+  for (const StackedLayer& at : order) {
     Layer layer;
-    layer.in = nets.front()[l].weights.front().size(1);
-    for (const auto& w : nets.front()[l].weights) layer.out += w.size(0);
-    layer.w = flat.values_at(at.weights_at[l], {count_, layer.out, layer.in});
-    layer.b = flat.values_at(at.biases_at[l], {count_, layer.out});
+    layer.in = at.in;
+    layer.out = at.out;
+    layer.w = flat.values_at(at.weights_at, {count_, layer.out, layer.in});
+    layer.b = flat.values_at(at.biases_at, {count_, layer.out});
     if (with_grads) {
-      layer.gw = flat.grads_at(at.weights_at[l], {count_, layer.out, layer.in});
-      layer.gb = flat.grads_at(at.biases_at[l], {count_, layer.out});
+      layer.gw = flat.grads_at(at.weights_at, {count_, layer.out, layer.in});
+      layer.gb = flat.grads_at(at.biases_at, {count_, layer.out});
     }
     layers_.push_back(layer);
   }

@@ -29,6 +29,8 @@ struct ParameterGroup {
   FlatAdam adam;                     ///< when stepped
 
   bool stepped() const { return !optimizer.empty(); }
+  /// One Adam step of the values on the gradients.
+  void step() { adam.step(flat.values(), flat.grads()); }
   /// The moments in `order`, as a checkpoint stores them.
   AdamMoments moments() const { return adam.moments(flat, order); }
 };

@@ -168,7 +168,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
   }
   stats.critic_loss = bellman;
   stats.q_mean = losses::mean(critics_.output(0, critic_ws_), B);
-  critic_group_->adam.step(critics_.parameters().values(), critics_.parameters().grads());
+  critic_group_->step();
 
   if (update_index % config_.actor_update_interval == 0) {
     // Actor step, eq. (5): J_pi = mean(alpha log pi(a | s) - min_j Q_j(s, a)) through the
@@ -219,7 +219,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
                           actor_.output_grad(0, actor_ws_), d_latent_.data(),
                           ptr(sde_group_->flat.grads()));
       actor_.backward(0, obs, C, /*weights=*/true, actor_ws_, nullptr, 0, 0, d_latent_.data());
-      sde_group_->adam.step(sde_group_->flat.values(), sde_group_->flat.grads());
+      sde_group_->step();
     } else {
       float* d_head = actor_.output_grad(0, actor_ws_);
       std::fill(d_head, d_head + B * 2 * A, 0.0f);
@@ -229,7 +229,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
                     actor_.output_grad(0, actor_ws_));
       actor_.backward(0, obs, C, /*weights=*/true, actor_ws_);
     }
-    actor_group_->adam.step(actor_.parameters().values(), actor_.parameters().grads());
+    actor_group_->step();
     double loss_sum = 0.0;
     for (int64_t i = 0; i < B; ++i) loss_sum += alpha * log_prob_[i] - min_q_[i];
     stats.actor_loss = loss_sum / static_cast<double>(B);
@@ -240,7 +240,7 @@ UpdateStats SacUpdate::update(const core::Batch& batch, int64_t update_index, Up
       const float alpha_loss =
           losses::temperature_loss(log_prob_.data(), B, alpha, config_.sac.target_entropy);
       ptr(alpha_group_->flat.grads())[0] = alpha_loss;
-      alpha_group_->adam.step(alpha_group_->flat.values(), alpha_group_->flat.grads());
+      alpha_group_->step();
       stats.alpha_loss = alpha_loss;
     }
   }

@@ -370,9 +370,11 @@ void Trainer::run(const volatile std::sig_atomic_t* stop) {
     // at the epoch's share of it (whole episodes: the last one may pass it).
     const int64_t steps_due = train.steps_per_epoch * (s.epoch + 1);
     int episodes = 0;
-    for (;
-         train.steps_per_epoch > 0 ? s.env_steps < steps_due : episodes < train.episodes_per_epoch;
-         ++episodes) {
+    const auto epoch_done = [&] {
+      return train.steps_per_epoch > 0 ? s.env_steps >= steps_due
+                                       : episodes >= train.episodes_per_epoch;
+    };
+    for (; !epoch_done(); ++episodes) {
       double ok, hit, ret;
       s.run_episode(ok, hit, ret);
       train_success += ok, train_collision += hit, train_return += ret;
