@@ -181,38 +181,75 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
   if (!config_.offers_planner()) return {random_controller(spec_.action_dim), straight, pursuit};
   const UavConfig config = config_;
   const int obs_dim = spec_.obs_dim;
+  // The flight plan of the current episode, made again whenever the goal or the map changes or
+  // the UAV is not where the last step left it (a new episode). A row is the raw one:
+  // [x, y, z, psi, psi_dot, (the map), gx, gy].
+  struct Flight {
+    std::vector<float> key;       // the map slots and the goal the plan was made for
+    double x = 0, y = 0;          // where the last step was
+    std::vector<double> actions;  // search: the torque sequence found, played from `next`
+    size_t next = 0;
+    std::optional<WaypointPursuit> follower;  // planner (and search where it found none)
+  };
+  // Whether the row starts a new episode of `flight` (then its key is the row's); the row's task.
+  auto new_episode = [config, obs_dim](Flight& flight, const float* in) {
+    const float *key = in + UavEnv::kStateDim, *key_end = in + obs_dim + 2;
+    const bool moved_on =
+        std::hypot(in[0] - flight.x, in[1] - flight.y) <= 1.5 * config.v1 * config.dt;
+    const bool same_key = std::equal(key, key_end, flight.key.begin(), flight.key.end());
+    flight.x = in[0], flight.y = in[1];
+    if (!flight.key.empty() && same_key && moved_on) return false;
+    flight.key.assign(key, key_end);
+    return true;
+  };
+  auto task_of = [obs_dim](const float* in) {
+    Task task = {in[0], in[1], in[3], in[obs_dim], in[obs_dim + 1]};
+    task.insert(task.end(), in + UavEnv::kStateDim, in + obs_dim);
+    return task;
+  };
+  auto follower_for = [config, obs_dim](const Task& task, const float* in) {
+    const PlannerMap map = planner_map(uav_map(config, task));
+    const Point2 start{in[0], in[1]}, goal{in[obs_dim], in[obs_dim + 1]};
+    auto path = plan_flight_path(map, start, in[3], goal);
+    return WaypointPursuit(path ? *path : std::vector<Point2>{start, goal}, config);
+  };
   ReferenceController planner{
       "planner",
       "map-aware: a shortest path round the inflated obstacles (A* on a 0.25 m grid, leaving "
       "along the start heading), flown by pure pursuit",
-      [config, obs_dim](uint64_t) -> ControllerFn {
-        // The plan of the current episode, made again whenever the goal or the map changes or
-        // the UAV is not where the last step left it (a new episode).
-        struct Plan {
-          std::vector<float> key;  // the map slots and the goal the plan was made for
-          double x = 0, y = 0;     // where the last step was
-          std::optional<WaypointPursuit> follower;
-        };
-        auto plan = std::make_shared<Plan>();
-        return [config, obs_dim, plan](const float* in, float* action) {
-          const float *key = in + UavEnv::kStateDim, *key_end = in + obs_dim + 2;
-          const double step = config.v1 * config.dt;
-          const bool moved_on = std::hypot(in[0] - plan->x, in[1] - plan->y) <= 1.5 * step;
-          const bool same_key = std::equal(key, key_end, plan->key.begin(), plan->key.end());
-          if (!plan->follower || !same_key || !moved_on) {
-            Task task = {in[0], in[1], in[3], in[obs_dim], in[obs_dim + 1]};
-            task.insert(task.end(), in + UavEnv::kStateDim, in + obs_dim);
-            const PlannerMap map = planner_map(uav_map(config, task));
-            const Point2 start{in[0], in[1]}, goal{in[obs_dim], in[obs_dim + 1]};
-            auto path = plan_flight_path(map, start, in[3], goal);
-            plan->follower.emplace(path ? *path : std::vector<Point2>{start, goal}, config);
-            plan->key.assign(key, key_end);
-          }
-          plan->x = in[0], plan->y = in[1];
-          action[0] = static_cast<float>(plan->follower->action(in[0], in[1], in[3], in[4]));
+      [new_episode, task_of, follower_for](uint64_t) -> ControllerFn {
+        auto flight = std::make_shared<Flight>();
+        return [new_episode, task_of, follower_for, flight](const float* in, float* action) {
+          if (new_episode(*flight, in)) flight->follower.emplace(follower_for(task_of(in), in));
+          action[0] = static_cast<float>(flight->follower->action(in[0], in[1], in[3], in[4]));
         };
       }};
-  return {random_controller(spec_.action_dim), straight, pursuit, planner};
+  if (!arrival_mode_) return {random_controller(spec_.action_dim), straight, pursuit, planner};
+  ReferenceController search{
+      "search",
+      "map- and model-aware: a hybrid A* over the env's own kinematics for a torque sequence "
+      "that arrives with no collision, flown open loop; where it finds none, the planner",
+      [config, new_episode, task_of, follower_for](uint64_t) -> ControllerFn {
+        auto flight = std::make_shared<Flight>();
+        return
+            [config, new_episode, task_of, follower_for, flight](const float* in, float* action) {
+              if (new_episode(*flight, in)) {
+                const Task task = task_of(in);
+                auto found = search_flight(config, task);
+                flight->actions = found ? std::move(*found) : std::vector<double>{};
+                flight->next = 0;
+                flight->follower.reset();
+                if (!found) flight->follower.emplace(follower_for(task, in));
+              }
+              if (flight->next < flight->actions.size()) {
+                action[0] = static_cast<float>(flight->actions[flight->next++]);
+                return;
+              }
+              if (!flight->follower) flight->follower.emplace(follower_for(task_of(in), in));
+              action[0] = static_cast<float>(flight->follower->action(in[0], in[1], in[3], in[4]));
+            };
+      }};
+  return {random_controller(spec_.action_dim), straight, pursuit, planner, search};
 }
 
 UavState uav_kinematics_step(const UavConfig& c, UavState s, double tau) {

@@ -53,8 +53,9 @@ struct UavConfig {
   double obstacle_radius_max = 1.5;
   double obstacle_gap = 1.0;  ///< random layouts: least surface-to-surface gap [m]
   uint64_t layout_seed = 0;   ///< mixed into each map's draw: another seed, other maps
-  /// Offer the map-aware reference controller "planner" (uav_planner.h); unset: with random
-  /// layouts only, so the fixed map's reports keep their reference rows.
+  /// Offer the map-aware reference controllers "planner" and (arrival mode) "search"
+  /// (uav_planner.h); unset: with random layouts only, so the fixed map's reports keep their
+  /// reference rows.
   std::optional<bool> planner_reference;
   int sensed_obstacles = 3;   ///< k of the "sensed_nearest" feature set
   int rays = 16;              ///< rays of the "range_sensor" feature set, evenly round the body
@@ -143,7 +144,9 @@ class UavEnv final : public GoalEnv {
   /// "pursuit": tau = kp * e - kd * psi_dot with kp = kd = 1, e the bearing to the goal minus
   /// the heading wrapped to [-pi, pi), clipped to +-tau_max; it ignores the obstacles. With
   /// planner_reference, "planner" (map-aware): plan_flight_path on the episode's map when the
-  /// episode starts, flown by WaypointPursuit (a straight line to the goal where none exists).
+  /// episode starts, flown by WaypointPursuit (a straight line to the goal where none exists),
+  /// and in arrival mode "search" (map- and model-aware): search_flight's torque sequence,
+  /// found when the episode starts and flown open loop (the planner where it finds none).
   std::vector<ReferenceController> reference_controllers() const override;
   /// Arena, obstacles (the current episode's with a random layout), goal radius; the paths are
   /// flights with dt seconds per step.
