@@ -10,9 +10,13 @@
 #include "sacher/envs/registry.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/envs/uav_planner.h"
+#include "uav_flights.h"
 
 namespace sacher::envs {
 namespace {
+
+using testing::clean_arrivals;
+using testing::controller_named;
 
 UavConfig random_config() {
   UavConfig c;
@@ -192,40 +196,6 @@ TEST(UavLayouts, EveryFixedMapGoalIsReachable) {
   }
 }
 
-// Flies `controller` on `tasks`; the number of arrivals without any collision.
-int clean_arrivals(UavEnv& env, const ReferenceController& controller,
-                   const std::vector<Task>& tasks) {
-  const ControllerFn act = controller.make(0);
-  const int width = env.spec().obs_dim + env.spec().goal_dim;
-  std::vector<float> row(width);
-  int clean = 0;
-  for (const Task& task : tasks) {
-    const GoalObs* obs = &env.reset(task);
-    bool collided = false;
-    for (;;) {
-      std::copy(obs->observation.begin(), obs->observation.end(), row.begin());
-      std::copy(obs->desired_goal.begin(), obs->desired_goal.end(), row.end() - 2);
-      float action = 0;
-      act(row.data(), &action);
-      const StepResult& r = env.step(&action);
-      collided = collided || r.info.collision;
-      if (r.terminated || r.truncated) {
-        clean += r.info.success && !collided;
-        break;
-      }
-      obs = &r.obs;
-    }
-  }
-  return clean;
-}
-
-const ReferenceController& controller_named(const std::vector<ReferenceController>& all,
-                                            const std::string& name) {
-  for (const auto& c : all)
-    if (c.name == name) return c;
-  throw core::Error("no controller " + name);
-}
-
 TEST(UavLayouts, ThePlannerReferenceIsOfferedWithRandomLayoutsAndBeatsPursuit) {
   // The map-aware planner is a reference of random layouts by default, of the fixed map on
   // request; through the controller interface it flies what plan_flight_path + WaypointPursuit
@@ -238,9 +208,8 @@ TEST(UavLayouts, ThePlannerReferenceIsOfferedWithRandomLayoutsAndBeatsPursuit) {
   core::Rng rng(20220614);
   std::vector<Task> tasks;
   for (int i = 0; i < 200; ++i) tasks.push_back(env.sample_task(rng));
-  const auto controllers = env.reference_controllers();
-  const int planner = clean_arrivals(env, controller_named(controllers, "planner"), tasks);
-  const int pursuit = clean_arrivals(env, controller_named(controllers, "pursuit"), tasks);
+  const int planner = clean_arrivals(env, controller_named(env, "planner"), tasks);
+  const int pursuit = clean_arrivals(env, controller_named(env, "pursuit"), tasks);
   EXPECT_GE(planner, 156);
   EXPECT_GT(planner, pursuit + 60);
   // AND on random layouts it beats pursuit as well (the same 100 tasks for both)
@@ -248,11 +217,10 @@ TEST(UavLayouts, ThePlannerReferenceIsOfferedWithRandomLayoutsAndBeatsPursuit) {
   core::Rng rng2(20220614);
   std::vector<Task> random_tasks;
   for (int i = 0; i < 100; ++i) random_tasks.push_back(random.sample_task(rng2));
-  const auto random_controllers = random.reference_controllers();
   const int random_planner =
-      clean_arrivals(random, controller_named(random_controllers, "planner"), random_tasks);
+      clean_arrivals(random, controller_named(random, "planner"), random_tasks);
   const int random_pursuit =
-      clean_arrivals(random, controller_named(random_controllers, "pursuit"), random_tasks);
+      clean_arrivals(random, controller_named(random, "pursuit"), random_tasks);
   std::printf("planner: fixed %d / 200 clean (pursuit %d); random layouts %d / 100 (pursuit %d)\n",
               planner, pursuit, random_planner, random_pursuit);
   EXPECT_GT(random_planner, random_pursuit + 20);

@@ -13,6 +13,7 @@
 #include "sacher/core/rng.h"
 #include "sacher/envs/uav_env.h"
 #include "sacher/envs/uav_planner.h"
+#include "uav_flights.h"
 
 namespace sacher::envs {
 namespace {
@@ -149,36 +150,10 @@ TEST(UavSearch, OnRandomMapsWithWallsEveryPlanFliesCleanlyAndEveryUnforcedTaskHa
   EXPECT_GT(forced, 5);
 
   // AND the env's reference controller "search" flies the same through the controller interface
-  ControllerFn search, planner;
-  for (const auto& c : env.reference_controllers()) {
-    if (c.name == "search") search = c.make(0);
-    if (c.name == "planner") planner = c.make(0);
-  }
-  ASSERT_TRUE(search && planner);
-  auto clean_arrivals = [&](const ControllerFn& act) {
-    const int width = env.spec().obs_dim + env.spec().goal_dim;
-    std::vector<float> row(width);
-    int arrivals = 0;
-    for (const Task& task : tasks) {
-      const GoalObs* obs = &env.reset(task);
-      bool collided = false;
-      for (;;) {
-        std::copy(obs->observation.begin(), obs->observation.end(), row.begin());
-        std::copy(obs->desired_goal.begin(), obs->desired_goal.end(), row.end() - 2);
-        float action = 0;
-        act(row.data(), &action);
-        const StepResult& r = env.step(&action);
-        collided = collided || r.info.collision;
-        if (r.terminated || r.truncated) {
-          arrivals += r.info.success && !collided;
-          break;
-        }
-        obs = &r.obs;
-      }
-    }
-    return arrivals;
-  };
-  const int by_search = clean_arrivals(search), by_planner = clean_arrivals(planner);
+  const int by_search =
+      testing::clean_arrivals(env, testing::controller_named(env, "search"), tasks);
+  const int by_planner =
+      testing::clean_arrivals(env, testing::controller_named(env, "planner"), tasks);
   std::printf("clean arrivals of 200: search %d, planner %d\n", by_search, by_planner);
   EXPECT_EQ(by_search, found);
   EXPECT_GT(by_search, by_planner);
