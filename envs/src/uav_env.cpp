@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "sacher/core/check.h"
+#include "sacher/core/csv.h"
 #include "sacher/envs/uav_planner.h"
 
 namespace sacher::envs {
@@ -249,7 +250,56 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
               action[0] = static_cast<float>(flight->follower->action(in[0], in[1], in[3], in[4]));
             };
       }};
-  return {random_controller(spec_.action_dim), straight, pursuit, planner, search};
+  // What the learners' sensed feature sets know, given to the search: the obstacles whose
+  // surface lies within sensor_range now (none remembered once out of sight), the walls (the
+  // position in the arena is an input of every feature set) and the model. It plans again
+  // whenever the obstacles in sight change, and every 5 steps while it has no plan.
+  ReferenceController sensed{
+      "search_sensed",
+      "model-aware, sees only the obstacles within sensor_range (" +
+          core::format_number(config_.sensor_range) +
+          " m) and the walls: search_flight from the state reached whenever the obstacles in "
+          "sight change, no memory of those out of sight",
+      [config, new_episode, task_of](uint64_t) -> ControllerFn {
+        struct Sight {
+          Flight flight;
+          int steps = 0;               // env steps of the episode so far
+          std::vector<char> in_sight;  // per map slot, when the plan was made
+          bool planned = false;
+        };
+        auto sight = std::make_shared<Sight>();
+        return [config, new_episode, task_of, sight](const float* in, float* action) {
+          Sight& s = *sight;
+          if (new_episode(s.flight, in)) {
+            s = Sight{s.flight};
+            s.flight.actions.clear();
+          }
+          const Task task = task_of(in);
+          UavMap map = uav_map(config, task);
+          std::vector<char> in_sight(map.obstacles.size());
+          for (size_t k = 0; k < map.obstacles.size(); ++k) {
+            const Obstacle& o = map.obstacles[k];
+            in_sight[k] = std::hypot(o.x - in[0], o.y - in[1]) - o.r <= config.sensor_range;
+          }
+          if (in_sight != s.in_sight || (!s.planned && s.steps % 5 == 0)) {
+            std::vector<Obstacle> seen;
+            for (size_t k = 0; k < map.obstacles.size(); ++k)
+              if (in_sight[k]) seen.push_back(map.obstacles[k]);
+            map.obstacles = std::move(seen);
+            const UavState state{in[0], in[1], in[2], in[3], in[4]};
+            auto found = search_flight(config, map, state, s.steps, {task[3], task[4]});
+            // Where none is found (a collision has become certain), the last plan goes on.
+            if (found) s.flight.actions = std::move(*found), s.flight.next = 0;
+            s.planned = found.has_value();
+            s.in_sight = std::move(in_sight);
+          }
+          ++s.steps;
+          action[0] = s.flight.next < s.flight.actions.size()
+                          ? static_cast<float>(s.flight.actions[s.flight.next++])
+                          : 0.0f;
+        };
+      }};
+  return {random_controller(spec_.action_dim), straight, pursuit, planner, search, sensed};
 }
 
 UavState uav_kinematics_step(const UavConfig& c, UavState s, double tau) {

@@ -100,6 +100,13 @@ class DistanceField {
 
 std::optional<std::vector<double>> search_flight(const UavConfig& config, const Task& task,
                                                  const FlightSearchOptions& options) {
+  const UavState start{task[0], task[1], config.z0, task[2], config.psi_dot0};
+  return search_flight(config, uav_map(config, task), start, 0, {task[3], task[4]}, options);
+}
+
+std::optional<std::vector<double>> search_flight(const UavConfig& config, UavMap map,
+                                                 const UavState& start, int steps_flown,
+                                                 Point2 goal, const FlightSearchOptions& options) {
   SACHER_CHECK(options.hold_steps >= 1 && !options.actions.empty() && options.cell > 0 &&
                    options.heading_bins >= 1 && options.yaw_rate_bin > 0 && options.weight >= 1.0 &&
                    options.max_expansions >= 1,
@@ -108,14 +115,13 @@ std::optional<std::vector<double>> search_flight(const UavConfig& config, const 
   for (double a : options.actions)
     SACHER_CHECK(a >= -1.0 && a <= 1.0,
                  "search_flight: the actions are in units of tau_max, in [-1, 1]; got " << a);
-  UavMap map = uav_map(config, task);
   for (auto& o : map.obstacles) o.r += kSafety;
   if (map.walls) {
     map.x_min += kSafety, map.x_max -= kSafety;
     map.y_min += kSafety, map.y_max -= kSafety;
   }
   // The goal as the env holds it (float), and the radius the search must reach.
-  const double gx = static_cast<float>(task[3]), gy = static_cast<float>(task[4]);
+  const double gx = static_cast<float>(goal[0]), gy = static_cast<float>(goal[1]);
   const double reach = config.goal_radius - kSafety;
   const DistanceField field(map, {gx, gy}, reach, options.cell, map.walls ? 0.0 : 4.0);
   const double step_length = config.v1 * config.dt;
@@ -136,8 +142,7 @@ std::optional<std::vector<double>> search_flight(const UavConfig& config, const 
     return static_cast<uint64_t>(ix | iy << 16 | ipsi << 32 | irate << 48);
   };
   std::vector<Node> nodes;
-  const UavState start{task[0], task[1], config.z0, task[2], config.psi_dot0};
-  nodes.push_back({start, 0, -1, 0.0});
+  nodes.push_back({start, steps_flown, -1, 0.0});
   std::unordered_set<uint64_t> visited{key(start)};
   // f = steps flown + weight x steps still to fly by the field; ties to the older node.
   using Entry = std::pair<double, int>;

@@ -201,7 +201,7 @@ TEST(UavLayouts, ThePlannerReferenceIsOfferedWithRandomLayoutsAndBeatsPursuit) {
   // request; through the controller interface it flies what plan_flight_path + WaypointPursuit
   // fly directly (tests/envs/test_uav_planner.cpp: 165 of these 200 fixed tasks clean).
   EXPECT_EQ(UavEnv().reference_controllers().size(), 3u);
-  EXPECT_EQ(UavEnv(random_config()).reference_controllers().back().name, "search");
+  EXPECT_NO_THROW(controller_named(UavEnv(random_config()), "planner"));
   UavConfig fixed;
   fixed.planner_reference = true;
   UavEnv env(fixed);

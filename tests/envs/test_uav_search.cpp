@@ -159,6 +159,29 @@ TEST(UavSearch, OnRandomMapsWithWallsEveryPlanFliesCleanlyAndEveryUnforcedTaskHa
   EXPECT_GT(by_search, by_planner);
 }
 
+TEST(UavSearch, TheSensedSearchFliesWhatTheSensorAllows) {
+  // GIVEN the same 200 tasks of random maps with walls (17 forced)
+  std::vector<Task> tasks;
+  core::Rng rng(20220614);
+  UavEnv draw(random_walls());
+  for (int i = 0; i < 200; ++i) tasks.push_back(draw.sample_task(rng));
+  // WHEN search_sensed flies them seeing the obstacles within the feature sets' 5 m, and
+  // within 1 m
+  auto clean_within = [&](double range) {
+    UavConfig config = random_walls();
+    config.sensor_range = range;
+    UavEnv env(config);
+    return testing::clean_arrivals(env, testing::controller_named(env, "search_sensed"), tasks);
+  };
+  const int five = clean_within(5.0), one = clean_within(1.0);
+  std::printf("search_sensed: clean arrivals of 200 within 5 m %d, within 1 m %d\n", five, one);
+  // THEN (measured: 183 and 124) 5 m of sight flies nearly every unforced task, replanning
+  // round the obstacles as they come into view, and 1 m of sight comes too late to turn away
+  EXPECT_GE(five, 178);
+  EXPECT_LE(five, 183);
+  EXPECT_LT(one, five - 30);
+}
+
 TEST(UavSearch, OfferedInArrivalModeOnly) {
   UavConfig touchdown = random_walls();
   touchdown.success_mode = "touchdown";
@@ -168,7 +191,8 @@ TEST(UavSearch, OfferedInArrivalModeOnly) {
     return out;
   };
   EXPECT_EQ(names(UavEnv(random_walls())),
-            (std::vector<std::string>{"random", "straight", "pursuit", "planner", "search"}));
+            (std::vector<std::string>{"random", "straight", "pursuit", "planner", "search",
+                                      "search_sensed"}));
   EXPECT_EQ(names(UavEnv(touchdown)),
             (std::vector<std::string>{"random", "straight", "pursuit", "planner"}));
   EXPECT_EQ(names(UavEnv(UavConfig())),

@@ -53,7 +53,8 @@ struct UavConfig {
   double obstacle_radius_max = 1.5;
   double obstacle_gap = 1.0;  ///< random layouts: least surface-to-surface gap [m]
   uint64_t layout_seed = 0;   ///< mixed into each map's draw: another seed, other maps
-  /// Offer the map-aware reference controllers "planner" and (arrival mode) "search"
+  /// Offer the map-aware reference controllers "planner" and (arrival mode) "search" and
+  /// "search_sensed"
   /// (uav_planner.h); unset: with random layouts only, so the fixed map's reports keep their
   /// reference rows.
   std::optional<bool> planner_reference;
@@ -146,7 +147,9 @@ class UavEnv final : public GoalEnv {
   /// planner_reference, "planner" (map-aware): plan_flight_path on the episode's map when the
   /// episode starts, flown by WaypointPursuit (a straight line to the goal where none exists),
   /// and in arrival mode "search" (map- and model-aware): search_flight's torque sequence,
-  /// found when the episode starts and flown open loop (the planner where it finds none).
+  /// found when the episode starts and flown open loop (the planner where it finds none), and
+  /// "search_sensed": search_flight on the obstacles within sensor_range only, made again from
+  /// the state reached whenever the obstacles in sight change.
   std::vector<ReferenceController> reference_controllers() const override;
   /// Arena, obstacles (the current episode's with a random layout), goal radius; the paths are
   /// flights with dt seconds per step.

@@ -131,5 +131,11 @@ struct FlightSearchOptions {
 /// (success_mode: arrival) only: in landing mode the goal must be reached at touchdown.
 std::optional<std::vector<double>> search_flight(const UavConfig& config, const Task& task,
                                                  const FlightSearchOptions& options = {});
+/// The same from any state of an episode that has flown `steps_flown` steps, on `map` (for
+/// instance only the obstacles a sensor sees), to the goal disc round `goal`.
+std::optional<std::vector<double>> search_flight(const UavConfig& config, UavMap map,
+                                                 const UavState& start, int steps_flown,
+                                                 Point2 goal,
+                                                 const FlightSearchOptions& options = {});
 
 }  // namespace sacher::envs
