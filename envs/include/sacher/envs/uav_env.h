@@ -53,10 +53,9 @@ struct UavConfig {
   double obstacle_radius_max = 1.5;
   double obstacle_gap = 1.0;  ///< random layouts: least surface-to-surface gap [m]
   uint64_t layout_seed = 0;   ///< mixed into each map's draw: another seed, other maps
-  /// Offer the map-aware reference controllers "planner" and (arrival mode) "search" and
-  /// "search_sensed"
-  /// (uav_planner.h); unset: with random layouts only, so the fixed map's reports keep their
-  /// reference rows.
+  /// Offer the map-aware reference controllers "planner" and, in arrival mode, "search" and
+  /// "search_sensed" (uav_planner.h); unset: with random layouts only, so the fixed map's
+  /// reports keep their reference rows.
   std::optional<bool> planner_reference;
   int sensed_obstacles = 3;   ///< k of the "sensed_nearest" feature set
   int rays = 16;              ///< rays of the "range_sensor" feature set, evenly round the body
