@@ -8,6 +8,8 @@
 # n = 40's calibration seed), so n = 30 gets at least the budget and schedule that the harder
 # task needed; nothing was chosen at n = 30. Seeds 0-3; the test split is flown once, after.
 # Not run yet (2026-12-25).
+# SAC and DDPG without HER run in bit_flipping_n30_without_her.yaml, for a sixth of the budget
+# (the file says why).
 name: bit_flipping_n30
 env:
   name: bit_flipping
@@ -16,13 +18,9 @@ algorithms:
   - name: sacher
     agent: {gamma: 0.98, initial_alpha: 0.05, target_min: -50, target_max: 0}
     replay: {her_strategy: future, her_k: 4, her_variant: sampled}
-  - name: sac
-    agent: {gamma: 0.98, initial_alpha: 0.05, target_min: -50, target_max: 0}
   - name: ddpg_her
     agent: {gamma: 0.98, lr_actor: 1.0e-3, lr_critic: 1.0e-3, target_min: -50, target_max: 0}
     replay: {her_strategy: future, her_k: 4, her_variant: sampled}
-  - name: ddpg
-    agent: {gamma: 0.98, lr_actor: 1.0e-3, lr_critic: 1.0e-3, target_min: -50, target_max: 0}
 seeds: [0, 1, 2, 3]
 train:
   epochs: 120

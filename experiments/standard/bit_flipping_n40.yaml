@@ -14,6 +14,8 @@
 #     over epochs 82 to 120: 91.8 % validation success after 191k env steps, 97 % on the curve
 #     tasks at epoch 120 (bit_flipping_n40_calibration4.yaml).
 # This file is that last schedule from scratch. Seeds 0-3; the test split is flown once, after.
+# SAC and DDPG without HER run in bit_flipping_n40_without_her.yaml, for a sixth of the budget
+# (the file says why).
 name: bit_flipping_n40
 env:
   name: bit_flipping
@@ -22,13 +24,9 @@ algorithms:
   - name: sacher
     agent: {gamma: 0.98, initial_alpha: 0.05, target_min: -50, target_max: 0}
     replay: {her_strategy: future, her_k: 4, her_variant: sampled}
-  - name: sac
-    agent: {gamma: 0.98, initial_alpha: 0.05, target_min: -50, target_max: 0}
   - name: ddpg_her
     agent: {gamma: 0.98, lr_actor: 1.0e-3, lr_critic: 1.0e-3, target_min: -50, target_max: 0}
     replay: {her_strategy: future, her_k: 4, her_variant: sampled}
-  - name: ddpg
-    agent: {gamma: 0.98, lr_actor: 1.0e-3, lr_critic: 1.0e-3, target_min: -50, target_max: 0}
 seeds: [0, 1, 2, 3]
 train:
   epochs: 120
