@@ -102,6 +102,18 @@ class SacherEnv(_EnvBase):
         is_success), collision and distance, and reached_observation where the reward needs it."""
         return self._core.step(action)
 
+    # Controllers that need no learning, as the report flies them beside the policies.
+    def reference_controllers(self):
+        """{name: what it does} of the env's reference controllers (random first; the UAV on
+        random maps adds the map-aware planner and the model-aware searches)."""
+        return dict(self._core.reference_controllers())
+
+    def reference_controller(self, name, seed=0):
+        """Reference controller `name` as a callable: controller(obs) -> action (agent units),
+        for the observations reset() and step() return. It keeps its episode's plan and starts
+        a new one where an observation does not follow from the last."""
+        return self._core.reference_controller(name, seed)
+
     def render(self):
         return None
 

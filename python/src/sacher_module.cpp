@@ -162,6 +162,59 @@ void check_finite(const float* a, int n, const std::string& what) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// A reference controller of an env (no learning: the report's random, pursuit, planner, ...).
+
+class PyController {
+ public:
+  PyController(std::string name, sacher::envs::ControllerFn act, const sacher::envs::EnvSpec& spec)
+      : name_(std::move(name)),
+        act_(std::move(act)),
+        obs_dim_(spec.obs_dim),
+        goal_dim_(spec.goal_dim),
+        action_dim_(spec.action_dim) {}
+
+  // The action (agent units in [-1, 1]) for an observation as reset() and step() return it.
+  // A controller may keep its episode's plan: it sees a new episode where the observation does
+  // not follow from the last one.
+  py::array_t<float> act(py::handle observation) {
+    std::vector<float> row(static_cast<size_t>(obs_dim_ + goal_dim_));
+    if (goal_dim_ == 0) {
+      copy_part(observation, "observation", obs_dim_, row.data());
+    } else {
+      if (!py::isinstance<py::dict>(observation))
+        throw py::type_error(name_ +
+                             ": expected the goal env's observation dict "
+                             "(observation, achieved_goal, desired_goal)");
+      const py::dict d = py::reinterpret_borrow<py::dict>(observation);
+      for (const char* key : {"observation", "desired_goal"})
+        if (!d.contains(key))
+          throw py::value_error(name_ + ": the observation dict has no '" + key + "'");
+      copy_part(d["observation"], "observation", obs_dim_, row.data());
+      copy_part(d["desired_goal"], "desired_goal", goal_dim_, row.data() + obs_dim_);
+    }
+    py::array_t<float> action(action_dim_);
+    act_(row.data(), action.mutable_data());
+    return action;
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  void copy_part(py::handle value, const char* what, int dim, float* out) const {
+    FloatArray a = real_array(value, what);
+    if (a.ndim() != 1 || a.shape(0) != dim)
+      throw py::value_error(name_ + ": " + what + ": expected shape (" + std::to_string(dim) +
+                            ",), got " + shape_text(a));
+    check_finite(a.data(), dim, what);
+    std::memcpy(out, a.data(), static_cast<size_t>(dim) * sizeof(float));
+  }
+
+  std::string name_;
+  sacher::envs::ControllerFn act_;
+  int obs_dim_, goal_dim_, action_dim_;
+};
+
+// ---------------------------------------------------------------------------------------------
 // One env.
 
 class PyEnv {
@@ -180,6 +233,23 @@ class PyEnv {
     steps_ = 0;
     ended_ = false;
     return observation(obs);
+  }
+
+  // (name, what it does) of each reference controller, in the report's order.
+  std::vector<std::pair<std::string, std::string>> reference_controllers() const {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& c : env_->reference_controllers()) out.emplace_back(c.name, c.description);
+    return out;
+  }
+
+  PyController reference_controller(const std::string& name, uint64_t seed) const {
+    std::string names;
+    for (const auto& c : env_->reference_controllers()) {
+      if (c.name == name) return PyController(name, c.make(seed), spec_);
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    throw py::value_error(name_ + " env has no reference controller '" + name +
+                          "' (it has: " + names + ")");
   }
 
   py::tuple step(py::handle action) {
@@ -537,8 +607,15 @@ PYBIND11_MODULE(_sacher, m) {
       .def("compute_terminated", &PyEnv::compute_terminated, py::arg("reached_observation"),
            py::arg("achieved_goal"), py::arg("desired_goal"))
       .def("sample_task", &PyEnv::sample_task, py::arg("seed"))
+      .def("reference_controllers", &PyEnv::reference_controllers)
+      .def("reference_controller", &PyEnv::reference_controller, py::arg("name"),
+           py::arg("seed") = 0)
       .def("rng_state", &PyEnv::rng_state)
       .def("set_rng_state", &PyEnv::set_rng_state, py::arg("state"));
+
+  py::class_<PyController>(m, "ReferenceController")
+      .def_property_readonly("name", &PyController::name)
+      .def("__call__", &PyController::act, py::arg("observation"));
 
   py::class_<PyVectorEnv>(m, "VectorEnv")
       .def(py::init<const std::string&, int, const py::dict&, bool>(), py::arg("name"),

@@ -248,3 +248,57 @@ def test_gymnasium_takes_the_envs_as_they_are(env_name):
     wrapped = gymnasium.make(f"sacher/{env_of(env_name)}", **ENVS[env_name])
     obs, _ = wrapped.reset(seed=0)
     assert wrapped.observation_space.contains(obs)
+
+
+def clean_arrivals(env, controller, seeds):
+    """Episodes (the first task of each seed) that `controller` flies to the goal with no
+    collision on any step."""
+    clean = 0
+    for seed in seeds:
+        obs, _ = env.reset(seed=seed)
+        collided = False
+        while True:
+            obs, _, terminated, truncated, info = env.step(controller(obs))
+            collided |= info["collision"]
+            if terminated or truncated:
+                clean += info["success"] and not collided
+                break
+    return clean
+
+
+def test_reference_controllers_fly_the_env_from_python():
+    # The UAV on random maps with walls offers the report's references; on the first tasks of
+    # seeds 0-29 (measured 2026-12-25: pursuit 17, planner 25, search 26, search_sensed 26)
+    # the map-aware ones beat the map-blind pursuit and the model-aware search does best.
+    env = sacher.make("uav", layout="random", walls=True)
+    assert list(env.reference_controllers()) == ["random", "straight", "pursuit", "planner",
+                                                 "search", "search_sensed"]
+    assert "model-aware" in env.reference_controllers()["search"]
+    flown = {name: clean_arrivals(env, env.reference_controller(name), range(30))
+             for name in ("pursuit", "planner", "search")}
+    assert flown["search"] >= flown["planner"] > flown["pursuit"]
+    assert flown["search"] >= 24
+    # Bit flipping's oracle flips exactly the differing bits: one step to the goal
+    bits = sacher.make("bit_flipping", n_bits=10)
+    obs, _ = bits.reset(seed=3)
+    _, reward, terminated, _, info = bits.step(bits.reference_controller("oracle")(obs))
+    assert reward == 0.0 and terminated and info["success"]
+    # An env without a goal takes its flat observation
+    pendulum = sacher.make("pendulum")
+    obs, _ = pendulum.reset(seed=1)
+    action = pendulum.reference_controller("random", seed=2)(obs)
+    assert action.shape == (1,) and -1.0 <= action[0] <= 1.0
+
+
+def test_reference_controllers_name_bad_input():
+    env = sacher.make("uav", layout="random", walls=True)
+    with pytest.raises(ValueError, match="no reference controller 'nope' .*search_sensed"):
+        env.reference_controller("nope")
+    planner = env.reference_controller("planner")
+    obs, _ = env.reset(seed=0)
+    with pytest.raises(TypeError, match="observation dict"):
+        planner(obs["observation"])
+    with pytest.raises(ValueError, match=r"observation: expected shape \(41,\), got \(3,\)"):
+        planner({"observation": np.zeros(3), "desired_goal": obs["desired_goal"]})
+    with pytest.raises(ValueError, match="no 'desired_goal'"):
+        planner({"observation": obs["observation"]})
