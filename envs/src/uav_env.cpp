@@ -253,7 +253,7 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
   // What the learners' sensed feature sets know, given to the search: the obstacles whose
   // surface lies within sensor_range now (none remembered once out of sight), the walls (the
   // position in the arena is an input of every feature set) and the model. It plans again
-  // whenever the obstacles in sight change, and every 5 steps while it has no plan.
+  // when the episode starts and whenever the obstacles in sight change.
   ReferenceController sensed{
       "search_sensed",
       "model-aware, sees only the obstacles within sensor_range (" +
@@ -265,7 +265,6 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
           Flight flight;
           int steps = 0;               // env steps of the episode so far
           std::vector<char> in_sight;  // per map slot, when the plan was made
-          bool planned = false;
         };
         auto sight = std::make_shared<Sight>();
         return [config, new_episode, task_of, sight](const float* in, float* action) {
@@ -281,7 +280,7 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
             const Obstacle& o = map.obstacles[k];
             in_sight[k] = std::hypot(o.x - in[0], o.y - in[1]) - o.r <= config.sensor_range;
           }
-          if (in_sight != s.in_sight || (!s.planned && s.steps % 5 == 0)) {
+          if (s.steps == 0 || in_sight != s.in_sight) {
             std::vector<Obstacle> seen;
             for (size_t k = 0; k < map.obstacles.size(); ++k)
               if (in_sight[k]) seen.push_back(map.obstacles[k]);
@@ -290,7 +289,6 @@ std::vector<ReferenceController> UavEnv::reference_controllers() const {
             auto found = search_flight(config, map, state, s.steps, {task[3], task[4]});
             // Where none is found (a collision has become certain), the last plan goes on.
             if (found) s.flight.actions = std::move(*found), s.flight.next = 0;
-            s.planned = found.has_value();
             s.in_sight = std::move(in_sight);
           }
           ++s.steps;

@@ -2,7 +2,9 @@
 // sequences for one that keeps the UAV out of every obstacle for a horizon, and how long a
 // start can hold its heading before none is left (see uav_env.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "sacher/core/check.h"
 #include "sacher/envs/uav_env.h"
@@ -11,11 +13,63 @@
 namespace sacher::envs {
 namespace {
 
+// Whether nothing of the map lies within `reach` m of (x, y): then no flight of that length
+// from there can collide, whatever its actions.
+bool nothing_within(const UavMap& map, double x, double y, double reach) {
+  if (map.walls && std::min({x - map.x_min, map.x_max - x, y - map.y_min, map.y_max - y}) <= reach)
+    return false;
+  for (const auto& o : map.obstacles)
+    if (std::hypot(x - o.x, y - o.y) - o.r <= reach) return false;
+  return true;
+}
+
+// The least cos(psi) over the interval [lo, hi] of headings.
+double least_cos(double lo, double hi) {
+  if (hi - lo >= 2 * M_PI) return -1.0;
+  const double pi_at =
+      M_PI + 2 * M_PI * std::ceil((lo - M_PI) / (2 * M_PI));  // first pi + 2 pi m >= lo
+  return pi_at <= hi ? -1.0 : std::min(std::cos(lo), std::cos(hi));
+}
+
+// Whether every flight of `steps_left` steps from k leaves the arena through one wall, whatever
+// its torques: the heading after j steps lies within psi + j dt psi_dot +- tau_max dt^2 j (j - 1)
+// / 2, so the progress towards a wall after m steps is at least v1 dt times the sum of the least
+// cosines over those intervals. Where that passes the wall (by more than rounding) within
+// steps_left steps, every branch below k collides and the search may skip them all.
+bool wall_certain(const UavConfig& c, const UavMap& map, const UavState& k, int steps_left) {
+  if (!map.walls) return false;
+  const double step = c.v1 * c.dt, spread = c.tau_max * c.dt * c.dt;
+  // Each wall: the heading of its outward normal and the distance to it.
+  const std::array<std::pair<double, double>, 4> walls = {{{0.0, map.x_max - k.x},
+                                                           {M_PI / 2, map.y_max - k.y},
+                                                           {M_PI, k.x - map.x_min},
+                                                           {-M_PI / 2, k.y - map.y_min}}};
+  for (const auto& [normal, distance] : walls) {
+    if (distance > steps_left * step) continue;  // out of reach
+    double progress = 0.0;
+    for (int j = 0; j < steps_left; ++j) {
+      const double centre = k.psi + j * c.dt * k.psi_dot - normal;
+      const double half = spread * j * (j - 1) / 2.0;
+      progress += step * least_cos(centre - half, centre + half);
+      if (progress > distance + 1e-6) return true;
+    }
+  }
+  return false;
+}
+
 // Appends to `actions` a sequence of `hold`-step constant actions in {+1, -1, 0} that stays
 // clear of the map for `steps_left` more steps; false (actions unchanged) if none does.
 bool find_clear_path(const UavConfig& c, const UavMap& map, const UavState& k, int steps_left,
                      int hold, std::vector<double>& actions) {
   if (steps_left <= 0) return true;
+  // Where the rest of the flight cannot reach anything (each step moves v1 dt), the search below
+  // would take its first branch, +1, at every level and succeed: append that at once. The
+  // millimetre keeps the shortcut on the safe side of rounding.
+  if (nothing_within(map, k.x, k.y, steps_left * c.v1 * c.dt + 1e-3)) {
+    actions.insert(actions.end(), steps_left, 1.0);
+    return true;
+  }
+  if (wall_certain(c, map, k, steps_left)) return false;
   const int n = std::min(hold, steps_left);
   for (double a : {1.0, -1.0, 0.0}) {
     UavState next = k;

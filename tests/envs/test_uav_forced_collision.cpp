@@ -3,7 +3,10 @@
 // the start margin (uav_start_margin) along a straight line and against collision_forced.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sacher/core/check.h"
+#include "sacher/core/rng.h"
 #include "sacher/envs/point_env.h"
 #include "sacher/envs/uav_env.h"
 
@@ -141,6 +144,53 @@ TEST(UavForcedCollision, StartMarginIsMinusOneExactlyWhereACollisionIsForced) {
   }
   EXPECT_GT(forced, 0);
   EXPECT_GT(tight, 0);  // some starts can wait a little, not long
+}
+
+// The search as first written, without its two shortcuts (nothing within reach: take the first
+// branch at once; a wall certain to be hit: give up the branch).
+bool plain_clear_path(const UavConfig& c, const UavMap& map, const UavState& k, int steps_left,
+                      int hold, std::vector<double>& actions) {
+  if (steps_left <= 0) return true;
+  const int n = std::min(hold, steps_left);
+  for (double a : {1.0, -1.0, 0.0}) {
+    UavState next = k;
+    bool hit = false;
+    for (int i = 0; i < n && !hit; ++i) {
+      next = uav_kinematics_step(c, next, c.tau_max * a);
+      hit = map.collides(next.x, next.y);
+    }
+    if (hit) continue;
+    actions.insert(actions.end(), n, a);
+    if (plain_clear_path(c, map, next, steps_left - n, hold, actions)) return true;
+    actions.resize(actions.size() - n);
+  }
+  return false;
+}
+
+TEST(UavForcedCollision, TheShortcutsFindWhatThePlainSearchFinds) {
+  // GIVEN 300 tasks of random maps with walls and 300 of the fixed map with walls (where the
+  // wall shortcut prunes most), at a 3 s horizon so that the plain search stays quick
+  int forced = 0;
+  for (const bool random : {true, false}) {
+    UavConfig config;
+    config.walls = true;
+    if (random) config.layout = "random";
+    UavEnv env(config);
+    core::Rng rng(5);
+    for (int i = 0; i < 300; ++i) {
+      const Task task = env.sample_task(rng);
+      // WHEN both search from the start
+      const auto found = uav_clear_start(config, task, 30, 2);
+      std::vector<double> plain;
+      const bool plain_found = plain_clear_path(
+          config, uav_map(config, task), {task[0], task[1], config.z0, task[2], 0.0}, 30, 2, plain);
+      // THEN they agree on whether a clear path exists, and on the path itself
+      ASSERT_EQ(found.has_value(), plain_found) << "task " << i;
+      if (found) EXPECT_EQ(*found, plain) << "task " << i;
+      forced += !plain_found;
+    }
+  }
+  EXPECT_GT(forced, 20);  // the failing searches, where the wall shortcut works, are tested
 }
 
 TEST(UavForcedCollision, BadArgumentsAreNamedAndOtherEnvsCannotTell) {

@@ -203,7 +203,10 @@ class UavEnv final : public GoalEnv {
 /// so a UAV that starts close to an obstacle and heads for it cannot turn away in time. Searched
 /// depth first over actions +1, -1, 0 held for `hold_steps` steps each (an extreme turn is what a
 /// dodge needs; one-step holds find clear paths in the same tasks, tests/envs). 40 steps = 4 s,
-/// after which the yaw rate can be anything up to 2 rad/s.
+/// after which the yaw rate can be anything up to 2 rad/s. Two shortcuts leave what it finds
+/// unchanged (tests/envs: TheShortcutsFindWhatThePlainSearchFinds): where nothing lies within
+/// the rest of the flight's length, the first branch (+1) at every level is taken at once;
+/// where the least possible progress towards a wall passes it, the branch is given up.
 std::optional<std::vector<double>> uav_clear_start(const UavConfig& config, const Task& task,
                                                    int horizon_steps = 40, int hold_steps = 2);
 
