@@ -138,4 +138,13 @@ std::optional<std::vector<double>> search_flight(const UavConfig& config, UavMap
                                                  Point2 goal,
                                                  const FlightSearchOptions& options = {});
 
+/// The env's map-aware reference controllers, fed the raw row [x, y, z, psi, psi_dot, (the map),
+/// gx, gy] of `obs_dim` + 2 numbers: "planner" (plan_flight_path flown by WaypointPursuit), and
+/// in arrival mode "search" (search_flight's sequence flown open loop, the planner where it
+/// finds none) and "search_sensed" (search_flight on the obstacles within sensor_range only,
+/// again whenever those change). Each makes its plan when an episode starts: where the goal or
+/// the map changes or the UAV is not where the last step left it.
+std::vector<ReferenceController> uav_map_aware_controllers(const UavConfig& config, int obs_dim,
+                                                           bool arrival_mode);
+
 }  // namespace sacher::envs
