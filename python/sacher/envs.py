@@ -102,6 +102,19 @@ class SacherEnv(_EnvBase):
         is_success), collision and distance, and reached_observation where the reward needs it."""
         return self._core.step(action)
 
+    # Tasks, and the ones no controller can fly cleanly.
+    def sample_task(self, seed):
+        """The first task of the env's task stream seeded by `seed`, as reset(options={"task":
+        ...}) takes it (the UAV: [x0, y0, psi0, gx, gy] and, on random maps, the map)."""
+        return self._core.sample_task(seed)
+
+    def collision_forced(self, task):
+        """Whether every flight of `task` collides (the UAV: no torque sequence avoids the
+        obstacles from the start, or no path reaches the goal); None where the env cannot tell.
+        Such tasks bound the clean success any controller can reach."""
+        task = [float(v) for v in np.asarray(task, dtype=np.float64).ravel()]
+        return self._core.collision_forced(task)
+
     # Controllers that need no learning, as the report flies them beside the policies.
     def reference_controllers(self):
         """{name: what it does} of the env's reference controllers (random first; the UAV on

@@ -303,6 +303,12 @@ class PyEnv {
     return env_->sample_task(rng);
   }
 
+  // Whether no controller can fly `task` without a collision (None where the env cannot tell):
+  // the tasks that bound clean success.
+  std::optional<bool> collision_forced(const std::vector<double>& task) const {
+    return env_->collision_forced(task);
+  }
+
  private:
   struct Rows {
     py::ssize_t n = 0;
@@ -607,6 +613,7 @@ PYBIND11_MODULE(_sacher, m) {
       .def("compute_terminated", &PyEnv::compute_terminated, py::arg("reached_observation"),
            py::arg("achieved_goal"), py::arg("desired_goal"))
       .def("sample_task", &PyEnv::sample_task, py::arg("seed"))
+      .def("collision_forced", &PyEnv::collision_forced, py::arg("task"))
       .def("reference_controllers", &PyEnv::reference_controllers)
       .def("reference_controller", &PyEnv::reference_controller, py::arg("name"),
            py::arg("seed") = 0)

@@ -290,6 +290,22 @@ def test_reference_controllers_fly_the_env_from_python():
     assert action.shape == (1,) and -1.0 <= action[0] <= 1.0
 
 
+def test_forced_collisions_bound_what_the_search_flies():
+    # The first tasks of seeds 0-29 of random maps with walls: the model-aware search flies
+    # exactly the tasks without a forced collision (tests/envs: 183 of 183 on 200 tasks)
+    env = sacher.make("uav", layout="random", walls=True)
+    search = env.reference_controller("search")
+    forced = 0
+    for seed in range(30):
+        task = env.sample_task(seed)
+        obs, _ = env.reset(options={"task": task})
+        assert np.array_equal(obs["observation"], env.reset(seed=seed)[0]["observation"])
+        forced += env.collision_forced(task)
+        assert clean_arrivals(env, search, [seed]) == (0 if env.collision_forced(task) else 1)
+    assert 0 < forced < 10
+    assert sacher.make("pendulum").collision_forced([0.5, 0.0]) is None
+
+
 def test_reference_controllers_name_bad_input():
     env = sacher.make("uav", layout="random", walls=True)
     with pytest.raises(ValueError, match="no reference controller 'nope' .*search_sensed"):
