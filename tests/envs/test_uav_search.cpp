@@ -182,6 +182,26 @@ TEST(UavSearch, TheSensedSearchFliesWhatTheSensorAllows) {
   EXPECT_LT(one, five - 30);
 }
 
+TEST(UavSearch, SearchingAtEveryStepFromWhatIsInSightFliesThemToo) {
+  // GIVEN the first 60 of those tasks (7 forced)
+  const UavConfig config = random_walls();
+  UavEnv env(config);
+  core::Rng rng(20220614);
+  std::vector<Task> tasks;
+  for (int i = 0; i < 60; ++i) tasks.push_back(env.sample_task(rng));
+  // WHEN the sensed search plans afresh at every step, keeping no plan: its torque follows from
+  // what the row shows now, as a feed-forward policy's does
+  const int reactive = testing::clean_arrivals(
+      env, sensed_search_controller(config, env.spec().obs_dim, true), tasks);
+  const int whole_map =
+      testing::clean_arrivals(env, testing::controller_named(env, "search"), tasks);
+  std::printf("clean arrivals of 60: searching at every step within 5 m %d, whole map %d\n",
+              reactive, whole_map);
+  // THEN (measured: 53 and 53) it flies every task the whole map's search flies
+  EXPECT_EQ(reactive, whole_map);
+  EXPECT_GE(whole_map, 50);
+}
+
 TEST(UavSearch, OfferedInArrivalModeOnly) {
   UavConfig touchdown = random_walls();
   touchdown.success_mode = "touchdown";

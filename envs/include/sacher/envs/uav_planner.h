@@ -147,4 +147,10 @@ std::optional<std::vector<double>> search_flight(const UavConfig& config, UavMap
 std::vector<ReferenceController> uav_map_aware_controllers(const UavConfig& config, int obs_dim,
                                                            bool arrival_mode);
 
+/// The controller behind "search_sensed": search_flight on the obstacles whose surface lies
+/// within config.sensor_range of the UAV (none remembered), from the state reached, when an
+/// episode starts and whenever the obstacles in sight change; with `every_step`, at every step,
+/// so that its action follows from the current row alone (as a feed-forward policy's does).
+ControllerFn sensed_search_controller(const UavConfig& config, int obs_dim, bool every_step);
+
 }  // namespace sacher::envs
