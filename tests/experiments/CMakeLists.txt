@@ -1,6 +1,6 @@
 # Experiment files, the trainer (resume, determinism) and learning on the toy env.
-sacher_add_test(test_experiments SOURCES test_experiment_config.cpp test_scores.cpp test_trainer.cpp LIBS sacher::experiments)
-sacher_add_test(test_learning SOURCES test_learning.cpp LIBS sacher::experiments TIMEOUT 600)
+sacher_add_test(test_experiments SHARDS 3 SOURCES test_experiment_config.cpp test_scores.cpp test_trainer.cpp LIBS sacher::experiments)
+sacher_add_test(test_learning SHARDS 3 SOURCES test_learning.cpp LIBS sacher::experiments TIMEOUT 600)
 # The command line on bad input, and a SIGKILLed experiment resumed to the same progress.csv.
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:sacher>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -20,5 +20,11 @@ add_test(NAME results_regenerate
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --sacher $<TARGET_FILE:sacher> regenerate --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(results_regenerate PROPERTIES TIMEOUT 1200)
+# COST: seconds in a clean CI run. ctest -j starts the costliest tests first, so that the
+# long scripts run beside the short suites instead of after them (a fresh clone has no
+# Testing/Temporary/CTestCostData.txt to order by).
+set_tests_properties(results_regenerate PROPERTIES COST 190)
+set_tests_properties(smoke_kill_torture PROPERTIES COST 120)
+set_tests_properties(cli_bad_input PROPERTIES COST 105)
 add_test(NAME results_prose
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_prose.py)

@@ -213,8 +213,11 @@ TEST(Trainer, KilledAfterACheckpointAndRunAgainMatchesTheStraightRun) {
 }
 
 TEST(Trainer, ResumeWithInputFeaturesAndNStepReturnsMatchesTheStraightRun) {
-  expect_killed_and_resumed_matches_straight(parse_experiment(kUavLeversExperiment, "levers.yaml"),
-                                             "trainer_levers");
+  // 50 held-out tasks, not 1000: the final evaluation is not what this test compares, and four
+  // trial ends of 1000 UAV tasks (each with its forced-collision search) took most of a minute.
+  expect_killed_and_resumed_matches_straight(
+      parse_experiment(kUavLeversExperiment, "levers.yaml", {"evaluation.validation_episodes=50"}),
+      "trainer_levers");
 }
 
 TEST(HeldOut, TheTrialEvaluatesItsFinalPolicyOnTheTestSetAsSacherEvalWould) {
