@@ -120,9 +120,10 @@ std::string one_line(std::string s) {
   return s;
 }
 
-// Local trial processes, at most `workers` at a time, with a live progress view.
+// Local trial processes (forked copies of this one), at most `workers` at a time, with a live
+// progress view.
 int run_local(const ExperimentConfig& e, const std::string& run_dir,
-              const std::vector<int>& pending_trials, int workers, const std::string& exe) {
+              const std::vector<int>& pending_trials, int workers) {
   const auto trials = e.trials();
   std::map<pid_t, int> running;
   size_t next = 0;
@@ -201,6 +202,7 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
       const std::string dir = trial_dir(run_dir, trials[index].dir_name());
       const std::string console = run_folder::console_log(dir);
       const pid_t runner_pid = ::getpid();
+      std::fflush(nullptr);  // else the child would write the runner's buffered output again
       const pid_t pid = fork();
       SACHER_CHECK(pid >= 0, "cannot start a trial process (fork failed)");
       if (pid == 0) {
@@ -212,12 +214,22 @@ int run_local(const ExperimentConfig& e, const std::string& run_dir,
         if (fd >= 0) {
           dup2(fd, STDOUT_FILENO);
           dup2(fd, STDERR_FILENO);
+          ::close(fd);
         }
-        const std::string idx = std::to_string(index);
-        execl(exe.c_str(), exe.c_str(), "run-trial", run_dir.c_str(), "--trial", idx.c_str(),
-              static_cast<char*>(nullptr));
-        std::perror("exec");
-        _exit(127);
+        // The trial runs in the forked copy of this process, not in a new `sacher run-trial`:
+        // LibTorch is loaded already (a new process would spend ~0.5 s loading it again), and
+        // the runner has run no parallel work whose threads the copy would lack (OpenBLAS
+        // stops its pool on fork and restarts it when asked). _exit: the runner's destructors
+        // and atexit handlers are the runner's, not the trial's.
+        int code = 1;
+        try {
+          code = run_trial(run_dir, index);
+        } catch (const std::exception& ex) {
+          std::fprintf(stderr, "sacher: error: %s\n", ex.what());
+          code = 2;
+        }
+        std::fflush(nullptr);
+        _exit(code);
       }
       running[pid] = index;
     }
@@ -371,8 +383,7 @@ RunOutcome run_experiment(const RunOptions& o) {
   }
   int workers = o.workers >= 0 ? o.workers : e.runner.workers;
   if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
-  const int failed =
-      pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers, o.sacher_exe);
+  const int failed = pending_trials.empty() ? 0 : run_local(e, run_dir, pending_trials, workers);
   if (failed < 0) return {kInterruptedExit, run_dir, false};  // stopped: no report of a half run
   return {failed == 0 ? 0 : 1, run_dir, true};
 }
