@@ -4,7 +4,7 @@ env:
   goal_velocity: 0
   max_steps: 999
 algorithms: [{name: td3, preset: td3, agent: {algorithm: td3, input_features: raw, hidden: [400, 300], activation: relu, lr_actor: 0.001, lr_critic: 0.001, gamma: 0.99, tau: 0.005, batch_size: 256, actor_update_interval: 2, target_update_interval: 2, exploration_noise: 0.5, noise_type: ornstein_uhlenbeck, ou_theta: 0.15, ou_dt: 0.01, policy_noise: 0.2, noise_clip: 0.5, action_penalty: 0, target_min: 0, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: uniform, her_strategy: episode, her_k: 4, her_variant: stored, capacity: 1000000, n_step: 1}, train: {random_steps: 100, learning_starts: 100}}, {name: ddpg, preset: ddpg, agent: {algorithm: ddpg, input_features: raw, hidden: [400, 300], activation: relu, lr_actor: 0.001, lr_critic: 0.001, gamma: 0.99, tau: 0.005, batch_size: 256, actor_update_interval: 1, target_update_interval: 1, exploration_noise: 0.5, noise_type: ornstein_uhlenbeck, ou_theta: 0.15, ou_dt: 0.01, action_penalty: 0, target_min: 0, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: uniform, her_strategy: episode, her_k: 4, her_variant: stored, capacity: 1000000, n_step: 1}, train: {random_steps: 100, learning_starts: 100}}]
-seeds: [0, 1]
+seeds: [0, 1, 2, 3]
 train:
   epochs: 30
   steps_per_epoch: 10000
