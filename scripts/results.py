@@ -26,9 +26,9 @@ tables are made in a temporary folder and any difference from the committed ones
 (figures are not compared: matplotlib's bytes differ between machines). Without --check the
 reports also fly every committed policy that lacks it on the test split (`sacher report
 --test-split`, test_split.csv per trial). Either way committed policies are flown again
-(--replays sample: the first of each experiment on its validation tasks, `sacher eval
---test-set`, and that of the comparison and of parking on the test split too;
---replays all: every one on both), and a task that ends otherwise than its trial's
+(--replays sample: the first of each experiment on the first 200 of its validation tasks,
+`sacher eval --test-set --first 200`, and that of the comparison and of parking on the test
+split's first 200 too; --replays all: every one on both whole sets), and a task that ends otherwise than its trial's
 heldout.csv or test_split.csv says is an error.
 
 Paired task-by-task comparisons are `sacher compare --paired docs/results/A docs/results/B`.
@@ -277,20 +277,23 @@ def same_episode(flown, stored):
 SPLITS = {"validation": ("--test-set", "heldout.csv"), "test": ("--test-split", "test_split.csv")}
 
 
-def replay_problem(sacher, trial_dir, split="validation"):
+def replay_problem(sacher, trial_dir, split="validation", first=None):
     """One committed policy.pt flown again on its trial's tasks of SPLIT (validation: heldout.csv,
-    test: test_split.csv): None where every task ends as the file says, else the problem."""
+    test: test_split.csv), or on their FIRST tasks only: None where every task flown ends as the
+    file says, else the problem."""
     flag, name = SPLITS[split]
     policy, stored_csv = os.path.join(trial_dir, "policy.pt"), os.path.join(trial_dir, name)
     with tempfile.TemporaryDirectory() as tmp:
         episodes = os.path.join(tmp, "episodes.csv")
         run = subprocess.run([sacher, "eval", policy, flag, "--config",
-                              os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes],
+                              os.path.join(trial_dir, "config.yaml"), "--episodes-csv", episodes]
+                             + (["--first", str(first)] if first else []),
                              capture_output=True, text=True)
         if run.returncode != 0:
             return f"sacher eval {os.path.relpath(policy, ROOT)}: {run.stderr.strip()}"
         with open(episodes) as a, open(stored_csv) as b:
             flown, stored = list(csv.DictReader(a)), list(csv.DictReader(b))
+        stored = stored[:first] if first else stored
     differ = sum(not same_episode(x, y) for x, y in zip(flown, stored)) + abs(len(flown) - len(stored))
     if differ:
         return (f"{os.path.relpath(policy, ROOT)}: sacher eval {flag} differs from {name} on "
@@ -301,8 +304,12 @@ def replay_problem(sacher, trial_dir, split="validation"):
 
 
 # The experiments whose sampled policy is also flown again on the test split by --replays
-# sample: the comparison (the UAV) and one standard task, each a few tens of seconds.
+# sample: the comparison (the UAV) and one standard task.
 TEST_SPLIT_REPLAYS = ("comparison", "standard/parking")
+# --replays sample flies each sampled policy on the first REPLAY_TASKS tasks of its set (the
+# sets are drawn task after task from their seed, so these are the files' first rows): 1000
+# UAV tasks take 13-23 s a policy, and the comparison's 5000 test tasks 93 s (2026-12-25).
+REPLAY_TASKS = 200
 
 
 def replays(names, which):
@@ -531,7 +538,8 @@ def regenerate(args):
             os.makedirs(out, exist_ok=True)
             reports[name] = pool.submit(run_report, args.sacher, os.path.join(RESULTS, name), out,
                                         not args.check, not args.check)
-        flown = [pool.submit(replay_problem, args.sacher, trial, split)
+        first = REPLAY_TASKS if args.replays == "sample" else None
+        flown = [pool.submit(replay_problem, args.sacher, trial, split, first)
                  for trial, split in replays(names, args.replays)]
         for name in names:
             reports[name].result()
@@ -586,7 +594,8 @@ def main(argv=None):
     r = sub.add_parser("regenerate", help="the reports and the results blocks of the docs")
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
     r.add_argument("--replays", choices=("sample", "all"), default="sample",
-                   help="which committed policies to fly again: one per experiment (default) or all")
+                   help="which committed policies to fly again: one per experiment on its sets' first "
+                        "200 tasks (default) or all on their whole sets")
     args = parser.parse_args(argv)
     try:
         {"collect": collect, "regenerate": regenerate}[args.command](args)

@@ -28,6 +28,10 @@ void add_eval(CLI::App& app, int& /*exit_code*/) {
   cmd->add_flag("--test-split", o->test_split,
                 "the test split of the config (evaluation.test_split_seed, "
                 "test_split_episodes), as the trials' test_split.csv");
+  cmd->add_option("--first", r.first,
+                  "with --test-set or --test-split: only the set's first N tasks (the first N rows "
+                  "of heldout.csv or test_split.csv), a quick replay")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--json", r.summary_json,
                   "write the figures printed (success, collision, clean success, return, "
                   "final distance, length, forced share) as a JSON object");

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -187,6 +188,12 @@ void eval_policy(EvalRequest r) {
     r.episodes = setting.evaluation.test_split_episodes;
     r.seed = setting.evaluation.test_split_seed;
   }
+  // The tasks are drawn one after another from the set's seed, so the first n of the set are
+  // the first n rows of its heldout.csv / test_split.csv.
+  SACHER_CHECK(r.first == 0 || r.tasks != EvalTasks::kDrawn,
+               "eval: --first takes the first tasks of --test-set or --test-split; without either, "
+               "--episodes says how many tasks to draw");
+  if (r.first > 0) r.episodes = std::min(r.episodes, r.first);
   const auto policy_fn = load_policy_fn(r.policy, env->spec());
   const std::string& policy = r.policy;
   const int episodes = r.episodes;

@@ -274,6 +274,15 @@ if [ "$(($(grep -c '^' "$tmp/uav_split/sacher/seed_0/test_split.csv") - 1))" -eq
 else
   echo "FAIL: the test split"; echo "$ev" | tail -3; head -3 "$tmp/uav_split/sacher/seed_0/test_split.csv"; fails=$((fails + 1))
 fi
+# --first N flies the set's first N tasks: the first N rows of the trial's file.
+"$sacher" eval "$tmp/uav_split/sacher/seed_0/policy.pt" --test-split --first 12 --episodes-csv "$tmp/first_eval.csv" > /dev/null 2>&1
+if [ "$(($(grep -c '^' "$tmp/first_eval.csv") - 1))" -eq 12 ] \
+   && [ "$(cut -d, -f7- "$tmp/first_eval.csv" | tail -n +2 | cut -d, -f1-4 | md5sum)" = "$(cut -d, -f2-5 "$tmp/uav_split/sacher/seed_0/test_split.csv" | sed -n 2,13p | md5sum)" ]; then
+  echo "ok: eval --test-split --first 12 repeats the first 12 rows of test_split.csv"
+else
+  echo "FAIL: eval --first"; head -3 "$tmp/first_eval.csv"; fails=$((fails + 1))
+fi
+expect_error "--first takes the first tasks of --test-set or --test-split" eval "$tmp/uav/sacher/seed_0/policy.pt" --first 5
 # A held-out evaluation that fails marks the evaluation failed; the curve stands.
 cp -r "$tmp/uav" "$tmp/uav_bad_policy"
 rm "$tmp/uav_bad_policy/sacher/seed_0/heldout.yaml"

@@ -24,6 +24,7 @@ struct EvalRequest {
   int episodes = 1000;
   uint64_t seed = 0;
   EvalTasks tasks = EvalTasks::kDrawn;
+  int first = 0;  ///< > 0: only the first `first` tasks of the validation set or test split
   std::string episodes_csv, paths_csv, summary_json;  ///< files to write ("": none)
 };
 
