@@ -26,10 +26,10 @@ tables are made in a temporary folder and any difference from the committed ones
 (figures are not compared: matplotlib's bytes differ between machines). Without --check the
 reports also fly every committed policy that lacks it on the test split (`sacher report
 --test-split`, test_split.csv per trial). Either way committed policies are flown again
-(--replays sample: the first of each experiment on the first 200 of its validation tasks,
-`sacher eval --test-set --first 200`, and that of the comparison and of parking on the test
-split's first 200 too; --replays all: every one on both whole sets), and a task that ends otherwise than its trial's
-heldout.csv or test_split.csv says is an error.
+(--replays sample: the first of each experiment on the first REPLAY_TASKS of its validation
+tasks, `sacher eval --test-set --first N`, and that of the comparison and of parking on the
+test split's first too; --replays all: every one on both whole sets), and a task that ends
+otherwise than its trial's heldout.csv or test_split.csv says is an error.
 
 Paired task-by-task comparisons are `sacher compare --paired docs/results/A docs/results/B`.
 """
@@ -595,7 +595,7 @@ def main(argv=None):
     r.add_argument("--check", action="store_true", help="change nothing; fail when anything differs")
     r.add_argument("--replays", choices=("sample", "all"), default="sample",
                    help="which committed policies to fly again: one per experiment on its sets' first "
-                        "200 tasks (default) or all on their whole sets")
+                        f"{REPLAY_TASKS} tasks (default) or all on their whole sets")
     args = parser.parse_args(argv)
     try:
         {"collect": collect, "regenerate": regenerate}[args.command](args)

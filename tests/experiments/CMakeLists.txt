@@ -20,11 +20,12 @@ add_test(NAME results_regenerate
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --sacher $<TARGET_FILE:sacher> regenerate --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(results_regenerate PROPERTIES TIMEOUT 1200)
-# COST: seconds in a clean CI run. ctest -j starts the costliest tests first, so that the
+# COST: about their seconds in a clean CI run (2026-12-25: 117, 112, 68; only the order
+# matters). ctest -j starts the costliest tests first, so that the
 # long scripts run beside the short suites instead of after them (a fresh clone has no
 # Testing/Temporary/CTestCostData.txt to order by).
-set_tests_properties(results_regenerate PROPERTIES COST 190)
-set_tests_properties(smoke_kill_torture PROPERTIES COST 120)
-set_tests_properties(cli_bad_input PROPERTIES COST 105)
+set_tests_properties(results_regenerate PROPERTIES COST 117)
+set_tests_properties(smoke_kill_torture PROPERTIES COST 112)
+set_tests_properties(cli_bad_input PROPERTIES COST 68)
 add_test(NAME results_prose
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_prose.py)
