@@ -449,6 +449,43 @@ def comparison_budget(base):
             "|\n|---|---|---|---|---|---|\n" + "\n".join(lines) + "\n")
 
 
+def bit_flipping_scaling(base, data=RESULTS):
+    """Bit flipping at every n of the studies under DATA (calibrations left out), their reports
+    under BASE: each algorithm's final policies, success % IQM [CI over seeds] on the validation
+    set and the test split, with the budget in env steps and what the trials flew."""
+    rows = []
+    for name in result_names(data):
+        if not name.startswith("standard/bit_flipping") or "calibration" in name:
+            continue
+        with open(os.path.join(data, name, "config.yaml")) as stream:
+            config = yaml.safe_load(stream)
+        n, train = config["env"]["n_bits"], config["train"]
+        budget = train["epochs"] * train["episodes_per_epoch"] * config["env"]["max_steps"]
+        report = os.path.join(base, name, "report")
+        test = {r["algorithm"]: r for r in read_rows(os.path.join(report, "test_split.csv"))}
+        for r in read_rows(os.path.join(report, "summary.csv")):
+            done = int(r["heldout_trials"] or 0)
+            folder = os.path.join(data, name, r["algorithm"])
+            steps = [int(read_rows(os.path.join(folder, seed, "progress.csv"))[-1]["env_steps"])
+                     for seed in sorted(os.listdir(folder)) if done] if os.path.isdir(folder) else []
+            flown = (f"{sum(steps) / len(steps) / 1e3:.1f}k ({max(steps) / 1e3:.1f}k)"
+                     if steps else "-")
+            rows.append((n, name, f"| {n} | {r['algorithm']} | `{name.split('/', 1)[1]}` | "
+                         f"{done} of {r['trials']} | {budget / 1e3:.0f}k | {flown} | "
+                         f"{pct_ci(r, 'test_success') if done else 'not run yet'} | "
+                         f"{pct_ci(test.get(r['algorithm']), 'test_success')} |"))
+    rows.sort(key=lambda row: row[:2])
+    return ("# Bit flipping against n\n\n"
+            "Success % of each algorithm's final policies, IQM [95 % CI over seeds], on the "
+            "validation set (1000 episodes, seed 1) and on the test split (5000 episodes, seed "
+            "20261224; '-' where it has not been flown), every committed study but the "
+            "calibrations. Budget: the file's epochs x episodes x n steps; flown: the env steps "
+            "a trial took (an episode ends at arrival), mean (max) over seeds.\n\n"
+            "| n | algorithm | experiment | seeds | budget [env steps] | flown [env steps] | validation "
+            "success % | test split success % |\n|---|---|---|---|---|---|---|---|\n" +
+            "\n".join(row[2] for row in rows) + "\n")
+
+
 def paired_family(sacher):
     """`sacher compare --paired` over DEVELOPMENT_PAIRS on the validation set (the family)."""
     args = [sacher, "compare", "--paired"]
@@ -516,13 +553,15 @@ def overview_tables(base, sacher=None):
         stream.write(comparison_budget(base))
     with open(os.path.join(out, "claims.md"), "w") as stream:
         stream.write(claims_table(base))
+    with open(os.path.join(out, "bit_flipping.md"), "w") as stream:
+        stream.write(bit_flipping_scaling(base))
     if sacher:
         with open(os.path.join(out, "paired.md"), "w") as stream:
             stream.write(paired_family(sacher))
 
 
 OVERVIEW = ("overview/development.md", "overview/budget.md", "overview/comparison_budget.md",
-            "overview/claims.md", "overview/paired.md")
+            "overview/claims.md", "overview/paired.md", "overview/bit_flipping.md")
 
 
 def regenerate(args):

@@ -81,5 +81,34 @@ class BlockParts(unittest.TestCase):
                 results.fill_blocks("<!-- results: demo/report/summary.md#nope -->\n"
                                     "<!-- end results -->\n", tmp)
 
+    def test_bit_flipping_against_n(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            def write(path, text):
+                os.makedirs(os.path.dirname(os.path.join(tmp, path)), exist_ok=True)
+                with open(os.path.join(tmp, path), "w") as stream:
+                    stream.write(text)
+            config = ("env: {{name: bit_flipping, n_bits: {n}, max_steps: {n}}}\n"
+                      "train: {{epochs: 10, episodes_per_epoch: 50}}\n")
+            columns = "algorithm,trials,heldout_trials,test_success_iqm,test_success_ci_lo,test_success_ci_hi\n"
+            write("standard/bit_flipping_n12/config.yaml", config.format(n=12))
+            write("standard/bit_flipping_n12/report/summary.csv",
+                  columns + "sacher,2,2,0.9512,0.93,0.97\nddpg_her,2,0,,,\n")
+            write("standard/bit_flipping_n12/report/test_split.csv", columns + "sacher,2,2,0.94,0.92,0.96\n")
+            for seed, steps in ((0, 3000), (1, 5000)):
+                write(f"standard/bit_flipping_n12/sacher/seed_{seed}/progress.csv",
+                      f"epoch,env_steps\n1,100\n10,{steps}\n")
+            write("standard/bit_flipping_calibration/config.yaml", config.format(n=8))
+            write("standard/bit_flipping_calibration/report/summary.csv", columns + "sacher,1,0,,,\n")
+            write("standard/bit_flipping_n4/config.yaml", config.format(n=4))
+            write("standard/bit_flipping_n4/report/summary.csv", columns + "sac,1,1,0.5,0.5,0.5\n")
+            write("standard/bit_flipping_n4/sac/seed_0/progress.csv", "epoch,env_steps\n10,2000\n")
+            rows = [line for line in results.bit_flipping_scaling(tmp, tmp).splitlines()
+                    if line.startswith("| ") and line[2].isdigit()]
+            self.assertEqual(rows, [
+                "| 4 | sac | `bit_flipping_n4` | 1 of 1 | 2k | 2.0k (2.0k) | 50.0 [50.0, 50.0] | - |",
+                "| 12 | sacher | `bit_flipping_n12` | 2 of 2 | 6k | 4.0k (5.0k) | 95.1 [93.0, 97.0] | "
+                "94.0 [92.0, 96.0] |",
+                "| 12 | ddpg_her | `bit_flipping_n12` | 0 of 2 | 6k | - | not run yet | - |"])
+
 if __name__ == "__main__":
     unittest.main()
