@@ -29,3 +29,5 @@ set_tests_properties(smoke_kill_torture PROPERTIES COST 112)
 set_tests_properties(cli_bad_input PROPERTIES COST 68)
 add_test(NAME results_prose
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_prose.py)
+add_test(NAME collisions_script
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_collisions.py)
