@@ -1,0 +1,97 @@
+name: bit_flipping_n30
+env:
+  name: bit_flipping
+  n_bits: 30
+  max_steps: 30
+  goal: random
+algorithms: [{name: sacher, preset: sacher, agent: {algorithm: sac, input_features: raw, hidden: [256, 256], activation: relu, lr_actor: 0.0003, lr_critic: 0.0003, lr_alpha: 0.0003, critics: 2, gamma: 0.98, tau: 0.005, batch_size: 256, target_entropy: -1, initial_alpha: 0.05, learn_alpha: true, log_std_min: -20, log_std_max: 2, cql_weight: 0, cql_actions: 10, use_sde: false, log_std_init: -3, sde_sample_freq: -1, actor_update_interval: 1, target_update_interval: 1, action_penalty: 0, target_min: -50, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: her, her_strategy: future, her_k: 4, her_variant: sampled, capacity: 1000000, n_step: 1}}, {name: ddpg_her, preset: ddpg_her, agent: {algorithm: ddpg, input_features: raw, hidden: [256, 256], activation: relu, lr_actor: 0.001, lr_critic: 0.001, gamma: 0.98, tau: 0.005, batch_size: 256, actor_update_interval: 1, target_update_interval: 1, exploration_noise: 0.1, noise_type: normal, ou_theta: 0.15, ou_dt: 0.01, action_penalty: 0, target_min: -50, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: her, her_strategy: future, her_k: 4, her_variant: sampled, capacity: 1000000, n_step: 1}}]
+seeds: [0, 1]
+train:
+  epochs: 120
+  steps_per_epoch: 0
+  episodes_per_epoch: 50
+  schedule: per_step
+  updates_per_episode: 50
+  updates_per_step: 2
+  train_freq: 1
+  random_steps: 1000
+  learning_starts: 1000
+  checkpoint_every: 5
+  lr_decay_start: 0.667
+  lr_final_scale: 0
+  threads: 1
+  tensorboard: false
+evaluation:
+  episodes: 100
+  seed: 20220614
+  final_fraction: 0.1
+  validation_episodes: 1000
+  validation_seed: 1
+  test_split_episodes: 5000
+  test_split_seed: 20261224
+runner:
+  workers: 0
+  launcher: local
+  slurm:
+    cpus_per_task: 1
+    mem: 2G
+    time: 24:00:00
+    partition: ""
+    account: ""
+    extra_lines: []
+    sbatch: sbatch
+    job_name: ""
+    signal_lead: 120
+    max_requeues: 20
+report:
+  best_algorithm: sacher
+  paths: 0
+  plots: true
+tracking:
+  enabled: false
+  path: 0
+  vehicle:
+    mass: 1.5
+    inertia: [0.0347563, 0.0458929, 0.0977]
+    arm_length: 0.215
+    k_f: 8.54858e-06
+    k_m_ratio: 0.016
+    omega_max: 838
+    cant_deg: 30
+    dihedral_deg: 0
+    rotors: 6
+    gravity: 9.81
+  gains:
+    k1: 3
+    k2: 3
+    k3: 8
+    k4: 8
+    ki: 0
+    integral_limit: 1
+  robust_gains:
+    k1: 4
+    k2: 4
+    k3: 8
+    k4: 8
+    ki: 4
+    integral_limit: 1
+  robust: false
+  saturation: shrink_sideways
+  dt: 0.001
+  log_interval: 0.01
+  start: on_reference
+  hold_time: 0
+  settle_time: 5
+  mismatch:
+    mass_scale: 1
+    inertia_scale: 1
+    rotor_lag: 0
+    drag: 0
+  tilt:
+    enabled: true
+    margin: 0.6
+    max_angle_deg: 35
+    bandwidth: 20
+  feasibility:
+    max_error: 0.2
+    divergence_error: 10
