@@ -5,7 +5,7 @@ env:
   max_steps: 30
   goal: random
 algorithms: [{name: sacher, preset: sacher, agent: {algorithm: sac, input_features: raw, hidden: [256, 256], activation: relu, lr_actor: 0.0003, lr_critic: 0.0003, lr_alpha: 0.0003, critics: 2, gamma: 0.98, tau: 0.005, batch_size: 256, target_entropy: -1, initial_alpha: 0.05, learn_alpha: true, log_std_min: -20, log_std_max: 2, cql_weight: 0, cql_actions: 10, use_sde: false, log_std_init: -3, sde_sample_freq: -1, actor_update_interval: 1, target_update_interval: 1, action_penalty: 0, target_min: -50, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: her, her_strategy: future, her_k: 4, her_variant: sampled, capacity: 1000000, n_step: 1}}, {name: ddpg_her, preset: ddpg_her, agent: {algorithm: ddpg, input_features: raw, hidden: [256, 256], activation: relu, lr_actor: 0.001, lr_critic: 0.001, gamma: 0.98, tau: 0.005, batch_size: 256, actor_update_interval: 1, target_update_interval: 1, exploration_noise: 0.1, noise_type: normal, ou_theta: 0.15, ou_dt: 0.01, action_penalty: 0, target_min: -50, target_max: 0, normalize_observations: false, normalizer_clip: 5, normalizer_eps: 0.01, device: cpu}, replay: {sampler: her, her_strategy: future, her_k: 4, her_variant: sampled, capacity: 1000000, n_step: 1}}]
-seeds: [0, 1]
+seeds: [0, 1, 2, 3]
 train:
   epochs: 120
   steps_per_epoch: 0
