@@ -7,7 +7,7 @@
 # 120 epochs with every learning rate decayed linearly to 0 over epochs 82 to 120, chosen on
 # n = 40's calibration seed), so n = 30 gets at least the budget and schedule that the harder
 # task needed; nothing was chosen at n = 30. Seeds 0-3; the test split is flown once, after.
-# SACHER ran on 2026-12-25, DDPG+HER is running; the no-HER file ran that day.
+# Ran on 2026-12-25 (docs/benchmarks.md, "Bit flipping, n = 30"), as did the no-HER file.
 # SAC and DDPG without HER run in bit_flipping_n30_without_her.yaml, for a sixth of the budget
 # (the file says why).
 name: bit_flipping_n30
