@@ -7,6 +7,8 @@
 # range finder, of twice the range. Against features_screen's sacher+range_sensor on the
 # validation maps (heldout.csv); the study (study.yaml) takes the range with the higher clean
 # success IQM there. The test split is not read.
+# Ran on 2026-12-25: 67.9 % clean at 10 m against 69.2 % at 5 m; the study keeps 5 m
+# (docs/layouts.md).
 name: layouts_sensor_range_screen
 env:
   name: uav
