@@ -64,22 +64,22 @@ def breakdown(episodes, paths, env, window=25):
             continue
         circles, path = obstacles_of(e, env), paths[int(e["episode"])]
         for step, (x, y, psi) in enumerate(path):
-            if not (x0 <= x <= x1 and y0 <= y <= y1):
-                out["collisions"] += 1
+            wall = not (x0 <= x <= x1 and y0 <= y <= y1)
+            hit = [] if wall else [c for c in circles if math.hypot(x - c[0], y - c[1]) < c[2]]
+            if not (wall or hit):
+                continue
+            out["collisions"] += 1
+            out["contact_steps"].append(step)
+            if wall:
                 out["walls"] += 1
-                out["contact_steps"].append(step)
-                break
-            hit = [c for c in circles if math.hypot(x - c[0], y - c[1]) < c[2]]
-            if hit:
-                out["collisions"] += 1
+            else:
                 out["obstacles"] += 1
-                out["contact_steps"].append(step)
                 c = hit[0]
                 out["start_surface_distance"].append(math.hypot(path[0][0] - c[0], path[0][1] - c[1]) - c[2])
                 before = path[max(0, step - window):step]
                 seen = sum(ray_meets(px, py, ppsi, c, rays, reach) for px, py, ppsi in before)
                 out["seen_share"].append(seen / len(before) if before else 1.0)
-                break
+            break
     return out
 
 

@@ -466,8 +466,9 @@ def bit_flipping_scaling(base, data=RESULTS):
         for r in read_rows(os.path.join(report, "summary.csv")):
             done = int(r["heldout_trials"] or 0)
             folder = os.path.join(data, name, r["algorithm"])
+            seeds = sorted(os.listdir(folder)) if done and os.path.isdir(folder) else []
             steps = [int(read_rows(os.path.join(folder, seed, "progress.csv"))[-1]["env_steps"])
-                     for seed in sorted(os.listdir(folder)) if done] if os.path.isdir(folder) else []
+                     for seed in seeds]
             flown = (f"{sum(steps) / len(steps) / 1e3:.1f}k ({max(steps) / 1e3:.1f}k)"
                      if steps else "-")
             rows.append((n, name, f"| {n} | {r['algorithm']} | `{name.split('/', 1)[1]}` | "
