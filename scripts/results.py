@@ -24,8 +24,9 @@ blocks gives must be one of those tables' figures, as written (prose quoting oth
 between `<!-- not regenerated: SOURCE -->` and `<!-- end not regenerated -->`). With --check nothing is written: the
 tables are made in a temporary folder and any difference from the committed ones is an error
 (figures are not compared: matplotlib's bytes differ between machines). Without --check the
-reports also fly every committed policy that lacks it on the test split (`sacher report
---test-split`, test_split.csv per trial). Either way committed policies are flown again
+reports also fly on the test split the committed policies that lack it, in the experiments
+already flown there (`sacher report --test-split`, test_split.csv per trial): a trial joining a
+confirmed study is flown, a screen never read on the test split stays so. Either way committed policies are flown again
 (--replays sample: the first of each experiment on the first REPLAY_TASKS of its validation
 tasks, `sacher eval --test-set --first N`, and that of the comparison and of parking on the
 test split's first too; --replays all: every one on both whole sets), and a task that ends
@@ -565,6 +566,15 @@ OVERVIEW = ("overview/development.md", "overview/budget.md", "overview/compariso
             "overview/claims.md", "overview/paired.md", "overview/bit_flipping.md")
 
 
+def flown_on_test_split(base, name):
+    """Whether any trial of docs/results/NAME has been flown on the test split. Only such a
+    folder gets its other trials flown there: a screen or a calibration is confirmed on
+    nothing, and its first flight on the test split is a deliberate `sacher report
+    --test-split`, never a side effect of regenerating."""
+    return any(f == "test_split.csv" for _, _, files in os.walk(os.path.join(base, name))
+               for f in files)
+
+
 def regenerate(args):
     names = result_names(RESULTS)
     problems = []
@@ -577,7 +587,8 @@ def regenerate(args):
             out = os.path.join(base, name, "report")
             os.makedirs(out, exist_ok=True)
             reports[name] = pool.submit(run_report, args.sacher, os.path.join(RESULTS, name), out,
-                                        not args.check, not args.check)
+                                        not args.check,
+                                        not args.check and flown_on_test_split(RESULTS, name))
         first = REPLAY_TASKS if args.replays == "sample" else None
         flown = [pool.submit(replay_problem, args.sacher, trial, split, first)
                  for trial, split in replays(names, args.replays)]

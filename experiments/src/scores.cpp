@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <sstream>
 
@@ -17,10 +18,14 @@ namespace sacher::experiments {
 
 namespace {
 
+// The value as summary.csv writes it (ten significant digits), so that a table rounds the same
+// figure that scripts/results.py reads back: 0.39349999999999996 and 0.3935 round apart.
+double as_written(double v) { return std::strtod(core::format_number(v).c_str(), nullptr); }
+
 std::string pct(double v) {
   if (!std::isfinite(v)) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * v);
+  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * as_written(v));
   return buf;
 }
 
@@ -268,7 +273,7 @@ std::string score_text(double v, envs::Headline headline) {
   if (headline != envs::Headline::kReturn) return pct(v);
   if (!std::isfinite(v)) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
+  std::snprintf(buf, sizeof buf, "%.1f", as_written(v));
   return buf;
 }
 

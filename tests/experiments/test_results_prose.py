@@ -110,5 +110,14 @@ class BlockParts(unittest.TestCase):
                 "94.0 [92.0, 96.0] |",
                 "| 12 | ddpg_her | `bit_flipping_n12` | 0 of 2 | 6k | - | not run yet | - |"])
 
+    def test_only_folders_already_flown_get_the_test_split(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for path in ("study/sacher/seed_0/heldout.csv", "study/sacher/seed_1/test_split.csv",
+                         "screen/sacher/seed_0/heldout.csv", "screen/report/summary.csv"):
+                os.makedirs(os.path.dirname(os.path.join(tmp, path)), exist_ok=True)
+                open(os.path.join(tmp, path), "w").close()
+            self.assertTrue(results.flown_on_test_split(tmp, "study"))
+            self.assertFalse(results.flown_on_test_split(tmp, "screen"))
+
 if __name__ == "__main__":
     unittest.main()

@@ -100,6 +100,19 @@ TEST(Scores, IqmProbabilityOfImprovementAndMilestonesByHand) {
   EXPECT_EQ(group_csv_row(again.groups[1], again), group_csv_row(s.groups[1], s));
 }
 
+// The tables round the figure summary.csv holds, as scripts/results.py reads it back: the IQM of
+// 0.171 and 0.172 is 0.17149999999999999 in double arithmetic (17.1 %) but is written 0.1715,
+// which reads back as 17.2 %. Both must say 17.2.
+TEST(Scores, TablesRoundTheValueTheCsvHolds) {
+  const std::vector<TrialScores> trials = {trial("a", 0, 0.100, 1000), trial("a", 1, 0.171, 1000),
+                                           trial("a", 2, 0.172, 1000), trial("a", 3, 0.300, 1000)};
+  const ComparisonStats s = compare_groups(trials, {1000, 3, 0.95});
+  ASSERT_LT(s.groups[0].clean_iqm.value, 0.1715);
+  EXPECT_NE(group_csv_row(s.groups[0], s).find(",0.1715,"), std::string::npos);
+  const std::string md = headline_table_md(s);
+  EXPECT_NE(md.find("| a | 4 | 17.2 ["), std::string::npos) << md;
+}
+
 // A trial of an env ranked by return: held-out returns `returns` (one per task), a curve of
 // returns ending at `final_return`.
 TrialScores return_trial(const std::string& group, uint64_t seed, std::vector<double> returns,
