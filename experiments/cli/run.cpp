@@ -29,6 +29,10 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--only", run->only,
                   "run only these algorithms' trials (labels, comma-separated); the others wait")
       ->delimiter(',');
+  cmd->add_option("--seeds", run->seeds,
+                  "run only these seeds' trials (comma-separated, of the file's seeds); the "
+                  "others wait")
+      ->delimiter(',');
   cmd->callback([run, &exit_code] {
     run->sacher_exe = std::filesystem::read_symlink("/proc/self/exe").string();
     // The stages in turn: trials, report, tracking (the last two on a local run only).

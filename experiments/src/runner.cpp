@@ -305,6 +305,13 @@ RunOutcome run_experiment(const RunOptions& o) {
     SACHER_CHECK(known, "--only " << name << ": " << e.source << " has no algorithm of that label"
                                   << " (its algorithms: " << labels << ")");
   }
+  for (uint64_t seed : o.seeds) {
+    std::string listed;
+    for (uint64_t s : e.seeds) listed += (listed.empty() ? "" : ", ") + std::to_string(s);
+    SACHER_CHECK(std::find(e.seeds.begin(), e.seeds.end(), seed) != e.seeds.end(),
+                 "--seeds " << seed << ": " << e.source << " has no trial of that seed (its seeds: "
+                            << listed << ")");
+  }
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
     // Compared by meaning: the saved config is read again by this build (keys added since take
@@ -359,6 +366,8 @@ RunOutcome run_experiment(const RunOptions& o) {
   for (const auto& t : e.trials()) {
     if (!o.only.empty() &&
         std::find(o.only.begin(), o.only.end(), t.algorithm->label) == o.only.end())
+      continue;
+    if (!o.seeds.empty() && std::find(o.seeds.begin(), o.seeds.end(), t.seed) == o.seeds.end())
       continue;
     // A done trial with fewer epochs than asked for is extended from its last checkpoint.
     const TrialStatus st = read_status(trial_dir(run_dir, t.dir_name()));

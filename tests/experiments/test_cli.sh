@@ -142,6 +142,18 @@ if grep -q "state: done" "$tmp/only/ddpg/seed_0/status.yaml" 2>/dev/null &&
 else
   echo "FAIL: --only"; fails=$((fails + 1))
 fi
+# --seeds likewise, by seed: a bad one is named before anything is written.
+expect_error "--seeds 7: $tmp/tiny.yaml has no trial of that seed (its seeds: 0)" \
+  run "$tmp/tiny.yaml" --out "$tmp/seeds_bad" --seeds 0,7
+[ ! -e "$tmp/seeds_bad" ] || { echo "FAIL: a bad --seeds wrote $tmp/seeds_bad"; fails=$((fails + 1)); }
+"$sacher" run "$tmp/tiny.yaml" --out "$tmp/seeds" --set seeds=[0,1] --seeds 1 > /dev/null 2>&1
+if grep -q "state: done" "$tmp/seeds/sac/seed_1/status.yaml" 2>/dev/null &&
+   grep -q "state: done" "$tmp/seeds/ddpg/seed_1/status.yaml" 2>/dev/null &&
+   ! grep -q "state: done" "$tmp/seeds/sac/seed_0/status.yaml" 2>/dev/null; then
+  echo "ok: --seeds 1 runs seed 1's trials alone"
+else
+  echo "FAIL: --seeds"; fails=$((fails + 1))
+fi
 
 # A trial whose checkpoint is corrupt fails with its error; the other one still runs.
 "$sacher" run "$tmp/tiny.yaml" --out "$tmp/broken" --set train.epochs=1 > /dev/null 2>&1

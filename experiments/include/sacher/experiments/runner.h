@@ -22,6 +22,9 @@ struct RunOptions {
   /// Run only these algorithms' trials (labels, e.g. "sac" or "sac+alpha_0.01"); empty: all.
   /// The run folder still holds every trial; the others wait for a later run.
   std::vector<std::string> only;
+  /// Run only these seeds' trials (of the file's `seeds`); empty: all. As with `only`, the
+  /// others wait: a long study can run a seed at a time where trials must fit a time slot.
+  std::vector<uint64_t> seeds;
   std::string sacher_exe;  ///< this program, for the trial processes
 };
 
