@@ -309,8 +309,8 @@ RunOutcome run_experiment(const RunOptions& o) {
     std::string listed;
     for (uint64_t s : e.seeds) listed += (listed.empty() ? "" : ", ") + std::to_string(s);
     SACHER_CHECK(std::find(e.seeds.begin(), e.seeds.end(), seed) != e.seeds.end(),
-                 "--seeds " << seed << ": " << e.source << " has no trial of that seed (its seeds: "
-                            << listed << ")");
+                 "--seeds " << seed << ": " << e.source
+                            << " has no trial of that seed (its seeds: " << listed << ")");
   }
   const bool exists = core::path_exists(run_folder::config(run_dir));
   if (exists && o.resume) {
