@@ -26,8 +26,8 @@ tables are made in a temporary folder and any difference from the committed ones
 (figures are not compared: matplotlib's bytes differ between machines). Without --check the
 reports also fly on the test split the committed policies that lack it, in the experiments
 already flown there (`sacher report --test-split`, test_split.csv per trial): a trial joining a
-confirmed study is flown, a screen never read on the test split stays so. Either way committed policies are flown again
-(--replays sample: the first of each experiment on the first REPLAY_TASKS of its validation
+confirmed study is flown, a screen never read on the test split stays so. Either way committed
+policies are flown again (--replays sample: the first of each experiment on the first REPLAY_TASKS of its validation
 tasks, `sacher eval --test-set --first N`, and that of the comparison and of parking on the
 test split's first too; --replays all: every one on both whole sets), and a task that ends
 otherwise than its trial's heldout.csv or test_split.csv says is an error.

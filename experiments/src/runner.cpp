@@ -305,9 +305,9 @@ RunOutcome run_experiment(const RunOptions& o) {
     SACHER_CHECK(known, "--only " << name << ": " << e.source << " has no algorithm of that label"
                                   << " (its algorithms: " << labels << ")");
   }
+  std::string listed;  // --seeds names seeds of the file, checked the same way
+  for (uint64_t s : e.seeds) listed += (listed.empty() ? "" : ", ") + std::to_string(s);
   for (uint64_t seed : o.seeds) {
-    std::string listed;
-    for (uint64_t s : e.seeds) listed += (listed.empty() ? "" : ", ") + std::to_string(s);
     SACHER_CHECK(std::find(e.seeds.begin(), e.seeds.end(), seed) != e.seeds.end(),
                  "--seeds " << seed << ": " << e.source
                             << " has no trial of that seed (its seeds: " << listed << ")");
